@@ -1,0 +1,160 @@
+//! Batch quaternion algebra.
+//!
+//! This file provides: `compose`, `compose_normalized`, `conjugate`, `inverse`,
+//! `normalize`, `canonical`, `magnitude`, `angle_between`, `exp`, `ln`, `powf`,
+//! `rotation_pow`, `norm`.
+
+use super::{check_finite, map, zip2};
+use crate::error::{Error, Result};
+use crate::quat::Quat;
+use crate::real::Real;
+
+/// Hamilton products `out[i] = a[i] * b[i]` (either side may be a single quaternion).
+///
+/// ```
+/// let a = [0.0f64, 0.0, 0.0, 1.0];
+/// let b = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0];
+/// let mut out = [0.0; 8];
+/// quatkit::batch::compose(&a, &b, &mut out).unwrap();
+/// assert_eq!(out, b);
+/// ```
+pub fn compose<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
+    zip2(a, 4, b, 4, out, 4, |_, x, y, o| {
+        (Quat::load(x) * Quat::load(y)).store(o);
+        Ok(())
+    })
+}
+
+/// Hamilton products of unit quaternions, renormalized so that rounding does not
+/// accumulate over long chains of compositions (the policy of `Rotation.__mul__`).
+pub fn compose_normalized<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
+    zip2(a, 4, b, 4, out, 4, |_, x, y, o| {
+        (Quat::load(x) * Quat::load(y)).normalize().store(o);
+        Ok(())
+    })
+}
+
+/// Conjugates `(-v, w)`.
+pub fn conjugate<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
+    map(q, 4, out, 4, |_, x, o| {
+        Quat::load(x).conjugate().store(o);
+        Ok(())
+    })
+}
+
+/// Inverses `q*/|q|²` of general quaternions; errors on zero or non-finite input.
+pub fn inverse<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
+    map(q, 4, out, 4, |i, x, o| {
+        Quat::load(x).try_inverse().map_err(|e| e.at(i))?.store(o);
+        Ok(())
+    })
+}
+
+/// Unit quaternions `q/|q|`; errors (with the index) on zero norm or non-finite input.
+///
+/// ```
+/// let mut out = [0.0f64; 8];
+/// let q = [0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 0.0];
+/// let err = quatkit::batch::normalize(&q, &mut out).unwrap_err();
+/// assert_eq!(err.index(), Some(1));
+/// ```
+pub fn normalize<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
+    check_finite("quaternion", q, 4)?;
+    map(q, 4, out, 4, |i, x, o| {
+        Quat::load(x).try_normalize().map_err(|e| e.at(i))?.store(o);
+        Ok(())
+    })
+}
+
+/// The `w > 0` representatives (see [`Quat::canonical`]).
+pub fn canonical<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
+    map(q, 4, out, 4, |_, x, o| {
+        Quat::load(x).canonical().store(o);
+        Ok(())
+    })
+}
+
+/// Rotation angles in `[0, π]`, `2·atan2(|v|, |w|)`.
+pub fn magnitude<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
+    map(q, 4, out, 1, |_, x, o| {
+        o[0] = Quat::load(x).angle();
+        Ok(())
+    })
+}
+
+/// Angles in `[0, π]` of the rotations between paired unit quaternions.
+pub fn angle_between<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
+    zip2(a, 4, b, 4, out, 1, |_, x, y, o| {
+        o[0] = Quat::load(x).angle_between(Quat::load(y));
+        Ok(())
+    })
+}
+
+/// Norms `|q|` (overflow-safe).
+pub fn norm<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
+    map(q, 4, out, 1, |_, x, o| {
+        o[0] = Quat::load(x).length();
+        Ok(())
+    })
+}
+
+/// Exponentials of general quaternions; errors on non-finite input.
+pub fn exp<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
+    check_finite("quaternion", q, 4)?;
+    map(q, 4, out, 4, |_, x, o| {
+        Quat::load(x).exp().store(o);
+        Ok(())
+    })
+}
+
+/// Principal logarithms of general quaternions; errors on zero or non-finite input.
+pub fn ln<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
+    check_finite("quaternion", q, 4)?;
+    map(q, 4, out, 4, |i, x, o| {
+        let q = Quat::load(x);
+        if q.length_squared() == T::ZERO && q.length() == T::ZERO {
+            return Err(Error::ZeroNorm { what: "quaternion", index: i });
+        }
+        q.ln().store(o);
+        Ok(())
+    })
+}
+
+/// General powers `q[i]^t[i]` (either side may be a single element); errors on a zero
+/// quaternion with a non-positive exponent and on non-finite input.
+pub fn powf<T: Real>(q: &[T], t: &[T], out: &mut [T]) -> Result<()> {
+    check_finite("quaternion", q, 4)?;
+    check_finite("exponent", t, 1)?;
+    zip2(q, 4, t, 1, out, 4, |i, x, e, o| {
+        let q = Quat::load(x);
+        if q.length() == T::ZERO && !(e[0] > T::ZERO) {
+            return Err(Error::ZeroNorm { what: "quaternion", index: i });
+        }
+        q.powf(e[0]).store(o);
+        Ok(())
+    })
+}
+
+/// Rotation powers: the rotation about the same axis by `n` times the (shortest) angle,
+/// i.e. `from_rotvec(n·as_rotvec(q))` for unit quaternions, with scipy's exact special
+/// cases (`n = 0` identity, `n = 1` unchanged, `n = −1` conjugate).
+pub fn rotation_pow<T: Real>(q: &[T], n: T, out: &mut [T]) -> Result<()> {
+    if !n.is_finite() {
+        return Err(Error::NonFinite { what: "exponent", index: 0 });
+    }
+    map(q, 4, out, 4, |_, x, o| {
+        let q = Quat::load(x);
+        let r = if n == T::ZERO {
+            Quat::IDENTITY
+        } else if n == T::ONE {
+            q
+        } else if n == -T::ONE {
+            q.conjugate()
+        } else {
+            let c = if q.w < T::ZERO { -q } else { q };
+            c.powf(n)
+        };
+        r.store(o);
+        Ok(())
+    })
+}

@@ -1,0 +1,152 @@
+//! Batch conversions between unit quaternions and other rotation representations.
+//!
+//! This file provides: `to_matrix` / `from_matrix` (3×3, validated or trusted),
+//! `to_matrix4` (row-major or OpenGL column-major), `to_rotvec` / `from_rotvec`,
+//! `to_mrp` / `from_mrp`, `to_euler` / `from_euler`, `to_davenport` / `from_davenport`.
+
+use super::{broadcast, check_finite, check_out, count, map};
+use crate::error::{Error, Result};
+use crate::euler::EulerSeq;
+use crate::mat3::Mat3;
+use crate::quat::Quat;
+use crate::real::Real;
+use crate::vec3::Vec3;
+
+/// 3×3 rotation matrices (9 scalars each, row-major) of unit quaternions.
+pub fn to_matrix<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
+    map(q, 4, out, 9, |_, x, o| {
+        Quat::load(x).to_mat3().store(o);
+        Ok(())
+    })
+}
+
+/// 4×4 homogeneous matrices (16 scalars each): row-major, or column-major as OpenGL takes
+/// them when `column_major`.
+pub fn to_matrix4<T: Real>(q: &[T], column_major: bool, out: &mut [T]) -> Result<()> {
+    map(q, 4, out, 16, |_, x, o| {
+        let m = Quat::load(x).to_mat4();
+        let a = if column_major { m.to_cols_array_opengl() } else { m.to_row_major() };
+        o.copy_from_slice(&a);
+        Ok(())
+    })
+}
+
+/// Unit quaternions of 3×3 matrices.
+///
+/// With `assume_valid` the matrices are trusted to be rotations (Shepperd's method only).
+/// Otherwise each must be finite with `det > 0`; matrices that are not orthogonal to within
+/// a few eps are replaced by their nearest rotation (see [`Quat::from_mat3_nearest`]).
+pub fn from_matrix<T: Real>(m: &[T], assume_valid: bool, out: &mut [T]) -> Result<()> {
+    if !assume_valid {
+        check_finite("matrix", m, 9)?;
+    }
+    map(m, 9, out, 4, |i, x, o| {
+        let m = Mat3::load(x);
+        let q = if assume_valid { Quat::from_mat3(&m) } else { Quat::try_from_mat3(&m).map_err(|e| e.at(i))? };
+        q.store(o);
+        Ok(())
+    })
+}
+
+/// Rotation vectors (axis × angle, `|r| ≤ π`) of unit quaternions.
+pub fn to_rotvec<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
+    map(q, 4, out, 3, |_, x, o| {
+        Quat::load(x).to_scaled_axis().store(o);
+        Ok(())
+    })
+}
+
+/// Unit quaternions of rotation vectors; errors on non-finite input.
+pub fn from_rotvec<T: Real>(r: &[T], out: &mut [T]) -> Result<()> {
+    check_finite("rotvec", r, 3)?;
+    map(r, 3, out, 4, |_, x, o| {
+        Quat::from_scaled_axis(Vec3::load(x)).store(o);
+        Ok(())
+    })
+}
+
+/// Modified Rodrigues parameters (shortest, `|p| ≤ 1`) of unit quaternions.
+pub fn to_mrp<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
+    map(q, 4, out, 3, |_, x, o| {
+        Quat::load(x).to_mrp().store(o);
+        Ok(())
+    })
+}
+
+/// Unit quaternions of modified Rodrigues parameters; errors on non-finite input.
+pub fn from_mrp<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
+    check_finite("mrp", p, 3)?;
+    map(p, 3, out, 4, |_, x, o| {
+        Quat::from_mrp(Vec3::load(x)).store(o);
+        Ok(())
+    })
+}
+
+/// Unit quaternions of Euler angles (3 per element) for `seq`; errors on non-finite input.
+pub fn from_euler<T: Real>(angles: &[T], seq: EulerSeq, out: &mut [T]) -> Result<()> {
+    check_finite("angles", angles, 3)?;
+    map(angles, 3, out, 4, |_, x, o| {
+        Quat::from_euler(seq, [x[0], x[1], x[2]]).store(o);
+        Ok(())
+    })
+}
+
+/// Euler angles (3 per element) of unit quaternions for `seq`. Returns the index of the
+/// first rotation at gimbal lock, if any (its third angle is then set to zero).
+pub fn to_euler<T: Real>(q: &[T], seq: EulerSeq, out: &mut [T]) -> Result<Option<usize>> {
+    let mut first_lock = None;
+    map(q, 4, out, 3, |i, x, o| {
+        let (a, locked) = Quat::load(x).to_euler(seq);
+        if locked && first_lock.is_none() {
+            first_lock = Some(i);
+        }
+        o.copy_from_slice(&a);
+        Ok(())
+    })?;
+    Ok(first_lock)
+}
+
+/// Unit quaternions of Davenport angles about `k` unit axes (`1 ≤ k ≤ 3`). `axes` holds
+/// `k` axes (3·k scalars) shared by all elements or one set per element; `angles` holds `k`
+/// angles per element.
+pub fn from_davenport<T: Real>(axes: &[T], angles: &[T], k: usize, extrinsic: bool, out: &mut [T]) -> Result<()> {
+    if !(1..=3).contains(&k) {
+        return Err(Error::Domain { message: "between 1 and 3 axes are needed", index: 0 });
+    }
+    check_finite("axes", axes, 3 * k)?;
+    check_finite("angles", angles, k)?;
+    let (n, [sa, sg]) = broadcast([count("axes", axes.len(), 3 * k)?, count("angles", angles.len(), k)?])?;
+    check_out(out.len(), n, 4)?;
+    for (i, o) in out.chunks_exact_mut(4).enumerate() {
+        let ax = &axes[i * sa * 3 * k..][..3 * k];
+        let an = &angles[i * sg * k..][..k];
+        let mut unit = [Vec3::ZERO; 3];
+        for j in 0..k {
+            unit[j] = Vec3::load(&ax[3 * j..]).try_normalize().ok_or(Error::ZeroNorm { what: "axes", index: i })?;
+        }
+        Quat::from_davenport(&unit[..k], an, extrinsic).store(o);
+    }
+    Ok(())
+}
+
+/// Davenport angles of unit quaternions about three unit axes per element (9 scalars,
+/// shared or one set per element). Returns the first gimbal-lock index, if any.
+pub fn to_davenport<T: Real>(q: &[T], axes: &[T], extrinsic: bool, out: &mut [T]) -> Result<Option<usize>> {
+    check_finite("axes", axes, 9)?;
+    let (n, [sq, sa]) = broadcast([count("quaternions", q.len(), 4)?, count("axes", axes.len(), 9)?])?;
+    check_out(out.len(), n, 3)?;
+    let mut first_lock = None;
+    for (i, o) in out.chunks_exact_mut(3).enumerate() {
+        let ax = &axes[i * sa * 9..][..9];
+        let mut unit = [Vec3::ZERO; 3];
+        for j in 0..3 {
+            unit[j] = Vec3::load(&ax[3 * j..]).try_normalize().ok_or(Error::ZeroNorm { what: "axes", index: i })?;
+        }
+        let (a, locked) = Quat::load(&q[i * sq * 4..]).to_davenport(unit, extrinsic);
+        if locked && first_lock.is_none() {
+            first_lock = Some(i);
+        }
+        o.copy_from_slice(&a);
+    }
+    Ok(first_lock)
+}

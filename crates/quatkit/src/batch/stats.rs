@@ -1,0 +1,200 @@
+//! Statistics over sets of rotations.
+//!
+//! This file provides:
+//! - [`mean`]: the weighted chordal L2 mean (Markley, Cheng, Crassidis & Oshman 2007,
+//!   "Averaging Quaternions"): the top eigenvector of `Σ wᵢ·qᵢ·qᵢᵀ`, sign-free;
+//! - [`reduce`]: the element of `l·p·r` (l, r from two sets) with the smallest angle;
+//! - [`align_vectors`]: the rotation best mapping vectors `b` onto `a` (Wahba's problem),
+//!   solved by Davenport's q-method on the same 4×4 eigenproblem as the nearest rotation,
+//!   with the root-sum-squared error and scipy's sensitivity matrix derived from the
+//!   eigenvalues (they are `±s₁ ± s₂ ± s₃` of the singular values, so no SVD is needed);
+//!   infinite weights (or a single pair) align that primary pair exactly.
+
+use super::{check_finite, check_out, count};
+use crate::eigen::sym4_eigen;
+use crate::error::{Error, Result};
+use crate::mat3::Mat3;
+use crate::quat::Quat;
+use crate::real::Real;
+use crate::vec3::Vec3;
+
+/// Chordal means of `groups` consecutive runs of quaternions (each run `n = len/(4·groups)`
+/// long), weighted by `weights` (`n·groups` values, non-negative) or equally.
+///
+/// Errors when a group's weights sum to zero (the mean is then undefined).
+pub fn mean<T: Real>(q: &[T], weights: Option<&[T]>, groups: usize, out: &mut [T]) -> Result<()> {
+    let total = count("quaternions", q.len(), 4)?;
+    check_out(out.len(), groups, 4)?;
+    if groups == 0 {
+        return Ok(());
+    }
+    if total % groups != 0 || total == 0 {
+        return Err(Error::Domain { message: "empty or ragged groups for the mean", index: 0 });
+    }
+    let n = total / groups;
+    if let Some(w) = weights {
+        if w.len() != total {
+            return Err(Error::Length { what: "weights", expected: total, got: w.len() });
+        }
+        check_finite("weights", w, 1)?;
+    }
+    for g in 0..groups {
+        let mut k = [[T::ZERO; 4]; 4];
+        let mut wsum = T::ZERO;
+        for i in g * n..(g + 1) * n {
+            let qi = Quat::load(&q[4 * i..]).to_array();
+            let wi = weights.map_or(T::ONE, |w| w[i]);
+            wsum += wi;
+            for r in 0..4 {
+                for c in r..4 {
+                    k[r][c] += wi * qi[r] * qi[c];
+                }
+            }
+        }
+        if !(wsum > T::ZERO) {
+            return Err(Error::Domain { message: "weights sum to zero", index: g });
+        }
+        let (_, vecs) = sym4_eigen(k);
+        Quat::from_array(vecs[3]).canonical().store(&mut out[4 * g..4 * g + 4]);
+    }
+    Ok(())
+}
+
+/// For each `p[i]`, the `l ∈ left`, `r ∈ right` that make `l·p[i]·r` the smallest rotation
+/// (largest `|w|`); writes that product and the chosen indices. Ties keep the first pair.
+pub fn reduce<T: Real>(
+    p: &[T],
+    left: &[T],
+    right: &[T],
+    out: &mut [T],
+    left_index: &mut [usize],
+    right_index: &mut [usize],
+) -> Result<()> {
+    let n = count("p", p.len(), 4)?;
+    let nl = count("left", left.len(), 4)?;
+    let nr = count("right", right.len(), 4)?;
+    if nl == 0 || nr == 0 {
+        return Err(Error::Domain { message: "reduction groups must not be empty", index: 0 });
+    }
+    check_out(out.len(), n, 4)?;
+    check_out(left_index.len(), n, 1)?;
+    check_out(right_index.len(), n, 1)?;
+    for i in 0..n {
+        let pi = Quat::load(&p[4 * i..]);
+        let (mut best, mut bl, mut br, mut bq) = (-T::ONE, 0, 0, pi);
+        for l in 0..nl {
+            let lp = Quat::load(&left[4 * l..]) * pi;
+            for r in 0..nr {
+                let q = lp * Quat::load(&right[4 * r..]);
+                if q.w.abs() > best {
+                    (best, bl, br, bq) = (q.w.abs(), l, r, q);
+                }
+            }
+        }
+        bq.store(&mut out[4 * i..]);
+        left_index[i] = bl;
+        right_index[i] = br;
+    }
+    Ok(())
+}
+
+/// The result of [`align_vectors`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Alignment<T> {
+    /// The optimal rotation, taking `b` onto `a`.
+    pub rotation: Quat<T>,
+    /// `sqrt(Σ wᵢ·|aᵢ − R·bᵢ|²)` over the finite weights.
+    pub rssd: T,
+    /// scipy's sensitivity matrix (row-major); NaN when an infinite weight or a single
+    /// pair was used (it is then undefined).
+    pub sensitivity: [T; 9],
+}
+
+/// Solves Wahba's problem: the rotation `R` minimizing `Σ wᵢ·|aᵢ − R·bᵢ|²` for vectors
+/// `a`, `b` (3 scalars each, same count) and non-negative weights (all ones if `None`). At
+/// most one weight may be infinite; with one (or a single vector pair) that pair is aligned
+/// exactly and the others fix the rotation about it.
+pub fn align_vectors<T: Real>(a: &[T], b: &[T], weights: Option<&[T]>) -> Result<Alignment<T>> {
+    let n = count("a", a.len(), 3)?;
+    if count("b", b.len(), 3)? != n {
+        return Err(Error::Length { what: "b", expected: a.len(), got: b.len() });
+    }
+    check_finite("a", a, 3)?;
+    check_finite("b", b, 3)?;
+    let ones;
+    let w = match weights {
+        Some(w) => w,
+        None => {
+            ones = vec![T::ONE; n];
+            &ones
+        }
+    };
+    if w.len() != n {
+        return Err(Error::Length { what: "weights", expected: n, got: w.len() });
+    }
+    let infinite: Vec<usize> = (0..n).filter(|&i| w[i] == T::INFINITY).collect();
+    if n == 1 || infinite.len() == 1 {
+        return align_primary(a, b, w, if n == 1 { 0 } else { infinite[0] });
+    }
+    let (mut bm, mut sq_sum) = ([[T::ZERO; 3]; 3], T::ZERO);
+    for i in 0..n {
+        let (ai, bi) = (Vec3::load(&a[3 * i..]), Vec3::load(&b[3 * i..]));
+        let (av, bv) = (ai.to_array(), bi.to_array());
+        for r in 0..3 {
+            for c in 0..3 {
+                bm[r][c] += w[i] * av[r] * bv[c];
+            }
+        }
+        sq_sum += w[i] * (ai.length_squared() + bi.length_squared());
+    }
+    let r = &bm;
+    let k = [
+        [r[0][0] - r[1][1] - r[2][2], r[1][0] + r[0][1], r[2][0] + r[0][2], r[2][1] - r[1][2]],
+        [r[1][0] + r[0][1], r[1][1] - r[0][0] - r[2][2], r[2][1] + r[1][2], r[0][2] - r[2][0]],
+        [r[2][0] + r[0][2], r[2][1] + r[1][2], r[2][2] - r[0][0] - r[1][1], r[1][0] - r[0][1]],
+        [r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1], r[0][0] + r[1][1] + r[2][2]],
+    ];
+    let (vals, vecs) = sym4_eigen(k);
+    let top = vals[3];
+    let rotation = Quat::from_array(vecs[3]).canonical();
+    let rssd = (sq_sum - T::TWO * top).max(T::ZERO).sqrt();
+    // zeta = Π (s_a + s_b) = Π (λmax − λk)/2; kappa = Σ s_a·s_b = (λmax² − ‖B‖²)/2.
+    let zeta = (0..3).fold(T::ONE, |acc, k| acc * (top - vals[k]) * T::HALF);
+    let frob2 = bm.iter().flatten().fold(T::ZERO, |acc, &v| acc + v * v);
+    let kappa = (top * top - frob2) * T::HALF;
+    let wmean = w.iter().fold(T::ZERO, |acc, &v| acc + v) / T::from_f64(n as f64);
+    let bbt = Mat3::from_rows(bm) * Mat3::from_rows(bm).transpose();
+    let mut sensitivity = [T::ZERO; 9];
+    for rr in 0..3 {
+        for cc in 0..3 {
+            let d = if rr == cc { kappa } else { T::ZERO };
+            sensitivity[3 * rr + cc] = wmean / zeta * (d + bbt.m[rr][cc]);
+        }
+    }
+    Ok(Alignment { rotation, rssd, sensitivity })
+}
+
+/// Exact alignment of the primary pair `p`, then the best rotation about it for the rest.
+fn align_primary<T: Real>(a: &[T], b: &[T], w: &[T], p: usize) -> Result<Alignment<T>> {
+    let n = w.len();
+    let a_pri = Vec3::load(&a[3 * p..]).try_normalize();
+    let b_pri = Vec3::load(&b[3 * p..]).try_normalize();
+    let (Some(a_pri), Some(b_pri)) = (a_pri, b_pri) else {
+        return Err(Error::ZeroNorm { what: "primary vectors", index: p });
+    };
+    let q_pri = Quat::from_rotation_arc(b_pri, a_pri);
+    let (mut sin_sum, mut cos_sum) = (T::ZERO, T::ZERO);
+    for i in (0..n).filter(|&i| i != p) {
+        let c = q_pri.mul_vec3(Vec3::load(&b[3 * i..]));
+        let ai = Vec3::load(&a[3 * i..]);
+        sin_sum += w[i] * c.cross(ai).dot(a_pri);
+        cos_sum += w[i] * (c.dot(ai) - c.dot(a_pri) * ai.dot(a_pri));
+    }
+    let rotation = if n == 1 { q_pri } else { Quat::from_axis_angle(a_pri, sin_sum.atan2(cos_sum)) * q_pri };
+    let mut ss = T::ZERO;
+    for i in (0..n).filter(|&i| i != p || (n == 1 && w[i] != T::INFINITY)) {
+        let d = Vec3::load(&a[3 * i..]) - rotation.mul_vec3(Vec3::load(&b[3 * i..]));
+        ss += w[i] * d.length_squared();
+    }
+    Ok(Alignment { rotation, rssd: ss.sqrt(), sensitivity: [T::NAN; 9] })
+}

@@ -1,0 +1,122 @@
+//! Symmetric 4×4 eigenproblems.
+//!
+//! This file provides [`sym4_eigen`] (cyclic Jacobi, eigenvalues ascending with their
+//! vectors) and [`sym4_top_eigenvector`]. One solver serves three quaternion problems that
+//! are all "the top eigenvector of a symmetric 4×4 matrix": the nearest rotation to a matrix
+//! (Bar-Itzhack 2000), the chordal mean of rotations (Markley et al. 2007), and vector
+//! alignment (Davenport's q-method for Wahba's problem).
+//!
+//! Jacobi is used because it is accurate to a few eps relative to ‖K‖ in every eigenvector
+//! whose eigenvalue is separated, needs no allocation, and converges quadratically: 4–6
+//! sweeps at most in f64.
+
+use crate::real::Real;
+
+/// Eigen-decomposition of a symmetric 4×4 matrix (only the upper triangle is read).
+///
+/// Returns `(values, vectors)` with eigenvalues ascending; `vectors[k]` is the unit
+/// eigenvector for `values[k]`.
+///
+/// ```
+/// let k = [[2.0f64, 0.0, 0.0, 0.0], [0.0, -1.0, 0.0, 0.0], [0.0, 0.0, 5.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+/// let (vals, vecs) = quatkit::eigen::sym4_eigen(k);
+/// assert_eq!(vals, [-1.0, 1.0, 2.0, 5.0]);
+/// assert_eq!(vecs[3], [0.0, 0.0, 1.0, 0.0]);
+/// ```
+#[must_use]
+pub fn sym4_eigen<T: Real>(k: [[T; 4]; 4]) -> ([T; 4], [[T; 4]; 4]) {
+    let mut a = k;
+    for r in 0..4 {
+        for c in 0..r {
+            a[r][c] = a[c][r];
+        }
+    }
+    // v holds eigenvectors as columns
+    let mut v = [[T::ZERO; 4]; 4];
+    for i in 0..4 {
+        v[i][i] = T::ONE;
+    }
+    for _sweep in 0..32 {
+        let mut off = T::ZERO;
+        let mut diag = T::ZERO;
+        for p in 0..4 {
+            diag += a[p][p] * a[p][p];
+            for q in (p + 1)..4 {
+                off += a[p][q] * a[p][q];
+            }
+        }
+        if !(off > T::EPSILON * T::EPSILON * diag * T::from_f64(1e-4)) || !off.is_finite() {
+            break;
+        }
+        for p in 0..4 {
+            for q in (p + 1)..4 {
+                let apq = a[p][q];
+                if apq == T::ZERO {
+                    continue;
+                }
+                // Rotation angle from the stable tan formula (Golub & Van Loan §8.5.2).
+                let tau = (a[q][q] - a[p][p]) / (T::TWO * apq);
+                let t = T::ONE.copysign(tau) / (tau.abs() + (T::ONE + tau * tau).sqrt());
+                let t = if tau.is_finite() { t } else { T::ZERO };
+                let c = T::ONE / (T::ONE + t * t).sqrt();
+                let s = t * c;
+                for r in 0..4 {
+                    let arp = a[r][p];
+                    let arq = a[r][q];
+                    a[r][p] = c * arp - s * arq;
+                    a[r][q] = s * arp + c * arq;
+                }
+                for r in 0..4 {
+                    let apr = a[p][r];
+                    let aqr = a[q][r];
+                    a[p][r] = c * apr - s * aqr;
+                    a[q][r] = s * apr + c * aqr;
+                }
+                for r in 0..4 {
+                    let vrp = v[r][p];
+                    let vrq = v[r][q];
+                    v[r][p] = c * vrp - s * vrq;
+                    v[r][q] = s * vrp + c * vrq;
+                }
+            }
+        }
+    }
+    let mut order = [0usize, 1, 2, 3];
+    order.sort_by(|&i, &j| a[i][i].partial_cmp(&a[j][j]).unwrap_or(core::cmp::Ordering::Equal));
+    let mut values = [T::ZERO; 4];
+    let mut vectors = [[T::ZERO; 4]; 4];
+    for (k, &i) in order.iter().enumerate() {
+        values[k] = a[i][i];
+        let mut n2 = T::ZERO;
+        for r in 0..4 {
+            vectors[k][r] = v[r][i];
+            n2 += v[r][i] * v[r][i];
+        }
+        let inv = T::ONE / n2.sqrt();
+        for r in 0..4 {
+            vectors[k][r] *= inv;
+        }
+    }
+    (values, vectors)
+}
+
+/// The unit eigenvector of the largest eigenvalue of a symmetric 4×4 matrix, with the sign
+/// chosen so that its largest-magnitude component is positive (a deterministic choice; for
+/// quaternions the sign does not change the rotation).
+#[must_use]
+pub fn sym4_top_eigenvector<T: Real>(k: [[T; 4]; 4]) -> [T; 4] {
+    let (_, vecs) = sym4_eigen(k);
+    let mut top = vecs[3];
+    let mut big = 0;
+    for i in 1..4 {
+        if top[i].abs() > top[big].abs() {
+            big = i;
+        }
+    }
+    if top[big] < T::ZERO {
+        for c in top.iter_mut() {
+            *c = -*c;
+        }
+    }
+    top
+}

@@ -1,0 +1,55 @@
+//! # quatkit
+//!
+//! Quaternions, rotations and rotation interpolation, in pure Rust with no dependencies.
+//! The core of the `quatkit` Python package, usable on its own.
+//!
+//! ## Conventions (stated once, used everywhere)
+//!
+//! - Storage is scalar-last: [`Quat`] is `#[repr(C)]` `[x, y, z, w]` (as scipy, glam,
+//!   Eigen's storage, glTF and ROS). `from_wxyz` / `to_wxyz` convert at the edges.
+//! - Hamilton product (`i·j = k`); unit quaternions act as active rotations of column
+//!   vectors in right-handed frames: `q.mul_vec3(v)` is `q·(v, 0)·q⁻¹`.
+//! - Composition: `q1 * q0` applies `q0` first, then `q1`.
+//! - Angles are radians. Matrices are row-major (`m[row][col]`, numpy's C order); the
+//!   OpenGL column-major layout is a separately named export.
+//! - Every type is generic over [`Real`] (`f32` or `f64`).
+//! - Angles are computed with `atan2` forms, never `acos` of a dot product, so small angles
+//!   keep full relative precision.
+//!
+//! ## Map
+//!
+//! - [`Quat`] (`quat/`): construction, conversion, algebra, operators, interpolation;
+//! - [`euler`]: Euler and Davenport angles ([`EulerSeq`]);
+//! - [`Rotation2`]: 2D rotations as unit complex numbers;
+//! - [`slerp_nd`]: slerp of unit vectors of any dimension;
+//! - [`batch`]: kernels over slices, the entry points of the Python bindings;
+//! - [`eigen`]: the symmetric 4×4 eigensolver behind nearest rotations, means and alignment.
+//!
+//! ```
+//! use quatkit::{Quat, Vec3};
+//! let q0 = Quat::from_axis_angle(Vec3::Z, std::f64::consts::FRAC_PI_2);
+//! let q1 = Quat::from_axis_angle(Vec3::X, std::f64::consts::FRAC_PI_2);
+//! // q1 * q0: first about z, then about x
+//! let v = (q1 * q0).mul_vec3(Vec3::X);
+//! assert!((v - Vec3::Z).length() < 1e-15);
+//! ```
+
+pub mod batch;
+pub mod eigen;
+pub mod error;
+pub mod euler;
+mod mat3;
+mod quat;
+pub mod real;
+mod rotation2;
+mod sphere;
+mod vec3;
+
+pub use error::{Error, Result};
+pub use euler::EulerSeq;
+pub use mat3::{Mat3, Mat4};
+pub use quat::Quat;
+pub use real::Real;
+pub use rotation2::Rotation2;
+pub use sphere::slerp_nd;
+pub use vec3::Vec3;

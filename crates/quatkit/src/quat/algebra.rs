@@ -1,0 +1,227 @@
+//! Quaternion algebra.
+//!
+//! This file provides: `conjugate`, `inverse` / `try_inverse` (general quaternions:
+//! `q*/|q|²`), `length`, `length_squared`, `normalize` / `try_normalize`, `dot`, `exp`,
+//! `ln`, `powf`, `angle`, `angle_between` (atan2 forms, never `acos` of a dot product) and
+//! `mul_vec3` (rotating a vector).
+
+use super::Quat;
+use crate::error::{Error, Result};
+use crate::real::{sinc, Real};
+use crate::vec3::Vec3;
+
+/// # Algebra
+impl<T: Real> Quat<T> {
+    /// The conjugate `(-v, w)`; for unit quaternions, the inverse rotation.
+    #[inline]
+    #[must_use]
+    pub fn conjugate(self) -> Self {
+        Self { x: -self.x, y: -self.y, z: -self.z, w: self.w }
+    }
+
+    /// The multiplicative inverse `q*/|q|²` of a general quaternion. The zero quaternion has
+    /// none: the result is then non-finite; use [`Quat::try_inverse`] to get an error instead.
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// let q = Quat::from_xyzw(1.0f64, 2.0, 3.0, 4.0);
+    /// let one = q * q.inverse();
+    /// assert!((one.w - 1.0).abs() < 1e-15 && one.x.abs() < 1e-15);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn inverse(self) -> Self {
+        self.conjugate() * (T::ONE / self.length_squared())
+    }
+
+    /// [`Quat::inverse`], or an error for a zero or non-finite quaternion.
+    pub fn try_inverse(self) -> Result<Self> {
+        if !self.is_finite() {
+            return Err(Error::NonFinite { what: "quaternion", index: 0 });
+        }
+        let n2 = self.length_squared();
+        if n2 > T::ZERO && n2.is_finite() {
+            Ok(self.conjugate() * (T::ONE / n2))
+        } else {
+            // |q|² under- or overflowed: scale first so that the inverse is still exact.
+            let n = self.length();
+            if n > T::ZERO && n.is_finite() {
+                let u = self * (T::ONE / n);
+                Ok(u.conjugate() * (T::ONE / n))
+            } else {
+                Err(Error::ZeroNorm { what: "quaternion", index: 0 })
+            }
+        }
+    }
+
+    /// Four-dimensional dot product.
+    #[inline]
+    #[must_use]
+    pub fn dot(self, o: Self) -> T {
+        self.x * o.x + self.y * o.y + self.z * o.z + self.w * o.w
+    }
+
+    /// Squared norm `x² + y² + z² + w²`.
+    #[inline]
+    #[must_use]
+    pub fn length_squared(self) -> T {
+        self.dot(self)
+    }
+
+    /// Norm `|q|`, computed without overflow or underflow.
+    #[inline]
+    #[must_use]
+    pub fn length(self) -> T {
+        self.x.hypot(self.y).hypot(self.z.hypot(self.w))
+    }
+
+    /// `q/|q|`. The zero quaternion gives non-finite components; see
+    /// [`Quat::try_normalize`].
+    #[inline]
+    #[must_use]
+    pub fn normalize(self) -> Self {
+        self * (T::ONE / self.length_squared().sqrt())
+    }
+
+    /// `q/|q|`, or an error for zero, subnormal-underflowing or non-finite input.
+    pub fn try_normalize(self) -> Result<Self> {
+        if !self.is_finite() {
+            return Err(Error::NonFinite { what: "quaternion", index: 0 });
+        }
+        let n2 = self.length_squared();
+        if n2 > T::ZERO && n2.is_finite() && n2 >= T::EPSILON * T::EPSILON * T::EPSILON {
+            return Ok(self * (T::ONE / n2.sqrt()));
+        }
+        let n = self.length();
+        if n > T::ZERO {
+            Ok(self * (T::ONE / n))
+        } else {
+            Err(Error::ZeroNorm { what: "quaternion", index: 0 })
+        }
+    }
+
+    /// `true` if `| |q| − 1 |` is within a few eps.
+    #[inline]
+    #[must_use]
+    pub fn is_normalized(self) -> bool {
+        (self.length_squared() - T::ONE).abs() <= T::from_f64(8.0) * T::EPSILON
+    }
+
+    /// The exponential `e^w·(sinc|v|·v, cos|v|)` of a general quaternion; exact at `v = 0`.
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// let q = Quat::from_xyzw(0.0f64, 0.0, std::f64::consts::FRAC_PI_2, 0.0).exp();
+    /// assert!((q.z - 1.0).abs() < 1e-15 && q.w.abs() < 1e-15);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn exp(self) -> Self {
+        let v = self.vector();
+        let a = v.length();
+        let e = self.w.exp();
+        Self::from_vector_scalar(v * (e * sinc(a)), e * a.cos())
+    }
+
+    /// The principal logarithm `(v/|v|·atan2(|v|, w), ln|q|)` of a non-zero quaternion.
+    ///
+    /// For unit quaternions the vector part is half the rotation vector. A negative real
+    /// quaternion has no unique axis; its logarithm uses +x.
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// let q = Quat::from_axis_angle(Vec3::X, 1e-10f64);
+    /// assert!((q.ln().x - 5e-11).abs() < 1e-26);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn ln(self) -> Self {
+        let v = self.vector();
+        let s = v.length();
+        let n2 = self.length_squared();
+        // ln|q| = ½·ln|q|², with ln_1p near 1 where the plain logarithm loses digits.
+        let d = n2 - T::ONE;
+        let log_norm = if d.abs() < T::HALF { T::HALF * d.ln_1p() } else { self.length().ln() };
+        if s > T::ZERO {
+            Self::from_vector_scalar(v * (s.atan2(self.w) / s), log_norm)
+        } else if self.w >= T::ZERO {
+            Self::from_vector_scalar(Vec3::ZERO, log_norm)
+        } else {
+            Self::from_vector_scalar(Vec3::new(T::PI, T::ZERO, T::ZERO), log_norm)
+        }
+    }
+
+    /// `q^t = |q|^t·(v̂·sin(tθ), cos(tθ))`, `θ = atan2(|v|, w)`: for unit quaternions the
+    /// rotation by `t` times the angle about the same axis (along the arc through `q`; it
+    /// does not first pick the shortest representative).
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// let q = Quat::from_axis_angle(Vec3::Z, 1.0f64);
+    /// assert!(q.powf(0.5).angle_between(Quat::from_axis_angle(Vec3::Z, 0.5)) < 1e-15);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn powf(self, t: T) -> Self {
+        let v = self.vector();
+        let s = v.length();
+        let n = self.length();
+        let nt = n.powf(t);
+        if s > T::ZERO {
+            let theta = s.atan2(self.w);
+            let (st, ct) = (t * theta).sin_cos();
+            Self::from_vector_scalar(v * (nt * st / s), nt * ct)
+        } else if self.w >= T::ZERO {
+            Self::from_vector_scalar(Vec3::ZERO, nt)
+        } else {
+            let (st, ct) = (t * T::PI).sin_cos();
+            Self::from_vector_scalar(Vec3::new(nt * st, T::ZERO, T::ZERO), nt * ct)
+        }
+    }
+
+    /// Rotation angle in `[0, π]` of a unit quaternion: `2·atan2(|v|, |w|)`.
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// assert!((Quat::from_axis_angle(Vec3::X, 1e-12f64).angle() - 1e-12).abs() < 1e-27);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn angle(self) -> T {
+        T::TWO * self.vector().length().atan2(self.w.abs())
+    }
+
+    /// Angle in `[0, π]` of the rotation taking unit quaternion `self` to `o`:
+    /// `4·atan2(|a − b|, |a + b|)` with `b = ±o` on `self`'s hemisphere.
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// let a = Quat::from_axis_angle(Vec3::X, 0.25f64);
+    /// let b = Quat::from_axis_angle(Vec3::X, 0.25 + 1e-9);
+    /// assert!((a.angle_between(b) - 1e-9).abs() < 1e-22);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn angle_between(self, o: Self) -> T {
+        let b = if self.dot(o) < T::ZERO { -o } else { o };
+        let four = T::TWO + T::TWO;
+        four * (self - b).length().atan2((self + b).length())
+    }
+
+    /// Rotates `v` by the unit quaternion: `q·(v, 0)·q⁻¹`, computed as
+    /// `v + w·t + u × t` with `t = 2·(u × v)`, `u` the vector part (two cross products,
+    /// no quaternion products).
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// let q = Quat::from_axis_angle(Vec3::X, std::f64::consts::FRAC_PI_2);
+    /// assert!((q.mul_vec3(Vec3::Y) - Vec3::Z).length() < 1e-15);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn mul_vec3(self, v: Vec3<T>) -> Vec3<T> {
+        let u = self.vector();
+        let t = u.cross(v) * T::TWO;
+        v + t * self.w + u.cross(t)
+    }
+}

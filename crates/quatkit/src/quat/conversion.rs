@@ -1,0 +1,141 @@
+//! Converting quaternions to other rotation representations.
+//!
+//! This file provides: `to_wxyz`, `to_axis_angle`, `to_scaled_axis` (rotation vector),
+//! `to_mat3` (the lecture's matrix), `to_mat4` (homogeneous), `to_mat4_opengl`
+//! (column-major, as OpenGL takes it), `to_mrp` and `canonical`.
+
+use super::Quat;
+use crate::mat3::{Mat3, Mat4};
+use crate::real::Real;
+use crate::vec3::Vec3;
+
+/// # Conversion
+impl<T: Real> Quat<T> {
+    /// `[w, x, y, z]` (scalar first).
+    #[inline]
+    #[must_use]
+    pub fn to_wxyz(self) -> [T; 4] {
+        [self.w, self.x, self.y, self.z]
+    }
+
+    /// Unit axis and angle in `[0, 2π]` with `self = (axis·sin(angle/2), cos(angle/2))`.
+    ///
+    /// The angle is `2·atan2(|v|, w)` (accurate for tiny angles, unlike `2·acos(w)`). For the
+    /// identity the axis is +x and the angle 0. `self` should be a unit quaternion.
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// let (axis, angle) = Quat::from_axis_angle(Vec3::Y, 1e-9f64).to_axis_angle();
+    /// assert_eq!(axis, Vec3::Y);
+    /// assert!((angle - 1e-9).abs() < 1e-24);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn to_axis_angle(self) -> (Vec3<T>, T) {
+        let v = self.vector();
+        let s = v.length();
+        if s > T::ZERO {
+            (v * (T::ONE / s), T::TWO * s.atan2(self.w))
+        } else {
+            (Vec3::X, T::ZERO)
+        }
+    }
+
+    /// The rotation vector (axis × angle) of the shortest rotation, `|r| ≤ π`.
+    ///
+    /// `q` is first put in the `w ≥ 0` hemisphere; then `r = v·2·atan2(|v|, w)/|v|`, which is
+    /// well conditioned for every angle (`2/w` in the limit `v → 0`).
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// let r = Vec3::new(0.1f64, -0.2, 0.3);
+    /// assert!((Quat::from_scaled_axis(r).to_scaled_axis() - r).length() < 1e-16);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn to_scaled_axis(self) -> Vec3<T> {
+        let q = if self.w < T::ZERO { -self } else { self };
+        let v = q.vector();
+        let s = v.length();
+        let scale = if s > T::ZERO { T::TWO * s.atan2(q.w) / s } else { T::TWO / q.w };
+        v * scale
+    }
+
+    /// The 3×3 rotation matrix of a unit quaternion (the lecture's matrix; column vectors,
+    /// `R·v` rotates `v`).
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// let q = Quat::from_axis_angle(Vec3::Z, 0.3f64);
+    /// let v = Vec3::new(1.0, 2.0, 3.0);
+    /// assert!((q.to_mat3() * v - q.mul_vec3(v)).length() < 1e-15);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn to_mat3(self) -> Mat3<T> {
+        let Quat { x, y, z, w } = self;
+        let (x2, y2, z2) = (x + x, y + y, z + z);
+        let (xx, yy, zz) = (x * x2, y * y2, z * z2);
+        let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+        let one = T::ONE;
+        Mat3::from_rows([
+            [one - (yy + zz), xy - wz, xz + wy],
+            [xy + wz, one - (xx + zz), yz - wx],
+            [xz - wy, yz + wx, one - (xx + yy)],
+        ])
+    }
+
+    /// The 4×4 homogeneous matrix `[[R, 0], [0, 1]]` (row-major like every matrix here).
+    #[inline]
+    #[must_use]
+    pub fn to_mat4(self) -> Mat4<T> {
+        Mat4::from_mat3_translation(&self.to_mat3(), Vec3::ZERO)
+    }
+
+    /// The 4×4 homogeneous matrix as 16 scalars in column-major order, ready for
+    /// `glUniformMatrix4fv(location, 1, GL_FALSE, ..)`.
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// let q = Quat::from_axis_angle(Vec3::Z, std::f64::consts::FRAC_PI_2);
+    /// let gl = q.to_mat4_opengl();
+    /// // first column is R·x = y
+    /// assert!((gl[1] - 1.0).abs() < 1e-15 && gl[15] == 1.0);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn to_mat4_opengl(self) -> [T; 16] {
+        self.to_mat4().to_cols_array_opengl()
+    }
+
+    /// Modified Rodrigues parameters of the shortest rotation, `p = axis·tan(angle/4)`,
+    /// `|p| ≤ 1`.
+    #[inline]
+    #[must_use]
+    pub fn to_mrp(self) -> Vec3<T> {
+        let q = if self.w < T::ZERO { -self } else { self };
+        q.vector() * (T::ONE / (T::ONE + q.w))
+    }
+
+    /// The representative with `w > 0` (ties broken by the first non-zero of x, y, z being
+    /// positive), as scipy's `as_quat(canonical=True)`.
+    #[inline]
+    #[must_use]
+    pub fn canonical(self) -> Self {
+        let flip = if self.w != T::ZERO {
+            self.w < T::ZERO
+        } else if self.x != T::ZERO {
+            self.x < T::ZERO
+        } else if self.y != T::ZERO {
+            self.y < T::ZERO
+        } else {
+            self.z < T::ZERO
+        };
+        if flip {
+            -self
+        } else {
+            self
+        }
+    }
+}

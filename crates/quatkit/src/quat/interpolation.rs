@@ -1,0 +1,97 @@
+//! Interpolating between two quaternions.
+//!
+//! This file provides `lerp` (the lecture's straight line, not normalized), `nlerp`
+//! (normalized, shortest path), `slerp` (shortest arc, constant angular velocity) and
+//! `slerp_long` (the other arc). The slerp weights are the stable
+//! `w0 = (1−t)·sinc((1−t)θ)/sinc(θ)`, `w1 = t·sinc(tθ)/sinc(θ)` with
+//! `θ = 2·atan2(|q1 − q0|, |q1 + q0|)`: no threshold and no nlerp fallback, exact at
+//! `t = 0` and `t = 1`, and equal inputs give `q0` exactly.
+
+use super::Quat;
+use crate::real::{sinc, Real};
+
+/// The two slerp weights for arc angle `theta` (4D angle between the unit inputs).
+#[inline]
+pub(crate) fn slerp_weights<T: Real>(theta: T, t: T) -> (T, T) {
+    let s = sinc(theta);
+    let u = T::ONE - t;
+    (u * sinc(u * theta) / s, t * sinc(t * theta) / s)
+}
+
+/// The 4D angle between unit vectors, `2·atan2(|a − b|, |a + b|)`, from the two norms.
+#[inline]
+pub(crate) fn arc_angle<T: Real>(chord_minus: T, chord_plus: T) -> T {
+    T::TWO * chord_minus.atan2(chord_plus)
+}
+
+/// # Interpolation
+impl<T: Real> Quat<T> {
+    /// `(1 − t)·self + t·end`, component-wise: the lecture's lerp. The result leaves the
+    /// unit sphere between the ends and does not move at uniform angular velocity.
+    #[inline]
+    #[must_use]
+    pub fn lerp(self, end: Self, t: T) -> Self {
+        self * (T::ONE - t) + end * t
+    }
+
+    /// Normalized lerp along the shorter arc (`end` is negated if `self·end < 0`).
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// let a = Quat::from_axis_angle(Vec3::Z, 0.0f64);
+    /// let b = Quat::from_axis_angle(Vec3::Z, 1.0);
+    /// assert!((a.nlerp(b, 0.5).length() - 1.0).abs() < 1e-15);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn nlerp(self, end: Self, t: T) -> Self {
+        let e = if self.dot(end) < T::ZERO { -end } else { end };
+        self.lerp(e, t).normalize()
+    }
+
+    /// Spherical linear interpolation along the shorter arc between unit quaternions.
+    ///
+    /// `t = 0` gives `self`, `t = 1` gives `end` (or `-end`, the same rotation, if that is
+    /// nearer); `t` outside `[0, 1]` extrapolates along the same great circle.
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// let a = Quat::IDENTITY;
+    /// let b = Quat::from_axis_angle(Vec3::Z, 1.0f64);
+    /// let m = a.slerp(b, 0.25);
+    /// assert!((m.angle_between(a) - 0.25).abs() < 1e-15);
+    /// assert_eq!(a.slerp(b, 0.0), a);
+    /// assert_eq!(a.slerp(a, 0.7), a);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn slerp(self, end: Self, t: T) -> Self {
+        let e = if self.dot(end) < T::ZERO { -end } else { end };
+        self.slerp_arc(e, t)
+    }
+
+    /// Slerp without the hemisphere flip: the arc from `self` to `end` as given, which is
+    /// the longer rotation when `self·end < 0`. Exactly antipodal inputs have no unique arc;
+    /// the tie-break is the great circle through `self` and the unit quaternion
+    /// `(-y, x, w, -z)` orthogonal to it.
+    #[inline]
+    #[must_use]
+    pub fn slerp_long(self, end: Self, t: T) -> Self {
+        if (self + end).length_squared() == T::ZERO {
+            let u = Self::from_xyzw(-self.y, self.x, self.w, -self.z);
+            let (s, c) = (t * T::PI).sin_cos();
+            return self * c + u * s;
+        }
+        self.slerp_arc(end, t)
+    }
+
+    #[inline]
+    fn slerp_arc(self, end: Self, t: T) -> Self {
+        let theta = arc_angle((end - self).length(), (end + self).length());
+        if theta == T::ZERO {
+            return self;
+        }
+        let (w0, w1) = slerp_weights(theta, t);
+        self * w0 + end * w1
+    }
+}

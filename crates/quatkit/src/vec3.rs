@@ -1,0 +1,149 @@
+//! Three-component vectors.
+//!
+//! This file provides [`Vec3`] with the handful of operations rotations need: arithmetic,
+//! `dot`, `cross`, `length`, `normalize`, and an orthogonal-vector helper for antiparallel
+//! arcs.
+
+use crate::real::Real;
+use core::ops::{Add, Mul, Neg, Sub};
+
+/// A 3D vector `[x, y, z]`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[repr(C)]
+pub struct Vec3<T> {
+    /// x component
+    pub x: T,
+    /// y component
+    pub y: T,
+    /// z component
+    pub z: T,
+}
+
+impl<T: Real> Vec3<T> {
+    /// The zero vector.
+    pub const ZERO: Self = Self { x: T::ZERO, y: T::ZERO, z: T::ZERO };
+    /// Unit x.
+    pub const X: Self = Self { x: T::ONE, y: T::ZERO, z: T::ZERO };
+    /// Unit y.
+    pub const Y: Self = Self { x: T::ZERO, y: T::ONE, z: T::ZERO };
+    /// Unit z.
+    pub const Z: Self = Self { x: T::ZERO, y: T::ZERO, z: T::ONE };
+
+    /// Builds a vector from components.
+    #[inline]
+    #[must_use]
+    pub const fn new(x: T, y: T, z: T) -> Self {
+        Self { x, y, z }
+    }
+    /// From `[x, y, z]`.
+    #[inline]
+    #[must_use]
+    pub fn from_array(a: [T; 3]) -> Self {
+        Self::new(a[0], a[1], a[2])
+    }
+    /// To `[x, y, z]`.
+    #[inline]
+    #[must_use]
+    pub fn to_array(self) -> [T; 3] {
+        [self.x, self.y, self.z]
+    }
+    /// Reads three scalars from the front of a slice (the caller checks the length).
+    #[inline]
+    #[must_use]
+    pub(crate) fn load(s: &[T]) -> Self {
+        Self::new(s[0], s[1], s[2])
+    }
+    /// Writes three scalars to the front of a slice.
+    #[inline]
+    pub(crate) fn store(self, s: &mut [T]) {
+        s[0] = self.x;
+        s[1] = self.y;
+        s[2] = self.z;
+    }
+    /// Dot product.
+    #[inline]
+    #[must_use]
+    pub fn dot(self, o: Self) -> T {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+    /// Cross product `self × o`.
+    #[inline]
+    #[must_use]
+    pub fn cross(self, o: Self) -> Self {
+        Self::new(self.y * o.z - self.z * o.y, self.z * o.x - self.x * o.z, self.x * o.y - self.y * o.x)
+    }
+    /// Euclidean length, computed without overflow for large components.
+    #[inline]
+    #[must_use]
+    pub fn length(self) -> T {
+        self.x.hypot(self.y).hypot(self.z)
+    }
+    /// Squared length.
+    #[inline]
+    #[must_use]
+    pub fn length_squared(self) -> T {
+        self.dot(self)
+    }
+    /// Unit vector in the same direction; `None` for zero or non-finite length.
+    #[inline]
+    #[must_use]
+    pub fn try_normalize(self) -> Option<Self> {
+        let n = self.length();
+        if n > T::ZERO && n.is_finite() {
+            Some(self * (T::ONE / n))
+        } else {
+            None
+        }
+    }
+    /// `true` if all components are finite.
+    #[inline]
+    #[must_use]
+    pub fn is_finite(self) -> bool {
+        self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
+    }
+    /// A unit vector orthogonal to `self` (which must be non-zero): cross with the basis
+    /// axis of the smallest component, the best conditioned choice.
+    #[inline]
+    #[must_use]
+    pub fn any_orthonormal(self) -> Self {
+        let (ax, ay, az) = (self.x.abs(), self.y.abs(), self.z.abs());
+        let axis = if ax <= ay && ax <= az {
+            Self::X
+        } else if ay <= az {
+            Self::Y
+        } else {
+            Self::Z
+        };
+        let c = self.cross(axis);
+        c * (T::ONE / c.length())
+    }
+}
+
+impl<T: Real> Add for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn add(self, o: Self) -> Self {
+        Self::new(self.x + o.x, self.y + o.y, self.z + o.z)
+    }
+}
+impl<T: Real> Sub for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn sub(self, o: Self) -> Self {
+        Self::new(self.x - o.x, self.y - o.y, self.z - o.z)
+    }
+}
+impl<T: Real> Neg for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn neg(self) -> Self {
+        Self::new(-self.x, -self.y, -self.z)
+    }
+}
+impl<T: Real> Mul<T> for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn mul(self, s: T) -> Self {
+        Self::new(self.x * s, self.y * s, self.z * s)
+    }
+}

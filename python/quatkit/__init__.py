@@ -1,0 +1,37 @@
+"""quatkit: quaternions, rotations and rotation interpolation.
+
+Conventions
+-----------
+- Quaternions are stored scalar-last, ``[x, y, z, w]`` (as scipy, glam, glTF, ROS);
+  every function that takes or returns components has ``scalar_first=``.
+- Hamilton product (``ij = k``); active rotations of column vectors; right-handed frames.
+- Composition: ``q1 * q0`` applies ``q0`` first, then ``q1``.
+- Radians everywhere, ``degrees=`` where angles cross the API.
+- Matrices are numpy C-order ``(..., 3, 3)`` / ``(..., 4, 4)``; the OpenGL column-major
+  layout is the explicit ``as_matrix4(opengl=True)``.
+- Any batch shape ``(..., 4)`` with numpy broadcasting; a single rotation has shape ``()``.
+- dtype is kept: float32 in, float32 out; float64 otherwise.
+- Inputs are never mutated.
+
+>>> import quatkit
+>>> r = quatkit.Rotation.from_rotvec([0, 0, 1.0])
+>>> float(r.magnitude())
+1.0
+"""
+
+from ._core import __version__
+from .quaternion import Quaternion
+from .rotation import Rotation
+from .rotation2d import Rotation2D
+from .slerp import lerp, nlerp, slerp, slerp_nd
+
+__all__ = [
+    "Quaternion",
+    "Rotation",
+    "Rotation2D",
+    "lerp",
+    "nlerp",
+    "slerp",
+    "slerp_nd",
+    "__version__",
+]

@@ -1,0 +1,316 @@
+"""``quatkit.Quaternion``: arrays of general (not necessarily unit) quaternions.
+
+Any batch shape ``(..., 4)``, scalar last, numpy broadcasting between operands. Addition,
+subtraction and scaling are numpy's own element-wise arithmetic; the Hamilton product,
+inverse, norm, exp, log and powers are Rust kernels.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_float_array, contiguous, kernel, result_dtype
+
+__all__ = ["Quaternion"]
+
+
+def _pair(a: np.ndarray, b: np.ndarray, wb: int = 4):
+    shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1] if wb else b.shape)
+    trailing_b = (wb,) if wb else ()
+    na, nb = int(np.prod(a.shape[:-1])), int(np.prod(b.shape[: b.ndim - len(trailing_b)]))
+    if a.shape[:-1] != shape and na != 1:
+        a = np.broadcast_to(a, shape + (4,))
+    if b.shape[: b.ndim - len(trailing_b)] != shape and nb != 1:
+        b = np.broadcast_to(b, shape + trailing_b)
+    return contiguous(a).reshape(-1, 4), contiguous(b).reshape((-1,) + trailing_b), shape
+
+
+class Quaternion:
+    """An array of quaternions ``x i + y j + z k + w`` stored as ``[..., [x, y, z, w]]``.
+
+    Parameters
+    ----------
+    components : array_like, shape (..., 4)
+    scalar_first : bool, optional
+        Whether ``components`` are ordered ``[w, x, y, z]``.
+
+    Examples
+    --------
+    >>> from quatkit import Quaternion
+    >>> i = Quaternion([1, 0, 0, 0])
+    >>> j = Quaternion([0, 1, 0, 0])
+    >>> i * j                       # Hamilton: ij = k
+    Quaternion([0., 0., 1., 0.])
+    >>> (i * j * Quaternion([0, 0, 1, 0])).w   # ijk = -1
+    np.float64(-1.0)
+    """
+
+    __slots__ = ("_q",)
+    __array_priority__ = 20
+
+    def __init__(self, components: Any, *, scalar_first: bool = False):
+        if isinstance(components, Quaternion):
+            q = components._q.copy()
+        else:
+            q = as_float_array(components, "components")
+            if q.ndim == 0 or q.shape[-1] != 4:
+                raise ValueError(f"Expected quaternion components of shape (..., 4), got {q.shape}.")
+            if scalar_first:
+                q = np.roll(q, -1, axis=-1)
+            q = np.array(q, order="C", copy=True)
+        self._q = q
+
+    @classmethod
+    def _wrap(cls, q: np.ndarray) -> Quaternion:
+        obj = cls.__new__(cls)
+        obj._q = q
+        return obj
+
+    # -- views ---------------------------------------------------------------------------
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """Batch shape (the component axis excluded)."""
+        return self._q.shape[:-1]
+
+    @property
+    def dtype(self) -> np.dtype:
+        """float32 or float64."""
+        return self._q.dtype
+
+    @property
+    def x(self) -> np.ndarray:
+        """i components."""
+        return self._q[..., 0]
+
+    @property
+    def y(self) -> np.ndarray:
+        """j components."""
+        return self._q[..., 1]
+
+    @property
+    def z(self) -> np.ndarray:
+        """k components."""
+        return self._q[..., 2]
+
+    @property
+    def w(self) -> np.ndarray:
+        """Scalar (real) parts."""
+        return self._q[..., 3]
+
+    @property
+    def vector(self) -> np.ndarray:
+        """Vector (imaginary) parts, shape (..., 3)."""
+        return self._q[..., :3]
+
+    def to_array(self, *, scalar_first: bool = False) -> np.ndarray:
+        """A copy of the components, shape (..., 4)."""
+        return np.roll(self._q, 1, axis=-1) if scalar_first else self._q.copy()
+
+    def __array__(self, dtype=None, copy=None):
+        if copy is False and dtype is not None and np.dtype(dtype) != self._q.dtype:
+            raise ValueError("a copy is needed to change the dtype")
+        return self._q if dtype is None else self._q.astype(dtype)
+
+    def __len__(self) -> int:
+        if self._q.ndim == 1:
+            raise TypeError("A single quaternion has no len().")
+        return self._q.shape[0]
+
+    def __getitem__(self, index: Any) -> Quaternion:
+        if self._q.ndim == 1:
+            raise TypeError("A single quaternion is not subscriptable.")
+        idx = index if isinstance(index, tuple) else (index,)
+        return Quaternion._wrap(np.array(self._q[idx + (Ellipsis,)] if Ellipsis not in idx
+                                         else self._q[idx + (slice(None),)], order="C"))
+
+    def __iter__(self):
+        for i in range(len(self)):
+            yield self[i]
+
+    def __repr__(self) -> str:
+        return "Quaternion(" + np.array2string(self._q, separator=", ", prefix="Quaternion(") + ")"
+
+    def __eq__(self, other: Any):  # type: ignore[override]
+        if not isinstance(other, Quaternion):
+            return NotImplemented
+        return np.all(self._q == other._q, axis=-1)
+
+    __hash__ = None  # type: ignore[assignment]
+
+    # -- arithmetic ----------------------------------------------------------------------
+
+    def _scalar_operand(self, s: Any) -> np.ndarray:
+        arr = as_float_array(s, "operand")
+        return arr.astype(result_dtype(self._q, arr), copy=False)[..., None]
+
+    def __add__(self, other: Any) -> Quaternion:
+        if isinstance(other, Quaternion):
+            return Quaternion._wrap(self._q + other._q)
+        out = self._q.astype(result_dtype(self._q, as_float_array(other, "operand")), copy=True)
+        out = np.broadcast_to(out, np.broadcast_shapes(out.shape, np.shape(other) + (4,))).copy()
+        out[..., 3] += np.asarray(other)
+        return Quaternion._wrap(out)
+
+    __radd__ = __add__
+
+    def __neg__(self) -> Quaternion:
+        return Quaternion._wrap(-self._q)
+
+    def __sub__(self, other: Any) -> Quaternion:
+        return self + (-other)
+
+    def __rsub__(self, other: Any) -> Quaternion:
+        return (-self) + other
+
+    def __mul__(self, other: Any) -> Quaternion:
+        if isinstance(other, Quaternion):
+            dtype = result_dtype(self._q, other._q)
+            a, b, shape = _pair(self._q.astype(dtype, copy=False), other._q.astype(dtype, copy=False))
+            out = np.empty(shape + (4,), dtype)
+            _core.compose(a, b, out.reshape(-1, 4))
+            return Quaternion._wrap(out)
+        return Quaternion._wrap(self._q * self._scalar_operand(other))
+
+    def __rmul__(self, other: Any) -> Quaternion:
+        # A real scalar commutes with every quaternion.
+        return Quaternion._wrap(self._scalar_operand(other) * self._q)
+
+    def __truediv__(self, other: Any) -> Quaternion:
+        if isinstance(other, Quaternion):
+            return self * other.inverse()
+        return Quaternion._wrap(self._q / self._scalar_operand(other))
+
+    def __rtruediv__(self, other: Any) -> Quaternion:
+        return self.inverse() * other
+
+    def __pow__(self, t: Any) -> Quaternion:
+        tt = self._scalar_operand(t)[..., 0]
+        a, b, shape = _pair(self._q.astype(tt.dtype, copy=False), tt, wb=0)
+        out = np.empty(shape + (4,), tt.dtype)
+        kernel(
+            _core.powf,
+            a,
+            b,
+            out.reshape(-1, 4),
+            batch_shape=shape,
+            messages={
+                "zeronorm": "Zero quaternion raised to a non-positive power.",
+                "nonfinite": "Found non-finite (NaN or inf) values in the quaternion or exponent.",
+            },
+        )
+        return Quaternion._wrap(out)
+
+    # -- algebra ---------------------------------------------------------------------------
+
+    def _unary(self, fn, width: int = 4, messages=None) -> np.ndarray:
+        out = np.empty(self.shape + ((width,) if width else ()), self._q.dtype)
+        kernel(fn, contiguous(self._q).reshape(-1, 4), out.reshape(-1, max(width, 1)),
+               batch_shape=self.shape, messages=messages)
+        return out
+
+    def conj(self) -> Quaternion:
+        """Conjugates ``(-v, w)``.
+
+        Examples
+        --------
+        >>> from quatkit import Quaternion
+        >>> Quaternion([1, 2, 3, 4]).conj()
+        Quaternion([-1., -2., -3.,  4.])
+        """
+        return Quaternion._wrap(self._unary(_core.conjugate))
+
+    def inverse(self) -> Quaternion:
+        """Multiplicative inverses ``conj(q) / |q|^2``; zero quaternions raise ValueError.
+
+        Examples
+        --------
+        >>> from quatkit import Quaternion
+        >>> q = Quaternion([0, 0, 0, 2])
+        >>> q.inverse()
+        Quaternion([-0. , -0. , -0. ,  0.5])
+        """
+        return Quaternion._wrap(
+            self._unary(_core.inverse, messages={"zeronorm": "Zero quaternion has no inverse.",
+                                                 "nonfinite": "Non-finite quaternion."})
+        )
+
+    def norm(self) -> np.ndarray:
+        """Norms ``|q|`` (overflow-safe), shape ``self.shape``.
+
+        Examples
+        --------
+        >>> from quatkit import Quaternion
+        >>> float(Quaternion([1e200, 0, 0, 1e200]).norm())
+        1.4142135623730952e+200
+        """
+        out = self._unary(_core.norm, 0)
+        return out[()] if out.ndim == 0 else out
+
+    def normalized(self) -> Quaternion:
+        """Unit quaternions ``q / |q|``; zero or non-finite quaternions raise ValueError.
+
+        Examples
+        --------
+        >>> from quatkit import Quaternion
+        >>> Quaternion([0, 0, 3, 4]).normalized()
+        Quaternion([0. , 0. , 0.6, 0.8])
+        """
+        return Quaternion._wrap(
+            self._unary(_core.normalize, messages={"zeronorm": "Zero quaternion cannot be normalized.",
+                                                   "nonfinite": "Non-finite quaternion."})
+        )
+
+    def dot(self, other: Quaternion) -> np.ndarray:
+        """Four-dimensional dot products, broadcasting.
+
+        Examples
+        --------
+        >>> from quatkit import Quaternion
+        >>> float(Quaternion([1, 2, 3, 4]).dot(Quaternion([1, 1, 1, 1])))
+        10.0
+        """
+        other_q = other._q if isinstance(other, Quaternion) else Quaternion(other)._q
+        return np.sum(self._q * other_q, axis=-1)
+
+    def exp(self) -> Quaternion:
+        """Exponentials ``e^w (sinc|v| v, cos|v|)``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatkit import Quaternion
+        >>> Quaternion([0, 0, np.pi / 2, 0]).exp().to_array().round(12)
+        array([0., 0., 1., 0.])
+        """
+        return Quaternion._wrap(self._unary(_core.exp, messages={"nonfinite": "Non-finite quaternion."}))
+
+    def log(self) -> Quaternion:
+        """Principal logarithms ``(v/|v| atan2(|v|, w), ln|q|)``; zero raises ValueError.
+
+        Examples
+        --------
+        >>> from quatkit import Quaternion
+        >>> Quaternion([0, 0, 1, 0]).log().to_array().round(12)
+        array([0.        , 0.        , 1.57079632679, 0.        ])
+        """
+        return Quaternion._wrap(
+            self._unary(_core.ln, messages={"zeronorm": "Logarithm of a zero quaternion.",
+                                            "nonfinite": "Non-finite quaternion."})
+        )
+
+    def to_rotation(self):
+        """The rotations of these quaternions (normalized first).
+
+        Examples
+        --------
+        >>> from quatkit import Quaternion
+        >>> Quaternion([0, 0, 0, 5]).to_rotation().magnitude()
+        np.float64(0.0)
+        """
+        from .rotation import Rotation
+
+        return Rotation.from_quat(self._q)

@@ -1,0 +1,1076 @@
+"""``quatkit.Rotation``: a drop-in for ``scipy.spatial.transform.Rotation``.
+
+The class holds an array of unit quaternions, scalar last, with any batch shape, and
+forwards every operation to one Rust kernel in ``quatkit._core``. Method names, argument
+names, defaults, return shapes and error types follow scipy 1.17; where scipy raises,
+quatkit raises the same type and its message starts with scipy's sentence (followed by the
+position of the offending element in a batch).
+
+Deliberate differences, each an improvement a scipy user does not have to ask for:
+
+- float32 input stays float32 (scipy converts everything to float64);
+- NaN and infinity are rejected with a ``ValueError`` where scipy propagates them;
+- matrices that are not orthogonal map to their nearest rotation by an eigen-solver that
+  also handles noise below scipy's ``1e-12`` Gram tolerance;
+- ``as_euler`` reports gimbal lock only when the middle angle is within an ulp or two of
+  the singularity (scipy warns and zeroes the third angle within ``1e-7``, which makes its
+  round trip err by about twice the distance to the singularity);
+- angles and logarithms use ``atan2`` forms throughout, accurate to a few eps for every
+  angle down to the smallest.
+
+Extras: ``as_matrix4``, ``slerp``, ``angle_to``, ``as_quaternion``.
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Iterable, Iterator
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_float_array, contiguous, kernel, result_dtype
+
+__all__ = ["Rotation"]
+
+_GIMBAL_WARNING = (
+    "Gimbal lock detected. Setting third angle to zero since it is not possible to "
+    "uniquely determine all angles."
+)
+
+
+def _broadcast_pair(a: np.ndarray, wa: int, b: np.ndarray, wb: int, error: str):
+    """Flatten two batches for a kernel that pairs elements or broadcasts a single one.
+
+    Returns ``(a2, b2, batch_shape)`` with ``a2``/``b2`` contiguous 2-D arrays. Shapes
+    that need more than "equal or one element" broadcasting are expanded with numpy.
+    """
+    sa, sb = a.shape[:-1], b.shape[:-1]
+    try:
+        shape = np.broadcast_shapes(sa, sb)
+    except ValueError:
+        raise ValueError(error) from None
+    na, nb = int(np.prod(sa)), int(np.prod(sb))
+    if not ((sa == shape or na == 1) and (sb == shape or nb == 1)):
+        a = np.broadcast_to(a, shape + (wa,))
+        b = np.broadcast_to(b, shape + (wb,))
+    return contiguous(a).reshape(-1, wa), contiguous(b).reshape(-1, wb), shape
+
+
+def _parse_seq(seq: Any, allow_short: bool) -> str:
+    if not isinstance(seq, str):
+        raise TypeError(f"`seq` must be a string, got {type(seq).__name__}")
+    n = len(seq)
+    if allow_short:
+        if n < 1 or n > 3:
+            raise ValueError(
+                "Expected axis specification to be a non-empty string of upto 3 "
+                f"characters, got {seq}"
+            )
+    elif n != 3:
+        raise ValueError(f"Expected 3 axes, got {seq}.")
+    if not (set(seq) <= set("xyz") or set(seq) <= set("XYZ")):
+        raise ValueError(
+            f"Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {seq}"
+        )
+    if any(seq[i] == seq[i + 1] for i in range(n - 1)):
+        raise ValueError(f"Expected consecutive axes to be different, got {seq}")
+    return seq
+
+
+def _pad_seq(seq: str) -> str:
+    """A three-axis sequence starting with ``seq``; the padded axes get zero angles."""
+    lower = seq.lower()
+    while len(lower) < 3:
+        lower += next(a for a in "xyz" if a != lower[-1] and (len(lower) < 2 or a != lower[-2]))
+    return lower if seq.islower() else lower.upper()
+
+
+def _parse_order(order: Any) -> bool:
+    if order in ("e", "extrinsic"):
+        return True
+    if order in ("i", "intrinsic"):
+        return False
+    raise ValueError(
+        "order should be 'e'/'extrinsic' for extrinsic sequences or 'i'/'intrinsic' for "
+        f"intrinsic sequences, got {order}"
+    )
+
+
+def _check_orthogonal_axes(axes: np.ndarray, strict: bool) -> None:
+    unit = axes / np.linalg.norm(axes, axis=-1, keepdims=True)
+    dots = np.abs(np.sum(unit[..., :-1, :] * unit[..., 1:, :], axis=-1))
+    limit = 1e-7
+    if np.any(dots > limit) if strict else np.any(dots >= limit):
+        raise ValueError("Consecutive axes must be orthogonal.")
+
+
+def _rng(rng: Any) -> Any:
+    if isinstance(rng, (np.random.Generator, np.random.RandomState)):
+        return rng
+    return np.random.default_rng(rng)
+
+
+class Rotation:
+    """Rotations in 3 dimensions, stored as unit quaternions ``[x, y, z, w]``.
+
+    A ``Rotation`` holds a single rotation or an N-D array of them; operations broadcast
+    like numpy. Create instances with the ``from_*`` constructors (``Rotation(...)`` takes
+    quaternions like scipy's). Composition ``p * q`` applies ``q`` first.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit import Rotation
+    >>> r = Rotation.from_euler("z", 90, degrees=True)
+    >>> r.apply([1.0, 0.0, 0.0]).round(12)
+    array([0., 1., 0.])
+    >>> (r * r).magnitude().round(12)
+    np.float64(3.14159265359)
+    >>> Rotation.from_quat(np.float32([0, 0, 0, 1])).as_matrix().dtype
+    dtype('float32')
+    """
+
+    __slots__ = ("_quat", "_single")
+
+    def __init__(
+        self,
+        quat: Any,
+        normalize: bool = True,
+        copy: bool = True,
+        scalar_first: bool = False,
+    ):
+        q = as_float_array(quat, "quat")
+        if q.ndim == 0 or q.shape[-1] != 4:
+            raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
+        if scalar_first:
+            q = np.roll(q, -1, axis=-1)
+        if normalize:
+            out = np.empty(q.shape, dtype=q.dtype)
+            kernel(
+                _core.normalize,
+                contiguous(q),
+                out,
+                batch_shape=q.shape[:-1],
+                messages={
+                    "zeronorm": "Found zero norm quaternions in `quat`.",
+                    "nonfinite": "Found non-finite (NaN or inf) values in `quat`.",
+                },
+            )
+            q = out
+        elif copy or not q.flags.c_contiguous or not q.flags.writeable:
+            q = np.array(q, order="C", copy=True)
+        self._quat = q
+        self._single = q.ndim == 1
+
+    @classmethod
+    def _from_raw(cls, quat: np.ndarray) -> Rotation:
+        rot = cls.__new__(cls)
+        rot._quat = quat
+        rot._single = quat.ndim == 1
+        return rot
+
+    # -- helpers -------------------------------------------------------------------
+
+    def _flat(self) -> np.ndarray:
+        return self._quat.reshape(-1, 4)
+
+    def _map(self, fn, width: int, *extra: Any) -> np.ndarray:
+        """Run a unary kernel ``fn(q, *extra, out)`` producing ``width`` values each."""
+        out = np.empty(self._quat.shape[:-1] + ((width,) if width else ()), self._quat.dtype)
+        fn(self._flat(), *extra, out.reshape(-1, max(width, 1)))
+        return out
+
+    # -- construction ----------------------------------------------------------------
+
+    @staticmethod
+    def from_quat(quat: Any, *, scalar_first: bool = False) -> Rotation:
+        """Initialize from quaternions.
+
+        Parameters
+        ----------
+        quat : array_like, shape (..., 4)
+            Quaternions, scalar last unless ``scalar_first``; each is normalized.
+        scalar_first : bool, optional
+            Whether the scalar component comes first. Default False.
+
+        Returns
+        -------
+        Rotation
+
+        Raises
+        ------
+        ValueError
+            For a wrong trailing dimension, zero-norm or non-finite quaternions.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.from_quat([0, 0, 0, 2]).as_quat()
+        array([0., 0., 0., 1.])
+        >>> Rotation.from_quat([1, 0, 0, 0], scalar_first=True).as_quat()
+        array([0., 0., 0., 1.])
+        """
+        return Rotation(quat, normalize=True, scalar_first=scalar_first)
+
+    @staticmethod
+    def from_matrix(matrix: Any, *, assume_valid: bool = False) -> Rotation:
+        """Initialize from rotation matrices.
+
+        Matrices that are not orthogonal (to a few eps) are mapped to the nearest rotation
+        in the Frobenius norm.
+
+        Parameters
+        ----------
+        matrix : array_like, shape (..., 3, 3)
+        assume_valid : bool, optional
+            Skip validation (finite entries, ``det > 0``, orthogonality): use only for
+            matrices known to be rotations. Default False.
+
+        Returns
+        -------
+        Rotation
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.from_matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]]).as_rotvec().round(12)
+        array([0.        , 0.        , 1.57079632679])
+        """
+        m = as_float_array(matrix, "matrix")
+        if m.ndim < 2 or m.shape[-2:] != (3, 3):
+            raise ValueError(
+                f"Expected `matrix` to have shape (3, 3) or (N, 3, 3), got {m.shape}"
+            )
+        batch = m.shape[:-2]
+        out = np.empty(batch + (4,), m.dtype)
+        m2 = contiguous(m).reshape(-1, 9)
+        try:
+            kernel(
+                _core.from_matrix,
+                m2,
+                bool(assume_valid),
+                out.reshape(-1, 4),
+                batch_shape=batch or (1,),
+                messages={"nonfinite": "Found non-finite (NaN or inf) values in `matrix`."},
+            )
+        except ValueError as exc:
+            if "determinant" not in str(exc).lower():
+                raise
+            det = np.linalg.det(m2.reshape(-1, 3, 3).astype(np.float64))
+            ind = int(np.flatnonzero(~(det > 0))[0])
+            pos = np.unravel_index(ind, batch) if len(batch) > 1 else ind
+            raise ValueError(
+                "Non-positive determinant (left-handed or null coordinate frame) in "
+                f"rotation matrix {pos}: {m2[ind].reshape(3, 3)}."
+            ) from None
+        return Rotation._from_raw(out)
+
+    @staticmethod
+    def from_rotvec(rotvec: Any, degrees: bool = False) -> Rotation:
+        """Initialize from rotation vectors (axis times angle).
+
+        Parameters
+        ----------
+        rotvec : array_like, shape (..., 3)
+        degrees : bool, optional
+            Whether the magnitudes are in degrees. Default False.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.from_rotvec([0, 0, 180], degrees=True).as_quat().round(12)
+        array([0., 0., 1., 0.])
+        """
+        r = as_float_array(rotvec, "rotvec")
+        if r.ndim == 0 or r.shape[-1] != 3:
+            if r.ndim <= 2:
+                raise ValueError(f"Expected `rot_vec` to have shape (3,) or (N, 3), got {r.shape}")
+            raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {r.shape}")
+        if degrees:
+            r = np.deg2rad(r)
+        out = np.empty(r.shape[:-1] + (4,), r.dtype)
+        kernel(
+            _core.from_rotvec,
+            contiguous(r).reshape(-1, 3),
+            out.reshape(-1, 4),
+            batch_shape=r.shape[:-1],
+            messages={"nonfinite": "Found non-finite (NaN or inf) values in `rotvec`."},
+        )
+        return Rotation._from_raw(out)
+
+    @staticmethod
+    def from_mrp(mrp: Any) -> Rotation:
+        """Initialize from Modified Rodrigues Parameters ``axis * tan(angle / 4)``.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.from_mrp([0, 0, 1]).as_rotvec().round(12)
+        array([0.        , 0.        , 3.14159265359])
+        """
+        p = as_float_array(mrp, "mrp")
+        if p.ndim == 0 or p.shape[-1] != 3:
+            if p.ndim <= 2:
+                raise ValueError(f"Expected `mrp` to have shape (3,) or (N, 3), got {p.shape}")
+            raise ValueError(f"Expected `mrp` to have shape (..., 3), got {p.shape}")
+        out = np.empty(p.shape[:-1] + (4,), p.dtype)
+        kernel(
+            _core.from_mrp,
+            contiguous(p).reshape(-1, 3),
+            out.reshape(-1, 4),
+            batch_shape=p.shape[:-1],
+            messages={"nonfinite": "Found non-finite (NaN or inf) values in `mrp`."},
+        )
+        return Rotation._from_raw(out)
+
+    @staticmethod
+    def from_euler(seq: str, angles: Any, degrees: bool = False) -> Rotation:
+        """Initialize from Euler angles.
+
+        Parameters
+        ----------
+        seq : str
+            Up to 3 characters from ``xyz`` (extrinsic, about the fixed axes) or ``XYZ``
+            (intrinsic, about the moving axes); consecutive axes must differ.
+        angles : float or array_like, shape (..., len(seq))
+        degrees : bool, optional
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> r = Rotation.from_euler("ZYX", [90, 0, 0], degrees=True)
+        >>> r.apply([1, 0, 0]).round(12)
+        array([0., 1., 0.])
+        """
+        seq = _parse_seq(seq, allow_short=True)
+        a = as_float_array(angles, "angles")
+        if a.ndim == 0:
+            a = a.reshape(1)
+        if a.shape[-1] != len(seq):
+            raise ValueError(
+                "Expected last dimension of `angles` to match number of sequence axes "
+                f"specified, got {a.shape[-1]}."
+            )
+        if degrees:
+            a = np.deg2rad(a)
+        if len(seq) < 3:
+            a = np.concatenate([a, np.zeros(a.shape[:-1] + (3 - len(seq),), a.dtype)], axis=-1)
+        out = np.empty(a.shape[:-1] + (4,), a.dtype)
+        kernel(
+            _core.from_euler,
+            contiguous(a).reshape(-1, 3),
+            _pad_seq(seq),
+            out.reshape(-1, 4),
+            batch_shape=a.shape[:-1],
+            messages={"nonfinite": "Found non-finite (NaN or inf) values in `angles`."},
+        )
+        return Rotation._from_raw(out)
+
+    @staticmethod
+    def from_davenport(axes: Any, order: str, angles: Any, degrees: bool = False) -> Rotation:
+        """Initialize from Davenport angles: rotations about up to 3 arbitrary axes.
+
+        Parameters
+        ----------
+        axes : array_like, shape (3,) or (k, 3)
+            Rotation axes; consecutive ones must be orthogonal.
+        order : {'e', 'extrinsic', 'i', 'intrinsic'}
+        angles : float or array_like, shape (..., k)
+        degrees : bool, optional
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> r = Rotation.from_davenport([[0, 0, 1], [1, 0, 0]], "e", [90, 90], degrees=True)
+        >>> r.approx_equal(Rotation.from_euler("zx", [90, 90], degrees=True))
+        np.True_
+        """
+        extrinsic = _parse_order(order)
+        ax = as_float_array(axes, "axes")
+        if ax.shape[-1:] != (3,):
+            raise ValueError("Axes must be vectors of length 3.")
+        ax = np.atleast_2d(ax)
+        k = ax.shape[-2]
+        if k < 1 or k > 3:
+            raise ValueError(f"Expected up to 3 axes, got {k}")
+        if ax.ndim > 2:
+            raise ValueError("Axes with more than 2 dimensions are not supported.")
+        norms = np.linalg.norm(ax, axis=-1)
+        if not np.all(np.isfinite(ax)) or np.any(norms == 0):
+            raise ValueError("Axes must be finite vectors of non-zero length.")
+        _check_orthogonal_axes(ax, strict=True)
+        a = as_float_array(angles, "angles")
+        a = np.atleast_1d(a)
+        if a.shape[-1] != k:
+            raise ValueError(
+                f"Expected `angles` to match number of axes, got {a.shape} angles and "
+                f"{ax.shape} axes."
+            )
+        dtype = result_dtype(ax, a)
+        if degrees:
+            a = np.deg2rad(a)
+        out = np.empty(a.shape[:-1] + (4,), dtype)
+        kernel(
+            _core.from_davenport,
+            contiguous(ax.astype(dtype, copy=False)).reshape(-1),
+            contiguous(a.astype(dtype, copy=False)).reshape(-1, k),
+            k,
+            extrinsic,
+            out.reshape(-1, 4),
+            batch_shape=a.shape[:-1],
+            messages={"nonfinite": "Found non-finite (NaN or inf) values in `angles`."},
+        )
+        return Rotation._from_raw(out)
+
+    @staticmethod
+    def identity(num: int | None = None, *, shape: Any = None) -> Rotation:
+        """The identity rotation: single, ``num`` of them, or an array of ``shape``.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.identity(shape=(2, 3)).shape
+        (2, 3)
+        """
+        if num is not None and shape is not None:
+            raise ValueError("Only one of `num` or `shape` can be specified.")
+        if num is not None:
+            shape = (int(num),)
+        elif shape is None:
+            shape = ()
+        elif isinstance(shape, (int, np.integer)):
+            shape = (int(shape),)
+        q = np.zeros(tuple(shape) + (4,))
+        q[..., 3] = 1.0
+        return Rotation._from_raw(q)
+
+    @staticmethod
+    def random(num: int | None = None, rng: Any = None, *, shape: Any = None) -> Rotation:
+        """Rotations drawn uniformly from SO(3) (normalized 4-D Gaussian samples).
+
+        With the same seed this draws exactly the rotations scipy draws.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.random(5, rng=0).shape
+        (5,)
+        """
+        if num is not None and shape is not None:
+            raise ValueError("Only one of `num` or `shape` can be specified.")
+        gen = _rng(rng)
+        if num is not None:
+            size: tuple[int, ...] = (int(num), 4)
+        elif shape is not None:
+            size = ((int(shape),) if isinstance(shape, (int, np.integer)) else tuple(shape)) + (4,)
+        else:
+            size = (4,)
+        return Rotation(gen.normal(size=size), normalize=True, copy=False)
+
+    @staticmethod
+    def concatenate(rotations: Rotation | Iterable[Rotation]) -> Rotation:
+        """Join rotations (single or 1-D) into one 1-D ``Rotation``.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> len(Rotation.concatenate([Rotation.identity(), Rotation.identity(2)]))
+        3
+        """
+        if isinstance(rotations, Rotation):
+            return Rotation(rotations.as_quat(), normalize=False, copy=True)
+        rotations = list(rotations)
+        if not all(isinstance(x, Rotation) for x in rotations):
+            raise TypeError("input must contain Rotation objects only")
+        if not rotations:
+            raise ValueError("need at least one rotation to concatenate")
+        dtype = result_dtype(*[r._quat for r in rotations])
+        quats = np.concatenate([np.atleast_2d(r._quat).astype(dtype, copy=False) for r in rotations])
+        return Rotation._from_raw(quats)
+
+    @staticmethod
+    def align_vectors(
+        a: Any, b: Any, weights: Any = None, return_sensitivity: bool = False
+    ) -> tuple:
+        """The rotation that best maps vectors ``b`` onto ``a`` (Wahba's problem).
+
+        Minimizes ``sum(weights * |a_i - R b_i|^2)`` by Davenport's q-method. One infinite
+        weight (or a single vector pair) aligns that pair exactly.
+
+        Returns
+        -------
+        rotation : Rotation
+        rssd : float
+            Square root of the weighted sum of squared distances after alignment.
+        sensitivity : ndarray, shape (3, 3)
+            Only with ``return_sensitivity``.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> r, rssd = Rotation.align_vectors([[0, 1, 0], [0, 0, 1]], [[1, 0, 0], [0, 1, 0]])
+        >>> r.apply([1, 0, 0]).round(12)
+        array([0., 1., 0.])
+        """
+        a_in = as_float_array(a, "a")
+        b_in = as_float_array(b, "b")
+        dtype = result_dtype(a_in, b_in)
+        a2, b2 = np.atleast_2d(a_in), np.atleast_2d(b_in)
+        if a2.shape[-1] != 3:
+            raise ValueError(f"Expected input `a` to have shape (3,) or (N, 3), got {a_in.shape}")
+        if b2.shape[-1] != 3:
+            raise ValueError(f"Expected input `b` to have shape (3,) or (N, 3), got {b_in.shape}")
+        if a2.shape != b2.shape:
+            raise ValueError(
+                "Expected inputs `a` and `b` to have same shapes, got "
+                f"{a_in.shape} and {b_in.shape} respectively."
+            )
+        if a2.ndim > 2:
+            raise ValueError(
+                "Expected inputs `a` and `b` to have shape (3,) or (N, 3), got "
+                f"{a_in.shape} and {b_in.shape} respectively."
+            )
+        n = a2.shape[0]
+        w = None
+        if weights is not None:
+            w = as_float_array(weights, "weights", dtype=dtype)
+            if w.ndim != 1:
+                raise ValueError(f"Expected `weights` to be 1 dimensional, got shape {w.shape}.")
+            if n > 1 and w.shape[0] != n:
+                raise ValueError(
+                    "Expected `weights` to have number of values equal to number of input "
+                    f"vectors, got {w.shape[0]} values and {n} vectors."
+                )
+            if np.any(np.isnan(w)):
+                raise ValueError("`weights` must not contain NaN")
+            if np.any(w < 0):
+                raise ValueError("`weights` may not contain negative values")
+            w = contiguous(w[:n])
+        n_inf = 1 if n == 1 else int(np.sum(np.isinf(w))) if w is not None else 0
+        if n_inf > 1:
+            raise ValueError("Only one infinite weight is allowed")
+        if n_inf == 1 and return_sensitivity:
+            raise ValueError(
+                "Cannot return sensitivity matrix with an infinite weight or one vector pair"
+            )
+        quat, rssd, sens = kernel(
+            _core.align_vectors,
+            contiguous(a2.astype(dtype, copy=False)),
+            contiguous(b2.astype(dtype, copy=False)),
+            w,
+            batch_shape=(n,),
+            messages={
+                "zeronorm": "Cannot align zero length primary vectors",
+                "nonfinite": "Found non-finite (NaN or inf) values in the vectors.",
+            },
+        )
+        rot = Rotation._from_raw(np.asarray(quat, dtype=dtype))
+        if return_sensitivity:
+            return rot, float(rssd), np.asarray(sens, dtype=dtype).reshape(3, 3)
+        return rot, float(rssd)
+
+    @classmethod
+    def create_group(cls, group: str, axis: str = "Z") -> Rotation:
+        """A finite symmetry group: ``'I'``, ``'O'``, ``'T'``, ``'Dn'`` or ``'Cn'``.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> len(Rotation.create_group("I")), len(Rotation.create_group("D4", axis="x"))
+        (60, 8)
+        """
+        from ._groups import group_quaternions
+
+        return cls._from_raw(group_quaternions(group, axis))
+
+    # -- representations out -----------------------------------------------------------
+
+    def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> np.ndarray:
+        """Quaternions, shape (..., 4), scalar last unless ``scalar_first``.
+
+        ``canonical`` picks ``w >= 0`` (ties broken on the first non-zero component).
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.from_quat([0, 0, 0, -1]).as_quat(canonical=True)
+        array([-0., -0., -0.,  1.])
+        """
+        if canonical:
+            q = self._map(_core.canonical, 4)
+        else:
+            q = self._quat.copy()
+        if scalar_first:
+            q = np.roll(q, 1, axis=-1)
+        return q
+
+    def as_matrix(self) -> np.ndarray:
+        """Rotation matrices, shape (..., 3, 3).
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.from_rotvec([0, 0, np.pi / 2]).as_matrix().round(12)
+        array([[ 0., -1.,  0.],
+               [ 1.,  0.,  0.],
+               [ 0.,  0.,  1.]])
+        """
+        return self._map(_core.to_matrix, 9).reshape(self._quat.shape[:-1] + (3, 3))
+
+    def as_matrix4(self, *, opengl: bool = False) -> np.ndarray:
+        """Homogeneous 4x4 matrices ``[[R, 0], [0, 1]]``, shape (..., 4, 4).
+
+        With ``opengl=True`` returns shape (..., 16): each matrix in column-major order,
+        the layout ``glUniformMatrix4fv(loc, n, GL_FALSE, data)`` expects.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.identity().as_matrix4()[3]
+        array([0., 0., 0., 1.])
+        """
+        out = self._map(_core.to_matrix4, 16, bool(opengl))
+        return out if opengl else out.reshape(self._quat.shape[:-1] + (4, 4))
+
+    def as_rotvec(self, degrees: bool = False) -> np.ndarray:
+        """Rotation vectors (axis times angle, ``|r| <= pi``), shape (..., 3).
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.from_euler("x", 1e-10).as_rotvec()
+        array([1.e-10, 0.e+00, 0.e+00])
+        """
+        r = self._map(_core.to_rotvec, 3)
+        return np.rad2deg(r) if degrees else r
+
+    def as_mrp(self) -> np.ndarray:
+        """Modified Rodrigues Parameters of the shortest rotation, shape (..., 3).
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.from_rotvec([0, 0, np.pi]).as_mrp().round(12)
+        array([0., 0., 1.])
+        """
+        return self._map(_core.to_mrp, 3)
+
+    def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False):
+        """Euler angles for ``seq``, shape (..., 3).
+
+        Angles follow scipy's ranges: first and third in ``[-pi, pi)``, the middle in
+        ``[0, pi]`` (symmetric sequences such as ``zxz``) or ``[-pi/2, pi/2]``. At gimbal
+        lock the third angle is set to zero and a ``UserWarning`` is issued.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> r = Rotation.from_euler("zyx", [10, 20, 30], degrees=True)
+        >>> r.as_euler("zyx", degrees=True).round(10)
+        array([10., 20., 30.])
+        """
+        seq = _parse_seq(seq, allow_short=False)
+        out = np.empty(self._quat.shape[:-1] + (3,), self._quat.dtype)
+        lock = _core.to_euler(self._flat(), seq, out.reshape(-1, 3))
+        if lock is not None and not suppress_warnings:
+            warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
+        return np.rad2deg(out) if degrees else out
+
+    def as_davenport(
+        self, axes: Any, order: str, degrees: bool = False, *, suppress_warnings: bool = False
+    ):
+        """Davenport angles about three axes (consecutive ones orthogonal), shape (..., 3).
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> axes = [[0, 0, 1], [0, 1, 0], [1, 0, 0]]
+        >>> r = Rotation.from_davenport(axes, "e", [0.1, 0.2, 0.3])
+        >>> r.as_davenport(axes, "e").round(12)
+        array([0.1, 0.2, 0.3])
+        """
+        extrinsic = _parse_order(order)
+        ax = as_float_array(axes, "axes", dtype=self._quat.dtype)
+        if ax.ndim < 2 or ax.shape[-2] != 3:
+            raise ValueError(f"Expected 3 axes, got {ax.shape[-2] if ax.ndim >= 2 else ax.shape}.")
+        if ax.shape[-1] != 3:
+            raise ValueError("Axes must be vectors of length 3.")
+        if ax.ndim > 2:
+            raise ValueError("Axes with more than 2 dimensions are not supported.")
+        if not np.all(np.isfinite(ax)) or np.any(np.linalg.norm(ax, axis=-1) == 0):
+            raise ValueError("Axes must be finite vectors of non-zero length.")
+        _check_orthogonal_axes(ax, strict=False)
+        out = np.empty(self._quat.shape[:-1] + (3,), self._quat.dtype)
+        lock = kernel(
+            _core.to_davenport, self._flat(), contiguous(ax).reshape(-1), extrinsic, out.reshape(-1, 3)
+        )
+        if lock is not None and not suppress_warnings:
+            warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
+        return np.rad2deg(out) if degrees else out
+
+    def as_quaternion(self):
+        """These rotations as a :class:`quatkit.Quaternion` array (unit quaternions).
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.identity(2).as_quaternion().shape
+        (2,)
+        """
+        from .quaternion import Quaternion
+
+        return Quaternion(self._quat.copy())
+
+    # -- operations ------------------------------------------------------------------------
+
+    def apply(self, vectors: Any, inverse: bool = False) -> np.ndarray:
+        """Rotate vectors, shape (..., 3), broadcasting against the rotations.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> r = Rotation.from_rotvec([0, 0, np.pi / 2])
+        >>> r.apply([[1, 0, 0], [0, 1, 0]], inverse=True).round(12)
+        array([[ 0., -1.,  0.],
+               [ 1.,  0.,  0.]])
+        """
+        v = as_float_array(vectors, "vectors")
+        if v.ndim == 0 or v.shape[-1] != 3:
+            raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
+        dtype = result_dtype(self._quat, v)
+        q = self._quat.astype(dtype, copy=False)
+        v = v.astype(dtype, copy=False)
+        nq = int(np.prod(q.shape[:-1]))
+        nv = int(np.prod(v.shape[:-1]))
+        message = f"Cannot broadcast {nq if q.ndim <= 2 else q.shape[:-1]} rotations to "
+        message += f"{nv if v.ndim <= 2 else v.shape[:-1]} vectors."
+        q2, v2, shape = _broadcast_pair(q, 4, v, 3, message)
+        out = np.empty(shape + (3,), dtype)
+        kernel(
+            _core.rotate,
+            q2,
+            v2,
+            bool(inverse),
+            out.reshape(-1, 3),
+            batch_shape=shape,
+            messages={"nonfinite": "Found non-finite (NaN or inf) values in `vectors`."},
+        )
+        return out
+
+    def __mul__(self, other: Any):
+        """Composition: ``(p * q).apply(v) == p.apply(q.apply(v))``.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> p = Rotation.from_euler("z", 90, degrees=True)
+        >>> q = Rotation.from_euler("x", 90, degrees=True)
+        >>> (p * q).apply([0, 1, 0]).round(12)
+        array([0., 0., 1.])
+        """
+        if not isinstance(other, Rotation):
+            return NotImplemented
+        dtype = result_dtype(self._quat, other._quat)
+        a = self._quat.astype(dtype, copy=False)
+        b = other._quat.astype(dtype, copy=False)
+        message = (
+            f"Cannot broadcast {np.atleast_2d(a).shape[:-1]} rotations in first to "
+            f"{np.atleast_2d(b).shape[:-1]} rotations in second object."
+        )
+        a2, b2, shape = _broadcast_pair(a, 4, b, 4, message)
+        out = np.empty(shape + (4,), dtype)
+        _core.compose_normalized(a2, b2, out.reshape(-1, 4))
+        return Rotation._from_raw(out)
+
+    def __pow__(self, n: Any, modulus: None = None) -> Rotation:
+        """Rotation about the same axis by ``n`` times the angle (shortest rotation).
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> (Rotation.from_rotvec([0, 0, 1.0]) ** 0.5).as_rotvec()
+        array([0. , 0. , 0.5])
+        """
+        if modulus is not None:
+            raise NotImplementedError("modulus not supported")
+        arr = np.asarray(n)
+        if arr.shape == (1,):
+            arr = arr[0]
+        elif arr.ndim != 0:
+            raise ValueError("Array exponent must be a scalar")
+        value = float(arr)
+        if not np.isfinite(value):
+            raise ValueError(f"Exponent must be finite, got {value}")
+        return Rotation._from_raw(self._map(_core.rotation_pow, 4, value))
+
+    def inv(self) -> Rotation:
+        """The inverse rotations.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> r = Rotation.from_rotvec([0.1, 0.2, 0.3])
+        >>> (r * r.inv()).magnitude() < 1e-15
+        np.True_
+        """
+        return Rotation._from_raw(self._map(_core.conjugate, 4))
+
+    def magnitude(self):
+        """Rotation angles in ``[0, pi]`` (``2*atan2(|v|, |w|)``, accurate for tiny angles).
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.from_rotvec([1e-12, 0, 0]).magnitude()
+        np.float64(1e-12)
+        """
+        out = self._map(_core.magnitude, 0)
+        return out[()] if self._single else out
+
+    def angle_to(self, other: Rotation):
+        """Angle in ``[0, pi]`` of the rotation between ``self`` and ``other``.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> a = Rotation.from_euler("z", 10, degrees=True)
+        >>> b = Rotation.from_euler("z", 30, degrees=True)
+        >>> float(np.rad2deg(a.angle_to(b)).round(12))
+        20.0
+        """
+        if not isinstance(other, Rotation):
+            raise TypeError("`other` must be a Rotation")
+        dtype = result_dtype(self._quat, other._quat)
+        a2, b2, shape = _broadcast_pair(
+            self._quat.astype(dtype, copy=False),
+            4,
+            other._quat.astype(dtype, copy=False),
+            4,
+            f"Cannot broadcast {self.shape} rotations to {other.shape} rotations.",
+        )
+        out = np.empty(shape, dtype)
+        _core.angle_between(a2, b2, out.reshape(-1))
+        return out[()] if out.ndim == 0 else out
+
+    def approx_equal(self, other: Rotation, atol: float | None = None, degrees: bool = False):
+        """Whether ``other`` is within ``atol`` (radians, default 1e-8) of ``self``.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> Rotation.identity().approx_equal(Rotation.from_rotvec([1e-9, 0, 0]))
+        np.True_
+        """
+        if atol is None:
+            if degrees:
+                warnings.warn(
+                    "atol must be set to use the degrees flag, defaulting to 1e-8 radians.",
+                    stacklevel=2,
+                )
+            atol = 1e-8
+        elif degrees:
+            atol = np.deg2rad(atol)
+        try:
+            angles = self.angle_to(other)
+        except ValueError:
+            raise ValueError(
+                "Expected broadcastable shapes in both rotations, got "
+                f"{np.prod(self.shape or (1,))} rotations in first and "
+                f"{np.prod(other.shape or (1,))} rotations in second object."
+            ) from None
+        return angles < atol
+
+    def slerp(self, other: Rotation, t: Any) -> Rotation:
+        """Spherical linear interpolation from ``self`` (t=0) to ``other`` (t=1).
+
+        Shortest arc, uniform angular velocity; ``t`` broadcasts against the rotations and
+        may lie outside [0, 1] to extrapolate.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> a = Rotation.identity()
+        >>> b = Rotation.from_rotvec([0, 0, 1.0])
+        >>> a.slerp(b, [0.25, 0.5]).as_rotvec().round(12)
+        array([[0.  , 0.  , 0.25],
+               [0.  , 0.  , 0.5 ]])
+        """
+        from .slerp import slerp
+
+        if not isinstance(other, Rotation):
+            raise TypeError("`other` must be a Rotation")
+        return slerp(self, other, t)
+
+    def mean(self, weights: Any = None, axis: Any = None) -> Rotation:
+        """Weighted chordal mean (Markley et al. 2007), over ``axis`` (default all).
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> r = Rotation.from_euler("z", [-10, 10], degrees=True)
+        >>> float(r.mean().magnitude().round(12))
+        0.0
+        """
+        q = self._quat
+        if self._single:
+            q = q[None]
+        ndim = q.ndim - 1
+        if q.shape[0] == 0 or q.size == 0:
+            raise ValueError("Mean of an empty rotation set is undefined.")
+        if axis is None:
+            axes: tuple[int, ...] = tuple(range(ndim))
+        elif isinstance(axis, (int, np.integer)):
+            axes = (int(axis),)
+        elif isinstance(axis, tuple) and all(isinstance(x, (int, np.integer)) for x in axis):
+            axes = tuple(int(x) for x in axis)
+        else:
+            raise ValueError("`axis` must be None, int, or tuple of ints.")
+        if axes and (min(axes) < -ndim or max(axes) > ndim - 1):
+            raise ValueError(
+                f"axis {axes} is out of bounds for rotation with shape {q.shape[:-1]}."
+            )
+        axes = tuple(sorted({x % ndim for x in axes}))
+        keep = tuple(i for i in range(ndim) if i not in axes)
+        w = None
+        if weights is not None:
+            w = as_float_array(weights, "weights", dtype=q.dtype)
+            if np.any(np.isnan(w)) or np.any(np.isinf(w)):
+                raise ValueError("`weights` must be finite.")
+            if np.any(w < 0):
+                raise ValueError("`weights` must be non-negative.")
+            if w.shape != q.shape[:-1]:
+                try:
+                    w = np.broadcast_to(w, q.shape[:-1])
+                except ValueError:
+                    if w.ndim == 1 and ndim == 1:
+                        raise ValueError(
+                            "Expected `weights` to have number of values equal to number of "
+                            f"rotations, got {w.shape[0]} values and {q.shape[0]} rotations."
+                        ) from None
+                    raise ValueError(
+                        "Expected `weights` to be broadcastable to rotation shape, got shape "
+                        f"{w.shape} for {q.shape[:-1]} rotations."
+                    ) from None
+        order = keep + axes
+        moved = np.transpose(q, order + (ndim,))
+        keep_shape = moved.shape[: len(keep)]
+        groups = int(np.prod(keep_shape))
+        flat = contiguous(moved).reshape(-1, 4)
+        wflat = None if w is None else contiguous(np.transpose(w, order)).reshape(-1)
+        out = np.empty(keep_shape + (4,), q.dtype)
+        kernel(
+            _core.mean,
+            flat,
+            wflat,
+            groups,
+            out.reshape(-1, 4),
+            batch_shape=keep_shape,
+            messages={"domain": "Weights sum to zero: the mean is undefined."},
+        )
+        return Rotation._from_raw(out)
+
+    def reduce(
+        self,
+        left: Rotation | None = None,
+        right: Rotation | None = None,
+        return_indices: bool = False,
+    ):
+        """Reduce each rotation by the symmetry groups ``left`` and ``right``.
+
+        Returns the smallest-angle ``l * p * r`` over ``l`` in ``left`` and ``r`` in
+        ``right`` (and, with ``return_indices``, the chosen indices).
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> g = Rotation.create_group("O")
+        >>> r = g[5] * Rotation.from_rotvec([0, 0, 0.1])
+        >>> float(r.reduce(left=g).magnitude().round(12))
+        0.1
+        """
+        dtype = self._quat.dtype
+        ident = np.array([[0.0, 0.0, 0.0, 1.0]], dtype)
+        lq = ident if left is None else np.atleast_2d(left._quat).astype(dtype, copy=False)
+        rq = ident if right is None else np.atleast_2d(right._quat).astype(dtype, copy=False)
+        p = self._flat()
+        n = p.shape[0]
+        out = np.empty(self._quat.shape, dtype)
+        li = np.empty(n, np.uintp)
+        ri = np.empty(n, np.uintp)
+        kernel(_core.reduce, p, contiguous(lq.reshape(-1, 4)), contiguous(rq.reshape(-1, 4)),
+               out.reshape(-1, 4), li, ri)
+        rot = Rotation._from_raw(out)
+        if return_indices:
+            shape = self._quat.shape[:-1]
+            li_out = None if left is None else li.astype(np.intp).reshape(shape or (1,))
+            ri_out = None if right is None else ri.astype(np.intp).reshape(shape or (1,))
+            return rot, li_out, ri_out
+        return rot
+
+    # -- container protocol ----------------------------------------------------------------
+
+    @property
+    def single(self) -> bool:
+        """Whether this instance is a single rotation (not an array of them)."""
+        return self._single
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """Batch shape: ``()`` for a single rotation."""
+        return self._quat.shape[:-1]
+
+    def __len__(self) -> int:
+        if self._single:
+            raise TypeError("Single rotation has no len().")
+        return self._quat.shape[0]
+
+    def __bool__(self) -> bool:
+        return True
+
+    def __getitem__(self, indexer: Any) -> Rotation:
+        if self._single:
+            raise TypeError("Single rotation is not subscriptable.")
+        if isinstance(indexer, Rotation):
+            raise TypeError("Rotations cannot be indexed by rotations.")
+        q = self._quat[_index(indexer)]
+        return Rotation._from_raw(np.array(q, order="C", copy=True))
+
+    def __setitem__(self, indexer: Any, value: Rotation) -> None:
+        if self._single:
+            raise TypeError("Single rotation is not subscriptable.")
+        if not isinstance(value, Rotation):
+            raise TypeError("value must be a Rotation object")
+        self._quat[_index(indexer)] = value._quat
+
+    def __iter__(self) -> Iterator[Rotation]:
+        if self._single:
+            raise TypeError("Single rotation is not iterable.")
+        for i in range(self._quat.shape[0]):
+            yield Rotation._from_raw(self._quat[i].copy())
+
+    def __getstate__(self):
+        return self._quat, self._single
+
+    def __setstate__(self, state) -> None:
+        quat, single = state
+        quat = np.array(quat, order="C", copy=True)
+        self._quat = quat[0] if single and quat.ndim == 2 else quat
+        self._single = self._quat.ndim == 1
+
+    def __repr__(self) -> str:
+        m = f"{self.as_matrix()!r}".splitlines()
+        m[1:] = [" " * 21 + line for line in m[1:]]
+        return "Rotation.from_matrix(" + "\n".join(m) + ")"
+
+
+def _index(indexer: Any) -> Any:
+    """Index the batch axes of a ``(..., 4)`` array, never the component axis."""
+    if isinstance(indexer, tuple):
+        if any(i is Ellipsis for i in indexer):
+            return indexer + (slice(None),)
+        return indexer + (Ellipsis,)
+    if indexer is Ellipsis:
+        return (Ellipsis, slice(None))
+    return (indexer, Ellipsis)

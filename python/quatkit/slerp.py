@@ -1,0 +1,177 @@
+"""Element-wise interpolation between pairs of orientations: slerp, nlerp, lerp, and slerp
+of unit vectors of any dimension.
+
+All take arrays (or ``Rotation`` objects) with numpy broadcasting between the two ends and
+``t``. ``slerp`` moves at constant angular velocity along the shorter arc (``shortest=False``
+keeps the arc as given); ``nlerp`` normalizes the straight line (cheaper, but its angular
+speed varies); ``lerp`` is the lecture's raw straight line, off the unit sphere between the
+ends.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_float_array, contiguous, kernel, result_dtype
+
+__all__ = ["slerp", "nlerp", "lerp", "slerp_nd"]
+
+_UNIT_TOLERANCE = {np.dtype(np.float64): 1e-6, np.dtype(np.float32): 1e-3}
+
+
+def _operands(q0: Any, q1: Any, t: Any, width: int | None, require_unit: bool):
+    from .rotation import Rotation
+
+    rotations = isinstance(q0, Rotation) and isinstance(q1, Rotation)
+    a = q0._quat if isinstance(q0, Rotation) else as_float_array(q0, "q0")
+    b = q1._quat if isinstance(q1, Rotation) else as_float_array(q1, "q1")
+    tt = as_float_array(t, "t")
+    dtype = result_dtype(a, b) if rotations else result_dtype(a, b, tt)
+    a, b, tt = (x.astype(dtype, copy=False) for x in (a, b, tt))
+    w = a.shape[-1] if a.ndim else 0
+    if width is not None and (a.ndim == 0 or a.shape[-1] != width):
+        raise ValueError(f"Expected `q0` to have shape (..., {width}), got {a.shape}.")
+    if b.ndim == 0 or b.shape[-1] != w or w == 0:
+        raise ValueError(
+            f"Expected `q1` to have shape (..., {w or width}) like `q0`, got {b.shape}."
+        )
+    if require_unit:
+        for name, x in (("q0", a), ("q1", b)):
+            norms = np.linalg.norm(x, axis=-1)
+            bad = np.flatnonzero(~(np.abs(norms - 1) <= _UNIT_TOLERANCE[dtype]))
+            if bad.size:
+                if not np.all(np.isfinite(x)):
+                    raise ValueError(f"Found non-finite (NaN or inf) values in `{name}`.")
+                raise ValueError(
+                    f"`{name}` must hold unit vectors; element {bad[0]} has norm "
+                    f"{norms.reshape(-1)[bad[0]]:.6g}. Normalize it first."
+                )
+    try:
+        shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1], tt.shape)
+    except ValueError:
+        raise ValueError(
+            f"Cannot broadcast shapes {a.shape[:-1]}, {b.shape[:-1]} and {tt.shape} of "
+            "`q0`, `q1` and `t`."
+        ) from None
+    flat = []
+    for x, trailing in ((a, (w,)), (b, (w,)), (tt, ())):
+        if x.shape[: x.ndim - len(trailing)] != shape and x.size != w ** len(trailing):
+            x = np.broadcast_to(x, shape + trailing)
+        flat.append(contiguous(x).reshape((-1,) + trailing))
+    return flat, shape, w, dtype, rotations
+
+
+def _run(fn, q0, q1, t, width, require_unit, out):
+    (a, b, tt), shape, w, dtype, rotations = _operands(q0, q1, t, width, require_unit)
+    if out is None:
+        out = np.empty(shape + (w,), dtype)
+    elif out.shape != shape + (w,) or out.dtype != dtype or not out.flags.c_contiguous:
+        raise ValueError(
+            f"`out` must be a C-contiguous {dtype} array of shape {shape + (w,)}, got "
+            f"{out.dtype} {out.shape}."
+        )
+    extra = () if width else (w,)
+    kernel(
+        fn,
+        a,
+        b,
+        tt,
+        *extra,
+        out.reshape(-1, w),
+        batch_shape=shape,
+        messages={
+            "nonfinite": "Found non-finite (NaN or inf) values in `t` or the vectors.",
+            "antiparallel": "Antiparallel vectors: the arc between them is not unique.",
+        },
+    )
+    if rotations:
+        from .rotation import Rotation
+
+        return Rotation._from_raw(out)
+    return out
+
+
+def slerp(q0: Any, q1: Any, t: Any, *, shortest: bool = True, out: Any = None):
+    """Spherical linear interpolation between unit quaternions.
+
+    ``q(t) = q0 (q0^-1 q1)^t``: constant angular velocity along a great circle of the unit
+    3-sphere, exact at ``t = 0`` and ``t = 1``; ``t`` outside [0, 1] extrapolates. The
+    weights ``(1-t) sinc((1-t)θ)/sinc θ`` and ``t sinc(tθ)/sinc θ`` with
+    ``θ = 2 atan2(|q1 - q0|, |q1 + q0|)`` are stable for every angle, with no threshold.
+
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (..., 4), or Rotation
+        Unit quaternions (scalar last). Two ``Rotation`` objects give a ``Rotation``.
+    t : float or array_like
+        Broadcasts against the batch shapes of ``q0`` and ``q1``.
+    shortest : bool, optional
+        Take the shorter arc (``q1`` negated when ``q0 · q1 < 0``). Default True.
+    out : ndarray, optional
+        Where to write the result (C-contiguous, right shape and dtype).
+
+    Returns
+    -------
+    ndarray, shape (..., 4), or Rotation
+
+    Examples
+    --------
+    >>> import numpy as np, quatkit
+    >>> q0 = np.array([0.0, 0.0, 0.0, 1.0])
+    >>> q1 = np.array([0.0, 0.0, 1.0, 0.0])      # 180 degrees about z
+    >>> quatkit.slerp(q0, q1, 0.5).round(12)
+    array([0.        , 0.        , 0.70710678, 0.70710678])
+    """
+    fn = _core.slerp if shortest else _core.slerp_long
+    return _run(fn, q0, q1, t, 4, True, out)
+
+
+def nlerp(q0: Any, q1: Any, t: Any, *, out: Any = None):
+    """Normalized linear interpolation along the shorter arc.
+
+    Same path as :func:`slerp` but not at constant angular velocity.
+
+    Examples
+    --------
+    >>> import numpy as np, quatkit
+    >>> q = quatkit.nlerp([0, 0, 0, 1.0], [0, 0, 1.0, 0], 0.25)
+    >>> float(np.linalg.norm(q))
+    1.0
+    """
+    return _run(_core.nlerp, q0, q1, t, 4, True, out)
+
+
+def lerp(q0: Any, q1: Any, t: Any, *, out: Any = None):
+    """Component-wise ``(1 - t) q0 + t q1`` (not normalized, no hemisphere flip).
+
+    Examples
+    --------
+    >>> import quatkit
+    >>> quatkit.lerp([0, 0, 0, 1.0], [0, 0, 1.0, 0], 0.5)
+    array([0. , 0. , 0.5, 0.5])
+    """
+    return _run(_core.lerp, q0, q1, t, 4, False, out)
+
+
+def slerp_nd(a: Any, b: Any, t: Any, *, out: Any = None) -> np.ndarray:
+    """Slerp of unit vectors of any dimension (the circle, directions on S^2, S^3, ...).
+
+    There is no sign flip (a direction and its negative differ); antiparallel pairs have
+    no unique arc and raise ``ValueError``.
+
+    Parameters
+    ----------
+    a, b : array_like, shape (..., d)
+        Unit vectors.
+    t : float or array_like
+
+    Examples
+    --------
+    >>> import quatkit
+    >>> quatkit.slerp_nd([1.0, 0.0], [0.0, 1.0], 0.5).round(12)
+    array([0.70710678, 0.70710678])
+    """
+    return _run(_core.slerp_nd, a, b, t, None, True, out)
