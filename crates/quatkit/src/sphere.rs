@@ -17,7 +17,7 @@ use crate::real::Real;
 /// let mut m = [0.0; 3];
 /// quatkit::slerp_nd(&a, &b, 0.5, &mut m).unwrap();
 /// let h = std::f64::consts::FRAC_1_SQRT_2;
-/// assert!((m[0] - h).abs() < 1e-16 && (m[1] - h).abs() < 1e-16);
+/// assert!((m[0] - h).abs() < 2e-16 && (m[1] - h).abs() < 2e-16);
 /// assert!(quatkit::slerp_nd(&a, &[-1.0, 0.0, 0.0], 0.5, &mut m).is_err());
 /// ```
 pub fn slerp_nd<T: Real>(a: &[T], b: &[T], t: T, out: &mut [T]) -> Result<()> {

@@ -90,7 +90,9 @@ impl<T: Real> Vec3<T> {
     pub fn try_normalize(self) -> Option<Self> {
         let n = self.length();
         if n > T::ZERO && n.is_finite() {
-            Some(self * (T::ONE / n))
+            // Divide rather than multiply by 1/n: exact for axis-aligned vectors, and safe
+            // for subnormal n whose reciprocal overflows.
+            Some(Self::new(self.x / n, self.y / n, self.z / n))
         } else {
             None
         }

@@ -46,8 +46,8 @@ impl<T: Real> Quat<T> {
             // |q|² under- or overflowed: scale first so that the inverse is still exact.
             let n = self.length();
             if n > T::ZERO && n.is_finite() {
-                let u = self * (T::ONE / n);
-                Ok(u.conjugate() * (T::ONE / n))
+                let u = self / n;
+                Ok(u.conjugate() / n)
             } else {
                 Err(Error::ZeroNorm { what: "quaternion", index: 0 })
             }
@@ -92,9 +92,10 @@ impl<T: Real> Quat<T> {
         if n2 > T::ZERO && n2.is_finite() && n2 >= T::EPSILON * T::EPSILON * T::EPSILON {
             return Ok(self * (T::ONE / n2.sqrt()));
         }
+        // Tiny or huge: divide by the overflow-safe norm (its reciprocal may overflow).
         let n = self.length();
         if n > T::ZERO {
-            Ok(self * (T::ONE / n))
+            Ok(self / n)
         } else {
             Err(Error::ZeroNorm { what: "quaternion", index: 0 })
         }
@@ -198,7 +199,8 @@ impl<T: Real> Quat<T> {
     /// use quatkit::{Quat, Vec3};
     /// let a = Quat::from_axis_angle(Vec3::X, 0.25f64);
     /// let b = Quat::from_axis_angle(Vec3::X, 0.25 + 1e-9);
-    /// assert!((a.angle_between(b) - 1e-9).abs() < 1e-22);
+    /// // the inputs themselves are rounded to ~1e-17, so the answer is good to that
+    /// assert!((a.angle_between(b) - 1e-9).abs() < 1e-16);
     /// ```
     #[inline]
     #[must_use]

@@ -100,9 +100,9 @@ impl<T: Real> Quat<T> {
     ///
     /// ```
     /// use quatkit::{Quat, Vec3};
-    /// let q = Quat::from_rotation_arc(Vec3::X, Vec3::Y);
+    /// let q = Quat::from_rotation_arc(Vec3::<f64>::X, Vec3::Y);
     /// assert!((q.mul_vec3(Vec3::X) - Vec3::Y).length() < 1e-15);
-    /// let flip = Quat::from_rotation_arc(Vec3::X, -Vec3::X);
+    /// let flip = Quat::from_rotation_arc(Vec3::<f64>::X, -Vec3::X);
     /// assert!((flip.mul_vec3(Vec3::X) + Vec3::X).length() < 1e-15);
     /// ```
     #[inline]

@@ -35,7 +35,7 @@ impl<T: Real> Quat<T> {
         let v = self.vector();
         let s = v.length();
         if s > T::ZERO {
-            (v * (T::ONE / s), T::TWO * s.atan2(self.w))
+            (Vec3::new(v.x / s, v.y / s, v.z / s), T::TWO * s.atan2(self.w))
         } else {
             (Vec3::X, T::ZERO)
         }
