@@ -11,7 +11,7 @@ use numpy::{Element, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyReadwrite
 use pyo3::create_exception;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use quatkit::{batch, Error, EulerSeq};
+use quatkit::{batch, Error, EulerSeq, Real};
 
 create_exception!(_core, KernelError, PyValueError, "A quatkit kernel rejected its input.");
 
@@ -290,9 +290,9 @@ fn align_vectors(
         let w = w.as_ref().map(slice).transpose()?;
         let r = run(py, a.len(), || batch::align_vectors(a, b, w))?;
         Ok((
-            r.rotation.to_array().iter().map(|&v| f64::from(v)).collect(),
-            f64::from(r.rssd),
-            r.sensitivity.iter().map(|&v| f64::from(v)).collect(),
+            r.rotation.to_array().iter().map(|&v| Real::to_f64(v)).collect(),
+            Real::to_f64(r.rssd),
+            r.sensitivity.iter().map(|&v| Real::to_f64(v)).collect(),
         ))
     })
 }
