@@ -109,8 +109,13 @@ fn angles_from_permuted<T: Real>(
     let (ab, cd) = (a.hypot(b), c.hypot(d));
     let mut angles = [T::ZERO; 3];
     angles[1] = T::TWO * cd.atan2(ab);
-    let lock_zero = cd <= T::EPSILON * ab;
-    let lock_pi = !lock_zero && ab <= T::EPSILON * cd;
+    // Locked when the smaller pair is below the rounding noise of forming (a, b, c, d) from
+    // a quaternion made of floats: measured at most 0.9 eps (relative) for rotations built
+    // from angles exactly at the singularity, so 2 eps catches them with margin, and the
+    // error of zeroing the third angle there is ~4 eps.
+    let noise = T::TWO * T::EPSILON;
+    let lock_zero = cd <= noise * ab;
+    let lock_pi = !lock_zero && ab <= noise * cd;
     let locked = lock_zero || lock_pi;
     let (first, third) = if extrinsic { (0, 2) } else { (2, 0) };
     if lock_zero {

@@ -136,16 +136,14 @@ pub fn align_vectors<T: Real>(a: &[T], b: &[T], weights: Option<&[T]>) -> Result
     if n == 1 || infinite.len() == 1 {
         return align_primary(a, b, w, if n == 1 { 0 } else { infinite[0] });
     }
-    let (mut bm, mut sq_sum) = ([[T::ZERO; 3]; 3], T::ZERO);
+    let mut bm = [[T::ZERO; 3]; 3];
     for i in 0..n {
-        let (ai, bi) = (Vec3::load(&a[3 * i..]), Vec3::load(&b[3 * i..]));
-        let (av, bv) = (ai.to_array(), bi.to_array());
+        let (av, bv) = (Vec3::load(&a[3 * i..]).to_array(), Vec3::load(&b[3 * i..]).to_array());
         for r in 0..3 {
             for c in 0..3 {
                 bm[r][c] += w[i] * av[r] * bv[c];
             }
         }
-        sq_sum += w[i] * (ai.length_squared() + bi.length_squared());
     }
     let r = &bm;
     let k = [
@@ -157,7 +155,8 @@ pub fn align_vectors<T: Real>(a: &[T], b: &[T], weights: Option<&[T]>) -> Result
     let (vals, vecs) = sym4_eigen(k);
     let top = vals[3];
     let rotation = Quat::from_array(vecs[3]).canonical();
-    let rssd = (sq_sum - T::TWO * top).max(T::ZERO).sqrt();
+    // The residual directly: `Σw(|a|²+|b|²) − 2λ` cancels badly for good fits.
+    let rssd = weighted_residual(a, b, w, rotation, None);
     // zeta = Π (s_a + s_b) = Π (λmax − λk)/2; kappa = Σ s_a·s_b = (λmax² − ‖B‖²)/2.
     let zeta = (0..3).fold(T::ONE, |acc, k| acc * (top - vals[k]) * T::HALF);
     let frob2 = bm.iter().flatten().fold(T::ZERO, |acc, &v| acc + v * v);
@@ -191,10 +190,18 @@ fn align_primary<T: Real>(a: &[T], b: &[T], w: &[T], p: usize) -> Result<Alignme
         cos_sum += w[i] * (c.dot(ai) - c.dot(a_pri) * ai.dot(a_pri));
     }
     let rotation = if n == 1 { q_pri } else { Quat::from_axis_angle(a_pri, sin_sum.atan2(cos_sum)) * q_pri };
+    // The infinitely weighted pair is aligned exactly and contributes nothing.
+    let skip = if w[p] == T::INFINITY { Some(p) } else { None };
+    let rssd = weighted_residual(a, b, w, rotation, skip);
+    Ok(Alignment { rotation, rssd, sensitivity: [T::NAN; 9] })
+}
+
+/// `sqrt(Σ wᵢ·|aᵢ − R·bᵢ|²)`, leaving out element `skip`.
+fn weighted_residual<T: Real>(a: &[T], b: &[T], w: &[T], rotation: Quat<T>, skip: Option<usize>) -> T {
     let mut ss = T::ZERO;
-    for i in (0..n).filter(|&i| i != p || (n == 1 && w[i] != T::INFINITY)) {
+    for i in (0..w.len()).filter(|&i| Some(i) != skip) {
         let d = Vec3::load(&a[3 * i..]) - rotation.mul_vec3(Vec3::load(&b[3 * i..]));
         ss += w[i] * d.length_squared();
     }
-    Ok(Alignment { rotation, rssd: ss.sqrt(), sensitivity: [T::NAN; 9] })
+    ss.sqrt()
 }
