@@ -405,8 +405,8 @@ class Rotation:
         a = np.atleast_1d(a)
         if a.shape[-1] != k:
             raise ValueError(
-                f"Expected `angles` to match number of axes, got {a.shape} angles and "
-                f"{ax.shape} axes."
+                f"Expected `angles` to match number of axes, got {a.shape[-1]} angles and "
+                f"{k} axes."
             )
         dtype = result_dtype(ax, a)
         if degrees:
