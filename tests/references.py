@@ -75,6 +75,8 @@ def slerp(q0: list, q1: list, t: mp.mpf) -> list:
 def qlog(q: list) -> list:
     v = mp.sqrt(q[0] ** 2 + q[1] ** 2 + q[2] ** 2)
     n = mp.sqrt(v * v + q[3] ** 2)
+    if v == 0:
+        return [mp.mpf(0), mp.mpf(0), mp.mpf(0), mp.log(n)]
     k = mp.atan2(v, q[3]) / v
     return [q[0] * k, q[1] * k, q[2] * k, mp.log(n)]
 

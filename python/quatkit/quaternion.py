@@ -84,22 +84,22 @@ class Quaternion:
     @property
     def x(self) -> np.ndarray:
         """i components."""
-        return self._q[..., 0]
+        return self._q[..., 0][()]
 
     @property
     def y(self) -> np.ndarray:
         """j components."""
-        return self._q[..., 1]
+        return self._q[..., 1][()]
 
     @property
     def z(self) -> np.ndarray:
         """k components."""
-        return self._q[..., 2]
+        return self._q[..., 2][()]
 
     @property
     def w(self) -> np.ndarray:
         """Scalar (real) parts."""
-        return self._q[..., 3]
+        return self._q[..., 3][()]
 
     @property
     def vector(self) -> np.ndarray:
@@ -244,8 +244,8 @@ class Quaternion:
         Examples
         --------
         >>> from quatkit import Quaternion
-        >>> float(Quaternion([1e200, 0, 0, 1e200]).norm())
-        1.4142135623730952e+200
+        >>> float(Quaternion([1e200, 0, 0, 1e200]).norm() / 1e200)   # no overflow
+        1.414213562373095
         """
         out = self._unary(_core.norm, 0)
         return out[()] if out.ndim == 0 else out
@@ -295,7 +295,7 @@ class Quaternion:
         --------
         >>> from quatkit import Quaternion
         >>> Quaternion([0, 0, 1, 0]).log().to_array().round(12)
-        array([0.        , 0.        , 1.57079632679, 0.        ])
+        array([0.        , 0.        , 1.57079633, 0.        ])
         """
         return Quaternion._wrap(
             self._unary(_core.ln, messages={"zeronorm": "Logarithm of a zero quaternion.",

@@ -236,7 +236,7 @@ class Rotation:
         --------
         >>> from quatkit import Rotation
         >>> Rotation.from_matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]]).as_rotvec().round(12)
-        array([0.        , 0.        , 1.57079632679])
+        array([0.        , 0.        , 1.57079633])
         """
         m = as_float_array(matrix, "matrix")
         if m.ndim < 2 or m.shape[-2:] != (3, 3):
@@ -308,7 +308,7 @@ class Rotation:
         --------
         >>> from quatkit import Rotation
         >>> Rotation.from_mrp([0, 0, 1]).as_rotvec().round(12)
-        array([0.        , 0.        , 3.14159265359])
+        array([0.        , 0.        , 3.14159265])
         """
         p = as_float_array(mrp, "mrp")
         if p.ndim == 0 or p.shape[-1] != 3:
@@ -909,7 +909,7 @@ class Rotation:
         Examples
         --------
         >>> from quatkit import Rotation
-        >>> r = Rotation.from_euler("z", [-10, 10], degrees=True)
+        >>> r = Rotation.from_euler("z", [[-10], [10]], degrees=True)
         >>> float(r.mean().magnitude().round(12))
         0.0
         """

@@ -80,7 +80,9 @@ impl<T: Real> Quat<T> {
     #[inline]
     #[must_use]
     pub fn normalize(self) -> Self {
-        self * (T::ONE / self.length_squared().sqrt())
+        // One rounding per component (a division) rather than two (reciprocal, multiply):
+        // worth 1e-16 rad in from_mat3's worst case.
+        self / self.length_squared().sqrt()
     }
 
     /// `q/|q|`, or an error for zero, subnormal-underflowing or non-finite input.
@@ -90,7 +92,7 @@ impl<T: Real> Quat<T> {
         }
         let n2 = self.length_squared();
         if n2 > T::ZERO && n2.is_finite() && n2 >= T::EPSILON * T::EPSILON * T::EPSILON {
-            return Ok(self * (T::ONE / n2.sqrt()));
+            return Ok(self / n2.sqrt());
         }
         // Tiny or huge: divide by the overflow-safe norm (its reciprocal may overflow).
         let n = self.length();
@@ -192,8 +194,13 @@ impl<T: Real> Quat<T> {
         T::TWO * self.vector().length().atan2(self.w.abs())
     }
 
-    /// Angle in `[0, π]` of the rotation taking unit quaternion `self` to `o`:
-    /// `4·atan2(|a − b|, |a + b|)` with `b = ±o` on `self`'s hemisphere.
+    /// Angle in `[0, π]` of the rotation taking unit quaternion `self` to `o`.
+    ///
+    /// With `b = ±o` on `self`'s hemisphere and `d = b − a` (exact for nearby inputs), the
+    /// 4D angle is `atan2(|a|·|d⊥|, |a|² + a·d)` where `d⊥` is `d` without its component
+    /// along `a`. Dropping the radial part makes tiny angles exact even when the two
+    /// inputs' norms differ by rounding (the chord `|a − b|` alone would count that
+    /// difference as angle: 1e-16 of norm mismatch is 1e-4 relative error at 1e-12 rad).
     ///
     /// ```
     /// use quatkit::{Quat, Vec3};
@@ -205,9 +212,12 @@ impl<T: Real> Quat<T> {
     #[inline]
     #[must_use]
     pub fn angle_between(self, o: Self) -> T {
-        let b = if self.dot(o) < T::ZERO { -o } else { o };
-        let four = T::TWO + T::TWO;
-        four * (self - b).length().atan2((self + b).length())
+        let a = self;
+        let b = if a.dot(o) < T::ZERO { -o } else { o };
+        let d = b - a;
+        let (aa, ad) = (a.length_squared(), a.dot(d));
+        let tangential = d - a * (ad / aa);
+        T::TWO * (aa.sqrt() * tangential.length()).atan2(aa + ad)
     }
 
     /// Rotates `v` by the unit quaternion: `q·(v, 0)·q⁻¹`, computed as

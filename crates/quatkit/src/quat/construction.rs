@@ -147,11 +147,11 @@ impl<T: Real> Quat<T> {
         // Candidates in the order (m00, m11, m22, trace), first maximum wins: the same tie
         // rule as scipy's argmax, so exact ties (e.g. trace = m00 = 0) give scipy's sign.
         let q = if r[0][0] >= r[1][1] && r[0][0] >= r[2][2] && r[0][0] >= tr {
-            [T::ONE + r[0][0] + r[0][0] - tr, r[1][0] + r[0][1], r[2][0] + r[0][2], r[2][1] - r[1][2]]
+            [T::ONE - tr + T::TWO * r[0][0], r[1][0] + r[0][1], r[2][0] + r[0][2], r[2][1] - r[1][2]]
         } else if r[1][1] >= r[2][2] && r[1][1] >= tr {
-            [r[1][0] + r[0][1], T::ONE + r[1][1] + r[1][1] - tr, r[2][1] + r[1][2], r[0][2] - r[2][0]]
+            [r[1][0] + r[0][1], T::ONE - tr + T::TWO * r[1][1], r[2][1] + r[1][2], r[0][2] - r[2][0]]
         } else if r[2][2] >= tr {
-            [r[2][0] + r[0][2], r[2][1] + r[1][2], T::ONE + r[2][2] + r[2][2] - tr, r[1][0] - r[0][1]]
+            [r[2][0] + r[0][2], r[2][1] + r[1][2], T::ONE - tr + T::TWO * r[2][2], r[1][0] - r[0][1]]
         } else {
             [r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1], T::ONE + tr]
         };

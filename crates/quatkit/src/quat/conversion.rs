@@ -64,6 +64,10 @@ impl<T: Real> Quat<T> {
     /// The 3×3 rotation matrix of a unit quaternion (the lecture's matrix; column vectors,
     /// `R·v` rotates `v`).
     ///
+    /// Scaled by `2/|q|²` instead of `2`, so a quaternion that is unit only to rounding (or
+    /// not at all) still gives the exact rotation of `q/|q|`: the result is orthogonal to a
+    /// few eps whatever the drift of `|q|`.
+    ///
     /// ```
     /// use quatkit::{Quat, Vec3};
     /// let q = Quat::from_axis_angle(Vec3::Z, 0.3f64);
@@ -74,7 +78,8 @@ impl<T: Real> Quat<T> {
     #[must_use]
     pub fn to_mat3(self) -> Mat3<T> {
         let Quat { x, y, z, w } = self;
-        let (x2, y2, z2) = (x + x, y + y, z + z);
+        let s = T::TWO / self.length_squared();
+        let (x2, y2, z2) = (x * s, y * s, z * s);
         let (xx, yy, zz) = (x * x2, y * y2, z * z2);
         let (xy, xz, yz) = (x * y2, x * z2, y * z2);
         let (wx, wy, wz) = (w * x2, w * y2, w * z2);
