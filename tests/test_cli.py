@@ -1,0 +1,42 @@
+"""The command line: ``quatkit demo`` prints the lecture's table; mistakes exit cleanly."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+
+from quatkit.cli import main
+from quatkit.demo import run
+
+
+def test_demo_figures_show_lerp_is_not_uniform_and_slerp_is():
+    lines = []
+    figures = run(samples=51, echo=lines.append)
+    assert figures["slerp"]["ratio"] < 1 + 1e-12
+    assert figures["lerp"]["ratio"] > 1.5 and figures["nlerp"]["ratio"] > 1.5
+    assert figures["lerp"]["off_sphere"] > 0.1
+    assert figures["slerp"]["off_sphere"] < 1e-15
+    assert figures["matrices"]["orthogonality"] < 1e-14
+    text = "\n".join(lines)
+    assert "max/min" in text and "slerp" in text and "rotation matrices" in text
+    # slerp's uniform speed is the total angle: 160 degrees
+    assert np.isclose(figures["slerp"]["min"], np.deg2rad(160))
+
+
+def test_python_dash_m_quatkit_demo_runs():
+    out = subprocess.run([sys.executable, "-m", "quatkit", "demo", "--samples", "11"],
+                         capture_output=True, text=True, check=True)
+    assert "slerp" in out.stdout and out.stderr == ""
+
+
+def test_cli_errors_are_one_line_without_traceback(capsys):
+    assert main(["demo", "--samples", "1"]) == 2
+    err = capsys.readouterr().err
+    assert "error: --samples must be at least 3" in err and "Traceback" not in err
+
+
+def test_cli_help_lists_commands(capsys):
+    assert main([]) == 0
+    assert "demo" in capsys.readouterr().out
