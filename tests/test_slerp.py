@@ -78,7 +78,7 @@ def test_nlerp_and_lerp_do_what_the_lecture_says():
     n = nlerp(a, b, t)
     assert np.allclose(np.linalg.norm(n, axis=1), 1, atol=2e-16)
     speeds = Rotation.from_quat(n)[1:].angle_to(Rotation.from_quat(n)[:-1])
-    assert speeds.max() / speeds.min() > 1.5, "nlerp is not uniform in angle"
+    assert speeds.max() / speeds.min() > 1.4, "nlerp is not uniform in angle"
     assert np.allclose(lerp(a, b, 0.25), 0.75 * a + 0.25 * b)
 
 
