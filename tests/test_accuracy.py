@@ -9,10 +9,11 @@ from __future__ import annotations
 import mpmath as mp
 import numpy as np
 import pytest
-import references as ref
-from conftest import edge_quats, random_quats, record_accuracy
 
 from quatkit import Quaternion, Rotation, slerp
+
+import references as ref
+from conftest import edge_quats, random_quats, record_accuracy
 
 EPS = np.finfo(np.float64).eps
 EPS32 = float(np.finfo(np.float32).eps)
@@ -33,7 +34,9 @@ def near_pi_quats() -> np.ndarray:
 
 
 def inputs() -> np.ndarray:
-    return np.concatenate([random_quats(300, seed=32), edge_quats(), tiny_angle_quats(), near_pi_quats()])
+    return np.concatenate(
+        [random_quats(300, seed=32), edge_quats(), tiny_angle_quats(), near_pi_quats()]
+    )
 
 
 def test_magnitude_accuracy_in_ulps():
@@ -88,7 +91,10 @@ def test_as_matrix_accuracy_in_ulps_of_one():
     for q in inputs()[:200]:
         exact = ref.matrix(ref.normalize(ref.mpq(q)))
         got = Rotation.from_quat(q).as_matrix()
-        worst = max(worst, max(float(abs(mp.mpf(got[i, j]) - exact[i][j])) for i in range(3) for j in range(3)))
+        worst = max(
+            worst,
+            max(float(abs(mp.mpf(got[i, j]) - exact[i][j])) for i in range(3) for j in range(3)),
+        )
     record_accuracy("as_matrix max entry error", worst / EPS, "eps", 4)
     assert worst <= 4 * EPS
 
@@ -104,7 +110,9 @@ def test_rotvec_round_trip_accuracy():
             assert np.all(rv == 0)
             continue
         worst = max(worst, max(float(abs(mp.mpf(rv[k]) - 2 * v[k]) / norm) for k in range(3)))
-    record_accuracy("as_rotvec error relative to |rotvec| (incl. tiny, near pi)", worst / EPS, "eps", 8)
+    record_accuracy(
+        "as_rotvec error relative to |rotvec| (incl. tiny, near pi)", worst / EPS, "eps", 8
+    )
     assert worst <= 8 * EPS
 
 
@@ -112,7 +120,9 @@ def test_rotvec_round_trip_accuracy():
 def test_slerp_accuracy_against_the_sine_formula(dtype, bound):
     rng = np.random.default_rng(34)
     q0 = random_quats(60, seed=35)
-    near = (Rotation.from_rotvec(rng.normal(size=(60, 3)) * 1e-6) * Rotation.from_quat(q0)).as_quat()
+    near = (
+        Rotation.from_rotvec(rng.normal(size=(60, 3)) * 1e-6) * Rotation.from_quat(q0)
+    ).as_quat()
     q1 = np.concatenate([random_quats(60, seed=36), near])
     q0 = np.concatenate([q0, q0])
     q0, q1 = q0.astype(dtype), q1.astype(dtype)
@@ -122,31 +132,43 @@ def test_slerp_accuracy_against_the_sine_formula(dtype, bound):
         for a, b, g in zip(q0, q1, got):
             exact = ref.slerp(ref.mpq(a), ref.mpq(b), mp.mpf(float(dtype(t))))
             worst = max(worst, max(float(abs(mp.mpf(float(g[k])) - exact[k])) for k in range(4)))
-    name = f"slerp max component error ({np.dtype(dtype).name}, 4D angle 1e-6..pi/2, t in [-0.25, 1.5])"
+    name = f"slerp max component error ({np.dtype(dtype).name}, t in [-0.25, 1.5])"
     record_accuracy(name, worst / np.finfo(dtype).eps, "eps", bound / np.finfo(dtype).eps)
     assert worst <= bound
 
 
 def test_quaternion_log_exp_accuracy():
     rng = np.random.default_rng(37)
-    q = np.concatenate([random_quats(100, seed=38) * rng.uniform(0.1, 10, size=(100, 1)), tiny_angle_quats()])
+    q = np.concatenate(
+        [random_quats(100, seed=38) * rng.uniform(0.1, 10, size=(100, 1)), tiny_angle_quats()]
+    )
     worst_log = worst_scalar = worst_exp = 0.0
     logs = Quaternion(q).log().to_array()
     for a, g in zip(q, logs):
         exact = ref.qlog(ref.mpq(a))
         vnorm = mp.sqrt(sum(c * c for c in exact[:3]))
-        worst_log = max(worst_log, max(float(abs(mp.mpf(g[k]) - exact[k]) / vnorm) for k in range(3)))
+        worst_log = max(
+            worst_log, max(float(abs(mp.mpf(g[k]) - exact[k]) / vnorm) for k in range(3))
+        )
         # ln|q|: absolute error (for |q| = 1 to rounding it is itself ~1e-16)
-        worst_scalar = max(worst_scalar, float(abs(mp.mpf(g[3]) - exact[3]) / max(1, abs(exact[3]))))
+        worst_scalar = max(
+            worst_scalar, float(abs(mp.mpf(g[3]) - exact[3]) / max(1, abs(exact[3])))
+        )
     p = rng.normal(size=(100, 4))
     p[:20, :3] *= 1e-9
     exps = Quaternion(p).exp().to_array()
     for a, g in zip(p, exps):
         exact = ref.qexp(ref.mpq(a))
         scale = max(abs(c) for c in exact)
-        worst_exp = max(worst_exp, max(float(abs(mp.mpf(g[k]) - exact[k]) / scale) for k in range(4)))
-    record_accuracy("Quaternion.log vector part, relative (angles to 1e-12)", worst_log / EPS, "eps", 4)
-    record_accuracy("Quaternion.log scalar part ln|q|, abs or relative", worst_scalar / EPS, "eps", 4)
+        worst_exp = max(
+            worst_exp, max(float(abs(mp.mpf(g[k]) - exact[k]) / scale) for k in range(4))
+        )
+    record_accuracy(
+        "Quaternion.log vector part, relative (angles to 1e-12)", worst_log / EPS, "eps", 4
+    )
+    record_accuracy(
+        "Quaternion.log scalar part ln|q|, abs or relative", worst_scalar / EPS, "eps", 4
+    )
     record_accuracy("Quaternion.exp error relative to |exp q|", worst_exp / EPS, "eps", 4)
     assert worst_log <= 4 * EPS
     assert worst_scalar <= 4 * EPS

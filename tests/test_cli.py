@@ -26,8 +26,12 @@ def test_demo_figures_show_lerp_is_not_uniform_and_slerp_is():
 
 
 def test_python_dash_m_quatkit_demo_runs():
-    out = subprocess.run([sys.executable, "-m", "quatkit", "demo", "--samples", "11"],
-                         capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        [sys.executable, "-m", "quatkit", "demo", "--samples", "11"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     assert "slerp" in out.stdout and out.stderr == ""
 
 
@@ -40,3 +44,19 @@ def test_cli_errors_are_one_line_without_traceback(capsys):
 def test_cli_help_lists_commands(capsys):
     assert main([]) == 0
     assert "demo" in capsys.readouterr().out
+
+
+def test_core_stub_lists_exactly_the_compiled_functions():
+    import pathlib
+    import re
+
+    import quatkit._core as core
+
+    stub = (pathlib.Path(core.__file__).parent / "_core.pyi").read_text()
+    stubbed = set(re.findall(r"^def (\w+)\(", stub, flags=re.M))
+    compiled = {
+        n
+        for n in dir(core)
+        if callable(getattr(core, n)) and not n.startswith("_") and n != "KernelError"
+    }
+    assert stubbed == compiled

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-import references as ref
 from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 from quatkit import Quaternion, Rotation
+
+import references as ref
 
 finite = st.floats(-1e3, 1e3, allow_nan=False, allow_infinity=False)
 quat_arrays = arrays(np.float64, (4,), elements=finite)
@@ -78,7 +79,9 @@ def test_exp_log_round_trip_and_mpmath():
     assert np.allclose(q.log().exp().to_array(), q.to_array(), atol=1e-14)
     v = rng.normal(size=4)
     exact = ref.qexp(ref.mpq(v))
-    assert np.allclose(Quaternion(v).exp().to_array(), [float(c) for c in exact], rtol=1e-15, atol=1e-15)
+    assert np.allclose(
+        Quaternion(v).exp().to_array(), [float(c) for c in exact], rtol=1e-15, atol=1e-15
+    )
 
 
 def test_power_matches_repeated_product_and_rotation_scaling():
@@ -120,11 +123,23 @@ def test_to_rotation_normalizes():
         (lambda: Quaternion([0, 0, 0, 0]).inverse(), "Zero quaternion has no inverse"),
         (lambda: Quaternion([0, 0, 0, 0]).normalized(), "Zero quaternion cannot be normalized"),
         (lambda: Quaternion([0, 0, 0, 0]).log(), "Logarithm of a zero quaternion"),
-        (lambda: Quaternion([0, 0, 0, 0]) ** -1.0, "Zero quaternion raised to a non-positive power"),
+        (
+            lambda: Quaternion([0, 0, 0, 0]) ** -1.0,
+            "Zero quaternion raised to a non-positive power",
+        ),
         (lambda: Quaternion([1, 2, 3]), r"shape \(\.\.\., 4\)"),
-        (lambda: Quaternion([[0, 0, 0, 1], [np.nan, 0, 0, 1]]).log(), "Non-finite quaternion. First at index 1"),
-        (lambda: Quaternion([0, 0, 0, 1]).to_rotation() if False else Quaternion([0, 0, 0, 0]).to_rotation(),
-         "Found zero norm quaternions"),
+        (
+            lambda: Quaternion([[0, 0, 0, 1], [np.nan, 0, 0, 1]]).log(),
+            "Non-finite quaternion. First at index 1",
+        ),
+        (
+            lambda: (
+                Quaternion([0, 0, 0, 1]).to_rotation()
+                if False
+                else Quaternion([0, 0, 0, 0]).to_rotation()
+            ),
+            "Found zero norm quaternions",
+        ),
     ],
 )
 def test_bad_input_raises_value_error(call, message):

@@ -58,7 +58,9 @@ SHARED_ERRORS = {
     "align_weight_count": lambda R: R.align_vectors(np.eye(3), np.eye(3), weights=[1, 1]),
     "align_weight_ndim": lambda R: R.align_vectors(np.eye(3), np.eye(3), weights=[[1, 1, 1]]),
     "align_negative_weight": lambda R: R.align_vectors(np.eye(3), np.eye(3), weights=[1, -1, 1]),
-    "align_two_infinite": lambda R: R.align_vectors(np.eye(3), np.eye(3), weights=[np.inf, np.inf, 1]),
+    "align_two_infinite": lambda R: R.align_vectors(
+        np.eye(3), np.eye(3), weights=[np.inf, np.inf, 1]
+    ),
     "align_sensitivity_inf": lambda R: R.align_vectors(
         np.eye(3), np.eye(3), weights=[np.inf, 1, 1], return_sensitivity=True
     ),
@@ -88,20 +90,27 @@ def test_errors_have_scipys_type_and_wording(name):
     ours = _raise(fn, Rotation)
     assert type(ours) is type(theirs), (type(ours), type(theirs))
     # scipy users match on scipy's sentence: it must be found in ours.
-    assert re.search(re.escape(str(theirs).split("\n")[0][:60]), str(ours)), (str(ours), str(theirs))
+    assert re.search(re.escape(str(theirs).split("\n")[0][:60]), str(ours)), (
+        str(ours),
+        str(theirs),
+    )
 
 
 def test_from_quat_zero_norm_names_the_index():
     q = np.ones((2, 3, 4))
     q[1, 2] = 0
-    with pytest.raises(ValueError, match=r"Found zero norm quaternions in `quat`\. First at index \(1, 2\)"):
+    with pytest.raises(
+        ValueError, match=r"Found zero norm quaternions in `quat`\. First at index \(1, 2\)"
+    ):
         Rotation.from_quat(q)
 
 
 @pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
 def test_from_quat_rejects_non_finite(bad):
     q = np.array([[0, 0, 0, 1.0], [bad, 0, 0, 1]])
-    with pytest.raises(ValueError, match=r"non-finite \(NaN or inf\) values in `quat`\. First at index 1"):
+    with pytest.raises(
+        ValueError, match=r"non-finite \(NaN or inf\) values in `quat`\. First at index 1"
+    ):
         Rotation.from_quat(q)
 
 
@@ -112,7 +121,9 @@ def test_from_matrix_rejects_nan_where_scipy_crashes_in_svd():
 
 def test_from_matrix_reflection_message_names_matrix_and_index():
     m = np.stack([np.eye(3), np.diag([1.0, 1.0, -1.0])])
-    with pytest.raises(ValueError, match=r"Non-positive determinant .* in rotation matrix 1: \[\[ ?1\."):
+    with pytest.raises(
+        ValueError, match=r"Non-positive determinant .* in rotation matrix 1: \[\[ ?1\."
+    ):
         Rotation.from_matrix(m)
 
 

@@ -11,10 +11,11 @@ import warnings
 
 import numpy as np
 import pytest
-from conftest import edge_quats, random_quats
 from scipy.spatial.transform import Rotation as SciRotation
 
 from quatkit import Quaternion, Rotation
+
+from conftest import edge_quats, random_quats
 
 ALL_SEQS = [a + b + c for a in "xyz" for b in "xyz" for c in "xyz" if a != b and b != c]
 ALL_SEQS += [s.upper() for s in ALL_SEQS]
@@ -32,7 +33,9 @@ def same_rotation(qa, qb, atol=1e-14):
 
 def test_from_quat_as_quat_match_scipy():
     q = quats() * 3.0
-    assert np.allclose(Rotation.from_quat(q).as_quat(), SciRotation.from_quat(q).as_quat(), atol=1e-15)
+    assert np.allclose(
+        Rotation.from_quat(q).as_quat(), SciRotation.from_quat(q).as_quat(), atol=1e-15
+    )
     assert np.allclose(
         Rotation.from_quat(q).as_quat(canonical=True),
         SciRotation.from_quat(q).as_quat(canonical=True),
@@ -47,7 +50,9 @@ def test_from_quat_as_quat_match_scipy():
 
 def test_as_matrix_matches_scipy():
     q = quats()
-    assert np.allclose(Rotation.from_quat(q).as_matrix(), SciRotation.from_quat(q).as_matrix(), atol=4e-16)
+    assert np.allclose(
+        Rotation.from_quat(q).as_matrix(), SciRotation.from_quat(q).as_matrix(), atol=4e-16
+    )
 
 
 def test_from_matrix_matches_scipy_including_branch_boundaries():
@@ -59,8 +64,12 @@ def test_from_matrix_matches_scipy_including_branch_boundaries():
 
 
 def test_from_matrix_non_orthogonal_matches_scipy_procrustes(rng):
-    m = SciRotation.from_quat(random_quats(100, seed=2)).as_matrix() + 1e-3 * rng.normal(size=(100, 3, 3))
-    assert same_rotation(Rotation.from_matrix(m).as_quat(), SciRotation.from_matrix(m).as_quat(), atol=1e-13)
+    m = SciRotation.from_quat(random_quats(100, seed=2)).as_matrix() + 1e-3 * rng.normal(
+        size=(100, 3, 3)
+    )
+    assert same_rotation(
+        Rotation.from_matrix(m).as_quat(), SciRotation.from_matrix(m).as_quat(), atol=1e-13
+    )
 
 
 def test_from_matrix_assume_valid_matches_scipy():
@@ -73,9 +82,13 @@ def test_from_matrix_assume_valid_matches_scipy():
 
 def test_rotvec_matches_scipy():
     q = quats()
-    assert np.allclose(Rotation.from_quat(q).as_rotvec(), SciRotation.from_quat(q).as_rotvec(), atol=1e-14)
     assert np.allclose(
-        Rotation.from_quat(q).as_rotvec(degrees=True), SciRotation.from_quat(q).as_rotvec(degrees=True), atol=1e-12
+        Rotation.from_quat(q).as_rotvec(), SciRotation.from_quat(q).as_rotvec(), atol=1e-14
+    )
+    assert np.allclose(
+        Rotation.from_quat(q).as_rotvec(degrees=True),
+        SciRotation.from_quat(q).as_rotvec(degrees=True),
+        atol=1e-12,
     )
     rv = np.random.default_rng(3).normal(size=(50, 3))
     assert same_rotation(Rotation.from_rotvec(rv).as_quat(), SciRotation.from_rotvec(rv).as_quat())
@@ -87,7 +100,9 @@ def test_rotvec_matches_scipy():
 
 def test_mrp_matches_scipy():
     q = quats()
-    assert np.allclose(Rotation.from_quat(q).as_mrp(), SciRotation.from_quat(q).as_mrp(), atol=1e-14)
+    assert np.allclose(
+        Rotation.from_quat(q).as_mrp(), SciRotation.from_quat(q).as_mrp(), atol=1e-14
+    )
     p = np.random.default_rng(4).normal(size=(50, 3))
     assert same_rotation(Rotation.from_mrp(p).as_quat(), SciRotation.from_mrp(p).as_quat())
 
@@ -100,7 +115,9 @@ def test_euler_matches_scipy_all_sequences(seq):
     diff = np.angle(np.exp(1j * (ours - theirs)))  # compare modulo 2 pi
     assert np.abs(diff).max() < 1e-13
     angles = np.random.default_rng(6).uniform(-np.pi, np.pi, size=(50, 3))
-    assert same_rotation(Rotation.from_euler(seq, angles).as_quat(), SciRotation.from_euler(seq, angles).as_quat())
+    assert same_rotation(
+        Rotation.from_euler(seq, angles).as_quat(), SciRotation.from_euler(seq, angles).as_quat()
+    )
     deg = np.rad2deg(angles)
     assert same_rotation(
         Rotation.from_euler(seq, deg, degrees=True).as_quat(),
@@ -111,13 +128,19 @@ def test_euler_matches_scipy_all_sequences(seq):
 @pytest.mark.parametrize("seq", ["x", "Y", "zx", "XY"])
 def test_from_euler_short_sequences_match_scipy(seq):
     angles = np.random.default_rng(7).uniform(-3, 3, size=(10, len(seq)))
-    assert same_rotation(Rotation.from_euler(seq, angles).as_quat(), SciRotation.from_euler(seq, angles).as_quat())
-    assert Rotation.from_euler(seq, angles[0]).single == SciRotation.from_euler(seq, angles[0]).single
+    assert same_rotation(
+        Rotation.from_euler(seq, angles).as_quat(), SciRotation.from_euler(seq, angles).as_quat()
+    )
+    assert (
+        Rotation.from_euler(seq, angles[0]).single == SciRotation.from_euler(seq, angles[0]).single
+    )
 
 
 def test_from_euler_scalar_angle_is_single():
     assert Rotation.from_euler("z", 0.3).single
-    assert np.allclose(Rotation.from_euler("z", 0.3).as_quat(), SciRotation.from_euler("z", 0.3).as_quat())
+    assert np.allclose(
+        Rotation.from_euler("z", 0.3).as_quat(), SciRotation.from_euler("z", 0.3).as_quat()
+    )
 
 
 @pytest.mark.parametrize("seq", ["zxz", "XYX", "xyz", "ZYX"])
@@ -204,8 +227,10 @@ def test_magnitude_and_approx_equal_match_scipy():
     eq = r.approx_equal(other, atol=1e-8)
     eq_s = s.approx_equal(SciRotation.from_quat(other.as_quat()), atol=1e-8)
     assert np.array_equal(eq, eq_s)
-    assert np.array_equal(r.approx_equal(other, atol=1e-6, degrees=True), s.approx_equal(
-        SciRotation.from_quat(other.as_quat()), atol=1e-6, degrees=True))
+    assert np.array_equal(
+        r.approx_equal(other, atol=1e-6, degrees=True),
+        s.approx_equal(SciRotation.from_quat(other.as_quat()), atol=1e-6, degrees=True),
+    )
 
 
 def test_mean_matches_scipy():
@@ -236,7 +261,9 @@ def test_reduce_matches_scipy():
     # With a group on both sides, l p r and l' p r' tie exactly in angle (conjugation keeps
     # the scalar part), so rounding picks among equals: compare the reduced angles.
     both = r.reduce(left=group, right=group)
-    assert np.allclose(both.magnitude(), s.reduce(left=sgroup, right=sgroup).magnitude(), atol=1e-13)
+    assert np.allclose(
+        both.magnitude(), s.reduce(left=sgroup, right=sgroup).magnitude(), atol=1e-13
+    )
 
 
 def test_align_vectors_matches_scipy(rng):
@@ -271,8 +298,12 @@ def test_identity_random_and_groups_match_scipy():
     assert Rotation.identity().single and not Rotation.identity(1).single
     assert Rotation.identity(shape=(2, 3)).shape == SciRotation.identity(shape=(2, 3)).shape
     # same generator, same draws
-    assert np.allclose(Rotation.random(5, rng=42).as_quat(), SciRotation.random(5, rng=42).as_quat(), atol=1e-15)
-    assert np.allclose(Rotation.random(rng=7).as_quat(), SciRotation.random(rng=7).as_quat(), atol=1e-15)
+    assert np.allclose(
+        Rotation.random(5, rng=42).as_quat(), SciRotation.random(5, rng=42).as_quat(), atol=1e-15
+    )
+    assert np.allclose(
+        Rotation.random(rng=7).as_quat(), SciRotation.random(rng=7).as_quat(), atol=1e-15
+    )
     assert Rotation.random(shape=(2, 2), rng=1).shape == (2, 2)
     for group in ("I", "O", "T", "C1", "C4", "D2", "D6"):
         for axis in "xyzXYZ":
@@ -344,9 +375,19 @@ def test_float32_is_kept_and_accurate():
     q32 = random_quats(100, seed=22, dtype=np.float32)
     r = Rotation.from_quat(q32)
     assert r.as_quat().dtype == np.float32
-    for out in (r.as_matrix(), r.as_rotvec(), r.as_euler("xyz"), r.as_mrp(), r.magnitude(),
-                r.apply(np.float32([1, 2, 3])), (r * r).as_quat(), r.inv().as_quat(), (r**0.5).as_quat(),
-                r.mean().as_quat(), r.as_matrix4()):
+    for out in (
+        r.as_matrix(),
+        r.as_rotvec(),
+        r.as_euler("xyz"),
+        r.as_mrp(),
+        r.magnitude(),
+        r.apply(np.float32([1, 2, 3])),
+        (r * r).as_quat(),
+        r.inv().as_quat(),
+        (r**0.5).as_quat(),
+        r.mean().as_quat(),
+        r.as_matrix4(),
+    ):
         assert out.dtype == np.float32
     s = SciRotation.from_quat(q32.astype(np.float64))
     assert np.allclose(r.as_matrix(), s.as_matrix(), atol=4e-7)
@@ -357,7 +398,9 @@ def test_float32_is_kept_and_accurate():
 def test_extras_matrix4_slerp_angle_to_as_quaternion():
     r = Rotation.from_quat(random_quats(5, seed=23))
     m4 = r.as_matrix4()
-    assert np.allclose(m4[:, :3, :3], r.as_matrix()) and np.array_equal(m4[:, 3], np.tile([0, 0, 0, 1.0], (5, 1)))
+    assert np.allclose(m4[:, :3, :3], r.as_matrix()) and np.array_equal(
+        m4[:, 3], np.tile([0, 0, 0, 1.0], (5, 1))
+    )
     gl = r.as_matrix4(opengl=True)
     assert np.array_equal(gl.reshape(5, 4, 4).transpose(0, 2, 1), m4)
     a, b = r[0], r[1]
@@ -389,4 +432,6 @@ def test_non_contiguous_and_readonly_inputs_work():
     ro = q.copy()
     ro.flags.writeable = False
     assert np.allclose(Rotation.from_quat(view).as_quat(), Rotation.from_quat(ro).as_quat())
-    assert np.allclose(Rotation.from_quat(q).apply(wide[:, :6:2]), SciRotation.from_quat(q).apply(wide[:, :6:2]))
+    assert np.allclose(
+        Rotation.from_quat(q).apply(wide[:, :6:2]), SciRotation.from_quat(q).apply(wide[:, :6:2])
+    )

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import random_quats
 from scipy.spatial.transform import Rotation as SciRotation
 from scipy.spatial.transform import Slerp as SciSlerp
 
 import quatkit
 from quatkit import Rotation, Rotation2D, lerp, nlerp, slerp, slerp_nd
+
+from conftest import random_quats
 
 
 def test_slerp_matches_scipy_slerp():
@@ -74,7 +75,9 @@ def test_nlerp_and_lerp_do_what_the_lecture_says():
     t = np.linspace(0, 1, 51)
     raw = lerp(a, b, t)
     # the chord's midpoint is cos(phi/2) from the origin, phi = 1.25 the 4D angle
-    assert np.isclose(np.min(np.linalg.norm(raw, axis=1)), np.cos(1.25 / 2)), "lerp leaves the sphere"
+    assert np.isclose(np.min(np.linalg.norm(raw, axis=1)), np.cos(1.25 / 2)), (
+        "lerp leaves the sphere"
+    )
     n = nlerp(a, b, t)
     assert np.allclose(np.linalg.norm(n, axis=1), 1, atol=2e-16)
     speeds = Rotation.from_quat(n)[1:].angle_to(Rotation.from_quat(n)[:-1])
@@ -117,7 +120,9 @@ def test_rotation2d_is_the_complex_plane_warm_up():
     b = Rotation2D.from_angle(1.0)
     assert np.isclose((a * b).angle(), 1.3)
     assert np.isclose((a * a.inv()).angle(), 0)
-    assert np.allclose(Rotation2D.from_angle(90, degrees=True).apply([[1, 0], [0, 1]]), [[0, 1], [-1, 0]])
+    assert np.allclose(
+        Rotation2D.from_angle(90, degrees=True).apply([[1, 0], [0, 1]]), [[0, 1], [-1, 0]]
+    )
     t = np.linspace(0, 1, 5)
     path = a.slerp(b, t).angle()
     assert np.allclose(np.diff(path), 0.7 / 4)

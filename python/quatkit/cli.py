@@ -35,7 +35,9 @@ def _parser() -> argparse.ArgumentParser:
         epilog="example:\n  quatkit demo --samples 21",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    demo.add_argument("--samples", type=int, default=101, help="samples along t in [0, 1] (default 101)")
+    demo.add_argument(
+        "--samples", type=int, default=101, help="samples along t in [0, 1] (default 101)"
+    )
     return parser
 
 

@@ -58,7 +58,9 @@ def run(samples: int = 101, echo=print) -> dict[str, dict[str, float]]:
             "off_sphere": off_sphere,
         }
         f = figures[name]
-        echo(f"{name:<7} {f['min']:>10.6f} {f['max']:>10.6f} {f['ratio']:>9.4f} {off_sphere:>12.3e}")
+        echo(
+            f"{name:<7} {f['min']:>10.6f} {f['max']:>10.6f} {f['ratio']:>9.4f} {off_sphere:>12.3e}"
+        )
     echo("\nlerp leaves the unit sphere and, like nlerp, speeds up in the middle;")
     echo("slerp keeps |q| = 1 and moves at constant angular velocity.\n")
 

@@ -57,7 +57,9 @@ class Quaternion:
         else:
             q = as_float_array(components, "components")
             if q.ndim == 0 or q.shape[-1] != 4:
-                raise ValueError(f"Expected quaternion components of shape (..., 4), got {q.shape}.")
+                raise ValueError(
+                    f"Expected quaternion components of shape (..., 4), got {q.shape}."
+                )
             if scalar_first:
                 q = np.roll(q, -1, axis=-1)
             q = np.array(q, order="C", copy=True)
@@ -124,8 +126,14 @@ class Quaternion:
         if self._q.ndim == 1:
             raise TypeError("A single quaternion is not subscriptable.")
         idx = index if isinstance(index, tuple) else (index,)
-        return Quaternion._wrap(np.array(self._q[idx + (Ellipsis,)] if Ellipsis not in idx
-                                         else self._q[idx + (slice(None),)], order="C"))
+        return Quaternion._wrap(
+            np.array(
+                self._q[idx + (Ellipsis,)]
+                if Ellipsis not in idx
+                else self._q[idx + (slice(None),)],
+                order="C",
+            )
+        )
 
     def __iter__(self):
         for i in range(len(self)):
@@ -169,7 +177,9 @@ class Quaternion:
     def __mul__(self, other: Any) -> Quaternion:
         if isinstance(other, Quaternion):
             dtype = result_dtype(self._q, other._q)
-            a, b, shape = _pair(self._q.astype(dtype, copy=False), other._q.astype(dtype, copy=False))
+            a, b, shape = _pair(
+                self._q.astype(dtype, copy=False), other._q.astype(dtype, copy=False)
+            )
             out = np.empty(shape + (4,), dtype)
             _core.compose(a, b, out.reshape(-1, 4))
             return Quaternion._wrap(out)
@@ -208,8 +218,13 @@ class Quaternion:
 
     def _unary(self, fn, width: int = 4, messages=None) -> np.ndarray:
         out = np.empty(self.shape + ((width,) if width else ()), self._q.dtype)
-        kernel(fn, contiguous(self._q).reshape(-1, 4), out.reshape(-1, max(width, 1)),
-               batch_shape=self.shape, messages=messages)
+        kernel(
+            fn,
+            contiguous(self._q).reshape(-1, 4),
+            out.reshape(-1, max(width, 1)),
+            batch_shape=self.shape,
+            messages=messages,
+        )
         return out
 
     def conj(self) -> Quaternion:
@@ -234,8 +249,13 @@ class Quaternion:
         Quaternion([-0. , -0. , -0. ,  0.5])
         """
         return Quaternion._wrap(
-            self._unary(_core.inverse, messages={"zeronorm": "Zero quaternion has no inverse.",
-                                                 "nonfinite": "Non-finite quaternion."})
+            self._unary(
+                _core.inverse,
+                messages={
+                    "zeronorm": "Zero quaternion has no inverse.",
+                    "nonfinite": "Non-finite quaternion.",
+                },
+            )
         )
 
     def norm(self) -> np.ndarray:
@@ -260,8 +280,13 @@ class Quaternion:
         Quaternion([0. , 0. , 0.6, 0.8])
         """
         return Quaternion._wrap(
-            self._unary(_core.normalize, messages={"zeronorm": "Zero quaternion cannot be normalized.",
-                                                   "nonfinite": "Non-finite quaternion."})
+            self._unary(
+                _core.normalize,
+                messages={
+                    "zeronorm": "Zero quaternion cannot be normalized.",
+                    "nonfinite": "Non-finite quaternion.",
+                },
+            )
         )
 
     def dot(self, other: Quaternion) -> np.ndarray:
@@ -286,7 +311,9 @@ class Quaternion:
         >>> Quaternion([0, 0, np.pi / 2, 0]).exp().to_array().round(12)
         array([0., 0., 1., 0.])
         """
-        return Quaternion._wrap(self._unary(_core.exp, messages={"nonfinite": "Non-finite quaternion."}))
+        return Quaternion._wrap(
+            self._unary(_core.exp, messages={"nonfinite": "Non-finite quaternion."})
+        )
 
     def log(self) -> Quaternion:
         """Principal logarithms ``(v/|v| atan2(|v|, w), ln|q|)``; zero raises ValueError.
@@ -298,8 +325,13 @@ class Quaternion:
         array([0.        , 0.        , 1.57079633, 0.        ])
         """
         return Quaternion._wrap(
-            self._unary(_core.ln, messages={"zeronorm": "Logarithm of a zero quaternion.",
-                                            "nonfinite": "Non-finite quaternion."})
+            self._unary(
+                _core.ln,
+                messages={
+                    "zeronorm": "Logarithm of a zero quaternion.",
+                    "nonfinite": "Non-finite quaternion.",
+                },
+            )
         )
 
     def to_rotation(self):

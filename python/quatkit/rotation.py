@@ -240,9 +240,7 @@ class Rotation:
         """
         m = as_float_array(matrix, "matrix")
         if m.ndim < 2 or m.shape[-2:] != (3, 3):
-            raise ValueError(
-                f"Expected `matrix` to have shape (3, 3) or (N, 3, 3), got {m.shape}"
-            )
+            raise ValueError(f"Expected `matrix` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
         batch = m.shape[:-2]
         out = np.empty(batch + (4,), m.dtype)
         m2 = contiguous(m).reshape(-1, 9)
@@ -405,8 +403,7 @@ class Rotation:
         a = np.atleast_1d(a)
         if a.shape[-1] != k:
             raise ValueError(
-                f"Expected `angles` to match number of axes, got {a.shape[-1]} angles and "
-                f"{k} axes."
+                f"Expected `angles` to match number of axes, got {a.shape[-1]} angles and {k} axes."
             )
         dtype = result_dtype(ax, a)
         if degrees:
@@ -487,7 +484,9 @@ class Rotation:
         if not rotations:
             raise ValueError("need at least one rotation to concatenate")
         dtype = result_dtype(*[r._quat for r in rotations])
-        quats = np.concatenate([np.atleast_2d(r._quat).astype(dtype, copy=False) for r in rotations])
+        quats = np.concatenate(
+            [np.atleast_2d(r._quat).astype(dtype, copy=False) for r in rotations]
+        )
         return Rotation._from_raw(quats)
 
     @staticmethod
@@ -704,7 +703,11 @@ class Rotation:
         _check_orthogonal_axes(ax, strict=False)
         out = np.empty(self._quat.shape[:-1] + (3,), self._quat.dtype)
         lock = kernel(
-            _core.to_davenport, self._flat(), contiguous(ax).reshape(-1), extrinsic, out.reshape(-1, 3)
+            _core.to_davenport,
+            self._flat(),
+            contiguous(ax).reshape(-1),
+            extrinsic,
+            out.reshape(-1, 3),
         )
         if lock is not None and not suppress_warnings:
             warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
@@ -999,8 +1002,15 @@ class Rotation:
         out = np.empty(self._quat.shape, dtype)
         li = np.empty(n, np.uintp)
         ri = np.empty(n, np.uintp)
-        kernel(_core.reduce, p, contiguous(lq.reshape(-1, 4)), contiguous(rq.reshape(-1, 4)),
-               out.reshape(-1, 4), li, ri)
+        kernel(
+            _core.reduce,
+            p,
+            contiguous(lq.reshape(-1, 4)),
+            contiguous(rq.reshape(-1, 4)),
+            out.reshape(-1, 4),
+            li,
+            ri,
+        )
         rot = Rotation._from_raw(out)
         if return_indices:
             shape = self._quat.shape[:-1]
