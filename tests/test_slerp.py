@@ -87,8 +87,8 @@ def test_nlerp_and_lerp_do_what_the_lecture_says():
 
 def test_slerp_rejects_bad_input():
     a = np.array([0, 0, 0, 1.0])
-    with pytest.raises(ValueError, match="must hold unit vectors; element 0 has norm 2"):
-        slerp(2 * a, a, 0.5)
+    with pytest.raises(ValueError, match="must hold unit quaternions.*First at index 1"):
+        slerp(np.stack([a, 2 * a]), a, 0.5)
     with pytest.raises(ValueError, match=r"non-finite .* `t`"):
         slerp(a, a, np.nan)
     with pytest.raises(ValueError, match=r"shape \(\.\.\., 4\)"):

@@ -23,6 +23,7 @@ Extras: ``as_matrix4``, ``slerp``, ``angle_to``, ``as_quaternion``.
 
 from __future__ import annotations
 
+import math
 import warnings
 from collections.abc import Iterable, Iterator
 from typing import Any
@@ -40,21 +41,26 @@ _GIMBAL_WARNING = (
 )
 
 
-def _broadcast_pair(a: np.ndarray, wa: int, b: np.ndarray, wb: int, error: str):
+def _broadcast_pair(a: np.ndarray, wa: int, b: np.ndarray, wb: int, error):
     """Flatten two batches for a kernel that pairs elements or broadcasts a single one.
 
     Returns ``(a2, b2, batch_shape)`` with ``a2``/``b2`` contiguous 2-D arrays. Shapes
     that need more than "equal or one element" broadcasting are expanded with numpy.
+    ``error()`` builds the message for shapes that do not broadcast (only then).
     """
     sa, sb = a.shape[:-1], b.shape[:-1]
-    try:
-        shape = np.broadcast_shapes(sa, sb)
-    except ValueError:
-        raise ValueError(error) from None
-    na, nb = int(np.prod(sa)), int(np.prod(sb))
-    if not ((sa == shape or na == 1) and (sb == shape or nb == 1)):
-        a = np.broadcast_to(a, shape + (wa,))
-        b = np.broadcast_to(b, shape + (wb,))
+    if sa == sb or not sb:
+        shape = sa
+    elif not sa:
+        shape = sb
+    else:
+        try:
+            shape = np.broadcast_shapes(sa, sb)
+        except ValueError:
+            raise ValueError(error()) from None
+        if not ((sa == shape or math.prod(sa) == 1) and (sb == shape or math.prod(sb) == 1)):
+            a = np.broadcast_to(a, shape + (wa,))
+            b = np.broadcast_to(b, shape + (wb,))
     return contiguous(a).reshape(-1, wa), contiguous(b).reshape(-1, wb), shape
 
 
@@ -745,10 +751,12 @@ class Rotation:
         dtype = result_dtype(self._quat, v)
         q = self._quat.astype(dtype, copy=False)
         v = v.astype(dtype, copy=False)
-        nq = int(np.prod(q.shape[:-1]))
-        nv = int(np.prod(v.shape[:-1]))
-        message = f"Cannot broadcast {nq if q.ndim <= 2 else q.shape[:-1]} rotations to "
-        message += f"{nv if v.ndim <= 2 else v.shape[:-1]} vectors."
+
+        def message():
+            nq = math.prod(q.shape[:-1]) if q.ndim <= 2 else q.shape[:-1]
+            nv = math.prod(v.shape[:-1]) if v.ndim <= 2 else v.shape[:-1]
+            return f"Cannot broadcast {nq} rotations to {nv} vectors."
+
         q2, v2, shape = _broadcast_pair(q, 4, v, 3, message)
         out = np.empty(shape + (3,), dtype)
         kernel(
@@ -778,10 +786,13 @@ class Rotation:
         dtype = result_dtype(self._quat, other._quat)
         a = self._quat.astype(dtype, copy=False)
         b = other._quat.astype(dtype, copy=False)
-        message = (
-            f"Cannot broadcast {np.atleast_2d(a).shape[:-1]} rotations in first to "
-            f"{np.atleast_2d(b).shape[:-1]} rotations in second object."
-        )
+
+        def message():
+            return (
+                f"Cannot broadcast {np.atleast_2d(a).shape[:-1]} rotations in first to "
+                f"{np.atleast_2d(b).shape[:-1]} rotations in second object."
+            )
+
         a2, b2, shape = _broadcast_pair(a, 4, b, 4, message)
         out = np.empty(shape + (4,), dtype)
         _core.compose_normalized(a2, b2, out.reshape(-1, 4))
@@ -851,7 +862,7 @@ class Rotation:
             4,
             other._quat.astype(dtype, copy=False),
             4,
-            f"Cannot broadcast {self.shape} rotations to {other.shape} rotations.",
+            lambda: f"Cannot broadcast {self.shape} rotations to {other.shape} rotations.",
         )
         out = np.empty(shape, dtype)
         _core.angle_between(a2, b2, out.reshape(-1))

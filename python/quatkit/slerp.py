@@ -10,6 +10,7 @@ ends.
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -19,10 +20,19 @@ from ._arrays import as_float_array, contiguous, kernel, result_dtype
 
 __all__ = ["slerp", "nlerp", "lerp", "slerp_nd"]
 
-_UNIT_TOLERANCE = {np.dtype(np.float64): 1e-6, np.dtype(np.float32): 1e-3}
+
+def _flatten(arrays, trailing, shape):
+    """Contiguous 2-D (or 1-D for ``t``) operands; single elements stay single."""
+    flat = []
+    for x, tr in zip(arrays, trailing):
+        batch = x.shape[: x.ndim - len(tr)]
+        if batch != shape and math.prod(batch) != 1:
+            x = np.broadcast_to(x, shape + tr)
+        flat.append(contiguous(x).reshape((-1,) + tr))
+    return flat
 
 
-def _operands(q0: Any, q1: Any, t: Any, width: int | None, require_unit: bool):
+def _run(fn, q0, q1, t, width, out):
     from .rotation import Rotation
 
     rotations = isinstance(q0, Rotation) and isinstance(q1, Rotation)
@@ -30,42 +40,25 @@ def _operands(q0: Any, q1: Any, t: Any, width: int | None, require_unit: bool):
     b = q1._quat if isinstance(q1, Rotation) else as_float_array(q1, "q1")
     tt = as_float_array(t, "t")
     dtype = result_dtype(a, b) if rotations else result_dtype(a, b, tt)
-    a, b, tt = (x.astype(dtype, copy=False) for x in (a, b, tt))
+    a, b, tt = (x if x.dtype == dtype else x.astype(dtype) for x in (a, b, tt))
     w = a.shape[-1] if a.ndim else 0
-    if width is not None and (a.ndim == 0 or a.shape[-1] != width):
+    if width is not None and w != width:
         raise ValueError(f"Expected `q0` to have shape (..., {width}), got {a.shape}.")
     if b.ndim == 0 or b.shape[-1] != w or w == 0:
         raise ValueError(
             f"Expected `q1` to have shape (..., {w or width}) like `q0`, got {b.shape}."
         )
-    if require_unit:
-        for name, x in (("q0", a), ("q1", b)):
-            norms = np.linalg.norm(x, axis=-1)
-            bad = np.flatnonzero(~(np.abs(norms - 1) <= _UNIT_TOLERANCE[dtype]))
-            if bad.size:
-                if not np.all(np.isfinite(x)):
-                    raise ValueError(f"Found non-finite (NaN or inf) values in `{name}`.")
-                raise ValueError(
-                    f"`{name}` must hold unit vectors; element {bad[0]} has norm "
-                    f"{norms.reshape(-1)[bad[0]]:.6g}. Normalize it first."
-                )
-    try:
-        shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1], tt.shape)
-    except ValueError:
-        raise ValueError(
-            f"Cannot broadcast shapes {a.shape[:-1]}, {b.shape[:-1]} and {tt.shape} of "
-            "`q0`, `q1` and `t`."
-        ) from None
-    flat = []
-    for x, trailing in ((a, (w,)), (b, (w,)), (tt, ())):
-        if x.shape[: x.ndim - len(trailing)] != shape and x.size != w ** len(trailing):
-            x = np.broadcast_to(x, shape + trailing)
-        flat.append(contiguous(x).reshape((-1,) + trailing))
-    return flat, shape, w, dtype, rotations
-
-
-def _run(fn, q0, q1, t, width, require_unit, out):
-    (a, b, tt), shape, w, dtype, rotations = _operands(q0, q1, t, width, require_unit)
+    sa, sb = a.shape[:-1], b.shape[:-1]
+    if sa == sb and tt.ndim == 0:
+        shape = sa
+    else:
+        try:
+            shape = np.broadcast_shapes(sa, sb, tt.shape)
+        except ValueError:
+            raise ValueError(
+                f"Cannot broadcast shapes {sa}, {sb} and {tt.shape} of `q0`, `q1` and `t`."
+            ) from None
+    a2, b2, t2 = _flatten((a, b, tt), ((w,), (w,), ()), shape)
     if out is None:
         out = np.empty(shape + (w,), dtype)
     elif out.shape != shape + (w,) or out.dtype != dtype or not out.flags.c_contiguous:
@@ -74,22 +67,23 @@ def _run(fn, q0, q1, t, width, require_unit, out):
             f"{out.dtype} {out.shape}."
         )
     extra = () if width else (w,)
+    what = "quaternions" if width else "vectors"
     kernel(
         fn,
-        a,
-        b,
-        tt,
+        a2,
+        b2,
+        t2,
         *extra,
         out.reshape(-1, w),
         batch_shape=shape,
         messages={
-            "nonfinite": "Found non-finite (NaN or inf) values in `t` or the vectors.",
+            "nonfinite": "Found non-finite (NaN or inf) values in `q0`, `q1` or `t`.",
             "antiparallel": "Antiparallel vectors: the arc between them is not unique.",
+            "domain": f"`q0` and `q1` must hold unit {what} (| |q|^2 - 1 | <= 2e-6); "
+            "normalize them first.",
         },
     )
     if rotations:
-        from .rotation import Rotation
-
         return Rotation._from_raw(out)
     return out
 
@@ -126,7 +120,7 @@ def slerp(q0: Any, q1: Any, t: Any, *, shortest: bool = True, out: Any = None):
     array([0.        , 0.        , 0.70710678, 0.70710678])
     """
     fn = _core.slerp if shortest else _core.slerp_long
-    return _run(fn, q0, q1, t, 4, True, out)
+    return _run(fn, q0, q1, t, 4, out)
 
 
 def nlerp(q0: Any, q1: Any, t: Any, *, out: Any = None):
@@ -141,7 +135,7 @@ def nlerp(q0: Any, q1: Any, t: Any, *, out: Any = None):
     >>> float(np.linalg.norm(q))
     1.0
     """
-    return _run(_core.nlerp, q0, q1, t, 4, True, out)
+    return _run(_core.nlerp, q0, q1, t, 4, out)
 
 
 def lerp(q0: Any, q1: Any, t: Any, *, out: Any = None):
@@ -153,7 +147,7 @@ def lerp(q0: Any, q1: Any, t: Any, *, out: Any = None):
     >>> quatkit.lerp([0, 0, 0, 1.0], [0, 0, 1.0, 0], 0.5)
     array([0. , 0. , 0.5, 0.5])
     """
-    return _run(_core.lerp, q0, q1, t, 4, False, out)
+    return _run(_core.lerp, q0, q1, t, 4, out)
 
 
 def slerp_nd(a: Any, b: Any, t: Any, *, out: Any = None) -> np.ndarray:
@@ -174,4 +168,4 @@ def slerp_nd(a: Any, b: Any, t: Any, *, out: Any = None) -> np.ndarray:
     >>> quatkit.slerp_nd([1.0, 0.0], [0.0, 1.0], 0.5).round(12)
     array([0.70710678, 0.70710678])
     """
-    return _run(_core.slerp_nd, a, b, t, None, True, out)
+    return _run(_core.slerp_nd, a, b, t, None, out)

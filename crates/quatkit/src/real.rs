@@ -107,6 +107,8 @@ pub trait Real:
     fn min(self, other: Self) -> Self;
     /// `true` if the sign bit is set (so `-0.0` is negative).
     fn is_sign_negative(self) -> bool;
+    /// Smallest positive normal value.
+    const MIN_POSITIVE: Self;
 }
 
 macro_rules! impl_real {
@@ -122,6 +124,7 @@ macro_rules! impl_real {
             const INFINITY: Self = $t::INFINITY;
             const NAN: Self = $t::NAN;
             const NAME: &'static str = stringify!($t);
+            const MIN_POSITIVE: Self = $t::MIN_POSITIVE;
 
             #[inline(always)]
             fn from_f64(v: f64) -> Self {
@@ -212,6 +215,18 @@ macro_rules! impl_real {
 }
 impl_real!(f32);
 impl_real!(f64);
+
+/// `sqrt(sum of squares)` given that sum: the plain square root when the sum is a normal
+/// finite number (the common case, a few cycles), otherwise `slow()` (hypot-based: exact
+/// for components that would underflow or overflow when squared).
+#[inline(always)]
+pub(crate) fn norm_from_squares<T: Real>(sum_sq: T, slow: impl FnOnce() -> T) -> T {
+    if sum_sq >= T::MIN_POSITIVE && sum_sq.is_finite() {
+        sum_sq.sqrt()
+    } else {
+        slow()
+    }
+}
 
 /// `sin(x)/x`, exactly 1 at 0, accurate to an ulp or so everywhere.
 ///

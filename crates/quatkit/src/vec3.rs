@@ -72,11 +72,12 @@ impl<T: Real> Vec3<T> {
     pub fn cross(self, o: Self) -> Self {
         Self::new(self.y * o.z - self.z * o.y, self.z * o.x - self.x * o.z, self.x * o.y - self.y * o.x)
     }
-    /// Euclidean length, computed without overflow for large components.
+    /// Euclidean length; exact to rounding even for components whose squares would
+    /// overflow or underflow (those take a hypot-based path).
     #[inline]
     #[must_use]
     pub fn length(self) -> T {
-        self.x.hypot(self.y).hypot(self.z)
+        crate::real::norm_from_squares(self.length_squared(), || self.x.hypot(self.y).hypot(self.z))
     }
     /// Squared length.
     #[inline]

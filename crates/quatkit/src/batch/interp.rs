@@ -4,18 +4,44 @@
 //! `t` may hold one element (broadcast) or `n`.
 
 use super::{broadcast, check_finite, check_out, count};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::quat::Quat;
 use crate::real::Real;
+
+/// Inputs to slerp must be unit vectors: `| |q|² − 1 |` may be at most this (or 2000 eps,
+/// whichever is larger), so quaternions printed to 6 digits still pass while a forgotten
+/// normalization, which would silently distort the path, is an error.
+pub const UNIT_TOLERANCE: f64 = 2e-6;
+
+/// Errors on the first element of `s` (width `w`) that is non-finite or not of unit norm.
+pub(crate) fn check_unit<T: Real>(what: &'static str, s: &[T], w: usize) -> Result<()> {
+    check_finite(what, s, w)?;
+    let tol = T::from_f64(UNIT_TOLERANCE).max(T::from_f64(2000.0) * T::EPSILON);
+    for (i, x) in s.chunks_exact(w).enumerate() {
+        let n2 = x.iter().fold(T::ZERO, |acc, &v| acc + v * v);
+        if !((n2 - T::ONE).abs() <= tol) {
+            return Err(Error::Domain { message: "not of unit norm", index: i });
+        }
+    }
+    Ok(())
+}
 
 fn interp3<T: Real>(
     q0: &[T],
     q1: &[T],
     t: &[T],
     out: &mut [T],
+    unit: bool,
     f: impl Fn(Quat<T>, Quat<T>, T) -> Quat<T>,
 ) -> Result<()> {
     check_finite("t", t, 1)?;
+    if unit {
+        check_unit("q0", q0, 4)?;
+        check_unit("q1", q1, 4)?;
+    } else {
+        check_finite("q0", q0, 4)?;
+        check_finite("q1", q1, 4)?;
+    }
     let (n, [s0, s1, st]) = broadcast([count("q0", q0.len(), 4)?, count("q1", q1.len(), 4)?, t.len()])?;
     check_out(out.len(), n, 4)?;
     for (i, o) in out.chunks_exact_mut(4).enumerate() {
@@ -24,7 +50,8 @@ fn interp3<T: Real>(
     Ok(())
 }
 
-/// Shortest-arc slerp between unit quaternions (see [`Quat::slerp`]).
+/// Shortest-arc slerp between unit quaternions (see [`Quat::slerp`]). Errors on
+/// non-finite input and on quaternions that are not unit (see [`UNIT_TOLERANCE`]).
 ///
 /// ```
 /// let q0 = [0.0f64, 0.0, 0.0, 1.0];
@@ -34,22 +61,22 @@ fn interp3<T: Real>(
 /// assert_eq!(out, [0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0]);
 /// ```
 pub fn slerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
-    interp3(q0, q1, t, out, |a, b, t| a.slerp(b, t))
+    interp3(q0, q1, t, out, true, |a, b, t| a.slerp(b, t))
 }
 
 /// Slerp along the arc as given, without the hemisphere flip (see [`Quat::slerp_long`]).
 pub fn slerp_long<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
-    interp3(q0, q1, t, out, |a, b, t| a.slerp_long(b, t))
+    interp3(q0, q1, t, out, true, |a, b, t| a.slerp_long(b, t))
 }
 
 /// Normalized lerp along the shorter arc (see [`Quat::nlerp`]).
 pub fn nlerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
-    interp3(q0, q1, t, out, |a, b, t| a.nlerp(b, t))
+    interp3(q0, q1, t, out, true, |a, b, t| a.nlerp(b, t))
 }
 
 /// Component-wise lerp, not normalized (see [`Quat::lerp`]).
 pub fn lerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
-    interp3(q0, q1, t, out, |a, b, t| a.lerp(b, t))
+    interp3(q0, q1, t, out, false, |a, b, t| a.lerp(b, t))
 }
 
 /// Slerp of unit vectors of dimension `dim` (see [`crate::slerp_nd`]), with `a`, `b`, `t`
@@ -58,8 +85,8 @@ pub fn slerp_nd<T: Real>(a: &[T], b: &[T], t: &[T], dim: usize, out: &mut [T]) -
     if dim == 0 {
         return Err(crate::Error::Domain { message: "vectors must have at least one component", index: 0 });
     }
-    check_finite("a", a, dim)?;
-    check_finite("b", b, dim)?;
+    check_unit("a", a, dim)?;
+    check_unit("b", b, dim)?;
     check_finite("t", t, 1)?;
     let (n, [sa, sb, st]) = broadcast([count("a", a.len(), dim)?, count("b", b.len(), dim)?, t.len()])?;
     check_out(out.len(), n, dim)?;

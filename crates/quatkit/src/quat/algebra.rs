@@ -68,11 +68,12 @@ impl<T: Real> Quat<T> {
         self.dot(self)
     }
 
-    /// Norm `|q|`, computed without overflow or underflow.
+    /// Norm `|q|`, without overflow or underflow (a hypot-based path takes components whose
+    /// squares would leave the normal range).
     #[inline]
     #[must_use]
     pub fn length(self) -> T {
-        self.x.hypot(self.y).hypot(self.z.hypot(self.w))
+        crate::real::norm_from_squares(self.length_squared(), || self.x.hypot(self.y).hypot(self.z.hypot(self.w)))
     }
 
     /// `q/|q|`. The zero quaternion gives non-finite components; see
