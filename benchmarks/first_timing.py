@@ -61,9 +61,8 @@ def main() -> None:
         for name, (ours, theirs) in cases(n).items():
             a, b = median_time(ours, number), median_time(theirs, number)
             unit, scale = ("µs", 1e6) if n == 1 else ("ms", 1e3)
-            print(
-                f"| {name} | {n:.0e} | {a * scale:.2f} {unit} | {b * scale:.2f} {unit} | {b / a:.1f}× |"
-            )
+            ours, theirs = f"{a * scale:.2f} {unit}", f"{b * scale:.2f} {unit}"
+            print(f"| {name} | {n:.0e} | {ours} | {theirs} | {b / a:.1f}× |")
 
 
 if __name__ == "__main__":
