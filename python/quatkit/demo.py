@@ -68,7 +68,7 @@ def run(samples: int = 101, echo=print) -> dict[str, dict[str, float]]:
     gram = np.einsum("...ji,...jk->...ik", matrices, matrices) - np.eye(3)
     echo("Cookbook: slerp samples -> rotation matrices (to draw with)")
     for k in (0, samples // 2, samples - 1):
-        rows = np.array2string(matrices[k], precision=6, suppress_small=True, prefix=" " * 14)
+        rows = np.array2string(matrices[k], precision=6, suppress_small=True, prefix=" " * 13)
         echo(f"  t = {t[k]:.2f}:  {rows}")
     echo(f"  max |R^T R - I| over all samples: {np.abs(gram).max():.2e}")
     figures["matrices"] = {"orthogonality": float(np.abs(gram).max())}

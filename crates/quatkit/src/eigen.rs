@@ -120,3 +120,53 @@ pub fn sym4_top_eigenvector<T: Real>(k: [[T; 4]; 4]) -> [T; 4] {
     }
     top
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A·v = λ·v for every pair, and the vectors are orthonormal.
+    fn check(k: [[f64; 4]; 4]) {
+        let (vals, vecs) = sym4_eigen(k);
+        let scale = k.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs())).max(1.0);
+        for (lam, v) in vals.iter().zip(&vecs) {
+            for r in 0..4 {
+                let av: f64 = (0..4).map(|c| k[r][c] * v[c]).sum();
+                assert!((av - lam * v[r]).abs() <= 32.0 * f64::EPSILON * scale, "{av} vs {}", lam * v[r]);
+            }
+        }
+        for a in 0..4 {
+            for b in 0..4 {
+                let d: f64 = (0..4).map(|r| vecs[a][r] * vecs[b][r]).sum();
+                assert!((d - if a == b { 1.0 } else { 0.0 }).abs() <= 16.0 * f64::EPSILON);
+            }
+        }
+        assert!(vals.windows(2).all(|w| w[0] <= w[1]));
+    }
+
+    #[test]
+    fn dense_symmetric_matrices_decompose() {
+        check([[4.0, 1.0, -2.0, 0.5], [1.0, 3.0, 0.0, 1.0], [-2.0, 0.0, 1.0, 2.0], [0.5, 1.0, 2.0, -1.0]]);
+        check([[1e-8, 1.0, 1.0, 1.0], [1.0, 1e-8, 1.0, 1.0], [1.0, 1.0, 1e-8, 1.0], [1.0, 1.0, 1.0, 1e-8]]);
+    }
+
+    #[test]
+    fn degenerate_and_zero_matrices_do_not_loop_or_nan() {
+        check([[0.0; 4]; 4]);
+        check([[1.0; 4]; 4]);
+        let (vals, vecs) = sym4_eigen([[f64::NAN; 4]; 4]);
+        assert_eq!(vals.len(), 4);
+        assert_eq!(vecs.len(), 4);
+    }
+
+    #[test]
+    fn top_eigenvector_sign_is_deterministic() {
+        let top = sym4_top_eigenvector([
+            [-1.0, 0.0, 0.0, 0.0],
+            [0.0, -1.0, 0.0, 0.0],
+            [0.0, 0.0, -1.0, 0.0],
+            [0.0, 0.0, 0.0, 3.0],
+        ]);
+        assert_eq!(top, [0.0, 0.0, 0.0, 1.0]);
+    }
+}

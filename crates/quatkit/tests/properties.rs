@@ -176,6 +176,48 @@ macro_rules! properties {
                     let mut ang = vec![T::ZERO; n];
                     batch::magnitude(&flat, &mut ang).unwrap();
                     for i in 0..n { prop_assert_eq!(ang[i], qs[i].angle()); }
+                    batch::angle_between(&flat, &flat[..4], &mut ang).unwrap();
+                    for i in 0..n { prop_assert_eq!(ang[i], qs[i].angle_between(qs[0])); }
+                    let unary: [(fn(&[T], &mut [T]) -> quatkit::Result<()>, fn(Quat<T>) -> Quat<T>); 6] = [
+                        (batch::conjugate, |q| q.conjugate()),
+                        (batch::inverse, |q| q.inverse()),
+                        (batch::normalize, |q| q.normalize()),
+                        (batch::canonical, |q| q.canonical()),
+                        (batch::exp, |q| q.exp()),
+                        (batch::ln, |q| q.ln()),
+                    ];
+                    for (kernel, scalar) in unary {
+                        kernel(&flat, &mut out4).unwrap();
+                        for i in 0..n { prop_assert_eq!(&out4[4 * i..4 * i + 4], &scalar(qs[i]).to_array()[..]); }
+                    }
+                    batch::compose_normalized(&flat, &flat[..4], &mut out4).unwrap();
+                    for i in 0..n { prop_assert_eq!(&out4[4 * i..4 * i + 4], &(qs[i] * qs[0]).normalize().to_array()[..]); }
+                    batch::powf(&flat, &t, &mut out4).unwrap();
+                    for i in 0..n { prop_assert_eq!(&out4[4 * i..4 * i + 4], &qs[i].powf(t[i]).to_array()[..]); }
+                    batch::to_mrp(&flat, &mut out3).unwrap();
+                    for i in 0..n { prop_assert_eq!(&out3[3 * i..3 * i + 3], &qs[i].to_mrp().to_array()[..]); }
+                    batch::from_mrp(&out3.clone(), &mut out4).unwrap();
+                    for i in 0..n {
+                        let p = Vec3::new(out3[3 * i], out3[3 * i + 1], out3[3 * i + 2]);
+                        prop_assert_eq!(&out4[4 * i..4 * i + 4], &Quat::from_mrp(p).to_array()[..]);
+                    }
+                    batch::to_euler(&flat, seq, &mut out3).unwrap();
+                    batch::from_euler(&out3.clone(), seq, &mut out4).unwrap();
+                    for i in 0..n {
+                        let a = [out3[3 * i], out3[3 * i + 1], out3[3 * i + 2]];
+                        prop_assert_eq!(&out4[4 * i..4 * i + 4], &Quat::from_euler(seq, a).to_array()[..]);
+                    }
+                    for (kernel, scalar) in [
+                        (batch::nlerp as fn(&[T], &[T], &[T], &mut [T]) -> quatkit::Result<()>, Quat::nlerp as fn(Quat<T>, Quat<T>, T) -> Quat<T>),
+                        (batch::lerp, Quat::lerp),
+                        (batch::slerp_long, Quat::slerp_long),
+                    ] {
+                        kernel(&flat, &flat[..4], &t, &mut out4).unwrap();
+                        for i in 0..n { prop_assert_eq!(&out4[4 * i..4 * i + 4], &scalar(qs[i], qs[0], t[i]).to_array()[..]); }
+                    }
+                    let mut out16 = vec![T::ZERO; 16 * n];
+                    batch::to_matrix4(&flat, true, &mut out16).unwrap();
+                    for i in 0..n { prop_assert_eq!(&out16[16 * i..16 * i + 16], &qs[i].to_mat4_opengl()[..]); }
                 }
             }
         }
