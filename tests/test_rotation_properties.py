@@ -42,7 +42,8 @@ def test_matrix_rotvec_mrp_round_trips(q):
     r = Rotation.from_quat(q)
     # two conversions, each rounding: matrix entries (2 eps) and Shepperd (2.6e-16 rad)
     assert Rotation.from_matrix(r.as_matrix()).angle_to(r) <= 8e-16
-    assert Rotation.from_rotvec(r.as_rotvec()).angle_to(r) <= 8e-16
+    # |r| up to pi carries eps*pi of absolute rounding, and each direction rounds it
+    assert Rotation.from_rotvec(r.as_rotvec()).angle_to(r) <= 2 * np.pi * np.finfo(float).eps
     assert Rotation.from_mrp(r.as_mrp()).angle_to(r) <= 8e-16
 
 
