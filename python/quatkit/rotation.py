@@ -112,6 +112,29 @@ def _check_orthogonal_axes(axes: np.ndarray, strict: bool) -> None:
         raise ValueError("Consecutive axes must be orthogonal.")
 
 
+def _vectors3(value: Any, name: str, scipy_name: str) -> np.ndarray:
+    """``value`` as a float array of 3-vectors, with scipy's shape messages."""
+    v = as_float_array(value, name)
+    if v.ndim == 0 or v.shape[-1] != 3:
+        if v.ndim <= 2:
+            raise ValueError(f"Expected `{scipy_name}` to have shape (3,) or (N, 3), got {v.shape}")
+        raise ValueError(f"Expected `{scipy_name}` to have shape (..., 3), got {v.shape}")
+    return v
+
+
+def _from_vectors3(fn, v: np.ndarray, name: str) -> Rotation:
+    """Rotations from a kernel mapping 3-vectors (rotation vectors, MRPs) to quaternions."""
+    out = np.empty(v.shape[:-1] + (4,), v.dtype)
+    kernel(
+        fn,
+        contiguous(v).reshape(-1, 3),
+        out.reshape(-1, 4),
+        batch_shape=v.shape[:-1],
+        messages={"nonfinite": f"Found non-finite (NaN or inf) values in `{name}`."},
+    )
+    return Rotation._from_raw(out)
+
+
 def _rng(rng: Any) -> Any:
     if isinstance(rng, (np.random.Generator, np.random.RandomState)):
         return rng
@@ -287,22 +310,8 @@ class Rotation:
         >>> Rotation.from_rotvec([0, 0, 180], degrees=True).as_quat().round(12)
         array([0., 0., 1., 0.])
         """
-        r = as_float_array(rotvec, "rotvec")
-        if r.ndim == 0 or r.shape[-1] != 3:
-            if r.ndim <= 2:
-                raise ValueError(f"Expected `rot_vec` to have shape (3,) or (N, 3), got {r.shape}")
-            raise ValueError(f"Expected `rot_vec` to have shape (..., 3), got {r.shape}")
-        if degrees:
-            r = np.deg2rad(r)
-        out = np.empty(r.shape[:-1] + (4,), r.dtype)
-        kernel(
-            _core.from_rotvec,
-            contiguous(r).reshape(-1, 3),
-            out.reshape(-1, 4),
-            batch_shape=r.shape[:-1],
-            messages={"nonfinite": "Found non-finite (NaN or inf) values in `rotvec`."},
-        )
-        return Rotation._from_raw(out)
+        r = _vectors3(rotvec, "rotvec", "rot_vec")
+        return _from_vectors3(_core.from_rotvec, np.deg2rad(r) if degrees else r, "rotvec")
 
     @staticmethod
     def from_mrp(mrp: Any) -> Rotation:
@@ -314,20 +323,7 @@ class Rotation:
         >>> Rotation.from_mrp([0, 0, 1]).as_rotvec().round(12)
         array([0.        , 0.        , 3.14159265])
         """
-        p = as_float_array(mrp, "mrp")
-        if p.ndim == 0 or p.shape[-1] != 3:
-            if p.ndim <= 2:
-                raise ValueError(f"Expected `mrp` to have shape (3,) or (N, 3), got {p.shape}")
-            raise ValueError(f"Expected `mrp` to have shape (..., 3), got {p.shape}")
-        out = np.empty(p.shape[:-1] + (4,), p.dtype)
-        kernel(
-            _core.from_mrp,
-            contiguous(p).reshape(-1, 3),
-            out.reshape(-1, 4),
-            batch_shape=p.shape[:-1],
-            messages={"nonfinite": "Found non-finite (NaN or inf) values in `mrp`."},
-        )
-        return Rotation._from_raw(out)
+        return _from_vectors3(_core.from_mrp, _vectors3(mrp, "mrp", "mrp"), "mrp")
 
     @staticmethod
     def from_euler(seq: str, angles: Any, degrees: bool = False) -> Rotation:
