@@ -19,9 +19,11 @@ Conventions
 1.0
 """
 
+from . import interpolate
 from ._core import __version__
 from .quaternion import Quaternion
 from .rotation import Rotation
+from .rotation_splines import RotationSpline, Slerp
 from .rotation2d import Rotation2D
 from .slerp import lerp, nlerp, slerp, slerp_nd
 
@@ -29,9 +31,12 @@ __all__ = [
     "Quaternion",
     "Rotation",
     "Rotation2D",
+    "RotationSpline",
+    "Slerp",
     "lerp",
     "nlerp",
     "slerp",
     "slerp_nd",
+    "interpolate",
     "__version__",
 ]

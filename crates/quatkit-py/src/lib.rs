@@ -13,13 +13,15 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use quatkit::{batch, Error, EulerSeq, Real};
 
+mod spline;
+
 create_exception!(_core, KernelError, PyValueError, "A quatkit kernel rejected its input.");
 
 /// Work below this many scalars runs with the GIL held: releasing it costs more than it
 /// saves for a handful of rotations.
 const RELEASE_GIL_ABOVE: usize = 4096;
 
-fn kernel_error(e: Error) -> PyErr {
+pub(crate) fn kernel_error(e: Error) -> PyErr {
     let kind = match &e {
         Error::Length { .. } => "length",
         Error::Broadcast { .. } => "broadcast",
@@ -32,25 +34,25 @@ fn kernel_error(e: Error) -> PyErr {
     KernelError::new_err((e.to_string(), kind, e.index()))
 }
 
-fn readonly<'py, T: Element>(a: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadonlyArrayDyn<'py, T>> {
+pub(crate) fn readonly<'py, T: Element>(a: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadonlyArrayDyn<'py, T>> {
     let arr = a
         .cast::<PyArrayDyn<T>>()
         .map_err(|_| PyTypeError::new_err(format!("`{name}` must be a numpy array of the kernel's dtype")))?;
     arr.try_readonly().map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))
 }
 
-fn readwrite<'py, T: Element>(a: &Bound<'py, PyAny>) -> PyResult<PyReadwriteArrayDyn<'py, T>> {
+pub(crate) fn readwrite<'py, T: Element>(a: &Bound<'py, PyAny>) -> PyResult<PyReadwriteArrayDyn<'py, T>> {
     let arr = a
         .cast::<PyArrayDyn<T>>()
         .map_err(|_| PyTypeError::new_err("`out` must be a numpy array of the input dtype"))?;
     arr.try_readwrite().map_err(|e| PyValueError::new_err(format!("`out` must not overlap the inputs: {e}")))
 }
 
-fn slice<'a, T: Element>(a: &'a PyReadonlyArrayDyn<'_, T>) -> PyResult<&'a [T]> {
+pub(crate) fn slice<'a, T: Element>(a: &'a PyReadonlyArrayDyn<'_, T>) -> PyResult<&'a [T]> {
     a.as_slice().map_err(|_| PyValueError::new_err("input arrays must be C-contiguous"))
 }
 
-fn slice_mut<'a, T: Element>(a: &'a mut PyReadwriteArrayDyn<'_, T>) -> PyResult<&'a mut [T]> {
+pub(crate) fn slice_mut<'a, T: Element>(a: &'a mut PyReadwriteArrayDyn<'_, T>) -> PyResult<&'a mut [T]> {
     a.as_slice_mut().map_err(|_| PyValueError::new_err("`out` must be C-contiguous"))
 }
 
@@ -112,6 +114,22 @@ kernel!(slerp, batch::slerp, [q0, q1, t]);
 kernel!(slerp_long, batch::slerp_long, [q0, q1, t]);
 kernel!(nlerp, batch::nlerp, [q0, q1, t]);
 kernel!(lerp, batch::lerp, [q0, q1, t]);
+kernel!(bezier, batch::bezier, [controls, t]);
+
+#[pyfunction]
+fn bezier_nd(
+    py: Python<'_>,
+    controls: &Bound<'_, PyAny>,
+    t: &Bound<'_, PyAny>,
+    dim: usize,
+    out: &Bound<'_, PyAny>,
+) -> PyResult<()> {
+    dispatch!(out, |T| {
+        let (c, t, mut o) = (readonly::<T>(controls, "controls")?, readonly::<T>(t, "t")?, readwrite::<T>(out)?);
+        let (c, t, o) = (slice(&c)?, slice(&t)?, slice_mut(&mut o)?);
+        run(py, o.len(), || batch::bezier_nd(c, t, dim, o))
+    })
+}
 
 #[pyfunction]
 fn rotate(
@@ -302,6 +320,7 @@ fn align_vectors(
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("KernelError", m.py().get_type::<KernelError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_class::<spline::Spline>()?;
     m.add_function(wrap_pyfunction!(compose, m)?)?;
     m.add_function(wrap_pyfunction!(compose_normalized, m)?)?;
     m.add_function(wrap_pyfunction!(conjugate, m)?)?;
@@ -332,6 +351,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nlerp, m)?)?;
     m.add_function(wrap_pyfunction!(lerp, m)?)?;
     m.add_function(wrap_pyfunction!(slerp_nd, m)?)?;
+    m.add_function(wrap_pyfunction!(bezier, m)?)?;
+    m.add_function(wrap_pyfunction!(bezier_nd, m)?)?;
     m.add_function(wrap_pyfunction!(mean, m)?)?;
     m.add_function(wrap_pyfunction!(reduce, m)?)?;
     m.add_function(wrap_pyfunction!(align_vectors, m)?)?;

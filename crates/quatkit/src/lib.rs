@@ -23,7 +23,11 @@
 //! - [`Rotation2`]: 2D rotations as unit complex numbers;
 //! - [`slerp_nd`]: slerp of unit vectors of any dimension;
 //! - [`batch`]: kernels over slices, the entry points of the Python bindings;
-//! - [`eigen`]: the symmetric 4×4 eigensolver behind nearest rotations, means and alignment.
+//! - [`eigen`]: the symmetric 4×4 eigensolver behind nearest rotations, means and alignment;
+//! - [`spline`]: keyframe interpolation on the 3-sphere (slerp, Bézier, Catmull-Rom, squad,
+//!   Kochanek-Bartels, Hermite, cumulative B-splines, C2 splines, glTF samplers);
+//! - [`jet`]: second-order automatic differentiation, which gives every spline its exact
+//!   angular velocity and acceleration.
 //!
 //! ```
 //! use quatkit::{Quat, Vec3};
@@ -38,11 +42,13 @@ pub mod batch;
 pub mod eigen;
 pub mod error;
 pub mod euler;
+pub mod jet;
 mod mat3;
 mod quat;
 pub mod real;
 mod rotation2;
 mod sphere;
+pub mod spline;
 mod vec3;
 
 pub use error::{Error, Result};

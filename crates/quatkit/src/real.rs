@@ -13,7 +13,7 @@
 use core::fmt::{Debug, Display};
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
-mod sealed {
+pub(crate) mod sealed {
     pub trait Sealed {}
     impl Sealed for f32 {}
     impl Sealed for f64 {}
@@ -245,6 +245,32 @@ pub fn sinc<T: Real>(x: T) -> T {
         T::ONE - x2 / T::from_f64(6.0)
     } else {
         x.sin() / x
+    }
+}
+
+/// `(cos x, sin(x)/x)` from `x²`.
+///
+/// Both are even, smooth functions of `x²`; computing them from `x²` (a Taylor series below
+/// `x² = 1e-2`, where seven terms reach full double precision) avoids the square root, whose
+/// derivative is infinite at 0. That matters when the caller differentiates through it (the
+/// [`crate::jet::Jet`] numbers used for angular velocity), e.g. `exp` of a vector that
+/// passes through zero.
+#[inline]
+#[must_use]
+pub fn cos_sinc_from_sq<T: Real>(x2: T) -> (T, T) {
+    if x2 < T::from_f64(1e-2) {
+        // cos x = Σ (-x²)^k/(2k)!, sinc x = Σ (-x²)^k/(2k+1)!, Horner from k = 7 down.
+        let (mut c, mut s) = (T::ZERO, T::ZERO);
+        for k in (0..=7).rev() {
+            let k2 = (2 * k) as f64;
+            c = T::ONE - x2 * c / T::from_f64((k2 + 1.0) * (k2 + 2.0));
+            s = T::ONE - x2 * s / T::from_f64((k2 + 2.0) * (k2 + 3.0));
+        }
+        (c, s)
+    } else {
+        let x = x2.sqrt();
+        let (sn, cs) = x.sin_cos();
+        (cs, sn / x)
     }
 }
 

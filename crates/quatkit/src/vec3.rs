@@ -150,3 +150,10 @@ impl<T: Real> Mul<T> for Vec3<T> {
         Self::new(self.x * s, self.y * s, self.z * s)
     }
 }
+impl<T: Real> core::ops::Div<T> for Vec3<T> {
+    type Output = Self;
+    #[inline]
+    fn div(self, s: T) -> Self {
+        Self::new(self.x / s, self.y / s, self.z / s)
+    }
+}

@@ -95,3 +95,31 @@ pub fn slerp_nd<T: Real>(a: &[T], b: &[T], t: &[T], dim: usize, out: &mut [T]) -
     }
     Ok(())
 }
+
+/// Bézier curve by De Casteljau with slerp (see [`crate::spline::bezier::bezier`]) on the
+/// unit-quaternion control points `controls` (4 scalars each), at every parameter in `t`.
+pub fn bezier<T: Real>(controls: &[T], t: &[T], out: &mut [T]) -> Result<()> {
+    check_unit("controls", controls, 4)?;
+    check_finite("t", t, 1)?;
+    check_out(out.len(), t.len(), 4)?;
+    let c: Vec<Quat<T>> = controls.chunks_exact(4).map(Quat::load).collect();
+    for (o, &u) in out.chunks_exact_mut(4).zip(t) {
+        crate::spline::bezier::bezier(&c, u)?.store(o);
+    }
+    Ok(())
+}
+
+/// Bézier curve on the unit sphere of dimension `dim` (see
+/// [`crate::spline::bezier::bezier_nd`]) at every parameter in `t`.
+pub fn bezier_nd<T: Real>(controls: &[T], t: &[T], dim: usize, out: &mut [T]) -> Result<()> {
+    if dim == 0 {
+        return Err(Error::Domain { message: "vectors must have at least one component", index: 0 });
+    }
+    check_unit("controls", controls, dim)?;
+    check_finite("t", t, 1)?;
+    check_out(out.len(), t.len(), dim)?;
+    for (o, &u) in out.chunks_exact_mut(dim).zip(t) {
+        crate::spline::bezier::bezier_nd(controls, dim, u, o)?;
+    }
+    Ok(())
+}

@@ -7,7 +7,7 @@
 
 use super::Quat;
 use crate::error::{Error, Result};
-use crate::real::{sinc, Real};
+use crate::real::{cos_sinc_from_sq, sinc, Real};
 use crate::vec3::Vec3;
 
 /// # Algebra
@@ -52,6 +52,14 @@ impl<T: Real> Quat<T> {
                 Err(Error::ZeroNorm { what: "quaternion", index: 0 })
             }
         }
+    }
+
+    /// The pure quaternion `(v, 0)` with this vector part (drops the scalar part, e.g. the
+    /// rounding-level `ln|q|` of the log of a unit quaternion).
+    #[inline]
+    #[must_use]
+    pub fn pure(self) -> Self {
+        Self { x: self.x, y: self.y, z: self.z, w: T::ZERO }
     }
 
     /// Four-dimensional dot product.
@@ -122,9 +130,10 @@ impl<T: Real> Quat<T> {
     #[must_use]
     pub fn exp(self) -> Self {
         let v = self.vector();
-        let a = v.length();
         let e = self.w.exp();
-        Self::from_vector_scalar(v * (e * sinc(a)), e * a.cos())
+        let a2 = v.length_squared();
+        let (c, s) = if a2.is_finite() { cos_sinc_from_sq(a2) } else { (v.length().cos(), sinc(v.length())) };
+        Self::from_vector_scalar(v * (e * s), e * c)
     }
 
     /// The principal logarithm `(v/|v|·atan2(|v|, w), ln|q|)` of a non-zero quaternion.

@@ -10,7 +10,7 @@ use super::Quat;
 use crate::eigen::sym4_top_eigenvector;
 use crate::error::{Error, Result};
 use crate::mat3::Mat3;
-use crate::real::{sinc, Real};
+use crate::real::{cos_sinc_from_sq, sinc, Real};
 use crate::vec3::Vec3;
 
 /// # Construction
@@ -87,8 +87,14 @@ impl<T: Real> Quat<T> {
     #[inline]
     #[must_use]
     pub fn from_scaled_axis(r: Vec3<T>) -> Self {
-        let half = r.length() * T::HALF;
-        Self::from_vector_scalar(r * (T::HALF * sinc(half)), half.cos())
+        let r2 = r.length_squared();
+        let (c, s) = if r2.is_finite() {
+            cos_sinc_from_sq(r2 * T::from_f64(0.25))
+        } else {
+            let half = r.length() * T::HALF;
+            (half.cos(), sinc(half))
+        };
+        Self::from_vector_scalar(r * (T::HALF * s), c)
     }
 
     /// The shortest rotation that takes unit vector `from` to unit vector `to`.

@@ -1,0 +1,296 @@
+//! `quatkit._core.Spline`: a built keyframe curve (`quatkit::spline::Piecewise`) held by
+//! Python, in f64 or f32, with constructors for every method and vectorized evaluation.
+
+use crate::{kernel_error, readonly, readwrite, slice, slice_mut};
+use numpy::PyArrayDyn;
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use quatkit::spline::{
+    self, c2::Boundary, catmull_rom::Parameterization, gltf::Interpolation, Extrapolate, Frame, Piecewise,
+};
+use quatkit::{Quat, Real, Vec3};
+
+enum Curve {
+    F64(Piecewise<f64>),
+    F32(Piecewise<f32>),
+}
+
+/// A keyframe curve on the unit 3-sphere (see `quatkit.interpolate`).
+#[pyclass(module = "quatkit._core", frozen)]
+pub struct Spline {
+    curve: Curve,
+}
+
+fn quats<T: Real>(flat: &[T]) -> Vec<Quat<T>> {
+    flat.chunks_exact(4).map(|c| Quat::from_xyzw(c[0], c[1], c[2], c[3])).collect()
+}
+
+fn vecs<T: Real>(flat: &[T]) -> Vec<Vec3<T>> {
+    flat.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])).collect()
+}
+
+fn parse_extrapolate(s: &str) -> PyResult<Extrapolate> {
+    match s {
+        "clamp" => Ok(Extrapolate::Clamp),
+        "extrapolate" => Ok(Extrapolate::Extrapolate),
+        "error" => Ok(Extrapolate::Error),
+        _ => Err(PyValueError::new_err(format!("extrapolate must be 'clamp', 'extrapolate' or 'error', got {s:?}"))),
+    }
+}
+
+fn parse_frame(s: &str) -> PyResult<Frame> {
+    match s {
+        "body" => Ok(Frame::Body),
+        "world" => Ok(Frame::World),
+        _ => Err(PyValueError::new_err(format!("frame must be 'body' or 'world', got {s:?}"))),
+    }
+}
+
+/// Builds a curve from `times` and raw `keys` (n×4), normalizing and (optionally)
+/// hemisphere-aligning the keys first, with `f` the method's builder.
+macro_rules! build_from_keys {
+    ($times:expr, $keys:expr, $align:expr, |$t:ident, $k:ident, $T:ident| $body:expr) => {{
+        if $times.cast::<PyArrayDyn<f64>>().is_ok() {
+            type $T = f64;
+            let (tr, kr) = (readonly::<$T>($times, "times")?, readonly::<$T>($keys, "keys")?);
+            let ($t, kflat) = (slice(&tr)?, slice(&kr)?);
+            let mut $k = quats(kflat);
+            spline::align_hemispheres(&mut $k, $align).map_err(kernel_error)?;
+            let built: quatkit::Result<Piecewise<$T>> = $body;
+            Ok(Spline { curve: Curve::F64(built.map_err(kernel_error)?) })
+        } else if $times.cast::<PyArrayDyn<f32>>().is_ok() {
+            type $T = f32;
+            let (tr, kr) = (readonly::<$T>($times, "times")?, readonly::<$T>($keys, "keys")?);
+            let ($t, kflat) = (slice(&tr)?, slice(&kr)?);
+            let mut $k = quats(kflat);
+            spline::align_hemispheres(&mut $k, $align).map_err(kernel_error)?;
+            let built: quatkit::Result<Piecewise<$T>> = $body;
+            Ok(Spline { curve: Curve::F32(built.map_err(kernel_error)?) })
+        } else {
+            Err(PyTypeError::new_err("times must be a float32 or float64 array"))
+        }
+    }};
+}
+
+#[pymethods]
+impl Spline {
+    /// Piecewise slerp through the keys.
+    #[staticmethod]
+    fn slerp(times: &Bound<'_, PyAny>, keys: &Bound<'_, PyAny>, align: bool) -> PyResult<Self> {
+        build_from_keys!(times, keys, align, |t, k, T| {
+            spline::keys::validate_times(t, 2).map(|_| Piecewise {
+                knots: t.to_vec(),
+                kind: spline::SegmentKind::Slerp,
+                controls: k.windows(2).map(|w| [w[0], w[1], w[0], w[1]]).collect(),
+                local_knots: vec![],
+            })
+        })
+    }
+
+    /// Catmull-Rom on S³ with the given parameterization.
+    #[staticmethod]
+    fn catmull_rom(
+        times: &Bound<'_, PyAny>,
+        keys: &Bound<'_, PyAny>,
+        align: bool,
+        parameterization: &str,
+    ) -> PyResult<Self> {
+        let p = match parameterization {
+            "time" => Parameterization::Time,
+            "uniform" => Parameterization::Uniform,
+            "centripetal" => Parameterization::Centripetal,
+            "chordal" => Parameterization::Chordal,
+            _ => return Err(PyValueError::new_err(format!("unknown parameterization {parameterization:?}"))),
+        };
+        build_from_keys!(times, keys, align, |t, k, T| spline::catmull_rom::build(t, &k, p))
+    }
+
+    /// Squad with time-scaled inner points.
+    #[staticmethod]
+    fn squad(times: &Bound<'_, PyAny>, keys: &Bound<'_, PyAny>, align: bool) -> PyResult<Self> {
+        build_from_keys!(times, keys, align, |t, k, T| spline::squad::build(t, &k))
+    }
+
+    /// Kochanek-Bartels with per-key tension, continuity, bias (arrays of n).
+    #[staticmethod]
+    fn kochanek_bartels(
+        times: &Bound<'_, PyAny>,
+        keys: &Bound<'_, PyAny>,
+        align: bool,
+        tension: &Bound<'_, PyAny>,
+        continuity: &Bound<'_, PyAny>,
+        bias: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        build_from_keys!(times, keys, align, |t, k, T| {
+            let (a, b, c) = (
+                readonly::<T>(tension, "tension")?,
+                readonly::<T>(continuity, "continuity")?,
+                readonly::<T>(bias, "bias")?,
+            );
+            spline::kochanek_bartels::build(t, &k, slice(&a)?, slice(&b)?, slice(&c)?)
+        })
+    }
+
+    /// Hermite with angular velocities (n×3) at the keys, in `frame`.
+    #[staticmethod]
+    fn hermite(
+        times: &Bound<'_, PyAny>,
+        keys: &Bound<'_, PyAny>,
+        align: bool,
+        omega: &Bound<'_, PyAny>,
+        frame: &str,
+    ) -> PyResult<Self> {
+        let frame = parse_frame(frame)?;
+        build_from_keys!(times, keys, align, |t, k, T| {
+            let w = readonly::<T>(omega, "angular_velocities")?;
+            spline::hermite::build(t, &k, &vecs(slice(&w)?), frame)
+        })
+    }
+
+    /// Cumulative cubic B-spline; `interpolating` solves for control points through the keys.
+    #[staticmethod]
+    fn bspline(times: &Bound<'_, PyAny>, keys: &Bound<'_, PyAny>, align: bool, interpolating: bool) -> PyResult<Self> {
+        build_from_keys!(times, keys, align, |t, k, T| {
+            if interpolating {
+                spline::bspline::build_interpolating(t, &k)
+            } else {
+                spline::bspline::build(t, &k)
+            }
+        })
+    }
+
+    /// C2 spline: `boundary` "chord" (scipy's RotationSpline) or "natural"; `omega` (n×3,
+    /// body frame) with NaN rows for keys whose velocity is free.
+    #[staticmethod]
+    #[pyo3(signature = (times, keys, align, boundary, omega=None))]
+    fn c2(
+        times: &Bound<'_, PyAny>,
+        keys: &Bound<'_, PyAny>,
+        align: bool,
+        boundary: &str,
+        omega: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let boundary = match boundary {
+            "chord" => Boundary::ChordRates,
+            "natural" => Boundary::Natural,
+            _ => return Err(PyValueError::new_err(format!("unknown boundary {boundary:?}"))),
+        };
+        build_from_keys!(times, keys, align, |t, k, T| {
+            let w = omega.map(|o| readonly::<T>(o, "angular_velocities")).transpose()?;
+            let fixed: Option<Vec<Option<Vec3<T>>>> = match &w {
+                Some(w) => {
+                    Some(vecs(slice(w)?).into_iter().map(|v| if v.x.is_nan() { None } else { Some(v) }).collect())
+                }
+                None => None,
+            };
+            spline::c2::build(t, &k, boundary, fixed.as_deref())
+        })
+    }
+
+    /// A glTF sampler: `interpolation` "STEP", "LINEAR" or "CUBICSPLINE" (tangents n×4).
+    #[staticmethod]
+    fn gltf(
+        times: &Bound<'_, PyAny>,
+        values: &Bound<'_, PyAny>,
+        interpolation: &str,
+        in_tangents: &Bound<'_, PyAny>,
+        out_tangents: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        let interp = match interpolation {
+            "STEP" => Interpolation::Step,
+            "LINEAR" => Interpolation::Linear,
+            "CUBICSPLINE" => Interpolation::CubicSpline,
+            _ => return Err(PyValueError::new_err(format!("unknown glTF interpolation {interpolation:?}"))),
+        };
+        macro_rules! go {
+            ($T:ty, $variant:ident) => {{
+                let (tr, vr) = (readonly::<$T>(times, "times")?, readonly::<$T>(values, "values")?);
+                let (ir, or) =
+                    (readonly::<$T>(in_tangents, "in_tangents")?, readonly::<$T>(out_tangents, "out_tangents")?);
+                let c = spline::gltf::build(
+                    slice(&tr)?,
+                    &quats(slice(&vr)?),
+                    interp,
+                    &quats(slice(&ir)?),
+                    &quats(slice(&or)?),
+                )
+                .map_err(kernel_error)?;
+                Ok(Spline { curve: Curve::$variant(c) })
+            }};
+        }
+        if times.cast::<PyArrayDyn<f64>>().is_ok() {
+            go!(f64, F64)
+        } else if times.cast::<PyArrayDyn<f32>>().is_ok() {
+            go!(f32, F32)
+        } else {
+            Err(PyTypeError::new_err("times must be a float32 or float64 array"))
+        }
+    }
+
+    /// Rotations at times `t` into `out` (len(t)×4).
+    fn eval(&self, py: Python<'_>, t: &Bound<'_, PyAny>, extrapolate: &str, out: &Bound<'_, PyAny>) -> PyResult<()> {
+        let mode = parse_extrapolate(extrapolate)?;
+        macro_rules! go {
+            ($c:expr, $T:ty) => {{
+                let (tr, mut o) = (readonly::<$T>(t, "t")?, readwrite::<$T>(out)?);
+                let (ts, os) = (slice(&tr)?, slice_mut(&mut o)?);
+                py.detach(|| $c.eval(ts, mode, os)).map_err(kernel_error)
+            }};
+        }
+        match &self.curve {
+            Curve::F64(c) => go!(c, f64),
+            Curve::F32(c) => go!(c, f32),
+        }
+    }
+
+    /// Angular velocity (order 1) or acceleration (order 2) at times `t` into `out` (len×3).
+    fn eval_angular(
+        &self,
+        py: Python<'_>,
+        t: &Bound<'_, PyAny>,
+        order: u8,
+        frame: &str,
+        extrapolate: &str,
+        out: &Bound<'_, PyAny>,
+    ) -> PyResult<()> {
+        let (mode, frame) = (parse_extrapolate(extrapolate)?, parse_frame(frame)?);
+        macro_rules! go {
+            ($c:expr, $T:ty) => {{
+                let (tr, mut o) = (readonly::<$T>(t, "t")?, readwrite::<$T>(out)?);
+                let (ts, os) = (slice(&tr)?, slice_mut(&mut o)?);
+                py.detach(|| $c.eval_angular(ts, order, frame, mode, os)).map_err(kernel_error)
+            }};
+        }
+        match &self.curve {
+            Curve::F64(c) => go!(c, f64),
+            Curve::F32(c) => go!(c, f32),
+        }
+    }
+
+    /// The knot times (segment boundaries) as a list of floats.
+    fn knots(&self) -> Vec<f64> {
+        match &self.curve {
+            Curve::F64(c) => c.knots.clone(),
+            Curve::F32(c) => c.knots.iter().map(|&v| f64::from(v)).collect(),
+        }
+    }
+
+    /// The controls as a flat list (segments × 4 × [x, y, z, w]).
+    fn controls(&self) -> Vec<f64> {
+        match &self.curve {
+            Curve::F64(c) => c.controls.iter().flat_map(|s| s.iter().flat_map(|q| q.to_array())).collect(),
+            Curve::F32(c) => {
+                c.controls.iter().flat_map(|s| s.iter().flat_map(|q| q.to_array().map(f64::from))).collect()
+            }
+        }
+    }
+
+    /// "float64" or "float32".
+    #[getter]
+    fn dtype(&self) -> &'static str {
+        match &self.curve {
+            Curve::F64(_) => "float64",
+            Curve::F32(_) => "float32",
+        }
+    }
+}

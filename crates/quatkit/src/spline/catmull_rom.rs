@@ -1,0 +1,91 @@
+//! Catmull-Rom splines on S³ (Shoemake 1985): cubic Bézier segments whose inner control
+//! points come from tangents averaged in log space, so the curve passes through every key.
+//!
+//! This file provides [`Parameterization`], [`segment_logs`] (shared with the other
+//! tangent-based builders), [`tangents`] and [`build`].
+//!
+//! A tangent at key `i` is a log-velocity `m_i` (a pure quaternion, half the body angular
+//! velocity): `q(t) ≈ q_i·exp(m_i·(t − t_i))`. A segment's controls are
+//! `[q_i, q_i·exp(m_i·s_i/3), q_{i+1}·exp(−m_{i+1}·s_i/3), q_{i+1}]`: De Casteljau's curve
+//! then leaves `q_i` with exactly the tangent `m_i` per unit of `s`.
+
+use super::piecewise::{Piecewise, SegmentKind};
+use crate::error::Result;
+use crate::quat::Quat;
+use crate::real::Real;
+
+/// The knot spacing the tangents are computed with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Parameterization {
+    /// The key times: C1 in time (the default).
+    Time,
+    /// Equal spacing (classic Catmull-Rom); C1 in time only for evenly spaced keys.
+    Uniform,
+    /// Spacing `angle^0.5` (Yuksel et al. 2011): no cusps or self-intersections.
+    Centripetal,
+    /// Spacing proportional to the rotation angle between keys.
+    Chordal,
+}
+
+/// `log(q_i* q_{i+1})` for each segment: half the rotation vector from key to key, in the
+/// frame of key `i`.
+pub fn segment_logs<T: Real>(keys: &[Quat<T>]) -> Vec<Quat<T>> {
+    keys.windows(2).map(|w| (w[0].conjugate() * w[1]).ln().pure()).collect()
+}
+
+/// Spacing of each segment for the parameterization (never zero: repeated keys get a tiny
+/// spacing, and their zero log makes the tangent contribution vanish).
+pub fn spacings<T: Real>(times: &[T], logs: &[Quat<T>], p: Parameterization) -> Vec<T> {
+    let tiny = T::EPSILON * T::EPSILON;
+    (0..logs.len())
+        .map(|i| match p {
+            Parameterization::Time => times[i + 1] - times[i],
+            Parameterization::Uniform => T::ONE,
+            Parameterization::Centripetal => (T::TWO * logs[i].vector().length()).sqrt().max(tiny),
+            Parameterization::Chordal => (T::TWO * logs[i].vector().length()).max(tiny),
+        })
+        .collect()
+}
+
+/// Tangents (log-velocities per unit of spacing) at every key: the spacing-weighted average
+/// of the two neighbouring segments' velocities inside, the segment velocity at the ends.
+pub fn tangents<T: Real>(logs: &[Quat<T>], s: &[T]) -> Vec<Quat<T>> {
+    let n = logs.len() + 1;
+    let d: Vec<Quat<T>> = logs.iter().zip(s).map(|(l, &si)| *l / si).collect();
+    (0..n)
+        .map(|i| {
+            if i == 0 {
+                d[0]
+            } else if i == n - 1 {
+                d[n - 2]
+            } else {
+                (d[i - 1] * s[i] + d[i] * s[i - 1]) / (s[i - 1] + s[i])
+            }
+        })
+        .collect()
+}
+
+/// Bézier controls of every segment from keys, tangents per unit spacing and the spacings.
+pub fn bezier_controls<T: Real>(keys: &[Quat<T>], m: &[Quat<T>], s: &[T]) -> Vec<[Quat<T>; 4]> {
+    let third = T::ONE / (T::TWO + T::ONE);
+    (0..keys.len() - 1)
+        .map(|i| {
+            let (a, b) = (keys[i], keys[i + 1]);
+            [a, a * (m[i] * (s[i] * third)).exp(), b * (m[i + 1] * (-s[i] * third)).exp(), b]
+        })
+        .collect()
+}
+
+/// The Catmull-Rom spline through `keys` (normalized, hemisphere-aligned) at `times`.
+pub fn build<T: Real>(times: &[T], keys: &[Quat<T>], p: Parameterization) -> Result<Piecewise<T>> {
+    super::keys::validate_times(times, 2)?;
+    let logs = segment_logs(keys);
+    let s = spacings(times, &logs, p);
+    let m = tangents(&logs, &s);
+    Ok(Piecewise {
+        knots: times.to_vec(),
+        kind: SegmentKind::Bezier,
+        controls: bezier_controls(keys, &m, &s),
+        local_knots: vec![],
+    })
+}

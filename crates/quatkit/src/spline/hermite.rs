@@ -1,0 +1,40 @@
+//! Hermite interpolation on S³ with the angular velocity given at every key: Bézier segments
+//! whose end tangents are exactly the prescribed velocities.
+//!
+//! This file provides [`build`]. A body-frame angular velocity `ω_b` is the log-velocity
+//! `m = (ω_b/2, 0)` (`q̇ = q·m`); a world-frame one is first rotated into the body frame.
+
+use super::catmull_rom::bezier_controls;
+use super::kinematics::Frame;
+use super::piecewise::{Piecewise, SegmentKind};
+use crate::error::{Error, Result};
+use crate::quat::Quat;
+use crate::real::Real;
+use crate::vec3::Vec3;
+
+/// The Hermite spline through `keys` at `times` with angular velocity `omega[i]` (rad per
+/// unit time, in `frame`) at key `i`.
+pub fn build<T: Real>(times: &[T], keys: &[Quat<T>], omega: &[Vec3<T>], frame: Frame) -> Result<Piecewise<T>> {
+    super::keys::validate_times(times, 2)?;
+    if omega.len() != keys.len() {
+        return Err(Error::Length { what: "angular velocities", expected: keys.len(), got: omega.len() });
+    }
+    if let Some(i) = omega.iter().position(|w| !w.is_finite()) {
+        return Err(Error::NonFinite { what: "angular velocities", index: i });
+    }
+    let m: Vec<Quat<T>> = keys
+        .iter()
+        .zip(omega)
+        .map(|(q, w)| {
+            let body = if frame == Frame::World { q.conjugate().mul_vec3(*w) } else { *w };
+            Quat::from_vector_scalar(body * T::HALF, T::ZERO)
+        })
+        .collect();
+    let s: Vec<T> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    Ok(Piecewise {
+        knots: times.to_vec(),
+        kind: SegmentKind::Bezier,
+        controls: bezier_controls(keys, &m, &s),
+        local_knots: vec![],
+    })
+}

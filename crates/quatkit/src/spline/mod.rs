@@ -1,0 +1,38 @@
+//! Keyframe interpolation on the unit 3-sphere.
+//!
+//! Every interpolator here reduces to a [`Piecewise`] curve: knot times, one
+//! [`SegmentKind`], and four control quaternions per segment. The builders (one file per
+//! method) compute those controls from keyframes; one evaluator then serves all methods, at
+//! many times in one call, for the rotation itself and, by evaluating the same code on
+//! [`crate::jet::Jet`] numbers, for its exact angular velocity and acceleration.
+//!
+//! This module provides:
+//! - `keys.rs`: validation of times and keys, hemisphere alignment, segment lookup,
+//!   extrapolation modes;
+//! - `piecewise.rs`: the segment kinds and the evaluator;
+//! - `kinematics.rs`: angular velocity and acceleration (body or world frame) from q, q', q'';
+//! - `bezier.rs`: De Casteljau with slerp for any degree, on S³ and on S^(n-1);
+//! - `catmull_rom.rs`, `kochanek_bartels.rs`, `hermite.rs`: cubic Bézier segments whose
+//!   inner control points come from tangents in log space (Shoemake 1985);
+//! - `squad.rs`: Shoemake 1987 with time-scaled inner quadrangle points;
+//! - `bspline.rs`: cumulative B-splines (Kim, Kim & Shin 1995), approximating and
+//!   interpolating;
+//! - `c2.rs`: C2 splines in local rotation-vector coordinates (scipy's RotationSpline and the
+//!   minimum-acceleration spline with optional angular velocities at keys);
+//! - `gltf.rs`: the glTF 2.0 STEP / LINEAR / CUBICSPLINE samplers.
+
+pub mod bezier;
+pub mod bspline;
+pub mod c2;
+pub mod catmull_rom;
+pub mod gltf;
+pub mod hermite;
+pub mod keys;
+pub mod kinematics;
+pub mod kochanek_bartels;
+pub mod piecewise;
+pub mod squad;
+
+pub use keys::{align_hemispheres, validate_times, Extrapolate};
+pub use kinematics::Frame;
+pub use piecewise::{Piecewise, SegmentKind};

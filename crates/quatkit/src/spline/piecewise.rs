@@ -1,0 +1,195 @@
+//! The one evaluator behind every spline: knots, a segment kind, four controls per segment.
+//!
+//! This file provides [`SegmentKind`], [`Piecewise`] and its evaluation at many times, for
+//! the rotation (`eval`) and for angular velocity or acceleration (`eval_angular`, the same
+//! code on [`Jet`] numbers).
+
+use super::keys::{locate, validate_times, Extrapolate};
+use super::kinematics::{angular, Frame};
+use crate::error::{Error, Result};
+use crate::jet::Jet;
+use crate::quat::Quat;
+use crate::real::Real;
+use crate::vec3::Vec3;
+
+/// How a segment turns its four controls `[c0, c1, c2, c3]` into a curve.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SegmentKind {
+    /// `c0` on `[t_i, t_{i+1})`, `c1` from `t_{i+1}` on (glTF STEP).
+    Step,
+    /// `slerp(c0, c1, u)`.
+    Slerp,
+    /// Cubic Bézier by De Casteljau with slerp (Shoemake 1985) on `c0..c3`.
+    Bezier,
+    /// Shoemake's squad: `slerp(slerp(c0, c3, u), slerp(c1, c2, u), 2u(1 − u))`.
+    Squad,
+    /// Cumulative cubic B-spline (Kim, Kim & Shin 1995) on control points `c0..c3`, with
+    /// this segment's six local knots (non-uniform basis, so C2 in time).
+    CumulativeBSpline,
+    /// glTF CUBICSPLINE: component-wise Hermite on the stored quaternions `c0` (value),
+    /// `c1` (out-tangent × Δt), `c2` (next in-tangent × Δt), `c3` (next value), normalized.
+    GltfCubic,
+    /// `c0 · exp(p(τ))`, `p(τ) = c1·τ³ + c2·τ² + c3·τ` a cubic in the rotation vector
+    /// (vector parts of `c1..c3`), `τ = t − t_i` in time units (scipy's RotationSpline form).
+    RotvecCubic,
+}
+
+/// A piecewise curve on the unit 3-sphere.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Piecewise<T> {
+    /// Knot times (segment boundaries), strictly increasing, at least 2.
+    pub knots: Vec<T>,
+    /// The kind shared by all segments.
+    pub kind: SegmentKind,
+    /// Four controls per segment (`knots.len() − 1` of them).
+    pub controls: Vec<[Quat<T>; 4]>,
+    /// For `CumulativeBSpline`: six local knots per segment; empty otherwise.
+    pub local_knots: Vec<[T; 6]>,
+}
+
+#[inline]
+fn lift<T: Real>(q: Quat<T>) -> Quat<Jet<T>> {
+    Quat::from_xyzw(Jet::constant(q.x), Jet::constant(q.y), Jet::constant(q.z), Jet::constant(q.w))
+}
+
+/// The four non-zero cubic B-spline basis values at `t` for the span `[k[2], k[3]]` of the
+/// local knots `k[0..6]` (Cox–de Boor, in the triangular form of Piegl & Tiller A2.2).
+#[inline]
+pub(crate) fn bspline_basis<R: Real>(k: &[R; 6], t: R) -> [R; 4] {
+    let mut n = [R::ONE, R::ZERO, R::ZERO, R::ZERO];
+    let (mut left, mut right) = ([R::ZERO; 4], [R::ZERO; 4]);
+    for j in 1..=3 {
+        left[j] = t - k[3 - j];
+        right[j] = k[2 + j] - t;
+        let mut saved = R::ZERO;
+        for r in 0..j {
+            let temp = n[r] / (right[r + 1] + left[j - r]);
+            n[r] = saved + right[r + 1] * temp;
+            saved = left[j - r] * temp;
+        }
+        n[j] = saved;
+    }
+    n
+}
+
+/// Evaluates one segment at absolute time `t` (which may carry derivatives).
+#[inline]
+fn segment<R: Real>(kind: SegmentKind, c: &[Quat<R>; 4], knots: &[R; 6], t0: R, dt: R, t: R) -> Quat<R> {
+    let u = (t - t0) / dt;
+    match kind {
+        SegmentKind::Step => {
+            if u < R::ONE {
+                c[0]
+            } else {
+                c[1]
+            }
+        }
+        SegmentKind::Slerp => c[0].slerp(c[1], u),
+        SegmentKind::Bezier => {
+            let (b01, b12, b23) = (c[0].slerp(c[1], u), c[1].slerp(c[2], u), c[2].slerp(c[3], u));
+            let (b012, b123) = (b01.slerp(b12, u), b12.slerp(b23, u));
+            b012.slerp(b123, u)
+        }
+        SegmentKind::Squad => {
+            let h = R::TWO * u * (R::ONE - u);
+            c[0].slerp(c[3], u).slerp(c[1].slerp(c[2], u), h)
+        }
+        SegmentKind::CumulativeBSpline => {
+            let b = bspline_basis(knots, t);
+            // cumulative basis: B̃_j = Σ_{l ≥ j} B_l
+            let (b3, b2) = (b[3], b[2] + b[3]);
+            let b1 = b[1] + b2;
+            let mut q = c[0];
+            for (j, bj) in [(1, b1), (2, b2), (3, b3)] {
+                let w = (c[j - 1].conjugate() * c[j]).ln();
+                q = q * (w * bj).exp();
+            }
+            q
+        }
+        SegmentKind::GltfCubic => {
+            let (u2, u3) = (u * u, u * u * u);
+            let two = R::TWO;
+            let three = two + R::ONE;
+            let h00 = two * u3 - three * u2 + R::ONE;
+            let h10 = u3 - two * u2 + u;
+            let h01 = three * u2 - two * u3;
+            let h11 = u3 - u2;
+            (c[0] * h00 + c[1] * h10 + c[3] * h01 + c[2] * h11).normalize()
+        }
+        SegmentKind::RotvecCubic => {
+            let tau = t - t0;
+            let p = c[1].vector() * (tau * tau * tau) + c[2].vector() * (tau * tau) + c[3].vector() * tau;
+            c[0] * Quat::from_scaled_axis(p)
+        }
+    }
+}
+
+impl<T: Real> Piecewise<T> {
+    /// Checks the structure: knots valid, one control set (and local knots for B-splines)
+    /// per segment, controls finite.
+    pub fn validate(&self) -> Result<()> {
+        validate_times(&self.knots, 2)?;
+        let n = self.knots.len() - 1;
+        if self.controls.len() != n {
+            return Err(Error::Length { what: "controls", expected: n, got: self.controls.len() });
+        }
+        if self.kind == SegmentKind::CumulativeBSpline && self.local_knots.len() != n {
+            return Err(Error::Length { what: "local_knots", expected: n, got: self.local_knots.len() });
+        }
+        for (i, c) in self.controls.iter().enumerate() {
+            if !c.iter().all(|q| q.is_finite()) {
+                return Err(Error::NonFinite { what: "controls", index: i });
+            }
+        }
+        Ok(())
+    }
+
+    fn local(&self, i: usize) -> [T; 6] {
+        self.local_knots.get(i).copied().unwrap_or([T::ZERO; 6])
+    }
+
+    /// The rotation at time `t` (`index` names `t` in errors).
+    pub fn eval_one(&self, t: T, mode: Extrapolate, index: usize) -> Result<Quat<T>> {
+        let (i, u, _) = locate(&self.knots, t, mode, index)?;
+        let (t0, dt) = (self.knots[i], self.knots[i + 1] - self.knots[i]);
+        Ok(segment(self.kind, &self.controls[i], &self.local(i), t0, dt, t0 + u * dt))
+    }
+
+    /// Angular velocity (`order` 1) or acceleration (`order` 2) at `t`, exact by automatic
+    /// differentiation of the same segment formula. Clamped times give zero.
+    pub fn eval_angular_one(&self, t: T, order: u8, frame: Frame, mode: Extrapolate, index: usize) -> Result<Vec3<T>> {
+        let (i, u, clamped) = locate(&self.knots, t, mode, index)?;
+        if clamped || self.kind == SegmentKind::Step {
+            return Ok(Vec3::ZERO);
+        }
+        let (t0, dt) = (self.knots[i], self.knots[i + 1] - self.knots[i]);
+        let c = self.controls[i].map(lift);
+        let k = self.local(i).map(Jet::constant);
+        let tj = Jet::variable(t0 + u * dt, T::ONE);
+        let q = segment(self.kind, &c, &k, Jet::constant(t0), Jet::constant(dt), tj);
+        Ok(angular(q, order, frame))
+    }
+
+    /// Rotations at every time in `t`, written as `[x, y, z, w]` to `out` (4 per time).
+    pub fn eval(&self, t: &[T], mode: Extrapolate, out: &mut [T]) -> Result<()> {
+        self.validate()?;
+        crate::batch::check_out(out.len(), t.len(), 4)?;
+        for (k, (&tk, o)) in t.iter().zip(out.chunks_exact_mut(4)).enumerate() {
+            self.eval_one(tk, mode, k)?.store(o);
+        }
+        Ok(())
+    }
+
+    /// Angular velocities or accelerations at every time in `t` (3 per time).
+    pub fn eval_angular(&self, t: &[T], order: u8, frame: Frame, mode: Extrapolate, out: &mut [T]) -> Result<()> {
+        self.validate()?;
+        if !(order == 1 || order == 2) {
+            return Err(Error::Domain { message: "derivative order must be 1 or 2", index: 0 });
+        }
+        crate::batch::check_out(out.len(), t.len(), 3)?;
+        for (k, (&tk, o)) in t.iter().zip(out.chunks_exact_mut(3)).enumerate() {
+            self.eval_angular_one(tk, order, frame, mode, k)?.store(o);
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,522 @@
+"""Keyframe interpolation on the unit 3-sphere: the spline family.
+
+Every class here takes keyframes as ``(times, rotations)``: strictly increasing finite
+times and a :class:`~quatkit.Rotation` (or an ``(n, 4)`` array of quaternions, scalar last).
+Keys are normalized and, unless ``align=False``, each is put on the hemisphere of the
+previous one (``q`` and ``-q`` are the same rotation; without this a spline through keys
+whose signs alternate spins the long way round).
+
+All curves share one interface:
+
+- ``spline(t)`` — rotations at times ``t`` of any shape (a ``Rotation`` of that shape);
+- ``spline.angular_velocity(t, frame="body")`` and ``spline.angular_acceleration(t, ...)``
+  — shape ``t.shape + (3,)``, in rad per unit time (squared). ``frame="body"`` expresses
+  them in the rotating frame (what a gyroscope measures, and scipy's ``RotationSpline``
+  convention); ``frame="world"`` in the fixed frame. They are exact derivatives of the
+  curve (automatic differentiation of the same formula, not finite differences);
+- ``extrapolate=`` chosen at construction: ``"clamp"`` (default: hold the end rotations,
+  zero velocity outside), ``"extrapolate"`` (continue the end segments' formulas) or
+  ``"error"`` (``ValueError`` for times outside ``[times[0], times[-1]]``).
+
+Which method to pick:
+
+=========================== ============ ============= ======================================
+method                      continuity   through keys  use it for
+=========================== ============ ============= ======================================
+``Slerp`` (piecewise)       C0           yes           the lecture's baseline; constant speed
+                                                       within each segment
+``CatmullRom``              C1           yes           smooth motion through keys, local
+``Squad``                   C1           yes           the classic game-engine spline
+``KochanekBartels``         C1 (C = 0)   yes           artist control: tension, continuity,
+                                                       bias per key
+``Hermite``                 C1           yes           known angular velocities at keys
+``MinimumAccelerationSpline`` C2         yes           smoothest motion; optional velocities
+                                                       at keys
+``CumulativeBSpline``       C2           no (or yes    very smooth, approximating; the
+                                         with          ``interpolating=True`` variant passes
+                                         interp.)      through the keys
+``GltfSampler``             per spec     yes           reproducing glTF animations exactly
+=========================== ============ ============= ======================================
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_float_array, contiguous, kernel, result_dtype
+from .rotation import Rotation
+
+__all__ = [
+    "Spline",
+    "PiecewiseSlerp",
+    "CatmullRom",
+    "Squad",
+    "KochanekBartels",
+    "Hermite",
+    "CumulativeBSpline",
+    "MinimumAccelerationSpline",
+    "GltfSampler",
+    "bezier",
+    "bezier_nd",
+]
+
+_EXTRAPOLATE = ("clamp", "extrapolate", "error")
+_FRAMES = ("body", "world")
+
+
+def _keyframes(times: Any, rotations: Any, minimum: int, name: str):
+    """Validated ``(times, quats)`` arrays of one dtype, with messages naming the index."""
+    if isinstance(rotations, Rotation):
+        if rotations.single:
+            raise ValueError("`rotations` must be a sequence of rotations, not a single one.")
+        q = rotations.as_quat()
+    else:
+        q = as_float_array(rotations, "rotations")
+    if q.ndim != 2 or q.shape[1] != 4:
+        raise ValueError(f"Expected `rotations` of shape (n, 4), got {q.shape}.")
+    t = as_float_array(times, "times")
+    if t.ndim != 1:
+        raise ValueError(f"Expected `times` to be 1-dimensional, got shape {t.shape}.")
+    if len(t) != len(q):
+        raise ValueError(
+            "Expected number of rotations to be equal to number of timestamps given, got "
+            f"{len(q)} rotations and {len(t)} timestamps."
+        )
+    if len(t) < minimum:
+        raise ValueError(f"{name} needs at least {minimum} keyframes, got {len(t)}.")
+    bad = np.flatnonzero(~np.isfinite(t))
+    if bad.size:
+        raise ValueError(f"Times must be finite; times[{bad[0]}] = {t[bad[0]]}.")
+    bad = np.flatnonzero(~np.all(np.isfinite(q), axis=1))
+    if bad.size:
+        raise ValueError(f"Found non-finite values in keyframe rotation {bad[0]}.")
+    bad = np.flatnonzero(np.diff(t) <= 0)
+    if bad.size:
+        i = bad[0] + 1
+        raise ValueError(
+            f"Times must be in strictly increasing order; times[{i}] = {t[i]} does not "
+            f"exceed times[{i - 1}] = {t[i - 1]}."
+        )
+    bad = np.flatnonzero(np.linalg.norm(q, axis=1) == 0)
+    if bad.size:
+        raise ValueError(f"Found zero norm quaternion in keyframe rotation {bad[0]}.")
+    dtype = result_dtype(t, q)
+    return contiguous(t.astype(dtype, copy=False)), contiguous(q.astype(dtype, copy=False))
+
+
+def _messages() -> dict[str, str]:
+    return {
+        "domain": "Interpolation time outside the key range [{lo}, {hi}] with extrapolate='error'.",
+        "nonfinite": "Found non-finite (NaN or inf) values in the evaluation times.",
+    }
+
+
+class Spline:
+    """Base class of the keyframe curves: evaluation, angular velocity and acceleration.
+
+    Subclasses build the Rust curve (``self._core``) from keyframes; this class evaluates it
+    at arrays of times of any shape.
+    """
+
+    def __init__(self, core: Any, times: np.ndarray, keys: np.ndarray, extrapolate: str):
+        if extrapolate not in _EXTRAPOLATE:
+            raise ValueError(f"`extrapolate` must be one of {_EXTRAPOLATE}, got {extrapolate!r}")
+        self._core = core
+        self._extrapolate = extrapolate
+        self.times = times
+        self.keys = Rotation.from_quat(keys)
+
+    @property
+    def dtype(self) -> np.dtype:
+        """float32 or float64 (that of the keyframes)."""
+        return self.times.dtype
+
+    def _times(self, t: Any) -> np.ndarray:
+        tt = as_float_array(t, "t", dtype=self.dtype)
+        return tt
+
+    def _run(self, fn, t: np.ndarray, width: int, *args):
+        flat = contiguous(t).reshape(-1)
+        out = np.empty((flat.size, width), self.dtype)
+        lo, hi = self.times[0], self.times[-1]
+        messages = {k: v.format(lo=lo, hi=hi) for k, v in _messages().items()}
+        kernel(fn, flat, *args, out, batch_shape=t.shape or (1,), messages=messages)
+        return out.reshape(t.shape + (width,))
+
+    def __call__(self, t: Any) -> Rotation:
+        """Rotations at times ``t`` (any shape)."""
+        tt = self._times(t)
+        return Rotation._from_raw(self._run(self._core.eval, tt, 4, self._extrapolate))
+
+    def angular_velocity(self, t: Any, frame: str = "body") -> np.ndarray:
+        """Angular velocity at times ``t``, shape ``t.shape + (3,)``, in ``frame``."""
+        return self._angular(t, 1, frame)
+
+    def angular_acceleration(self, t: Any, frame: str = "body") -> np.ndarray:
+        """Angular acceleration at times ``t``, shape ``t.shape + (3,)``, in ``frame``."""
+        return self._angular(t, 2, frame)
+
+    def _angular(self, t: Any, order: int, frame: str) -> np.ndarray:
+        if frame not in _FRAMES:
+            raise ValueError(f"`frame` must be 'body' or 'world', got {frame!r}")
+        tt = self._times(t)
+        return self._run(self._core.eval_angular, tt, 3, order, frame, self._extrapolate)
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}(<{len(self.times)} keys on [{self.times[0]}, {self.times[-1]}]>)"
+
+
+class PiecewiseSlerp(Spline):
+    """Slerp between consecutive keys: the lecture's piecewise geodesic (C0 at keys).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit import Rotation
+    >>> from quatkit.interpolate import PiecewiseSlerp
+    >>> keys = Rotation.from_euler("z", [[0], [90], [180]], degrees=True)
+    >>> s = PiecewiseSlerp([0, 1, 3], keys)
+    >>> s(2.0).as_euler("zyx", degrees=True).round(10)
+    array([135.,   0.,   0.])
+    """
+
+    def __init__(self, times, rotations, *, extrapolate: str = "clamp", align: bool = True):
+        t, q = _keyframes(times, rotations, 2, "PiecewiseSlerp")
+        super().__init__(_core.Spline.slerp(t, q, align), t, q, extrapolate)
+
+
+class CatmullRom(Spline):
+    """Catmull-Rom spline on S^3 (Shoemake 1985): C1 Bézier segments through every key.
+
+    Parameters
+    ----------
+    times, rotations : keyframes
+    parameterization : {"time", "uniform", "centripetal", "chordal"}
+        Knot spacing used for the tangents: the key times (default; C1 in time), equal,
+        angle^0.5 (no cusps or overshoot, Yuksel et al. 2011) or the angle. With the last
+        three the timing still follows the key times segment by segment, so the speed jumps
+        at knots unless the spacing is proportional to time.
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.interpolate import CatmullRom
+    >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 1, 1], [1, 1, 1]])
+    >>> s = CatmullRom([0, 1, 2, 4], keys)
+    >>> float(s(2.0).angle_to(keys[2])) < 1e-15
+    True
+    """
+
+    def __init__(
+        self,
+        times,
+        rotations,
+        *,
+        parameterization: str = "time",
+        extrapolate: str = "clamp",
+        align: bool = True,
+    ):
+        t, q = _keyframes(times, rotations, 2, "CatmullRom")
+        core = _core.Spline.catmull_rom(t, q, align, parameterization)
+        super().__init__(core, t, q, extrapolate)
+
+
+class Squad(Spline):
+    """Shoemake's squad, with time-scaled inner points so it stays C1 for uneven key times.
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.interpolate import Squad
+    >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 1, 1]])
+    >>> float(Squad([0, 1, 4], keys)(1.0).angle_to(keys[1])) < 1e-15
+    True
+    """
+
+    def __init__(self, times, rotations, *, extrapolate: str = "clamp", align: bool = True):
+        t, q = _keyframes(times, rotations, 2, "Squad")
+        super().__init__(_core.Spline.squad(t, q, align), t, q, extrapolate)
+
+
+class KochanekBartels(Spline):
+    """Kochanek-Bartels (TCB) spline: per-key tension, continuity and bias in [-1, 1].
+
+    ``tension`` > 0 tightens the curve at a key, ``continuity`` != 0 makes a corner (C1
+    only when it is 0), ``bias`` > 0 leans the tangent towards the previous key. All zero
+    gives the average of the neighbouring segment velocities.
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.interpolate import KochanekBartels
+    >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 1, 1]])
+    >>> s = KochanekBartels([0, 1, 2], keys, tension=[0, 0.5, 0])
+    >>> float(s(1.0).angle_to(keys[1])) < 1e-15
+    True
+    """
+
+    def __init__(
+        self,
+        times,
+        rotations,
+        *,
+        tension: Any = 0.0,
+        continuity: Any = 0.0,
+        bias: Any = 0.0,
+        extrapolate: str = "clamp",
+        align: bool = True,
+    ):
+        t, q = _keyframes(times, rotations, 2, "KochanekBartels")
+        params = []
+        for name, value in (("tension", tension), ("continuity", continuity), ("bias", bias)):
+            v = as_float_array(value, name, dtype=t.dtype)
+            try:
+                v = np.broadcast_to(v, t.shape)
+            except ValueError:
+                raise ValueError(f"`{name}` must be a scalar or have one value per key") from None
+            if not np.all(np.isfinite(v)):
+                raise ValueError(f"`{name}` must be finite")
+            params.append(contiguous(v))
+        core = _core.Spline.kochanek_bartels(t, q, align, *params)
+        super().__init__(core, t, q, extrapolate)
+
+
+class Hermite(Spline):
+    """Hermite interpolation with the angular velocity given at every key.
+
+    Parameters
+    ----------
+    angular_velocities : array_like, shape (n, 3)
+        Rad per unit time at each key, in ``frame`` ("body" or "world").
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit import Rotation
+    >>> from quatkit.interpolate import Hermite
+    >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1]])
+    >>> s = Hermite([0, 1], keys, [[0, 0, 1], [0, 0, 1]])
+    >>> s.angular_velocity(0.5).round(12)       # a constant turn about z
+    array([0., 0., 1.])
+    """
+
+    def __init__(
+        self,
+        times,
+        rotations,
+        angular_velocities,
+        *,
+        frame: str = "body",
+        extrapolate: str = "clamp",
+        align: bool = True,
+    ):
+        t, q = _keyframes(times, rotations, 2, "Hermite")
+        w = as_float_array(angular_velocities, "angular_velocities", dtype=t.dtype)
+        if w.shape != (len(t), 3):
+            raise ValueError(f"Expected `angular_velocities` of shape ({len(t)}, 3), got {w.shape}.")
+        if not np.all(np.isfinite(w)):
+            raise ValueError("`angular_velocities` must be finite")
+        if frame not in _FRAMES:
+            raise ValueError(f"`frame` must be 'body' or 'world', got {frame!r}")
+        core = _core.Spline.hermite(t, q, align, contiguous(w), frame)
+        super().__init__(core, t, q, extrapolate)
+
+
+class CumulativeBSpline(Spline):
+    """Cumulative cubic B-spline on S^3 (Kim, Kim & Shin 1995): C2, approximating.
+
+    The keys are the control points of a clamped cubic B-spline whose knots are averages of
+    the key times: the curve starts at the first key and ends at the last, and stays near
+    (not through) the others. ``interpolating=True`` instead solves for control points so
+    that the curve passes through every key at its time (needs at least 4 keys).
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.interpolate import CumulativeBSpline
+    >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 1, 1], [1, 1, 1], [1, 1, 0]])
+    >>> s = CumulativeBSpline([0, 1, 2, 3, 5], keys, interpolating=True)
+    >>> float(s(3.0).angle_to(keys[3])) < 1e-14
+    True
+    """
+
+    def __init__(
+        self,
+        times,
+        rotations,
+        *,
+        interpolating: bool = False,
+        extrapolate: str = "clamp",
+        align: bool = True,
+    ):
+        t, q = _keyframes(times, rotations, 4, "CumulativeBSpline")
+        core = kernel(_core.Spline.bspline, t, q, align, bool(interpolating))
+        super().__init__(core, t, q, extrapolate)
+
+
+class MinimumAccelerationSpline(Spline):
+    """C2 interpolating spline of least angular acceleration, with optional velocities.
+
+    Each segment is ``q_i exp(p_i(t - t_i))`` with ``p_i`` a cubic in rotation-vector
+    coordinates; the knot velocities make the angular acceleration continuous, with zero
+    acceleration at free ends (natural boundary). In the small-rotation limit these are the
+    Euler-Lagrange conditions of minimizing the integral of |angular acceleration|^2, the
+    linearization Ramamoorthi & Barr (1997) start from; keys may carry prescribed angular
+    velocities as in Barr, Currin, Gabriel & Hughes (1992).
+
+    Parameters
+    ----------
+    angular_velocities : array_like, shape (n, 3), optional
+        Body-frame angular velocity to meet at each key; rows of NaN leave a key free.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit import Rotation
+    >>> from quatkit.interpolate import MinimumAccelerationSpline
+    >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 1, 1]])
+    >>> w = [[0, 0, 0], [np.nan] * 3, [0, 0, 0]]     # start and stop at rest
+    >>> s = MinimumAccelerationSpline([0, 1, 2], keys, angular_velocities=w)
+    >>> s.angular_velocity(2.0).round(12)
+    array([0., 0., 0.])
+    """
+
+    def __init__(
+        self,
+        times,
+        rotations,
+        *,
+        angular_velocities: Any = None,
+        extrapolate: str = "clamp",
+        align: bool = True,
+    ):
+        t, q = _keyframes(times, rotations, 2, "MinimumAccelerationSpline")
+        w = None
+        if angular_velocities is not None:
+            w = as_float_array(angular_velocities, "angular_velocities", dtype=t.dtype)
+            if w.shape != (len(t), 3):
+                raise ValueError(
+                    f"Expected `angular_velocities` of shape ({len(t)}, 3), got {w.shape}."
+                )
+            if np.any(np.isinf(w)):
+                raise ValueError("`angular_velocities` must be finite (NaN rows mean free)")
+            w = contiguous(w)
+        core = kernel(_core.Spline.c2, t, q, align, "natural", w)
+        super().__init__(core, t, q, extrapolate)
+
+
+class GltfSampler(Spline):
+    """A glTF 2.0 rotation sampler, evaluated exactly as the specification says.
+
+    Parameters
+    ----------
+    times : array_like, shape (n,)
+        The sampler's input accessor.
+    values : array_like, shape (n, 4) or, for CUBICSPLINE, (n, 3, 4)
+        The output accessor: quaternions ``[x, y, z, w]``; for CUBICSPLINE each key holds
+        ``(in-tangent, value, out-tangent)`` as glTF stores them.
+    interpolation : {"STEP", "LINEAR", "CUBICSPLINE"}
+
+    Keys are used as stored (no hemisphere alignment). STEP holds each key until the next;
+    LINEAR slerps (shorter arc); CUBICSPLINE evaluates the cubic Hermite component-wise with
+    tangents scaled by the key interval, then normalizes.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit.interpolate import GltfSampler
+    >>> q = np.array([[0, 0, 0, 1.0], [0, 0, 1.0, 0]])
+    >>> GltfSampler([0, 1], q, "STEP")(0.99).as_quat()
+    array([0., 0., 0., 1.])
+    """
+
+    def __init__(self, times, values, interpolation: str = "LINEAR", *, extrapolate: str = "clamp"):
+        if interpolation not in ("STEP", "LINEAR", "CUBICSPLINE"):
+            raise ValueError(
+                f"`interpolation` must be 'STEP', 'LINEAR' or 'CUBICSPLINE', got {interpolation!r}"
+            )
+        v = as_float_array(values, "values")
+        t = as_float_array(times, "times")
+        if interpolation == "CUBICSPLINE":
+            if v.ndim != 3 or v.shape[1:] != (3, 4):
+                raise ValueError(f"CUBICSPLINE values must have shape (n, 3, 4), got {v.shape}.")
+            a, vals, b = v[:, 0], v[:, 1], v[:, 2]
+        else:
+            a = vals = b = v
+        tt, vals = _keyframes(t, vals, 2, "GltfSampler")
+        dtype = tt.dtype
+        a, b = (contiguous(x.astype(dtype, copy=False)) for x in (a, b))
+        if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
+            raise ValueError("Found non-finite values in the CUBICSPLINE tangents.")
+        core = _core.Spline.gltf(tt, vals, interpolation, a, b)
+        self.interpolation = interpolation
+        super().__init__(core, tt, vals, extrapolate)
+
+
+def bezier(control_points: Any, t: Any) -> Rotation:
+    """Bézier curve on S^3 by De Casteljau's construction with slerp, any degree.
+
+    Parameters
+    ----------
+    control_points : Rotation or array_like, shape (k, 4)
+        ``k >= 1`` unit quaternions.
+    t : float or array_like
+        Curve parameters (0 gives the first control point, 1 the last).
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.interpolate import bezier
+    >>> c = Rotation.from_rotvec([[0, 0, 0], [0, 0, 0.5], [0, 0, 1.0]])
+    >>> bezier(c, 0.25).as_rotvec().round(12)
+    array([0.  , 0.  , 0.25])
+    """
+    q = control_points.as_quat() if isinstance(control_points, Rotation) else as_float_array(
+        control_points, "control_points"
+    )
+    if q.ndim != 2 or q.shape[1] != 4 or len(q) == 0:
+        raise ValueError(f"Expected control points of shape (k, 4) with k >= 1, got {q.shape}.")
+    tt = as_float_array(t, "t", dtype=q.dtype)
+    out = np.empty(tt.shape + (4,), q.dtype)
+    kernel(
+        _core.bezier,
+        contiguous(q),
+        contiguous(tt).reshape(-1),
+        out.reshape(-1, 4),
+        batch_shape=tt.shape,
+        messages={"nonfinite": "Found non-finite values in the control points or `t`.",
+                  "domain": "Control points must be unit quaternions; normalize them first."},
+    )
+    return Rotation._from_raw(out)
+
+
+def bezier_nd(control_points: Any, t: Any) -> np.ndarray:
+    """Bézier curve on the unit sphere S^(d-1) by De Casteljau with slerp_nd.
+
+    Examples
+    --------
+    >>> from quatkit.interpolate import bezier_nd
+    >>> bezier_nd([[1.0, 0.0], [0.0, 1.0]], 0.5).round(6)
+    array([0.707107, 0.707107])
+    """
+    c = as_float_array(control_points, "control_points")
+    if c.ndim != 2 or len(c) == 0 or c.shape[1] == 0:
+        raise ValueError(f"Expected control points of shape (k, d), got {c.shape}.")
+    tt = as_float_array(t, "t", dtype=c.dtype)
+    d = c.shape[1]
+    out = np.empty(tt.shape + (d,), c.dtype)
+    kernel(
+        _core.bezier_nd,
+        contiguous(c),
+        contiguous(tt).reshape(-1),
+        d,
+        out.reshape(-1, d),
+        batch_shape=tt.shape,
+        messages={"antiparallel": "Antiparallel neighbouring control points: the arc is not unique.",
+                  "nonfinite": "Found non-finite values in the control points or `t`.",
+                  "domain": "Control points must be unit vectors; normalize them first."},
+    )
+    return out

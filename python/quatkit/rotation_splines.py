@@ -1,0 +1,142 @@
+"""``quatkit.Slerp`` and ``quatkit.RotationSpline``: drop-ins for scipy's classes.
+
+Same constructor arguments, ``__call__`` signatures, return shapes and error messages as
+``scipy.spatial.transform.Slerp`` / ``RotationSpline`` (scipy 1.17), on the Rust spline core.
+
+Beyond scipy: ``extrapolate=`` (scipy always errors outside the key range for ``Slerp`` and
+extrapolates the end polynomials for ``RotationSpline``; those stay the defaults), float32
+keys stay float32, and ``RotationSpline`` evaluates its angular rate and acceleration exactly
+(automatic differentiation) where scipy's closed forms switch to short series at
+``|r| = 1e-4`` and lose digits just above.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_float_array, contiguous
+from .interpolate import Spline
+from .rotation import Rotation
+
+__all__ = ["Slerp", "RotationSpline"]
+
+
+def _scipy_keys(times: Any, rotations: Any, cls: str):
+    if not isinstance(rotations, Rotation):
+        raise TypeError("`rotations` must be a `Rotation` instance.")
+    if cls == "Slerp" and (rotations.single or len(rotations) <= 1):
+        raise ValueError("`rotations` must be a sequence of at least 2 rotations.")
+    if cls == "RotationSpline":
+        if rotations.single:
+            raise ValueError("`rotations` must be a sequence of rotations.")
+        if len(rotations) == 1:
+            raise ValueError("`rotations` must contain at least 2 rotations.")
+    q = rotations.as_quat()
+    if q.ndim > 2:
+        raise ValueError("Rotations with more than 1 leading dimension are not supported.")
+    t = as_float_array(times, "times", dtype=q.dtype)
+    if t.ndim != 1:
+        if cls == "Slerp":
+            raise ValueError(
+                f"Expected times to be specified in a 1 dimensional array, got {t.ndim} dimensions."
+            )
+        raise ValueError("`times` must be 1-dimensional.")
+    if t.shape[0] != len(rotations):
+        raise ValueError(
+            "Expected number of rotations to be equal to number of timestamps given, got "
+            f"{len(rotations)} rotations and {t.shape[0]} timestamps."
+        )
+    bad = np.flatnonzero(~(np.diff(t) > 0))
+    if bad.size or not np.all(np.isfinite(t)):
+        where = f" (times[{bad[0] + 1}] = {t[bad[0] + 1]})" if bad.size else ""
+        if cls == "Slerp":
+            raise ValueError(f"Times must be in strictly increasing order.{where}")
+        raise ValueError(f"Values in `times` must be in a strictly increasing order.{where}")
+    return contiguous(t), contiguous(q)
+
+
+def _scipy_times(t: Any, dtype) -> tuple[np.ndarray, bool]:
+    tt = as_float_array(t, "times", dtype=dtype)
+    if tt.ndim > 1:
+        raise ValueError("`times` must be at most 1-dimensional.")
+    return tt, tt.ndim == 0
+
+
+class Slerp(Spline):
+    """Spherical linear interpolation of rotations between keys (scipy's ``Slerp``).
+
+    Parameters
+    ----------
+    times : array_like, shape (N,)
+    rotations : Rotation
+        N >= 2 rotations.
+    extrapolate : {"error", "clamp", "extrapolate"}, optional
+        Times outside ``[times[0], times[-1]]``: scipy's error (default), hold the ends, or
+        continue the end segments.
+
+    Examples
+    --------
+    >>> from quatkit import Rotation, Slerp
+    >>> keys = Rotation.from_euler("z", [[0], [90]], degrees=True)
+    >>> Slerp([0, 1], keys)([0.25, 0.5]).as_euler("zyx", degrees=True).round(10)
+    array([[22.5,  0. ,  0. ],
+           [45. ,  0. ,  0. ]])
+    """
+
+    def __init__(self, times: Any, rotations: Rotation, *, extrapolate: str = "error"):
+        t, q = _scipy_keys(times, rotations, "Slerp")
+        # scipy slerps each segment along its shortest arc: align keys pairwise
+        super().__init__(_core.Spline.slerp(t, q, True), t, q, extrapolate)
+        self.rotations = rotations[:-1]
+
+    def __call__(self, times: Any) -> Rotation:
+        """Interpolated rotations at ``times`` (scalar or 1-D)."""
+        tt, single = _scipy_times(times, self.dtype)
+        lo, hi = self.times[0], self.times[-1]
+        if self._extrapolate == "error" and np.any((tt < lo) | (tt > hi)):
+            raise ValueError(
+                f"Interpolation times must be within the range [{lo}, {hi}], both inclusive."
+            )
+        out = super().__call__(np.atleast_1d(tt))
+        return out[0] if single else out
+
+
+class RotationSpline(Spline):
+    """C2 interpolating spline of rotations (scipy's ``RotationSpline``).
+
+    Rotation vectors between consecutive keys are interpolated by cubics whose knot angular
+    rates make the angular acceleration continuous; the end rates are the end segments'
+    mean rates. ``__call__(times, order)`` gives rotations (order 0), angular rate (1) or
+    angular acceleration (2), body frame, as scipy does.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit import Rotation, RotationSpline
+    >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 1, 1], [1, 1, 1]])
+    >>> s = RotationSpline([0, 1, 2, 3], keys)
+    >>> float(s(2).angle_to(keys[2])) < 1e-15
+    True
+    >>> s([0.5, 1.5], 1).shape
+    (2, 3)
+    """
+
+    def __init__(self, times: Any, rotations: Rotation, *, extrapolate: str = "extrapolate"):
+        t, q = _scipy_keys(times, rotations, "RotationSpline")
+        super().__init__(_core.Spline.c2(t, q, False, "chord", None), t, q, extrapolate)
+        self.rotations = rotations
+
+    def __call__(self, times: Any, order: int = 0):
+        """Rotations (order 0), angular rates (1) or accelerations (2) at ``times``."""
+        if order not in (0, 1, 2):
+            raise ValueError("`order` must be 0, 1 or 2.")
+        tt, single = _scipy_times(times, self.dtype)
+        t1 = np.atleast_1d(tt)
+        if order == 0:
+            out = super().__call__(t1)
+        else:
+            out = self._angular(t1, order, "body")
+        return out[0] if single else out
