@@ -13,6 +13,7 @@
 use super::keys::validate_times;
 use super::piecewise::{Piecewise, SegmentKind};
 use crate::error::{Error, Result};
+use crate::jet::Jet;
 use crate::quat::Quat;
 use crate::real::Real;
 
@@ -55,95 +56,154 @@ pub fn build<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
 
 /// The interpolating cumulative B-spline: control points `c` such that `q(τ_k) = key_k`.
 ///
-/// Newton-like iteration on the sphere: the residual `e_k = log(q(τ_k)* key_k)` is spread
-/// back to the control points through the B-spline collocation matrix (a banded, totally
-/// positive system, solved without pivoting), `c_j ← c_j·exp(δ_j)`, until the residual is at
-/// rounding level. Errors if it does not converge (keys too far apart for the linearization,
-/// e.g. consecutive keys more than about 120° apart).
+/// Newton's method on the sphere. Unknowns are world-frame corrections `c_j ← exp(δ_j)·c_j`;
+/// residuals `e_k = log(key_k·q(τ_k)*)`. The Jacobian `∂e_k/∂δ_j` is exact to first order:
+/// `−vec(∂q_k/∂δ_j · q_k*)`, each column from one evaluation of the curve on [`Jet`]
+/// numbers (only the four controls whose basis is active at `τ_k` contribute). The linear
+/// system is solved densely with partial pivoting, so at most [`MAX_INTERPOLATING_KEYS`]
+/// keys. Steps are halved until the worst residual decreases; near the solution Newton
+/// converges quadratically to a residual at rounding level. Errors if it does not converge.
 pub fn build_interpolating<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
     validate_times(times, 4)?;
     let n = keys.len();
-    let knots = knot_vector(times);
-    // Collocation matrix rows: basis values of the 4 active control points at τ_k.
-    let mut rows: Vec<(usize, [T; 4])> = Vec::with_capacity(n);
-    let probe = assemble(&knots, keys);
-    for k in 0..n {
-        let (span, b) = basis_at(&knots, n, times[k]);
-        let _ = &probe;
-        rows.push((span, b));
+    if n > MAX_INTERPOLATING_KEYS {
+        return Err(Error::Domain { message: "too many keys for the interpolating B-spline", index: n });
     }
+    let knots = knot_vector(times);
+    let spans: Vec<usize> = times.iter().map(|&t| basis_span(&knots, n, t)).collect();
     let mut ctrl = keys.to_vec();
-    for _iteration in 0..100 {
+    for _iteration in 0..50 {
         let curve = assemble(&knots, &ctrl);
+        let mut e = vec![T::ZERO; 3 * n];
         let mut worst = T::ZERO;
-        let mut e = vec![[T::ZERO; 3]; n];
+        let mut q_at = Vec::with_capacity(n);
         for k in 0..n {
             let q = curve.eval_one(times[k], super::keys::Extrapolate::Clamp, k)?;
-            let d = (q.conjugate() * keys[k]).ln().vector();
+            let d = residual(keys[k], q);
             worst = worst.max(d.length());
-            e[k] = d.to_array();
+            e[3 * k..3 * k + 3].copy_from_slice(&d.to_array());
+            q_at.push(q);
         }
         if worst <= T::from_f64(8.0) * T::EPSILON {
             return Ok(curve);
         }
-        let delta = solve_collocation(&rows, n, &e)?;
-        for j in 0..n {
-            let d = crate::vec3::Vec3::from_array(delta[j]);
-            ctrl[j] = (ctrl[j] * Quat::from_vector_scalar(d, T::ZERO).exp()).normalize();
+        // Jacobian columns: control j, direction a.
+        let mut jac = vec![T::ZERO; 9 * n * n];
+        for k in 0..n {
+            let span = spans[k];
+            for j in span - 3..=span {
+                for a in 0..3 {
+                    let dq = perturbed_derivative(&knots, &ctrl, j, a, span, times[k]);
+                    // Newton: J·δ = −e with J = ∂e/∂δ = −vec(∂q·q*), i.e. vec(∂q·q*)·δ = e.
+                    let col = (dq * q_at[k].conjugate()).vector();
+                    for (i, v) in col.to_array().iter().enumerate() {
+                        jac[(3 * k + i) * 3 * n + 3 * j + a] = *v;
+                    }
+                }
+            }
+        }
+        let delta = solve_dense(&mut jac, &mut e, 3 * n)?;
+        // Backtracking: halve the Newton step until the worst residual decreases (far from
+        // the solution the linearization overshoots on keys a radian or more apart).
+        let mut step = T::ONE;
+        loop {
+            let trial: Vec<Quat<T>> = (0..n)
+                .map(|j| {
+                    let d = crate::vec3::Vec3::new(delta[3 * j], delta[3 * j + 1], delta[3 * j + 2]) * step;
+                    (Quat::from_vector_scalar(d, T::ZERO).exp() * ctrl[j]).normalize()
+                })
+                .collect();
+            let trial_curve = assemble(&knots, &trial);
+            let mut trial_worst = T::ZERO;
+            for k in 0..n {
+                let q = trial_curve.eval_one(times[k], super::keys::Extrapolate::Clamp, k)?;
+                trial_worst = trial_worst.max(residual(keys[k], q).length());
+            }
+            if trial_worst < worst {
+                ctrl = trial;
+                break;
+            }
+            step *= T::HALF;
+            if step < T::from_f64(1e-4) {
+                return Err(Error::Domain { message: "interpolating B-spline did not converge (keys too far apart?)", index: 0 });
+            }
         }
     }
     Err(Error::Domain { message: "interpolating B-spline did not converge (keys too far apart?)", index: 0 })
 }
 
-/// Span index `j` (control points `j−3..=j` active) and the four basis values at `t`.
-fn basis_at<T: Real>(knots: &[T], n: usize, t: T) -> (usize, [T; 4]) {
+/// `log(key·q*)` of the shorter rotation (q and −q are the same rotation; the curve may come
+/// out on the other hemisphere from the key).
+fn residual<T: Real>(key: Quat<T>, q: Quat<T>) -> crate::vec3::Vec3<T> {
+    (key * q.conjugate()).canonical().ln().vector()
+}
+
+/// Keys the interpolating B-spline accepts (its Newton system is solved densely).
+pub const MAX_INTERPOLATING_KEYS: usize = 512;
+
+/// `∂q(t)/∂s` where control `j` is replaced by `exp(s·e_a)·c_j`, at `s = 0`, for `t` in the
+/// span `span` (controls `span−3..=span`).
+fn perturbed_derivative<T: Real>(knots: &[T], ctrl: &[Quat<T>], j: usize, a: usize, span: usize, t: T) -> Quat<T> {
+    let lift = |q: Quat<T>| Quat::from_xyzw(Jet::constant(q.x), Jet::constant(q.y), Jet::constant(q.z), Jet::constant(q.w));
+    let mut c: [Quat<Jet<T>>; 4] = [0, 1, 2, 3].map(|l| lift(ctrl[span - 3 + l]));
+    let mut axis = [Jet::constant(T::ZERO); 3];
+    axis[a] = Jet::variable(T::ZERO, T::ONE);
+    let rot = Quat::from_vector_scalar(crate::vec3::Vec3::new(axis[0], axis[1], axis[2]), Jet::constant(T::ZERO)).exp();
+    c[j + 3 - span] = rot * c[j + 3 - span];
+    let local: [Jet<T>; 6] =
+        [span - 2, span - 1, span, span + 1, span + 2, span + 3].map(|i| Jet::constant(knots[i]));
+    let q = super::piecewise::eval_cumulative(&c, &local, Jet::constant(t));
+    Quat::from_xyzw(q.x.d, q.y.d, q.z.d, q.w.d)
+}
+
+/// Span index `j` (control points `j−3..=j` active) for time `t`.
+fn basis_span<T: Real>(knots: &[T], n: usize, t: T) -> usize {
     let mut j = 3;
     while j + 1 < n && !(t < knots[j + 1]) {
         j += 1;
     }
-    let local = [knots[j - 2], knots[j - 1], knots[j], knots[j + 1], knots[j + 2], knots[j + 3]];
-    (j, super::piecewise::bspline_basis(&local, t))
+    j
 }
 
-/// Solves `Σ_j N_j(τ_k)·δ_j = e_k` for the 3-vectors `δ` (Gaussian elimination without
-/// pivoting on the dense matrix of the banded collocation system).
-fn solve_collocation<T: Real>(rows: &[(usize, [T; 4])], n: usize, e: &[[T; 3]]) -> Result<Vec<[T; 3]>> {
-    let mut m = vec![vec![T::ZERO; n]; n];
-    let mut b = e.to_vec();
-    for (k, (span, vals)) in rows.iter().enumerate() {
-        for (l, &v) in vals.iter().enumerate() {
-            m[k][span - 3 + l] = v;
+/// Solves the dense `m×m` system `a·x = b` by Gaussian elimination with partial pivoting.
+fn solve_dense<T: Real>(a: &mut [T], b: &mut [T], m: usize) -> Result<Vec<T>> {
+    for p in 0..m {
+        let mut piv = p;
+        for r in p + 1..m {
+            if a[r * m + p].abs() > a[piv * m + p].abs() {
+                piv = r;
+            }
         }
-    }
-    for p in 0..n {
-        let piv = m[p][p];
-        if !(piv.abs() > T::ZERO) {
-            return Err(Error::Domain { message: "singular B-spline collocation matrix", index: p });
+        if !(a[piv * m + p].abs() > T::ZERO) {
+            return Err(Error::Domain { message: "singular interpolation system", index: p / 3 });
         }
-        for r in p + 1..(p + 4).min(n) {
-            let f = m[r][p] / piv;
+        if piv != p {
+            for c in 0..m {
+                a.swap(p * m + c, piv * m + c);
+            }
+            b.swap(p, piv);
+        }
+        let d = a[p * m + p];
+        for r in p + 1..m {
+            let f = a[r * m + p] / d;
             if f == T::ZERO {
                 continue;
             }
-            for c in p..(p + 4).min(n) {
-                let v = m[p][c];
-                m[r][c] -= f * v;
+            for c in p..m {
+                let v = a[p * m + c];
+                a[r * m + c] -= f * v;
             }
-            for c in 0..3 {
-                let v = b[p][c];
-                b[r][c] -= f * v;
-            }
+            let v = b[p];
+            b[r] -= f * v;
         }
     }
-    let mut x = vec![[T::ZERO; 3]; n];
-    for p in (0..n).rev() {
-        for c in 0..3 {
-            let mut s = b[p][c];
-            for q in p + 1..(p + 4).min(n) {
-                s -= m[p][q] * x[q][c];
-            }
-            x[p][c] = s / m[p][p];
+    let mut x = vec![T::ZERO; m];
+    for p in (0..m).rev() {
+        let mut s = b[p];
+        for c in p + 1..m {
+            s -= a[p * m + c] * x[c];
         }
+        x[p] = s / a[p * m + p];
     }
     Ok(x)
 }

@@ -72,6 +72,21 @@ pub(crate) fn bspline_basis<R: Real>(k: &[R; 6], t: R) -> [R; 4] {
     n
 }
 
+/// Kim, Kim & Shin's cumulative form on one span: `c0·Π_{j=1..3} exp(B̃_j(t)·log(c_{j−1}* c_j))`
+/// with the cumulative basis `B̃_j = Σ_{l ≥ j} B_l`.
+#[inline]
+pub(crate) fn eval_cumulative<R: Real>(c: &[Quat<R>; 4], knots: &[R; 6], t: R) -> Quat<R> {
+    let b = bspline_basis(knots, t);
+    let (b3, b2) = (b[3], b[2] + b[3]);
+    let b1 = b[1] + b2;
+    let mut q = c[0];
+    for (j, bj) in [(1, b1), (2, b2), (3, b3)] {
+        let w = (c[j - 1].conjugate() * c[j]).ln().pure();
+        q = q * (w * bj).exp();
+    }
+    q
+}
+
 /// Evaluates one segment at absolute time `t` (which may carry derivatives).
 #[inline]
 fn segment<R: Real>(kind: SegmentKind, c: &[Quat<R>; 4], knots: &[R; 6], t0: R, dt: R, t: R) -> Quat<R> {
@@ -94,18 +109,7 @@ fn segment<R: Real>(kind: SegmentKind, c: &[Quat<R>; 4], knots: &[R; 6], t0: R, 
             let h = R::TWO * u * (R::ONE - u);
             c[0].slerp(c[3], u).slerp(c[1].slerp(c[2], u), h)
         }
-        SegmentKind::CumulativeBSpline => {
-            let b = bspline_basis(knots, t);
-            // cumulative basis: B̃_j = Σ_{l ≥ j} B_l
-            let (b3, b2) = (b[3], b[2] + b[3]);
-            let b1 = b[1] + b2;
-            let mut q = c[0];
-            for (j, bj) in [(1, b1), (2, b2), (3, b3)] {
-                let w = (c[j - 1].conjugate() * c[j]).ln();
-                q = q * (w * bj).exp();
-            }
-            q
-        }
+        SegmentKind::CumulativeBSpline => eval_cumulative(c, knots, t),
         SegmentKind::GltfCubic => {
             let (u2, u3) = (u * u, u * u * u);
             let two = R::TWO;
