@@ -54,6 +54,7 @@ def test_core_stub_lists_exactly_the_compiled_functions():
 
     stub = (pathlib.Path(core.__file__).parent / "_core.pyi").read_text()
     stubbed = set(re.findall(r"^def (\w+)\(", stub, flags=re.M))
+    stubbed |= set(re.findall(r"^class (\w+)", stub, flags=re.M)) - {"KernelError"}
     compiled = {
         n
         for n in dir(core)

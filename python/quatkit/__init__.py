@@ -23,8 +23,8 @@ from . import interpolate
 from ._core import __version__
 from .quaternion import Quaternion
 from .rotation import Rotation
-from .rotation_splines import RotationSpline, Slerp
 from .rotation2d import Rotation2D
+from .rotation_splines import RotationSpline, Slerp
 from .slerp import lerp, nlerp, slerp, slerp_nd
 
 __all__ = [

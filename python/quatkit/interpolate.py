@@ -166,7 +166,8 @@ class Spline:
         return self._run(self._core.eval_angular, tt, 3, order, frame, self._extrapolate)
 
     def __repr__(self) -> str:
-        return f"{type(self).__name__}(<{len(self.times)} keys on [{self.times[0]}, {self.times[-1]}]>)"
+        span = f"[{self.times[0]}, {self.times[-1]}]"
+        return f"{type(self).__name__}(<{len(self.times)} keys on {span}>)"
 
 
 class PiecewiseSlerp(Spline):
@@ -316,7 +317,9 @@ class Hermite(Spline):
         t, q = _keyframes(times, rotations, 2, "Hermite")
         w = as_float_array(angular_velocities, "angular_velocities", dtype=t.dtype)
         if w.shape != (len(t), 3):
-            raise ValueError(f"Expected `angular_velocities` of shape ({len(t)}, 3), got {w.shape}.")
+            raise ValueError(
+                f"Expected `angular_velocities` of shape ({len(t)}, 3), got {w.shape}."
+            )
         if not np.all(np.isfinite(w)):
             raise ValueError("`angular_velocities` must be finite")
         if frame not in _FRAMES:
@@ -474,8 +477,10 @@ def bezier(control_points: Any, t: Any) -> Rotation:
     >>> bezier(c, 0.25).as_rotvec().round(12)
     array([0.  , 0.  , 0.25])
     """
-    q = control_points.as_quat() if isinstance(control_points, Rotation) else as_float_array(
-        control_points, "control_points"
+    q = (
+        control_points.as_quat()
+        if isinstance(control_points, Rotation)
+        else as_float_array(control_points, "control_points")
     )
     if q.ndim != 2 or q.shape[1] != 4 or len(q) == 0:
         raise ValueError(f"Expected control points of shape (k, 4) with k >= 1, got {q.shape}.")
@@ -487,8 +492,10 @@ def bezier(control_points: Any, t: Any) -> Rotation:
         contiguous(tt).reshape(-1),
         out.reshape(-1, 4),
         batch_shape=tt.shape,
-        messages={"nonfinite": "Found non-finite values in the control points or `t`.",
-                  "domain": "Control points must be unit quaternions; normalize them first."},
+        messages={
+            "nonfinite": "Found non-finite values in the control points or `t`.",
+            "domain": "Control points must be unit quaternions; normalize them first.",
+        },
     )
     return Rotation._from_raw(out)
 
@@ -515,8 +522,10 @@ def bezier_nd(control_points: Any, t: Any) -> np.ndarray:
         d,
         out.reshape(-1, d),
         batch_shape=tt.shape,
-        messages={"antiparallel": "Antiparallel neighbouring control points: the arc is not unique.",
-                  "nonfinite": "Found non-finite values in the control points or `t`.",
-                  "domain": "Control points must be unit vectors; normalize them first."},
+        messages={
+            "antiparallel": "Antiparallel neighbouring control points: the arc is not unique.",
+            "nonfinite": "Found non-finite values in the control points or `t`.",
+            "domain": "Control points must be unit vectors; normalize them first.",
+        },
     )
     return out

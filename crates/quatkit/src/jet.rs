@@ -15,7 +15,10 @@ use core::fmt;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// `v + d·ε + dd·ε²/2`: a value and its first two derivatives along one parameter.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+///
+/// Equality and ordering compare values only, so that generic code's tests such as
+/// `theta == 0` mean the same on jets as on plain numbers.
+#[derive(Debug, Clone, Copy, Default)]
 pub struct Jet<T> {
     /// Value.
     pub v: T,
@@ -46,6 +49,13 @@ impl<T: Real> Jet<T> {
 impl<T: Real> fmt::Display for Jet<T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{} (d {}, dd {})", self.v, self.d, self.dd)
+    }
+}
+
+impl<T: Real> PartialEq for Jet<T> {
+    #[inline]
+    fn eq(&self, o: &Self) -> bool {
+        self.v == o.v
     }
 }
 

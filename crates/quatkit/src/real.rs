@@ -274,6 +274,29 @@ pub fn cos_sinc_from_sq<T: Real>(x2: T) -> (T, T) {
     }
 }
 
+/// `atan2(s, w)/s` from `s²` (with `s ≥ 0`): the factor that turns the vector part of a
+/// quaternion into that of its logarithm.
+///
+/// For `s² < 1e-2·w²` and `w > 0` a series in `x² = s²/w²`
+/// (`atan(x)/x = 1 − x²/3 + x⁴/5 − …`, ten terms) keeps it exact and smooth at `s = 0`, so
+/// that derivatives taken through it (jets) are right at the identity.
+#[inline]
+#[must_use]
+pub fn atan_ratio_from_sq<T: Real>(s2: T, w: T) -> T {
+    if w > T::ZERO && s2 < T::from_f64(1e-2) * w * w {
+        let x2 = s2 / (w * w);
+        let mut acc = T::ZERO;
+        for k in (0..10).rev() {
+            let sign = if k % 2 == 0 { T::ONE } else { -T::ONE };
+            acc = acc * x2 + sign / T::from_f64((2 * k + 1) as f64);
+        }
+        acc / w
+    } else {
+        let s = s2.sqrt();
+        s.atan2(w) / s
+    }
+}
+
 /// `x / sin(x)` for `|x| < π`, exactly 1 at 0.
 #[inline]
 #[must_use]

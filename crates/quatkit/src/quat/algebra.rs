@@ -7,7 +7,7 @@
 
 use super::Quat;
 use crate::error::{Error, Result};
-use crate::real::{cos_sinc_from_sq, sinc, Real};
+use crate::real::{atan_ratio_from_sq, cos_sinc_from_sq, sinc, Real};
 use crate::vec3::Vec3;
 
 /// # Algebra
@@ -155,8 +155,8 @@ impl<T: Real> Quat<T> {
         // ln|q| = ½·ln|q|², with ln_1p near 1 where the plain logarithm loses digits.
         let d = n2 - T::ONE;
         let log_norm = if d.abs() < T::HALF { T::HALF * d.ln_1p() } else { self.length().ln() };
-        if s > T::ZERO {
-            Self::from_vector_scalar(v * (s.atan2(self.w) / s), log_norm)
+        if s > T::ZERO || self.w > T::ZERO {
+            Self::from_vector_scalar(v * atan_ratio_from_sq(v.length_squared(), self.w), log_norm)
         } else if self.w >= T::ZERO {
             Self::from_vector_scalar(Vec3::ZERO, log_norm)
         } else {

@@ -89,10 +89,10 @@ impl<T: Real> Quat<T> {
     fn slerp_arc(self, end: Self, t: T) -> Self {
         let theta = arc_angle((end - self).length(), (end + self).length());
         if theta == T::ZERO {
-            // Coincident ends: slerp is lerp in the limit. Equal inputs return q0 exactly;
-            // ends that coincide only in value (derivative-carrying jets) take the limit form
-            // so that their derivatives still count.
-            return if end == self { self } else { self.lerp(end, t) };
+            // Coincident ends: slerp is lerp in the limit, written q0 + (q1 − q0)·t so that
+            // equal inputs return q0 exactly while ends that coincide only in value
+            // (derivative-carrying jets) still pass their derivatives on.
+            return self + (end - self) * t;
         }
         let (w0, w1) = slerp_weights(theta, t);
         self * w0 + end * w1

@@ -125,7 +125,10 @@ pub fn build_interpolating<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Pie
             }
             step *= T::HALF;
             if step < T::from_f64(1e-4) {
-                return Err(Error::Domain { message: "interpolating B-spline did not converge (keys too far apart?)", index: 0 });
+                return Err(Error::Domain {
+                    message: "interpolating B-spline did not converge (keys too far apart?)",
+                    index: 0,
+                });
             }
         }
     }
@@ -144,14 +147,14 @@ pub const MAX_INTERPOLATING_KEYS: usize = 512;
 /// `∂q(t)/∂s` where control `j` is replaced by `exp(s·e_a)·c_j`, at `s = 0`, for `t` in the
 /// span `span` (controls `span−3..=span`).
 fn perturbed_derivative<T: Real>(knots: &[T], ctrl: &[Quat<T>], j: usize, a: usize, span: usize, t: T) -> Quat<T> {
-    let lift = |q: Quat<T>| Quat::from_xyzw(Jet::constant(q.x), Jet::constant(q.y), Jet::constant(q.z), Jet::constant(q.w));
+    let lift =
+        |q: Quat<T>| Quat::from_xyzw(Jet::constant(q.x), Jet::constant(q.y), Jet::constant(q.z), Jet::constant(q.w));
     let mut c: [Quat<Jet<T>>; 4] = [0, 1, 2, 3].map(|l| lift(ctrl[span - 3 + l]));
     let mut axis = [Jet::constant(T::ZERO); 3];
     axis[a] = Jet::variable(T::ZERO, T::ONE);
     let rot = Quat::from_vector_scalar(crate::vec3::Vec3::new(axis[0], axis[1], axis[2]), Jet::constant(T::ZERO)).exp();
     c[j + 3 - span] = rot * c[j + 3 - span];
-    let local: [Jet<T>; 6] =
-        [span - 2, span - 1, span, span + 1, span + 2, span + 3].map(|i| Jet::constant(knots[i]));
+    let local: [Jet<T>; 6] = [span - 2, span - 1, span, span + 1, span + 2, span + 3].map(|i| Jet::constant(knots[i]));
     let q = super::piecewise::eval_cumulative(&c, &local, Jet::constant(t));
     Quat::from_xyzw(q.x.d, q.y.d, q.z.d, q.w.d)
 }

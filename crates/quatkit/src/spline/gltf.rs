@@ -46,7 +46,15 @@ pub fn build<T: Real>(
             (SegmentKind::Step, (0..n - 1).map(|i| [values[i], values[i + 1], values[i], values[i + 1]]).collect())
         }
         Interpolation::Linear => {
-            (SegmentKind::Slerp, (0..n - 1).map(|i| [values[i], values[i + 1], values[i], values[i + 1]]).collect())
+            // slerp takes the shorter arc of each pair, whatever the stored signs
+            let shorter = |a: Quat<T>, b: Quat<T>| if a.dot(b) < T::ZERO { -b } else { b };
+            let controls = (0..n - 1)
+                .map(|i| {
+                    let b = shorter(values[i], values[i + 1]);
+                    [values[i], b, values[i], b]
+                })
+                .collect();
+            (SegmentKind::Slerp, controls)
         }
         Interpolation::CubicSpline => {
             for (what, t) in [("in_tangents", in_tangents), ("out_tangents", out_tangents)] {

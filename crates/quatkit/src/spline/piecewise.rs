@@ -17,7 +17,8 @@ use crate::vec3::Vec3;
 pub enum SegmentKind {
     /// `c0` on `[t_i, t_{i+1})`, `c1` from `t_{i+1}` on (glTF STEP).
     Step,
-    /// `slerp(c0, c1, u)`.
+    /// `slerp(c0, c1, u)` along the arc as given (no hemisphere flip: the builders align
+    /// keys first unless told to keep their signs).
     Slerp,
     /// Cubic Bézier by De Casteljau with slerp (Shoemake 1985) on `c0..c3`.
     Bezier,
@@ -99,7 +100,7 @@ fn segment<R: Real>(kind: SegmentKind, c: &[Quat<R>; 4], knots: &[R; 6], t0: R, 
                 c[1]
             }
         }
-        SegmentKind::Slerp => c[0].slerp(c[1], u),
+        SegmentKind::Slerp => c[0].slerp_long(c[1], u),
         SegmentKind::Bezier => {
             let (b01, b12, b23) = (c[0].slerp(c[1], u), c[1].slerp(c[2], u), c[2].slerp(c[3], u));
             let (b012, b123) = (b01.slerp(b12, u), b12.slerp(b23, u));
