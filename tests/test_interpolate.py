@@ -452,3 +452,23 @@ def test_property_catmull_rom_and_min_accel_interpolate_random_keys(seed, n):
     for s in (CatmullRom(times, keys), MinimumAccelerationSpline(times, keys), Squad(times, keys)):
         assert np.max(s(times).angle_to(keys)) < 1e-14
         assert np.all(np.isfinite(s.angular_acceleration(np.linspace(times[0], times[-1], 17))))
+
+
+def test_approximate_slerp_error_is_as_documented():
+    import quatkit
+
+    rng = np.random.default_rng(21)
+    worst = 0.0
+    for _ in range(100):
+        q0 = Rotation.random(rng=rng)
+        axis = rng.normal(size=3)
+        axis /= np.linalg.norm(axis)
+        q1 = Rotation.from_rotvec(axis * 2 * rng.uniform(0, np.pi / 2)) * q0
+        t = np.linspace(0, 1, 21)
+        approx = quatkit.slerp(q0.as_quat(), q1.as_quat(), t, approximate=True)
+        exact = quatkit.slerp(q0.as_quat(), q1.as_quat(), t)
+        worst = max(worst, np.abs(approx - exact).max())
+        assert np.array_equal(approx[0], q0.as_quat())
+    assert 1e-8 < worst < 1e-6
+    with pytest.raises(ValueError, match="shorter arc only"):
+        quatkit.slerp(q0.as_quat(), q1.as_quat(), 0.5, approximate=True, shortest=False)

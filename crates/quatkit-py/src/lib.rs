@@ -112,6 +112,7 @@ kernel!(to_mrp, batch::to_mrp, [q]);
 kernel!(from_mrp, batch::from_mrp, [p]);
 kernel!(slerp, batch::slerp, [q0, q1, t]);
 kernel!(slerp_long, batch::slerp_long, [q0, q1, t]);
+kernel!(slerp_approx, batch::slerp_approx, [q0, q1, t]);
 kernel!(nlerp, batch::nlerp, [q0, q1, t]);
 kernel!(lerp, batch::lerp, [q0, q1, t]);
 kernel!(bezier, batch::bezier, [controls, t]);
@@ -348,6 +349,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(to_davenport, m)?)?;
     m.add_function(wrap_pyfunction!(slerp, m)?)?;
     m.add_function(wrap_pyfunction!(slerp_long, m)?)?;
+    m.add_function(wrap_pyfunction!(slerp_approx, m)?)?;
     m.add_function(wrap_pyfunction!(nlerp, m)?)?;
     m.add_function(wrap_pyfunction!(lerp, m)?)?;
     m.add_function(wrap_pyfunction!(slerp_nd, m)?)?;

@@ -69,6 +69,11 @@ pub fn slerp_long<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result
     interp3(q0, q1, t, out, true, |a, b, t| a.slerp_long(b, t))
 }
 
+/// Approximate slerp by Eberly's series, no trigonometry (see [`Quat::slerp_approx`]).
+pub fn slerp_approx<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
+    interp3(q0, q1, t, out, true, |a, b, t| a.slerp_approx(b, t))
+}
+
 /// Normalized lerp along the shorter arc (see [`Quat::nlerp`]).
 pub fn nlerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     interp3(q0, q1, t, out, true, |a, b, t| a.nlerp(b, t))
