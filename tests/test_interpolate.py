@@ -472,3 +472,25 @@ def test_approximate_slerp_error_is_as_documented():
     assert 1e-8 < worst < 1e-6
     with pytest.raises(ValueError, match="shorter arc only"):
         quatkit.slerp(q0.as_quat(), q1.as_quat(), 0.5, approximate=True, shortest=False)
+
+
+def test_arc_length_reparameterization_has_constant_speed_on_the_same_path():
+    from quatkit.interpolate import reparameterize_by_arc_length
+
+    keys = walk_keys(6, seed=22)
+    base = Squad(UNEVEN[:6], keys)
+    s = reparameterize_by_arc_length(base)
+    t = np.linspace(UNEVEN[0], UNEVEN[5], 57)
+    speed = np.linalg.norm(s.angular_velocity(t), axis=1)
+    assert np.ptp(speed) < 1e-9 * speed.mean()
+    # same path: the points are the base curve at the warped times, ends kept
+    assert np.max(s(t).angle_to(base(s.warp(t)))) < 1e-15
+    assert s(t[0]).angle_to(keys[0]) < 1e-15 and s(t[-1]).angle_to(keys[-1]) < 1e-15
+    # total angle traversed = the base curve's arc length (fine quadrature of |omega|)
+    fine = np.linspace(t[0], t[-1], 200_001)
+    length = np.trapezoid(np.linalg.norm(base.angular_velocity(fine), axis=1), fine)
+    assert np.isclose(speed.mean() * (t[-1] - t[0]), length, rtol=1e-8)
+    for tt in (1.3, 3.7):
+        vel, acc = rotation_finite_difference(s, tt, 1e-3)
+        assert np.allclose(s.angular_velocity(tt), vel, atol=1e-8)
+        assert np.allclose(s.angular_acceleration(tt), acc, atol=1e-5)

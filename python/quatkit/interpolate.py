@@ -61,6 +61,8 @@ __all__ = [
     "GltfSampler",
     "bezier",
     "bezier_nd",
+    "ArcLengthSpline",
+    "reparameterize_by_arc_length",
 ]
 
 _EXTRAPOLATE = ("clamp", "extrapolate", "error")
@@ -529,3 +531,111 @@ def bezier_nd(control_points: Any, t: Any) -> np.ndarray:
         },
     )
     return out
+
+
+class ArcLengthSpline(Spline):
+    """The same curve as ``spline``, traversed at constant angular speed.
+
+    The time range is kept; the angular speed becomes (total angle) / (duration). Built by
+    tabulating the arc length ``L(tau) = integral of |omega|`` with 8-point Gauss-Legendre
+    quadrature on ``subdivisions`` pieces of every segment, and inverting it with Newton's
+    method (``L' = |omega|``), so rotations, velocities and accelerations are those of the
+    original curve composed with the exact time warp. The curve must not rest (zero speed)
+    over an interval.
+
+    Use :func:`reparameterize_by_arc_length` to build one.
+    """
+
+    _GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(8)
+
+    def __init__(self, spline: Spline, subdivisions: int = 16):
+        if not isinstance(spline, Spline):
+            raise TypeError("`spline` must be one of the quatkit.interpolate curves")
+        if isinstance(spline, ArcLengthSpline):
+            spline = spline.base
+        self.base = spline
+        self._core = spline._core
+        self._extrapolate = spline._extrapolate
+        self.times = spline.times
+        self.keys = spline.keys
+        knots = np.asarray(spline._core.knots(), dtype=np.float64)
+        edges = np.unique(
+            np.concatenate([np.linspace(a, b, subdivisions + 1) for a, b in zip(knots, knots[1:])])
+        )
+        self._edges = edges
+        self._cumulative = np.concatenate([[0.0], np.cumsum(self._piece_lengths(edges))])
+        total = self._cumulative[-1]
+        if not total > 0:
+            raise ValueError("The curve does not move: arc length is zero.")
+        self._speed = total / (edges[-1] - edges[0])
+
+    def _speed_of(self, tau: np.ndarray) -> np.ndarray:
+        w = self.base._angular(tau.astype(self.dtype), 1, "body")
+        return np.linalg.norm(w.astype(np.float64), axis=-1)
+
+    def _piece_lengths(self, edges: np.ndarray) -> np.ndarray:
+        a, b = edges[:-1], edges[1:]
+        half = (b - a)[:, None] / 2
+        nodes = (a + b)[:, None] / 2 + half * self._GAUSS_X
+        return np.sum(self._speed_of(nodes) * self._GAUSS_W, axis=1) * half[:, 0]
+
+    def _arc_length(self, tau: np.ndarray) -> np.ndarray:
+        i = np.clip(np.searchsorted(self._edges, tau, side="right") - 1, 0, len(self._edges) - 2)
+        return self._cumulative[i] + self._piece_lengths_between(self._edges[i], tau)
+
+    def _piece_lengths_between(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        half = (b - a)[..., None] / 2
+        nodes = (a + b)[..., None] / 2 + half * self._GAUSS_X
+        return np.sum(self._speed_of(nodes) * self._GAUSS_W, axis=-1) * half[..., 0]
+
+    def warp(self, t: Any) -> np.ndarray:
+        """The original curve's time ``tau(t)`` at which arc length ``speed * (t - t0)`` is
+        reached (clamped to the time range)."""
+        t = np.asarray(t, dtype=np.float64)
+        t0, t1 = self._edges[0], self._edges[-1]
+        target = np.clip(t - t0, 0, t1 - t0) * self._speed
+        # start from the tabulated inverse, then Newton on L(tau) = target
+        tau = np.interp(target, self._cumulative, self._edges)
+        for _ in range(8):
+            speed = np.maximum(self._speed_of(tau), 1e-300)
+            step = (self._arc_length(tau) - target) / speed
+            tau = np.clip(tau - step, t0, t1)
+            if np.all(np.abs(step) <= 1e-15 * max(1.0, abs(t1))):
+                break
+        return tau
+
+    def __call__(self, t: Any) -> Rotation:
+        tt = self._times(t)
+        return self.base(self.warp(tt).astype(self.dtype))
+
+    def _angular(self, t: Any, order: int, frame: str) -> np.ndarray:
+        tt = self._times(t)
+        tau = self.warp(tt).astype(self.dtype)
+        w = self.base._angular(tau, 1, frame).astype(np.float64)
+        speed = np.linalg.norm(w, axis=-1, keepdims=True)
+        rate = self._speed / np.maximum(speed, 1e-300)  # dtau/dt
+        inside = ((tt >= self._edges[0]) & (tt <= self._edges[-1]))[..., None]
+        if order == 1:
+            return np.where(inside, w * rate, 0.0).astype(self.dtype)
+        a = self.base._angular(tau, 2, frame).astype(np.float64)
+        # |omega|' = omega . alpha / |omega| (in either frame); tau'' = -tau'^2 |omega|'/|omega|
+        dspeed = np.sum(w * a, axis=-1, keepdims=True) / np.maximum(speed, 1e-300)
+        tau2 = -rate * rate * dspeed / np.maximum(speed, 1e-300)
+        return np.where(inside, a * rate * rate + w * tau2, 0.0).astype(self.dtype)
+
+
+def reparameterize_by_arc_length(spline: Spline, *, subdivisions: int = 16) -> ArcLengthSpline:
+    """The same curve traversed at constant angular speed over the same time range.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit import Rotation
+    >>> from quatkit.interpolate import CatmullRom, reparameterize_by_arc_length
+    >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 1, 1], [1, 1, 1]])
+    >>> s = reparameterize_by_arc_length(CatmullRom([0, 1, 2, 5], keys))
+    >>> speed = np.linalg.norm(s.angular_velocity(np.linspace(0.1, 4.9, 7)), axis=1)
+    >>> bool(np.ptp(speed) < 1e-9)
+    True
+    """
+    return ArcLengthSpline(spline, subdivisions=subdivisions)
