@@ -20,7 +20,8 @@ pub enum SegmentKind {
     /// `slerp(c0, c1, u)` along the arc as given (no hemisphere flip: the builders align
     /// keys first unless told to keep their signs).
     Slerp,
-    /// Cubic Bézier by De Casteljau with slerp (Shoemake 1985) on `c0..c3`.
+    /// Cubic Bézier by De Casteljau with slerp (Shoemake 1985) on `c0..c3`, each slerp
+    /// along the arc as given.
     Bezier,
     /// Shoemake's squad: `slerp(slerp(c0, c3, u), slerp(c1, c2, u), 2u(1 − u))`.
     Squad,
@@ -101,14 +102,18 @@ fn segment<R: Real>(kind: SegmentKind, c: &[Quat<R>; 4], knots: &[R; 6], t0: R, 
             }
         }
         SegmentKind::Slerp => c[0].slerp_long(c[1], u),
+        // The constructions use slerp as Shoemake defines it, along the arc as given: the
+        // builders place controls on purpose (an inner point may be more than 90° from its
+        // key when a short segment follows a long one), and a hemisphere flip there would
+        // bend the curve away from the intended tangent.
         SegmentKind::Bezier => {
-            let (b01, b12, b23) = (c[0].slerp(c[1], u), c[1].slerp(c[2], u), c[2].slerp(c[3], u));
-            let (b012, b123) = (b01.slerp(b12, u), b12.slerp(b23, u));
-            b012.slerp(b123, u)
+            let (b01, b12, b23) = (c[0].slerp_long(c[1], u), c[1].slerp_long(c[2], u), c[2].slerp_long(c[3], u));
+            let (b012, b123) = (b01.slerp_long(b12, u), b12.slerp_long(b23, u));
+            b012.slerp_long(b123, u)
         }
         SegmentKind::Squad => {
             let h = R::TWO * u * (R::ONE - u);
-            c[0].slerp(c[3], u).slerp(c[1].slerp(c[2], u), h)
+            c[0].slerp_long(c[3], u).slerp_long(c[1].slerp_long(c[2], u), h)
         }
         SegmentKind::CumulativeBSpline => eval_cumulative(c, knots, t),
         SegmentKind::GltfCubic => {
