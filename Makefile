@@ -14,7 +14,7 @@ $(PY):
 	$(PY) -m pip install --quiet --upgrade pip
 
 $(STAMP): $(PY) constraints.txt pyproject.toml
-	$(PIP) maturin numpy scipy pytest hypothesis mpmath ruff
+	$(PIP) maturin numpy scipy pytest hypothesis mpmath ruff matplotlib
 	touch $@
 
 # Release build of the extension, installed into the venv (editable: python/ is used in place).

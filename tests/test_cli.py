@@ -61,3 +61,24 @@ def test_core_stub_lists_exactly_the_compiled_functions():
         if callable(getattr(core, n)) and not n.startswith("_") and n != "KernelError"
     }
     assert stubbed == compiled
+
+
+def test_spline_demo_table_ranks_the_methods(tmp_path):
+    from quatkit.demo import run_splines
+
+    lines = []
+    png = tmp_path / "speed.png"
+    figures = run_splines(echo=lines.append, png=str(png))
+    assert figures["slerp (piecewise)"]["knot_jump"] > 0.5
+    for name in (
+        "Catmull-Rom",
+        "squad",
+        "min. acceleration",
+        "RotationSpline",
+        "B-spline (interp.)",
+    ):
+        assert figures[name]["knot_jump"] < 1e-8, name
+    best = figures["min. acceleration"]["int_alpha2"]
+    assert best < figures["Catmull-Rom"]["int_alpha2"] and best < figures["squad"]["int_alpha2"]
+    assert png.exists() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert any("max |dw| at knots" in line for line in lines)

@@ -3,7 +3,8 @@
 Commands:
 
 - ``quatkit demo``: lerp, nlerp and slerp between two built-in keyframes, the angular-speed
-  table, and the conversion of the samples to matrices.
+  table, the conversion of the samples to matrices, then the spline family compared on
+  built-in keys (knot jumps, acceleration) with a PNG of angular speed.
 
 User mistakes end with a one-line message and exit status 2, never a traceback.
 """
@@ -16,6 +17,7 @@ import sys
 EXAMPLES = """examples:
   quatkit demo                 interpolate the built-in keyframes (101 samples)
   quatkit demo --samples 11    the same with 11 samples
+  quatkit demo --plot speed.png   write the angular-speed plot to speed.png
 """
 
 
@@ -38,6 +40,11 @@ def _parser() -> argparse.ArgumentParser:
     demo.add_argument(
         "--samples", type=int, default=101, help="samples along t in [0, 1] (default 101)"
     )
+    demo.add_argument(
+        "--plot",
+        default="quatkit-demo-angular-speed.png",
+        help="PNG of angular speed per spline method (default %(default)s; '' for none)",
+    )
     return parser
 
 
@@ -52,9 +59,10 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "demo":
             if args.samples < 3:
                 raise ValueError("--samples must be at least 3")
-            from .demo import run
+            from .demo import run, run_splines
 
             run(samples=args.samples)
+            run_splines(png=args.plot or None)
     except (ValueError, TypeError, OSError) as exc:
         print(f"quatkit {args.command}: error: {exc}", file=sys.stderr)
         return 2

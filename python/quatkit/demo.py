@@ -1,4 +1,4 @@
-"""The main job for now: the lecture's lerp-versus-slerp experiment on two keyframes.
+"""The main job: the lecture's lerp-versus-slerp experiment, then the spline family.
 
 Two built-in keyframe orientations are interpolated with lerp, nlerp and slerp. For each
 method the table gives the angular speed along the path (min, max and their ratio: the
@@ -6,13 +6,20 @@ lecture's "lerp motion does not have uniform angular velocity") and how far the 
 stray from the unit sphere (slerp stays on it). The slerp samples are then converted to
 rotation matrices, the last step of the lecture's cookbook: store keys as quaternions,
 interpolate, convert to matrices to draw.
+
+Second part: the spline methods on a built-in set of keys with uneven durations (1, 3, 0.5,
+...): per method, the largest jump of angular velocity across a knot, the largest angular
+acceleration and the integral of its square (what the minimum-acceleration spline
+minimizes), and, with matplotlib installed, a PNG of angular speed over time.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from . import interpolate as qi
 from .rotation import Rotation
+from .rotation_splines import RotationSpline
 from .slerp import lerp, nlerp, slerp
 
 #: The two keyframes: the identity, and 160 degrees about the axis (1, 2, 2)/3.
@@ -72,4 +79,77 @@ def run(samples: int = 101, echo=print) -> dict[str, dict[str, float]]:
         echo(f"  t = {t[k]:.2f}:  {rows}")
     echo(f"  max |R^T R - I| over all samples: {np.abs(gram).max():.2e}")
     figures["matrices"] = {"orthogonality": float(np.abs(gram).max())}
+    return figures
+
+
+#: The spline demo's keys: rotation vectors (rad) at times with durations 1, 3, 0.5, 1, 3, 0.5.
+SPLINE_KEY_TIMES = np.cumsum([0.0, 1.0, 3.0, 0.5, 1.0, 3.0, 0.5])
+SPLINE_KEY_ROTVECS = np.array(
+    [
+        [0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.9],
+        [0.7, 0.2, 1.4],
+        [1.2, -0.3, 0.6],
+        [0.9, -0.9, -0.2],
+        [0.0, -0.6, -1.0],
+        [-0.4, 0.1, -0.3],
+    ]
+)
+
+
+def spline_methods(times: np.ndarray, keys: Rotation) -> dict[str, qi.Spline]:
+    """Every interpolating method of the family on the same keys."""
+    return {
+        "slerp (piecewise)": qi.PiecewiseSlerp(times, keys),
+        "Catmull-Rom": qi.CatmullRom(times, keys),
+        "squad": qi.Squad(times, keys),
+        "Kochanek-Bartels T=0.3": qi.KochanekBartels(times, keys, tension=0.3),
+        "B-spline (interp.)": qi.CumulativeBSpline(times, keys, interpolating=True),
+        "RotationSpline": RotationSpline(times, keys),
+        "min. acceleration": qi.MinimumAccelerationSpline(times, keys),
+    }
+
+
+def knot_jump(curve: qi.Spline, times: np.ndarray) -> float:
+    """Largest |angular velocity| jump across the interior knots: the value at the knot
+    against the left limit, taken from just before the knot and carried to it with the
+    acceleration there (first-order Taylor, so the step size does not show up as a jump)."""
+    inner = times[1:-1]
+    h = 1e-6 * np.maximum(1, np.abs(inner))
+    before = inner - h
+    left = curve.angular_velocity(before) + curve.angular_acceleration(before) * h[:, None]
+    right = curve.angular_velocity(inner)
+    return float(np.max(np.linalg.norm(left - right, axis=1)))
+
+
+def run_splines(echo=print, png: str | None = None) -> dict[str, dict[str, float]]:
+    """The spline comparison table (and PNG when ``png`` is given and matplotlib exists)."""
+    times, keys = SPLINE_KEY_TIMES, Rotation.from_rotvec(SPLINE_KEY_ROTVECS)
+    curves = spline_methods(times, keys)
+    t = np.linspace(times[0], times[-1], 6001)
+    echo(f"\nSplines through {len(times)} keys, durations {np.round(np.diff(times), 2).tolist()}")
+    header = f"{'method':<24} {'max |dw| at knots':>17} {'max |alpha|':>12} {'int |alpha|^2':>14}"
+    echo(header)
+    echo("-" * len(header))
+    figures = {}
+    for name, curve in curves.items():
+        alpha = np.linalg.norm(curve.angular_acceleration(t), axis=1)
+        row = {
+            "knot_jump": knot_jump(curve, times),
+            "max_alpha": float(alpha.max()),
+            "int_alpha2": float(np.trapezoid(alpha**2, t)),
+        }
+        figures[name] = row
+        cells = f"{row['knot_jump']:>17.3e} {row['max_alpha']:>12.4f} {row['int_alpha2']:>14.4f}"
+        echo(f"{name:<24} {cells}")
+    echo("slerp jumps at every knot (C0); the C1 methods do not; the minimum-acceleration")
+    echo("spline has the least integrated squared acceleration.")
+    if png:
+        try:
+            from .plot import angular_speed_figure
+
+            angular_speed_figure(curves, times, png)
+            echo(f"angular speed per method: {png}")
+        except ImportError:
+            echo("(install matplotlib for a plot of angular speed over time)")
     return figures
