@@ -25,9 +25,18 @@ def test_demo_figures_show_lerp_is_not_uniform_and_slerp_is():
     assert np.isclose(figures["slerp"]["min"], np.deg2rad(160))
 
 
-def test_python_dash_m_quatkit_demo_runs():
+def test_python_dash_m_quatkit_demo_runs(tmp_path):
     out = subprocess.run(
-        [sys.executable, "-m", "quatkit", "demo", "--samples", "11"],
+        [
+            sys.executable,
+            "-m",
+            "quatkit",
+            "demo",
+            "--samples",
+            "11",
+            "--plot",
+            str(tmp_path / "s.png"),
+        ],
         capture_output=True,
         text=True,
         check=True,
