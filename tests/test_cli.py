@@ -36,12 +36,14 @@ def test_python_dash_m_quatkit_demo_runs(tmp_path):
             "11",
             "--plot",
             str(tmp_path / "s.png"),
+            "--shear-plot",
+            str(tmp_path / "shear.png"),
         ],
         capture_output=True,
         text=True,
         check=True,
     )
-    assert "slerp" in out.stdout and out.stderr == ""
+    assert "slerp" in out.stdout and "Shear example" in out.stdout and out.stderr == ""
 
 
 def test_cli_errors_are_one_line_without_traceback(capsys):
@@ -91,3 +93,15 @@ def test_spline_demo_table_ranks_the_methods(tmp_path):
     assert best < figures["Catmull-Rom"]["int_alpha2"] and best < figures["squad"]["int_alpha2"]
     assert png.exists() and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert any("max |dw| at knots" in line for line in lines)
+
+
+def test_shear_demo_shows_direct_interpolation_collapsing(tmp_path):
+    from quatkit.demo import run_shear
+
+    png = tmp_path / "shear.png"
+    figures = run_shear(echo=lambda line: None, png=str(png))
+    direct = figures["direct (element-wise)"]
+    decomposed = figures["decomposed, S linear"]
+    assert direct["min_area"] < 0.2 and decomposed["min_area"] > 0.99
+    assert direct["max_anisotropy"] > decomposed["max_anisotropy"]
+    assert png.exists()

@@ -19,7 +19,7 @@ Conventions
 1.0
 """
 
-from . import interpolate
+from . import interpolate, matrix
 from ._core import __version__
 from .quaternion import Quaternion
 from .rotation import Rotation
@@ -38,5 +38,6 @@ __all__ = [
     "slerp",
     "slerp_nd",
     "interpolate",
+    "matrix",
     "__version__",
 ]

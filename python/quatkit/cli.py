@@ -45,6 +45,11 @@ def _parser() -> argparse.ArgumentParser:
         default="quatkit-demo-angular-speed.png",
         help="PNG of angular speed per spline method (default %(default)s; '' for none)",
     )
+    demo.add_argument(
+        "--shear-plot",
+        default="quatkit-demo-shear.png",
+        help="PNG of the shear example's interpolated squares (default %(default)s; '' for none)",
+    )
     return parser
 
 
@@ -59,10 +64,11 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "demo":
             if args.samples < 3:
                 raise ValueError("--samples must be at least 3")
-            from .demo import run, run_splines
+            from .demo import run, run_shear, run_splines
 
             run(samples=args.samples)
             run_splines(png=args.plot or None)
+            run_shear(png=args.shear_plot or None)
     except (ValueError, TypeError, OSError) as exc:
         print(f"quatkit {args.command}: error: {exc}", file=sys.stderr)
         return 2

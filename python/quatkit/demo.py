@@ -153,3 +153,59 @@ def run_splines(echo=print, png: str | None = None) -> dict[str, dict[str, float
         except ImportError:
             echo("(install matplotlib for a plot of angular speed over time)")
     return figures
+
+
+def shear_keys() -> np.ndarray:
+    """The shear example's two keys: the identity, and a turn of 150 degrees about z after a
+    shear and an anisotropic scale (the lecture's "direct shear interpolation" figure)."""
+    a1 = np.eye(4)
+    shear = np.array([[1.0, 0.8, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+    turn = Rotation.from_euler("z", 150, degrees=True).as_matrix()
+    a1[:3, :3] = turn @ shear @ np.diag([1.3, 0.8, 1.0])
+    return np.array([np.eye(4), a1])
+
+
+def distortion(m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per matrix: the area scale of the xy-square (det of the 2x2 block) and its anisotropy
+    (ratio of its singular values): how far the shape is from the keys' in between."""
+    block = m[..., :2, :2]
+    sv = np.linalg.svd(block, compute_uv=False)
+    return np.linalg.det(block), sv[..., 0] / np.maximum(sv[..., 1], 1e-300)
+
+
+def run_shear(echo=print, png: str | None = None) -> dict[str, dict[str, float]]:
+    """Direct versus decomposed interpolation of the shear example (table and figure)."""
+    from .matrix import AffineInterpolator, interpolate_direct
+
+    keys = shear_keys()
+    t = np.linspace(0.0, 1.0, 201)
+    methods = {
+        "direct (element-wise)": interpolate_direct([0, 1], keys, t),
+        "decomposed, S linear": AffineInterpolator([0, 1], keys)(t),
+        "decomposed, U slerp, K log": AffineInterpolator(
+            [0, 1], keys, stretch="decomposed", scale="log"
+        )(t),
+    }
+    key_area, key_aniso = distortion(keys)
+    echo("\nShear example (lecture, Figures 4-6): identity -> 150 deg turn after shear and scale")
+    areas, anisotropy = np.round(key_area, 3).tolist(), np.round(key_aniso, 3).tolist()
+    echo(f"key area scales {areas}, anisotropy {anisotropy}")
+    header = f"{'method':<28} {'min area':>9} {'max anisotropy':>15}"
+    echo(header)
+    echo("-" * len(header))
+    figures = {}
+    for name, m in methods.items():
+        area, aniso = distortion(m)
+        figures[name] = {"min_area": float(area.min()), "max_anisotropy": float(aniso.max())}
+        echo(f"{name:<28} {area.min():>9.4f} {aniso.max():>15.3f}")
+    echo("direct interpolation collapses the square half way (area ~0, a sliver);")
+    echo("decomposed interpolation keeps area and shape between the keys'.")
+    if png:
+        try:
+            from .plot import squares_figure
+
+            squares_figure(methods, t, png)
+            echo(f"interpolated squares: {png}")
+        except ImportError:
+            echo("(install matplotlib for the side-by-side squares)")
+    return figures

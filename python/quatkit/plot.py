@@ -50,3 +50,32 @@ def angular_speed_figure(
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def squares_figure(
+    methods: dict[str, np.ndarray], t: np.ndarray, path: str, frames: int = 9
+) -> str:
+    """The unit square carried by each method's interpolated matrices (xy block), drawn at
+    ``frames`` times side by side per method (one row each). Returns ``path``."""
+    plt = _pyplot()
+    square = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], dtype=float).T
+    picks = np.linspace(0, len(t) - 1, frames).round().astype(int)
+    fig, axes = plt.subplots(len(methods), 1, figsize=(11, 2.6 * len(methods)), dpi=100)
+    axes = np.atleast_1d(axes)
+    colors = plt.cm.viridis(np.linspace(0, 1, frames))
+    for ax, (name, mats) in zip(axes, methods.items()):
+        for j, (i, color) in enumerate(zip(picks, colors)):
+            p = mats[i, :2, :2] @ square + np.array([[3.2 * j], [0.0]])
+            ax.fill(p[0], p[1], color=color, alpha=0.35)
+            ax.plot(p[0], p[1], color=color, linewidth=1.2)
+            ax.text(3.2 * j, -1.9, f"t={t[i]:.2f}", fontsize=8, ha="center")
+        ax.set_title(name, fontsize=10, loc="left")
+        ax.set_aspect("equal")
+        ax.set_xlim(-2, 3.2 * frames - 1)
+        ax.set_ylim(-2.2, 1.8)
+        ax.axis("off")
+    fig.suptitle("Interpolating a shear: the unit square along each method", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return path

@@ -293,6 +293,75 @@ fn reduce(
     })
 }
 
+#[pyfunction]
+fn polar(
+    py: Python<'_>,
+    m: &Bound<'_, PyAny>,
+    rotation_only: bool,
+    newton: bool,
+    q_out: &Bound<'_, PyAny>,
+    s_out: &Bound<'_, PyAny>,
+    iterations: &Bound<'_, PyAny>,
+) -> PyResult<()> {
+    let mut it = readwrite::<usize>(iterations)?;
+    let it = slice_mut(&mut it)?;
+    dispatch!(q_out, |T| {
+        let (m, mut q, mut s) = (readonly::<T>(m, "m")?, readwrite::<T>(q_out)?, readwrite::<T>(s_out)?);
+        let (m, q, s) = (slice(&m)?, slice_mut(&mut q)?, slice_mut(&mut s)?);
+        run(py, m.len() * 8, || batch::polar(m, rotation_only, newton, q, s, it))
+    })
+}
+
+kernel!(nearest_rotation, batch::nearest_rotation, [m]);
+
+/// Five arrays passed together (the affine parts, or their output buffers).
+type Arrays5<'py> = (Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>);
+
+#[pyfunction]
+fn decompose_affine(
+    py: Python<'_>,
+    m: &Bound<'_, PyAny>,
+    t: &Bound<'_, PyAny>,
+    outs: Arrays5<'_>,
+) -> PyResult<()> {
+    let (ot, of, or, ou, ok) = outs;
+    dispatch!(m, |T| {
+        let (m, t) = (readonly::<T>(m, "m")?, readonly::<T>(t, "t")?);
+        let (mut a, mut b, mut c, mut d, mut e) = (
+            readwrite::<T>(&ot)?,
+            readwrite::<T>(&of)?,
+            readwrite::<T>(&or)?,
+            readwrite::<T>(&ou)?,
+            readwrite::<T>(&ok)?,
+        );
+        let (m, t) = (slice(&m)?, slice(&t)?);
+        let (a, b, c, d, e) =
+            (slice_mut(&mut a)?, slice_mut(&mut b)?, slice_mut(&mut c)?, slice_mut(&mut d)?, slice_mut(&mut e)?);
+        run(py, m.len() * 8, || batch::decompose_affine(m, t, a, b, c, d, e))
+    })
+}
+
+#[pyfunction]
+fn compose_affine(
+    py: Python<'_>,
+    parts: Arrays5<'_>,
+    out: &Bound<'_, PyAny>,
+) -> PyResult<()> {
+    let (t, f, r, u, k) = parts;
+    dispatch!(out, |T| {
+        let (t, f, r, u, k) = (
+            readonly::<T>(&t, "t")?,
+            readonly::<T>(&f, "f")?,
+            readonly::<T>(&r, "r")?,
+            readonly::<T>(&u, "u")?,
+            readonly::<T>(&k, "k")?,
+        );
+        let mut o = readwrite::<T>(out)?;
+        let (t, f, r, u, k, o) = (slice(&t)?, slice(&f)?, slice(&r)?, slice(&u)?, slice(&k)?, slice_mut(&mut o)?);
+        run(py, o.len(), || batch::compose_affine(t, f, r, u, k, o))
+    })
+}
+
 /// Returns `(quat[4], rssd, sensitivity[9])` as Python lists of floats.
 #[pyfunction]
 #[pyo3(signature = (a, b, weights))]
@@ -358,5 +427,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(mean, m)?)?;
     m.add_function(wrap_pyfunction!(reduce, m)?)?;
     m.add_function(wrap_pyfunction!(align_vectors, m)?)?;
+    m.add_function(wrap_pyfunction!(polar, m)?)?;
+    m.add_function(wrap_pyfunction!(nearest_rotation, m)?)?;
+    m.add_function(wrap_pyfunction!(decompose_affine, m)?)?;
+    m.add_function(wrap_pyfunction!(compose_affine, m)?)?;
     Ok(())
 }

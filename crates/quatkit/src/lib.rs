@@ -26,6 +26,8 @@
 //! - [`eigen`]: the symmetric 4×4 eigensolver behind nearest rotations, means and alignment;
 //! - [`spline`]: keyframe interpolation on the 3-sphere (slerp, Bézier, Catmull-Rom, squad,
 //!   Kochanek-Bartels, Hermite, cumulative B-splines, C2 splines, glTF samplers);
+//! - [`polar`], [`affine`]: polar decomposition and the decomposition of affine matrices
+//!   for animation (Shoemake & Duff 1992);
 //! - [`jet`]: second-order automatic differentiation, which gives every spline its exact
 //!   angular velocity and acceleration.
 //!
@@ -38,12 +40,14 @@
 //! assert!((v - Vec3::Z).length() < 1e-15);
 //! ```
 
+pub mod affine;
 pub mod batch;
 pub mod eigen;
 pub mod error;
 pub mod euler;
 pub mod jet;
 mod mat3;
+pub mod polar;
 mod quat;
 pub mod real;
 mod rotation2;

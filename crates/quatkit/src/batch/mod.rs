@@ -19,17 +19,20 @@
 //! - `rotate.rs`: rotating vectors;
 //! - `convert.rs`: matrices (3×3, 4×4), rotation vectors, MRPs, Euler and Davenport angles;
 //! - `interp.rs`: slerp, nlerp and lerp with per-element `t`;
-//! - `stats.rs`: chordal mean, reduction by symmetry groups, vector alignment (Wahba).
+//! - `stats.rs`: chordal mean, reduction by symmetry groups, vector alignment (Wahba);
+//! - `matrix.rs`: polar decomposition, nearest rotations, affine decomposition.
 
 mod algebra;
 mod convert;
 mod interp;
+mod matrix;
 mod rotate;
 mod stats;
 
 pub use algebra::*;
 pub use convert::*;
 pub use interp::*;
+pub use matrix::*;
 pub use rotate::*;
 pub use stats::*;
 

@@ -1,0 +1,107 @@
+//! Decomposing affine matrices for animation (Shoemake & Duff 1992; Graphics Gems IV,
+//! "Polar Matrix Decomposition"): `A = T·F·R·U·K·Uᵀ`.
+//!
+//! This file provides [`AffineParts`], [`decompose_affine`], [`compose_affine`] and
+//! [`snuggle`]. `T` is the translation, `F = ±1` the sign that carries a reflection, `R` the
+//! rotation, `U` the stretch rotation and `K` the scale factors: `M = F·R·S` with
+//! `S = U·diag(K)·Uᵀ` the symmetric stretch of the polar decomposition.
+//!
+//! `U` is not unique: any of the 24 rotations of the cube (axis permutations and sign
+//! changes) applied on the right, with `K` permuted to match, gives the same `S`.
+//! "Snuggling" picks the one closest to a reference (the previous key's `U`, or the identity)
+//! so that consecutive keys' stretch rotations stay close and interpolating them does not
+//! spin when the order of the scale factors changes.
+
+use crate::error::{Error, Result};
+use crate::mat3::Mat3;
+use crate::polar::{polar, sym3_eigen, Method};
+use crate::quat::Quat;
+use crate::real::Real;
+use crate::vec3::Vec3;
+
+/// The parts of `A = T·F·R·U·K·Uᵀ`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AffineParts<T> {
+    /// Translation.
+    pub t: Vec3<T>,
+    /// Sign: `-1` when the linear part reflects (det < 0), else `+1`.
+    pub f: T,
+    /// Rotation.
+    pub r: Quat<T>,
+    /// Stretch rotation (its columns are the stretch axes).
+    pub u: Quat<T>,
+    /// Scale factors along the stretch axes.
+    pub k: Vec3<T>,
+}
+
+/// The 24 rotations of the cube as (matrix, permutation with `P·e_i = ±e_{perm[i]}`).
+fn cube_rotations<T: Real>() -> Vec<(Mat3<T>, [usize; 3])> {
+    let mut out = Vec::with_capacity(24);
+    for perm in [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]] {
+        for signs in 0..8u8 {
+            let mut p = Mat3::from_rows([[T::ZERO; 3]; 3]);
+            for (i, &row) in perm.iter().enumerate() {
+                p.m[row][i] = if signs & (1 << i) != 0 { -T::ONE } else { T::ONE };
+            }
+            if p.determinant() > T::ZERO {
+                out.push((p, perm));
+            }
+        }
+    }
+    out
+}
+
+/// Re-expresses the stretch `U·diag(K)·Uᵀ` with the cube rotation `P` that brings `U·P`
+/// closest to `reference`, and returns `(U·P, K permuted)`, `U·P` on `reference`'s
+/// hemisphere.
+pub fn snuggle<T: Real>(u: &Mat3<T>, k: Vec3<T>, reference: Quat<T>) -> (Quat<T>, Vec3<T>) {
+    let ka = k.to_array();
+    let mut best = (T::from_f64(-1.0), Quat::IDENTITY, k);
+    for (p, perm) in cube_rotations::<T>() {
+        let q = Quat::from_mat3(&(*u * p));
+        let d = q.dot(reference).abs();
+        if d > best.0 {
+            let kp = Vec3::new(ka[perm[0]], ka[perm[1]], ka[perm[2]]);
+            best = (d, if q.dot(reference) < T::ZERO { -q } else { q }, kp);
+        }
+    }
+    (best.1, best.2)
+}
+
+/// Decomposes the affine map `x ↦ M·x + t`; `reference` is the stretch rotation to snuggle
+/// towards (the previous key's `U`; the identity for a single matrix).
+pub fn decompose_affine<T: Real>(m: &Mat3<T>, t: Vec3<T>, reference: Quat<T>) -> Result<AffineParts<T>> {
+    if !m.is_finite() || !t.is_finite() {
+        return Err(Error::NonFinite { what: "matrix", index: 0 });
+    }
+    if m.m.iter().flatten().all(|&v| v == T::ZERO) {
+        return Err(Error::Domain { message: "the zero matrix has no rotation or stretch axes", index: 0 });
+    }
+    let p = polar(m, false, Method::Svd)?;
+    let (f, q) = if p.q.determinant() < T::ZERO {
+        let mut nq = p.q;
+        nq.m.iter_mut().flatten().for_each(|v| *v = -*v);
+        (-T::ONE, nq)
+    } else {
+        (T::ONE, p.q)
+    };
+    let (vals, u) = sym3_eigen(&p.s);
+    let (u, k) = snuggle(&u, Vec3::from_array(vals), reference);
+    Ok(AffineParts { t, f, r: Quat::from_mat3(&q), u, k })
+}
+
+/// `(M, t)` with `M = F·R·U·diag(K)·Uᵀ`: the inverse of [`decompose_affine`].
+#[must_use]
+pub fn compose_affine<T: Real>(p: &AffineParts<T>) -> (Mat3<T>, Vec3<T>) {
+    let u = p.u.to_mat3();
+    let mut uk = u;
+    let k = p.k.to_array();
+    for r in 0..3 {
+        for c in 0..3 {
+            uk.m[r][c] *= k[c];
+        }
+    }
+    let mut m = p.r.to_mat3() * (uk * u.transpose());
+    m.m.iter_mut().flatten().for_each(|v| *v *= p.f);
+    (m, p.t)
+}

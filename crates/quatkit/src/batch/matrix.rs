@@ -1,0 +1,115 @@
+//! Batch polar decomposition, nearest rotations and affine decomposition.
+//!
+//! This file provides `polar`, `nearest_rotation`, `decompose_affine` (snuggling each key's
+//! stretch rotation towards the previous one) and `compose_affine`.
+
+use super::{check_finite, check_out, count};
+use crate::affine::{compose_affine as compose_one, decompose_affine as decompose_one, AffineParts};
+use crate::error::{Error, Result};
+use crate::mat3::Mat3;
+use crate::quat::Quat;
+use crate::real::Real;
+use crate::vec3::Vec3;
+
+/// Polar decompositions of 3×3 matrices (9 scalars each): `q_out`, `s_out` (9 each) and the
+/// Newton iteration count per matrix (0 where the SVD was used); `newton` selects the
+/// lecture's scaled iteration instead of the (default, backward stable) SVD.
+pub fn polar<T: Real>(
+    m: &[T],
+    rotation_only: bool,
+    newton: bool,
+    q_out: &mut [T],
+    s_out: &mut [T],
+    iterations: &mut [usize],
+) -> Result<()> {
+    let n = count("matrices", m.len(), 9)?;
+    check_finite("matrix", m, 9)?;
+    check_out(q_out.len(), n, 9)?;
+    check_out(s_out.len(), n, 9)?;
+    check_out(iterations.len(), n, 1)?;
+    for i in 0..n {
+        let method = if newton { crate::polar::Method::Newton } else { crate::polar::Method::Svd };
+        let p = crate::polar::polar(&Mat3::load(&m[9 * i..]), rotation_only, method).map_err(|e| e.at(i))?;
+        p.q.store(&mut q_out[9 * i..]);
+        p.s.store(&mut s_out[9 * i..]);
+        iterations[i] = p.iterations as usize;
+    }
+    Ok(())
+}
+
+/// The rotation matrices nearest (Frobenius norm) to each matrix: the orthogonal Procrustes
+/// solution `U·diag(1, 1, det(U·Vᵀ))·Vᵀ`, via Bar-Itzhack's eigenvector (valid for any
+/// determinant). Errors on non-finite and zero matrices.
+pub fn nearest_rotation<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
+    let n = count("matrices", m.len(), 9)?;
+    check_finite("matrix", m, 9)?;
+    check_out(out.len(), n, 9)?;
+    for i in 0..n {
+        let mi = Mat3::load(&m[9 * i..]);
+        if mi.m.iter().flatten().all(|&v| v == T::ZERO) {
+            return Err(Error::Domain { message: "the zero matrix has no nearest rotation", index: i });
+        }
+        Quat::from_mat3_nearest(&mi).to_mat3().store(&mut out[9 * i..]);
+    }
+    Ok(())
+}
+
+/// Decomposes affine maps `(M, t)` (9 + 3 scalars each) into `A = T·F·R·U·K·Uᵀ`, snuggling
+/// each `U` towards the previous one (the first towards the identity), so that a key
+/// sequence's stretch rotations stay continuous.
+pub fn decompose_affine<T: Real>(
+    m: &[T],
+    t: &[T],
+    t_out: &mut [T],
+    f_out: &mut [T],
+    r_out: &mut [T],
+    u_out: &mut [T],
+    k_out: &mut [T],
+) -> Result<()> {
+    let n = count("matrices", m.len(), 9)?;
+    if count("translations", t.len(), 3)? != n {
+        return Err(Error::Length { what: "translations", expected: 3 * n, got: t.len() });
+    }
+    for (len, w) in [(t_out.len(), 3), (f_out.len(), 1), (r_out.len(), 4), (u_out.len(), 4), (k_out.len(), 3)] {
+        check_out(len, n, w)?;
+    }
+    let mut reference = Quat::IDENTITY;
+    for i in 0..n {
+        let p = decompose_one(&Mat3::load(&m[9 * i..]), Vec3::load(&t[3 * i..]), reference).map_err(|e| e.at(i))?;
+        reference = p.u;
+        p.t.store(&mut t_out[3 * i..]);
+        f_out[i] = p.f;
+        p.r.store(&mut r_out[4 * i..]);
+        p.u.store(&mut u_out[4 * i..]);
+        p.k.store(&mut k_out[3 * i..]);
+    }
+    Ok(())
+}
+
+/// Composes 4×4 affine matrices (16 scalars, row-major) from their parts; `r` and `u` are
+/// normalized first.
+pub fn compose_affine<T: Real>(t: &[T], f: &[T], r: &[T], u: &[T], k: &[T], out: &mut [T]) -> Result<()> {
+    let n = count("f", f.len(), 1)?;
+    for (what, len, w) in [("t", t.len(), 3), ("r", r.len(), 4), ("u", u.len(), 4), ("k", k.len(), 3)] {
+        if len != n * w {
+            return Err(Error::Length { what, expected: n * w, got: len });
+        }
+    }
+    check_out(out.len(), n, 16)?;
+    for (what, s, w) in [("t", t, 3), ("f", f, 1), ("r", r, 4), ("u", u, 4), ("k", k, 3)] {
+        check_finite(what, s, w)?;
+    }
+    for i in 0..n {
+        let parts = AffineParts {
+            t: Vec3::load(&t[3 * i..]),
+            f: f[i],
+            r: Quat::load(&r[4 * i..]).try_normalize().map_err(|e| e.at(i))?,
+            u: Quat::load(&u[4 * i..]).try_normalize().map_err(|e| e.at(i))?,
+            k: Vec3::load(&k[3 * i..]),
+        };
+        let (m, tr) = compose_one(&parts);
+        let a = crate::mat3::Mat4::from_mat3_translation(&m, tr).to_row_major();
+        out[16 * i..16 * i + 16].copy_from_slice(&a);
+    }
+    Ok(())
+}
