@@ -230,6 +230,11 @@ class CatmullRom(Spline):
 class Squad(Spline):
     """Shoemake's squad, with time-scaled inner points so it stays C1 for uneven key times.
 
+    Each key's inner points sit at ``(m dt - L)/2`` in log space from it. A short, fast
+    segment next to a long, slow one asks for inner points far from the key (beyond a
+    quarter turn), and the long segment then loops; prefer ``MinimumAccelerationSpline`` for
+    such timing.
+
     Examples
     --------
     >>> from quatkit import Rotation

@@ -318,12 +318,7 @@ kernel!(nearest_rotation, batch::nearest_rotation, [m]);
 type Arrays5<'py> = (Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>);
 
 #[pyfunction]
-fn decompose_affine(
-    py: Python<'_>,
-    m: &Bound<'_, PyAny>,
-    t: &Bound<'_, PyAny>,
-    outs: Arrays5<'_>,
-) -> PyResult<()> {
+fn decompose_affine(py: Python<'_>, m: &Bound<'_, PyAny>, t: &Bound<'_, PyAny>, outs: Arrays5<'_>) -> PyResult<()> {
     let (ot, of, or, ou, ok) = outs;
     dispatch!(m, |T| {
         let (m, t) = (readonly::<T>(m, "m")?, readonly::<T>(t, "t")?);
@@ -342,11 +337,7 @@ fn decompose_affine(
 }
 
 #[pyfunction]
-fn compose_affine(
-    py: Python<'_>,
-    parts: Arrays5<'_>,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
+fn compose_affine(py: Python<'_>, parts: Arrays5<'_>, out: &Bound<'_, PyAny>) -> PyResult<()> {
     let (t, f, r, u, k) = parts;
     dispatch!(out, |T| {
         let (t, f, r, u, k) = (

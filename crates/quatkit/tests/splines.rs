@@ -6,9 +6,12 @@ use proptest::prelude::*;
 use quatkit::spline::{self, c2::Boundary, catmull_rom::Parameterization, Extrapolate, Frame, Piecewise};
 use quatkit::{Quat, Vec3};
 
+/// Keys up to 0.8 rad apart with durations varying fourfold. (Much wider ratios with large
+/// turns ask tangent-based methods, squad most, for inner points beyond a quarter turn from
+/// their key: a fast short segment next to a long slow one makes the long one loop.)
 fn keys_and_times() -> impl Strategy<Value = (Vec<f64>, Vec<Quat<f64>>)> {
     (3usize..8).prop_flat_map(|n| {
-        (prop::collection::vec(0.2f64..3.0, n), prop::collection::vec(prop::array::uniform3(-0.8f64..0.8), n)).prop_map(
+        (prop::collection::vec(0.5f64..2.0, n), prop::collection::vec(prop::array::uniform3(-0.8f64..0.8), n)).prop_map(
             |(dts, steps)| {
                 let mut t = 0.0;
                 let mut q = Quat::IDENTITY;
