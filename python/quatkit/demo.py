@@ -198,8 +198,11 @@ def run_shear(echo=print, png: str | None = None) -> dict[str, dict[str, float]]
         area, aniso = distortion(m)
         figures[name] = {"min_area": float(area.min()), "max_anisotropy": float(aniso.max())}
         echo(f"{name:<28} {area.min():>9.4f} {aniso.max():>15.3f}")
-    echo("direct interpolation collapses the square half way (area ~0, a sliver);")
-    echo("decomposed interpolation keeps area and shape between the keys'.")
+    direct = figures["direct (element-wise)"]
+    echo(
+        f"direct interpolation shrinks the square to {direct['min_area']:.0%} of its area and "
+        "skews it; decomposed interpolation keeps area and shape between the keys'."
+    )
     if png:
         try:
             from .plot import squares_figure
