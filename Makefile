@@ -43,7 +43,7 @@ lint: $(STAMP)
 
 bench: $(BUILT)
 	$(PIP) numpy-quaternion quaternionic
-	$(PY) benchmarks/run.py
+	$(PY) benchmarks/run.py $(BENCH_ARGS)
 
 clean:
 	rm -rf $(VENV) target

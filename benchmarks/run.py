@@ -1,0 +1,486 @@
+"""Peer benchmark harness: quatkit against scipy, numpy-quaternion, quaternionic and plain
+numpy, side by side in one process (``make bench``).
+
+For every operation and size N it reports nanoseconds per element (median of several runs),
+the ratio of the fastest peer's time to quatkit's (> 1: quatkit is faster) and quatkit's
+time relative to the streaming limit: a ``np.copyto`` that moves the same number of bytes as
+the operation reads and writes (a copy of (in + out)/2 bytes reads and writes that much).
+Peers get their native layout (quaternion dtype arrays, quaternionic arrays, scipy Rotation
+objects) built before timing, so no conversion is timed.
+
+Writes ``benchmarks/RESULTS.md``. Options: ``--sizes 1,1000,1000000``, ``--dtype float64``
+(or ``float32``, or ``both``), ``--quick`` (fewer repeats), ``--out PATH``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import gc
+import os
+import platform
+import sys
+import timeit
+from collections.abc import Callable
+from importlib import metadata
+
+import numpy as np
+
+import quatkit
+from quatkit import Rotation as QR
+
+try:
+    from scipy.spatial.transform import Rotation as SR
+    from scipy.spatial.transform import RotationSpline as SRS
+    from scipy.spatial.transform import Slerp as SSlerp
+except ImportError:  # pragma: no cover
+    SR = None
+try:
+    import quaternion as npq
+except ImportError:  # pragma: no cover
+    npq = None
+try:
+    import quaternionic as qic
+except ImportError:  # pragma: no cover
+    qic = None
+
+Setup = Callable[[int, np.dtype], Callable[[], object]]
+
+
+def unit_quats(n: int, dtype, seed: int = 0) -> np.ndarray:
+    q = np.random.default_rng(seed).normal(size=(n, 4))
+    return (q / np.linalg.norm(q, axis=1, keepdims=True)).astype(dtype)
+
+
+def vectors(n: int, dtype, seed: int = 1) -> np.ndarray:
+    return np.random.default_rng(seed).normal(size=(n, 3)).astype(dtype)
+
+
+def params(n: int, dtype, seed: int = 2) -> np.ndarray:
+    return np.random.default_rng(seed).uniform(size=n).astype(dtype)
+
+
+def wxyz(q: np.ndarray) -> np.ndarray:
+    return np.ascontiguousarray(np.roll(q, 1, axis=-1))
+
+
+# --- plain numpy formulas (the "write it yourself" baseline) ------------------------------
+
+
+def np_compose(a, b):
+    av, aw = a[:, :3], a[:, 3:]
+    bv, bw = b[:, :3], b[:, 3:]
+    v = aw * bv + bw * av + np.cross(av, bv)
+    w = aw * bw - np.sum(av * bv, axis=1, keepdims=True)
+    return np.concatenate([v, w], axis=1)
+
+
+def np_apply(q, v):
+    u, w = q[:, :3], q[:, 3:]
+    t = 2 * np.cross(u, v)
+    return v + w * t + np.cross(u, t)
+
+
+def np_as_matrix(q):
+    x, y, z, w = q.T
+    return np.stack(
+        [
+            1 - 2 * (y * y + z * z),
+            2 * (x * y - z * w),
+            2 * (x * z + y * w),
+            2 * (x * y + z * w),
+            1 - 2 * (x * x + z * z),
+            2 * (y * z - x * w),
+            2 * (x * z - y * w),
+            2 * (y * z + x * w),
+            1 - 2 * (x * x + y * y),
+        ],
+        axis=1,
+    ).reshape(-1, 3, 3)
+
+
+def np_slerp(a, b, t):
+    d = np.sum(a * b, axis=1)
+    b = np.where(d[:, None] < 0, -b, b)
+    theta = 2 * np.arctan2(np.linalg.norm(b - a, axis=1), np.linalg.norm(b + a, axis=1))
+    s = np.sin(theta)
+    s = np.where(s == 0, 1, s)
+    w0 = np.where(theta == 0, 1 - t, np.sin((1 - t) * theta) / s)
+    w1 = np.where(theta == 0, t, np.sin(t * theta) / s)
+    return w0[:, None] * a + w1[:, None] * b
+
+
+# --- operations: name -> (bytes in, bytes out per element in units of the float size, setups)
+
+
+def op_table() -> dict[str, tuple[int, int, dict[str, Setup]]]:
+    ops: dict[str, tuple[int, int, dict[str, Setup]]] = {}
+
+    def pair(n, dt):
+        return unit_quats(n, dt, 0), unit_quats(n, dt, 3)
+
+    ops["compose r1*r2"] = (
+        8,
+        4,
+        {
+            "quatkit": lambda n, dt: (lambda a, b: lambda: a * b)(*map(QR.from_quat, pair(n, dt))),
+            "quatkit out=": lambda n, dt: (lambda a, b, o: lambda: quatkit._core.compose(a, b, o))(
+                *pair(n, dt), np.empty((n, 4), dt)
+            ),
+            "scipy": lambda n, dt: (lambda a, b: lambda: a * b)(*map(SR.from_quat, pair(n, dt))),
+            "numpy-quaternion": lambda n, dt: (lambda a, b: lambda: a * b)(
+                *(npq.as_quat_array(wxyz(x).astype(np.float64)) for x in pair(n, dt))
+            ),
+            "quaternionic": lambda n, dt: (lambda a, b: lambda: a * b)(
+                *(qic.array(wxyz(x).astype(np.float64)) for x in pair(n, dt))
+            ),
+            "numpy": lambda n, dt: (lambda a, b: lambda: np_compose(a, b))(*pair(n, dt)),
+        },
+    )
+    ops["inverse"] = (
+        4,
+        4,
+        {
+            "quatkit": lambda n, dt: (lambda r: lambda: r.inv())(QR.from_quat(unit_quats(n, dt))),
+            "scipy": lambda n, dt: (lambda r: lambda: r.inv())(SR.from_quat(unit_quats(n, dt))),
+            "numpy-quaternion": lambda n, dt: (lambda q: lambda: q.conj())(
+                npq.as_quat_array(wxyz(unit_quats(n, np.float64)))
+            ),
+            "quaternionic": lambda n, dt: (lambda q: lambda: q.conjugate())(
+                qic.array(wxyz(unit_quats(n, np.float64)))
+            ),
+            "numpy": lambda n, dt: (lambda q: lambda: q * np.array([-1, -1, -1, 1], dt))(
+                unit_quats(n, dt)
+            ),
+        },
+    )
+    ops["apply (rotate vectors)"] = (
+        7,
+        3,
+        {
+            "quatkit": lambda n, dt: (lambda r, v: lambda: r.apply(v))(
+                QR.from_quat(unit_quats(n, dt)), vectors(n, dt)
+            ),
+            "scipy": lambda n, dt: (lambda r, v: lambda: r.apply(v))(
+                SR.from_quat(unit_quats(n, dt)), vectors(n, dt)
+            ),
+            "numpy-quaternion": lambda n, dt: (lambda q, v: lambda: q * v * q.conj())(
+                npq.as_quat_array(wxyz(unit_quats(n, np.float64))),
+                npq.from_vector_part(vectors(n, np.float64)),
+            ),
+            "quaternionic": lambda n, dt: (lambda q, v: lambda: q.rotate(v))(
+                qic.array(wxyz(unit_quats(n, np.float64))), vectors(n, np.float64)
+            ),
+            "numpy": lambda n, dt: (lambda q, v: lambda: np_apply(q, v))(
+                unit_quats(n, dt), vectors(n, dt)
+            ),
+        },
+    )
+    ops["as_matrix"] = (
+        4,
+        9,
+        {
+            "quatkit": lambda n, dt: (lambda r: lambda: r.as_matrix())(
+                QR.from_quat(unit_quats(n, dt))
+            ),
+            "scipy": lambda n, dt: (lambda r: lambda: r.as_matrix())(
+                SR.from_quat(unit_quats(n, dt))
+            ),
+            "numpy-quaternion": lambda n, dt: (lambda q: lambda: npq.as_rotation_matrix(q))(
+                npq.as_quat_array(wxyz(unit_quats(n, np.float64)))
+            ),
+            "quaternionic": lambda n, dt: (lambda q: lambda: q.to_rotation_matrix)(
+                qic.array(wxyz(unit_quats(n, np.float64)))
+            ),
+            "numpy": lambda n, dt: (lambda q: lambda: np_as_matrix(q))(unit_quats(n, dt)),
+        },
+    )
+    mats = lambda n, dt: QR.from_quat(unit_quats(n, dt)).as_matrix()  # noqa: E731
+    ops["from_matrix"] = (
+        9,
+        4,
+        {
+            "quatkit": lambda n, dt: (lambda m: lambda: QR.from_matrix(m))(mats(n, dt)),
+            "scipy": lambda n, dt: (lambda m: lambda: SR.from_matrix(m))(mats(n, dt)),
+            "numpy-quaternion": lambda n, dt: (lambda m: lambda: npq.from_rotation_matrix(m))(
+                mats(n, np.float64)
+            ),
+            "quaternionic": lambda n, dt: (lambda m: lambda: qic.array.from_rotation_matrix(m))(
+                mats(n, np.float64)
+            ),
+        },
+    )
+    ops["from_matrix assume_valid"] = (
+        9,
+        4,
+        {
+            "quatkit": lambda n, dt: (lambda m: lambda: QR.from_matrix(m, assume_valid=True))(
+                mats(n, dt)
+            ),
+            "scipy": lambda n, dt: (lambda m: lambda: SR.from_matrix(m, assume_valid=True))(
+                mats(n, dt)
+            ),
+        },
+    )
+    ops["as_rotvec"] = (
+        4,
+        3,
+        {
+            "quatkit": lambda n, dt: (lambda r: lambda: r.as_rotvec())(
+                QR.from_quat(unit_quats(n, dt))
+            ),
+            "scipy": lambda n, dt: (lambda r: lambda: r.as_rotvec())(
+                SR.from_quat(unit_quats(n, dt))
+            ),
+            "numpy-quaternion": lambda n, dt: (lambda q: lambda: npq.as_rotation_vector(q))(
+                npq.as_quat_array(wxyz(unit_quats(n, np.float64)))
+            ),
+            "quaternionic": lambda n, dt: (lambda q: lambda: q.to_axis_angle)(
+                qic.array(wxyz(unit_quats(n, np.float64)))
+            ),
+        },
+    )
+    ops["from_rotvec"] = (
+        3,
+        4,
+        {
+            "quatkit": lambda n, dt: (lambda v: lambda: QR.from_rotvec(v))(vectors(n, dt)),
+            "scipy": lambda n, dt: (lambda v: lambda: SR.from_rotvec(v))(vectors(n, dt)),
+            "numpy-quaternion": lambda n, dt: (lambda v: lambda: npq.from_rotation_vector(v))(
+                vectors(n, np.float64)
+            ),
+            "quaternionic": lambda n, dt: (lambda v: lambda: qic.array.from_axis_angle(v))(
+                vectors(n, np.float64)
+            ),
+        },
+    )
+    ops["as_euler zyx"] = (
+        4,
+        3,
+        {
+            "quatkit": lambda n, dt: (lambda r: lambda: r.as_euler("zyx"))(
+                QR.from_quat(unit_quats(n, dt))
+            ),
+            "scipy": lambda n, dt: (lambda r: lambda: r.as_euler("zyx"))(
+                SR.from_quat(unit_quats(n, dt))
+            ),
+        },
+    )
+    ops["from_euler zyx"] = (
+        3,
+        4,
+        {
+            "quatkit": lambda n, dt: (lambda a: lambda: QR.from_euler("zyx", a))(vectors(n, dt)),
+            "scipy": lambda n, dt: (lambda a: lambda: SR.from_euler("zyx", a))(vectors(n, dt)),
+        },
+    )
+    ops["slerp, per-element t"] = (
+        9,
+        4,
+        {
+            "quatkit": lambda n, dt: (lambda a, b, t: lambda: quatkit.slerp(a, b, t))(
+                *pair(n, dt), params(n, dt)
+            ),
+            "numpy-quaternion": lambda n, dt: (
+                lambda a, b, t: lambda: np.slerp_vectorized(a, b, t)
+            )(
+                *(npq.as_quat_array(wxyz(x.astype(np.float64))) for x in pair(n, dt)),
+                params(n, np.float64),
+            ),
+            "quaternionic": lambda n, dt: (lambda a, b, t: lambda: qic.slerp(a, b, t))(
+                *(qic.array(wxyz(x.astype(np.float64))) for x in pair(n, dt)), params(n, np.float64)
+            ),
+            "numpy": lambda n, dt: (lambda a, b, t: lambda: np_slerp(a, b, t))(
+                *pair(n, dt), params(n, dt)
+            ),
+        },
+    )
+
+    def keyed(n, dt):
+        k = max(2, min(n, 10_000))
+        times = np.cumsum(np.random.default_rng(4).uniform(0.5, 1.5, size=k)).astype(dt)
+        t = np.random.default_rng(5).uniform(times[0], times[-1], size=n).astype(dt)
+        return times, unit_quats(k, dt, 6), t
+
+    ops["Slerp(10k keys)(t)"] = (
+        1,
+        4,
+        {
+            "quatkit": lambda n, dt: (
+                lambda tk, q, t: (lambda s: lambda: s(t))(quatkit.Slerp(tk, QR.from_quat(q)))
+            )(*keyed(n, dt)),
+            "scipy": lambda n, dt: (
+                lambda tk, q, t: (lambda s: lambda: s(t))(SSlerp(tk, SR.from_quat(q)))
+            )(*keyed(n, dt)),
+        },
+    )
+    ops["RotationSpline build+eval"] = (
+        1,
+        4,
+        {
+            "quatkit": lambda n, dt: (
+                lambda tk, q, t: lambda: quatkit.RotationSpline(tk, QR.from_quat(q))(t)
+            )(*keyed(n, dt)),
+            "scipy": lambda n, dt: (lambda tk, q, t: lambda: SRS(tk, SR.from_quat(q))(t))(
+                *keyed(n, dt)
+            ),
+        },
+    )
+    ops["mean"] = (
+        4,
+        0,
+        {
+            "quatkit": lambda n, dt: (lambda r: lambda: r.mean())(QR.from_quat(unit_quats(n, dt))),
+            "scipy": lambda n, dt: (lambda r: lambda: r.mean())(SR.from_quat(unit_quats(n, dt))),
+            "numpy-quaternion": lambda n, dt: (
+                lambda q: lambda: npq.mean_rotor_in_chordal_metric(q)
+            )(npq.as_quat_array(wxyz(unit_quats(n, np.float64)))),
+        },
+    )
+    for name in ("CatmullRom", "Squad", "MinimumAccelerationSpline", "CumulativeBSpline"):
+
+        def setup(n, dt, name=name):
+            tk, q, t = keyed(n, dt)
+            if name == "CumulativeBSpline" and len(tk) < 4:
+                tk, q = np.arange(4.0).astype(dt), unit_quats(4, dt, 6)
+                t = np.clip(t, 0, 3)
+            curve = getattr(quatkit.interpolate, name)(tk, QR.from_quat(q))
+            return lambda: curve(t)
+
+        ops[f"{name}(t), 10k keys"] = (1, 4, {"quatkit": setup})
+    return ops
+
+
+def available(lib: str) -> bool:
+    return {
+        "scipy": SR is not None,
+        "numpy-quaternion": npq is not None,
+        "quaternionic": qic is not None,
+    }.get(lib, True)
+
+
+def median_time(fn: Callable[[], object], n: int, quick: bool) -> float:
+    fn()  # warm up (and numba compilation for quaternionic)
+    budget = 0.05 if quick else 0.2
+    t0 = timeit.default_timer()
+    fn()
+    once = max(timeit.default_timer() - t0, 1e-7)
+    number = max(1, int(budget / once))
+    repeats = 3 if quick else 7
+    gc.collect()
+    return float(np.median(timeit.repeat(fn, number=number, repeat=repeats)) / number)
+
+
+def copy_limit(bytes_per_elem: float, n: int, quick: bool) -> float:
+    size = max(1, int(round(bytes_per_elem * n / 2)))
+    src = np.ones(size, np.uint8)
+    dst = np.empty_like(src)
+    return median_time(lambda: np.copyto(dst, src), n, quick)
+
+
+def machine() -> str:
+    cpu = "unknown CPU"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    versions = []
+    for pkg in ("numpy", "scipy", "numpy-quaternion", "quaternionic", "numba"):
+        try:
+            versions.append(f"{pkg} {metadata.version(pkg)}")
+        except metadata.PackageNotFoundError:
+            pass
+    return (
+        f"{cpu}, {os.cpu_count()} logical CPUs; Python {platform.python_version()}; "
+        f"quatkit {quatkit.__version__}; " + ", ".join(versions)
+    )
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", default="1,1000,1000000")
+    ap.add_argument("--dtype", default="float64", choices=["float64", "float32", "both"])
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--only", default="", help="comma-separated substrings of operation names")
+    ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "RESULTS.md"))
+    args = ap.parse_args(argv)
+    sizes = [int(float(s)) for s in args.sizes.split(",")]
+    dtypes = ["float64", "float32"] if args.dtype == "both" else [args.dtype]
+    only = [s for s in args.only.split(",") if s]
+    rows = []
+    for dtname in dtypes:
+        dt = np.dtype(dtname)
+        for name, (b_in, b_out, libs) in op_table().items():
+            if only and not any(o in name for o in only):
+                continue
+            for n in sizes:
+                times = {}
+                for lib, setup in libs.items():
+                    if not available(lib):
+                        continue
+                    try:
+                        times[lib] = median_time(setup(n, dt), n, args.quick)
+                    except Exception as exc:  # a peer without the operation/size
+                        print(
+                            f"  {name} {lib} N={n}: skipped ({type(exc).__name__}: {exc})",
+                            file=sys.stderr,
+                        )
+                ours = times.get("quatkit")
+                if ours is None:
+                    continue
+                peers = {k: v for k, v in times.items() if not k.startswith("quatkit")}
+                best_peer = min(peers, key=peers.get) if peers else None
+                limit = (
+                    copy_limit((b_in + b_out) * dt.itemsize, n, args.quick)
+                    if b_in + b_out
+                    else None
+                )
+                fastest_ours = min(v for k, v in times.items() if k.startswith("quatkit"))
+                rows.append((dtname, name, n, times, best_peer, limit, fastest_ours))
+                speed = f"{peers[best_peer] / ours:.1f}x vs {best_peer}" if best_peer else "no peer"
+                print(
+                    f"{dtname:7} {name:32} N={n:<8} quatkit {ours / n * 1e9:10.1f} ns/elem  {speed}"
+                )
+    write(rows, args.out)
+    print(f"wrote {args.out}")
+    return 0
+
+
+def fmt_ns(t: float, n: int) -> str:
+    ns = t / n * 1e9
+    return f"{ns:.3g}" if ns < 1000 else f"{ns:,.0f}"
+
+
+def write(rows, path: str) -> None:
+    libs = ["quatkit", "quatkit out=", "scipy", "numpy-quaternion", "quaternionic", "numpy"]
+    lines = [
+        "# Benchmark results",
+        "",
+        f"Measured {datetime.date.today().isoformat()} by `make bench` (benchmarks/run.py) "
+        f"on: {machine()}.",
+        "",
+        "ns per element (N = 1: ns per call), median of repeated runs in one process. "
+        "**peer/quatkit**: the fastest peer's time over quatkit's (> 1 means quatkit is faster). "
+        "**vs copy**: quatkit's fastest variant over a `np.copyto` moving the same bytes "
+        "(1.0 = the streaming limit). Peers that lack an operation are blank.",
+        "",
+        "| dtype | operation | N | " + " | ".join(libs) + " | peer/quatkit | vs copy |",
+        "|---|---|---|" + "---|" * len(libs) + "---|---|",
+    ]
+    for dtname, name, n, times, best, limit, fastest in rows:
+        cells = [fmt_ns(times[lib], n) if lib in times else "" for lib in libs]
+        ratio = f"{times[best] / times['quatkit']:.1f} ({best})" if best else ""
+        vs_copy = f"{fastest / limit:.1f}" if limit and n >= 1000 else ""
+        lines.append(
+            f"| {dtname} | {name} | {n:g} | " + " | ".join(cells) + f" | {ratio} | {vs_copy} |"
+        )
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
