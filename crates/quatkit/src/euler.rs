@@ -106,7 +106,9 @@ fn angles_from_permuted<T: Real>(
 ) -> ([T; 3], bool) {
     let half_sum = b.atan2(a);
     let half_diff = d.atan2(c);
-    let (ab, cd) = (a.hypot(b), c.hypot(d));
+    // Plain square roots: the components are those of a unit quaternion (scaled by at most
+    // √2), far from overflow, and hypot costs several times more.
+    let (ab, cd) = ((a * a + b * b).sqrt(), (c * c + d * d).sqrt());
     let mut angles = [T::ZERO; 3];
     angles[1] = T::TWO * cd.atan2(ab);
     // Locked when the smaller pair is below the rounding noise of forming (a, b, c, d) from

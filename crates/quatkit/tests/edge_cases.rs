@@ -190,3 +190,37 @@ fn wxyz_round_trip_and_power() {
     assert!((third * third * third).angle_between(q) < 1e-15);
     assert!((Quat::from_xyzw(0.0, 0.0, 0.0, -4.0f64).powf(0.5).length() - 2.0).abs() < 1e-15);
 }
+
+#[test]
+fn threaded_kernels_equal_the_scalar_loop_and_report_the_first_error() {
+    // above the parallel threshold, with a length that does not split evenly
+    let n = 3 * quatkit::batch::PARALLEL_MIN_ELEMENTS + 7;
+    let q: Vec<f64> = (0..4 * n).map(|i| ((i * 7919) % 1000) as f64 / 500.0 - 1.0 + 1e-3).collect();
+    let mut unit = vec![0.0; 4 * n];
+    batch::normalize(&q, &mut unit).unwrap();
+    let mut out = vec![0.0; 4 * n];
+    batch::compose(&unit, &unit[..4], &mut out).unwrap();
+    for i in (0..n).step_by(997).chain([n - 1]) {
+        let expected = Quat::from_array([unit[4 * i], unit[4 * i + 1], unit[4 * i + 2], unit[4 * i + 3]])
+            * Quat::from_array([unit[0], unit[1], unit[2], unit[3]]);
+        assert_eq!(&out[4 * i..4 * i + 4], &expected.to_array()[..]);
+    }
+    let mut bad = q.clone();
+    bad[4 * (n - 5)] = f64::NAN;
+    bad[4 * (n / 2) + 1] = f64::INFINITY;
+    assert_eq!(batch::normalize(&bad, &mut out).unwrap_err().index(), Some(n / 2));
+    let mut zero = unit.clone();
+    zero[4 * (n - 3)..4 * (n - 2)].fill(0.0);
+    zero[4 * (2 * n / 3)..4 * (2 * n / 3 + 1)].fill(0.0);
+    assert_eq!(batch::inverse(&zero, &mut out).unwrap_err().index(), Some(2 * n / 3));
+    // gimbal lock reported at the lowest index across threads
+    let seq = EulerSeq::parse("zxz").unwrap();
+    let mut qs = unit.clone();
+    for &i in &[n - 2, n / 3 + 1] {
+        Quat::from_euler(seq, [0.3f64, 0.0, 0.2]).to_array().iter().enumerate().for_each(|(k, v)| qs[4 * i + k] = *v);
+    }
+    let mut angles = vec![0.0; 3 * n];
+    assert_eq!(batch::to_euler(&qs, seq, &mut angles).unwrap(), Some(n / 3 + 1));
+    // empty and tiny inputs still work
+    batch::compose::<f64>(&[], &[], &mut []).unwrap();
+}

@@ -191,7 +191,7 @@ macro_rules! properties {
                         for i in 0..n { prop_assert_eq!(&out4[4 * i..4 * i + 4], &scalar(qs[i]).to_array()[..]); }
                     }
                     batch::compose_normalized(&flat, &flat[..4], &mut out4).unwrap();
-                    for i in 0..n { prop_assert_eq!(&out4[4 * i..4 * i + 4], &(qs[i] * qs[0]).normalize().to_array()[..]); }
+                    for i in 0..n { prop_assert_eq!(&out4[4 * i..4 * i + 4], &(qs[i] * qs[0]).renormalize().to_array()[..]); }
                     batch::powf(&flat, &t, &mut out4).unwrap();
                     for i in 0..n { prop_assert_eq!(&out4[4 * i..4 * i + 4], &qs[i].powf(t[i]).to_array()[..]); }
                     batch::to_mrp(&flat, &mut out3).unwrap();

@@ -27,9 +27,11 @@ pub fn compose<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
 
 /// Hamilton products of unit quaternions, renormalized so that rounding does not
 /// accumulate over long chains of compositions (the policy of `Rotation.__mul__`).
+///
+/// See [`Quat::renormalize`]: one Newton step, no square root or division.
 pub fn compose_normalized<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
     zip2(a, 4, b, 4, out, 4, |_, x, y, o| {
-        (Quat::load(x) * Quat::load(y)).normalize().store(o);
+        (Quat::load(x) * Quat::load(y)).renormalize().store(o);
         Ok(())
     })
 }

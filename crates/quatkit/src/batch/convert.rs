@@ -11,6 +11,7 @@ use crate::mat3::Mat3;
 use crate::quat::Quat;
 use crate::real::Real;
 use crate::vec3::Vec3;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// 3×3 rotation matrices (9 scalars each, row-major) of unit quaternions.
 pub fn to_matrix<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
@@ -94,16 +95,17 @@ pub fn from_euler<T: Real>(angles: &[T], seq: EulerSeq, out: &mut [T]) -> Result
 /// Euler angles (3 per element) of unit quaternions for `seq`. Returns the index of the
 /// first rotation at gimbal lock, if any (its third angle is then set to zero).
 pub fn to_euler<T: Real>(q: &[T], seq: EulerSeq, out: &mut [T]) -> Result<Option<usize>> {
-    let mut first_lock = None;
+    let first_lock = AtomicUsize::new(usize::MAX);
     map(q, 4, out, 3, |i, x, o| {
         let (a, locked) = Quat::load(x).to_euler(seq);
-        if locked && first_lock.is_none() {
-            first_lock = Some(i);
+        if locked {
+            first_lock.fetch_min(i, Ordering::Relaxed);
         }
         o.copy_from_slice(&a);
         Ok(())
     })?;
-    Ok(first_lock)
+    let i = first_lock.into_inner();
+    Ok((i != usize::MAX).then_some(i))
 }
 
 /// Unit quaternions of Davenport angles about `k` unit axes (`1 ≤ k ≤ 3`). `axes` holds

@@ -32,7 +32,7 @@ fn interp3<T: Real>(
     t: &[T],
     out: &mut [T],
     unit: bool,
-    f: impl Fn(Quat<T>, Quat<T>, T) -> Quat<T>,
+    f: impl Fn(Quat<T>, Quat<T>, T) -> Quat<T> + Sync,
 ) -> Result<()> {
     check_finite("t", t, 1)?;
     if unit {
@@ -44,10 +44,13 @@ fn interp3<T: Real>(
     }
     let (n, [s0, s1, st]) = broadcast([count("q0", q0.len(), 4)?, count("q1", q1.len(), 4)?, t.len()])?;
     check_out(out.len(), n, 4)?;
-    for (i, o) in out.chunks_exact_mut(4).enumerate() {
-        f(Quat::load(&q0[4 * s0 * i..]), Quat::load(&q1[4 * s1 * i..]), t[st * i]).store(o);
-    }
-    Ok(())
+    super::parallel_rows(out, 4, |start, rows| {
+        for (k, o) in rows.chunks_exact_mut(4).enumerate() {
+            let i = start + k;
+            f(Quat::load(&q0[4 * s0 * i..]), Quat::load(&q1[4 * s1 * i..]), t[st * i]).store(o);
+        }
+        Ok(())
+    })
 }
 
 /// Shortest-arc slerp between unit quaternions (see [`Quat::slerp`]). Errors on

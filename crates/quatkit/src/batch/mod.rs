@@ -74,33 +74,92 @@ pub(crate) fn check_out(out: usize, n: usize, width: usize) -> Result<()> {
     }
 }
 
+/// Below this many elements a kernel runs on the calling thread: spawning costs ~20–50 µs,
+/// which only pays off once the loop itself takes a few hundred microseconds.
+pub const PARALLEL_MIN_ELEMENTS: usize = 65_536;
+
+fn worker_count(n: usize) -> usize {
+    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    if n < PARALLEL_MIN_ELEMENTS {
+        return 1;
+    }
+    let available = *THREADS.get_or_init(|| std::thread::available_parallelism().map_or(1, |p| p.get()).min(16));
+    available.min(n / (PARALLEL_MIN_ELEMENTS / 2)).max(1)
+}
+
+/// Runs `f(first_row, rows)` over `out` split into contiguous blocks of whole rows (`width`
+/// scalars each), on scoped threads when there are enough rows. Results are identical to a
+/// single pass (each row is computed by the same code); the error reported is the one with
+/// the lowest row index.
+pub(crate) fn parallel_rows<T: Send, F>(out: &mut [T], width: usize, f: F) -> Result<()>
+where
+    F: Fn(usize, &mut [T]) -> Result<()> + Sync,
+{
+    let n = out.len() / width.max(1);
+    let threads = worker_count(n);
+    if threads <= 1 {
+        return f(0, out);
+    }
+    let rows_per = n.div_ceil(threads);
+    std::thread::scope(|scope| {
+        let f = &f;
+        let handles: Vec<_> = out
+            .chunks_mut(rows_per * width)
+            .enumerate()
+            .map(|(k, chunk)| scope.spawn(move || f(k * rows_per, chunk)))
+            .collect();
+        let mut first = Ok(());
+        for h in handles {
+            let r = h.join().unwrap_or(Err(Error::Domain { message: "a worker thread failed", index: 0 }));
+            if first.is_ok() {
+                first = r;
+            }
+        }
+        first
+    })
+}
+
 /// Applies `f` to each element of `input` (width `wi`) writing `out` (width `wo`).
 #[inline]
-pub(crate) fn map<T: Copy, F>(input: &[T], wi: usize, out: &mut [T], wo: usize, mut f: F) -> Result<()>
+pub(crate) fn map<T: Copy + Send + Sync, F>(input: &[T], wi: usize, out: &mut [T], wo: usize, f: F) -> Result<()>
 where
-    F: FnMut(usize, &[T], &mut [T]) -> Result<()>,
+    F: Fn(usize, &[T], &mut [T]) -> Result<()> + Sync,
 {
     let n = count("input", input.len(), wi)?;
     check_out(out.len(), n, wo)?;
-    for (i, (x, y)) in input.chunks_exact(wi).zip(out.chunks_exact_mut(wo)).enumerate() {
-        f(i, x, y)?;
-    }
-    Ok(())
+    parallel_rows(out, wo, |start, rows| {
+        for (k, y) in rows.chunks_exact_mut(wo).enumerate() {
+            let i = start + k;
+            f(i, &input[i * wi..(i + 1) * wi], y)?;
+        }
+        Ok(())
+    })
 }
 
 /// Applies `f` to paired (or broadcast) elements of `a` (width `wa`) and `b` (width `wb`).
 #[inline]
-pub(crate) fn zip2<T: Copy, F>(a: &[T], wa: usize, b: &[T], wb: usize, out: &mut [T], wo: usize, mut f: F) -> Result<()>
+pub(crate) fn zip2<T: Copy + Send + Sync, F>(
+    a: &[T],
+    wa: usize,
+    b: &[T],
+    wb: usize,
+    out: &mut [T],
+    wo: usize,
+    f: F,
+) -> Result<()>
 where
-    F: FnMut(usize, &[T], &[T], &mut [T]) -> Result<()>,
+    F: Fn(usize, &[T], &[T], &mut [T]) -> Result<()> + Sync,
 {
     let (n, [sa, sb]) = broadcast([count("a", a.len(), wa)?, count("b", b.len(), wb)?])?;
     check_out(out.len(), n, wo)?;
-    for (i, y) in out.chunks_exact_mut(wo).enumerate() {
-        let (ia, ib) = (i * sa * wa, i * sb * wb);
-        f(i, &a[ia..ia + wa], &b[ib..ib + wb], y)?;
-    }
-    Ok(())
+    parallel_rows(out, wo, |start, rows| {
+        for (k, y) in rows.chunks_exact_mut(wo).enumerate() {
+            let i = start + k;
+            let (ia, ib) = (i * sa * wa, i * sb * wb);
+            f(i, &a[ia..ia + wa], &b[ib..ib + wb], y)?;
+        }
+        Ok(())
+    })
 }
 
 /// Checks every scalar of `s` is finite; the error names the element of width `width`.

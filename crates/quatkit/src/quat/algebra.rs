@@ -112,6 +112,29 @@ impl<T: Real> Quat<T> {
         }
     }
 
+    /// Brings a quaternion that is unit up to rounding back to unit length cheaply.
+    ///
+    /// With `|q|² = 1 + δ`, one Newton step for `1/|q|` gives `q·(1 − δ/2)` (that is,
+    /// `q·(3 − |q|²)/2`) with `|q|² = 1 − O(δ²)`: for the few-eps drift of a product of unit
+    /// quaternions, unit to rounding, with no square root or division. Farther from unit
+    /// (`|δ| ≥ 1e-6`) it divides by the norm.
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// let q = Quat::from_xyzw(0.0f64, 0.0, 0.6, 0.8 * (1.0 + 1e-15));
+    /// assert!((q.renormalize().length() - 1.0).abs() < 2e-16);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn renormalize(self) -> Self {
+        let delta = self.length_squared() - T::ONE;
+        if delta.abs() < T::from_f64(1e-6) {
+            self * (T::ONE - T::HALF * delta)
+        } else {
+            self.normalize()
+        }
+    }
+
     /// `true` if `| |q| − 1 |` is within a few eps.
     #[inline]
     #[must_use]
