@@ -27,11 +27,17 @@ __all__ = [
 ]
 
 
+_F32 = np.dtype(np.float32)
+_F64 = np.dtype(np.float64)
+
+
 def result_dtype(*arrays: np.ndarray) -> np.dtype:
     """float32 if every array is float32, otherwise float64."""
-    if arrays and all(a.dtype == np.float32 for a in arrays):
-        return np.dtype(np.float32)
-    return np.dtype(np.float64)
+    # (a plain loop: this runs on every call of the public API, generators cost ~0.4 µs)
+    for a in arrays:
+        if a.dtype != _F32:
+            return _F64
+    return _F32 if arrays else _F64
 
 
 def as_float_array(value: Any, name: str, dtype: np.dtype | None = None) -> np.ndarray:

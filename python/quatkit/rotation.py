@@ -61,7 +61,8 @@ def _broadcast_pair(a: np.ndarray, wa: int, b: np.ndarray, wb: int, error):
         if not ((sa == shape or math.prod(sa) == 1) and (sb == shape or math.prod(sb) == 1)):
             a = np.broadcast_to(a, shape + (wa,))
             b = np.broadcast_to(b, shape + (wb,))
-    return contiguous(a).reshape(-1, wa), contiguous(b).reshape(-1, wb), shape
+    # the kernels read flat slices, so contiguous arrays need no reshaping
+    return contiguous(a), contiguous(b), shape
 
 
 def _parse_seq(seq: Any, allow_short: bool) -> str:
@@ -127,8 +128,8 @@ def _from_vectors3(fn, v: np.ndarray, name: str) -> Rotation:
     out = np.empty(v.shape[:-1] + (4,), v.dtype)
     kernel(
         fn,
-        contiguous(v).reshape(-1, 3),
-        out.reshape(-1, 4),
+        contiguous(v),
+        out,
         batch_shape=v.shape[:-1],
         messages={"nonfinite": f"Found non-finite (NaN or inf) values in `{name}`."},
     )
@@ -208,7 +209,8 @@ class Rotation:
     def _map(self, fn, width: int, *extra: Any) -> np.ndarray:
         """Run a unary kernel ``fn(q, *extra, out)`` producing ``width`` values each."""
         out = np.empty(self._quat.shape[:-1] + ((width,) if width else ()), self._quat.dtype)
-        fn(self._flat(), *extra, out.reshape(-1, max(width, 1)))
+        # kernels read flat slices: contiguous arrays of any shape are passed as they are
+        fn(self._quat, *extra, out)
         return out
 
     # -- construction ----------------------------------------------------------------
@@ -278,7 +280,7 @@ class Rotation:
                 _core.from_matrix,
                 m2,
                 bool(assume_valid),
-                out.reshape(-1, 4),
+                out,
                 batch_shape=batch or (1,),
                 messages={"nonfinite": "Found non-finite (NaN or inf) values in `matrix`."},
             )
@@ -360,9 +362,9 @@ class Rotation:
         out = np.empty(a.shape[:-1] + (4,), a.dtype)
         kernel(
             _core.from_euler,
-            contiguous(a).reshape(-1, 3),
+            contiguous(a),
             _pad_seq(seq),
-            out.reshape(-1, 4),
+            out,
             batch_shape=a.shape[:-1],
             messages={"nonfinite": "Found non-finite (NaN or inf) values in `angles`."},
         )
@@ -417,7 +419,7 @@ class Rotation:
             contiguous(a.astype(dtype, copy=False)).reshape(-1, k),
             k,
             extrinsic,
-            out.reshape(-1, 4),
+            out,
             batch_shape=a.shape[:-1],
             messages={"nonfinite": "Found non-finite (NaN or inf) values in `angles`."},
         )
@@ -674,7 +676,7 @@ class Rotation:
         """
         seq = _parse_seq(seq, allow_short=False)
         out = np.empty(self._quat.shape[:-1] + (3,), self._quat.dtype)
-        lock = _core.to_euler(self._flat(), seq, out.reshape(-1, 3))
+        lock = _core.to_euler(self._quat, seq, out)
         if lock is not None and not suppress_warnings:
             warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
         return np.rad2deg(out) if degrees else out
@@ -709,7 +711,7 @@ class Rotation:
             self._flat(),
             contiguous(ax).reshape(-1),
             extrinsic,
-            out.reshape(-1, 3),
+            out,
         )
         if lock is not None and not suppress_warnings:
             warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
@@ -760,7 +762,7 @@ class Rotation:
             q2,
             v2,
             bool(inverse),
-            out.reshape(-1, 3),
+            out,
             batch_shape=shape,
             messages={"nonfinite": "Found non-finite (NaN or inf) values in `vectors`."},
         )
@@ -779,6 +781,12 @@ class Rotation:
         """
         if not isinstance(other, Rotation):
             return NotImplemented
+        qa, qb = self._quat, other._quat
+        if qa.shape == qb.shape and qa.dtype == qb.dtype:
+            # fast path (single rotations and equal shapes): no broadcasting, no casts
+            out = np.empty(qa.shape, qa.dtype)
+            _core.compose_normalized(qa, qb, out)
+            return Rotation._from_raw(out)
         dtype = result_dtype(self._quat, other._quat)
         a = self._quat.astype(dtype, copy=False)
         b = other._quat.astype(dtype, copy=False)
@@ -791,7 +799,7 @@ class Rotation:
 
         a2, b2, shape = _broadcast_pair(a, 4, b, 4, message)
         out = np.empty(shape + (4,), dtype)
-        _core.compose_normalized(a2, b2, out.reshape(-1, 4))
+        _core.compose_normalized(a2, b2, out)
         return Rotation._from_raw(out)
 
     def __pow__(self, n: Any, modulus: None = None) -> Rotation:
@@ -861,7 +869,7 @@ class Rotation:
             lambda: f"Cannot broadcast {self.shape} rotations to {other.shape} rotations.",
         )
         out = np.empty(shape, dtype)
-        _core.angle_between(a2, b2, out.reshape(-1))
+        _core.angle_between(a2, b2, out)
         return out[()] if out.ndim == 0 else out
 
     def approx_equal(self, other: Rotation, atol: float | None = None, degrees: bool = False):
@@ -975,7 +983,7 @@ class Rotation:
             flat,
             wflat,
             groups,
-            out.reshape(-1, 4),
+            out,
             batch_shape=keep_shape,
             messages={"domain": "Weights sum to zero: the mean is undefined."},
         )
@@ -1014,7 +1022,7 @@ class Rotation:
             p,
             contiguous(lq.reshape(-1, 4)),
             contiguous(rq.reshape(-1, 4)),
-            out.reshape(-1, 4),
+            out,
             li,
             ri,
         )

@@ -17,6 +17,7 @@ import numpy as np
 
 from . import _core
 from ._arrays import as_float_array, contiguous, kernel, result_dtype
+from .rotation import Rotation
 
 __all__ = ["slerp", "nlerp", "lerp", "slerp_nd"]
 
@@ -28,13 +29,22 @@ def _flatten(arrays, trailing, shape):
         batch = x.shape[: x.ndim - len(tr)]
         if batch != shape and math.prod(batch) != 1:
             x = np.broadcast_to(x, shape + tr)
-        flat.append(contiguous(x).reshape((-1,) + tr))
+        flat.append(contiguous(x))  # kernels read flat slices: no reshape needed
     return flat
 
 
-def _run(fn, q0, q1, t, width, out):
-    from .rotation import Rotation
+_MESSAGES = {
+    what: {
+        "nonfinite": "Found non-finite (NaN or inf) values in `q0`, `q1` or `t`.",
+        "antiparallel": "Antiparallel vectors: the arc between them is not unique.",
+        "domain": f"`q0` and `q1` must hold unit {what} (| |q|^2 - 1 | <= 2e-6); "
+        "normalize them first.",
+    }
+    for what in ("quaternions", "vectors")
+}
 
+
+def _run(fn, q0, q1, t, width, out):
     rotations = isinstance(q0, Rotation) and isinstance(q1, Rotation)
     a = q0._quat if isinstance(q0, Rotation) else as_float_array(q0, "q0")
     b = q1._quat if isinstance(q1, Rotation) else as_float_array(q1, "q1")
@@ -67,22 +77,8 @@ def _run(fn, q0, q1, t, width, out):
             f"{out.dtype} {out.shape}."
         )
     extra = () if width else (w,)
-    what = "quaternions" if width else "vectors"
-    kernel(
-        fn,
-        a2,
-        b2,
-        t2,
-        *extra,
-        out.reshape(-1, w),
-        batch_shape=shape,
-        messages={
-            "nonfinite": "Found non-finite (NaN or inf) values in `q0`, `q1` or `t`.",
-            "antiparallel": "Antiparallel vectors: the arc between them is not unique.",
-            "domain": f"`q0` and `q1` must hold unit {what} (| |q|^2 - 1 | <= 2e-6); "
-            "normalize them first.",
-        },
-    )
+    messages = _MESSAGES["quaternions" if width else "vectors"]
+    kernel(fn, a2, b2, t2, *extra, out, batch_shape=shape, messages=messages)
     if rotations:
         return Rotation._from_raw(out)
     return out
