@@ -12,6 +12,71 @@
 
 use crate::real::Real;
 
+/// Cyclic Jacobi on a symmetric `N×N` matrix (only the upper triangle is read): the
+/// diagonal it converges to (the eigenvalues, unsorted) and the accumulated rotation whose
+/// columns are the eigenvectors. Shared by the 3×3 (polar, affine) and 4×4 (quaternion)
+/// problems.
+#[must_use]
+pub fn jacobi<T: Real, const N: usize>(k: [[T; N]; N]) -> ([T; N], [[T; N]; N]) {
+    let mut a = k;
+    for r in 0..N {
+        for c in 0..r {
+            a[r][c] = a[c][r];
+        }
+    }
+    let mut v = [[T::ZERO; N]; N];
+    for (i, row) in v.iter_mut().enumerate() {
+        row[i] = T::ONE;
+    }
+    for _sweep in 0..50 {
+        let mut off = T::ZERO;
+        let mut diag = T::ZERO;
+        for p in 0..N {
+            diag += a[p][p] * a[p][p];
+            for q in (p + 1)..N {
+                off += a[p][q] * a[p][q];
+            }
+        }
+        if !(off > T::EPSILON * T::EPSILON * diag * T::from_f64(1e-4)) || !off.is_finite() {
+            break;
+        }
+        for p in 0..N {
+            for q in (p + 1)..N {
+                let apq = a[p][q];
+                if apq == T::ZERO {
+                    continue;
+                }
+                // Rotation angle from the stable tan formula (Golub & Van Loan §8.5.2).
+                let tau = (a[q][q] - a[p][p]) / (T::TWO * apq);
+                let t = T::ONE.copysign(tau) / (tau.abs() + (T::ONE + tau * tau).sqrt());
+                let t = if tau.is_finite() { t } else { T::ZERO };
+                let c = T::ONE / (T::ONE + t * t).sqrt();
+                let s = t * c;
+                for r in 0..N {
+                    let (arp, arq) = (a[r][p], a[r][q]);
+                    a[r][p] = c * arp - s * arq;
+                    a[r][q] = s * arp + c * arq;
+                }
+                for r in 0..N {
+                    let (apr, aqr) = (a[p][r], a[q][r]);
+                    a[p][r] = c * apr - s * aqr;
+                    a[q][r] = s * apr + c * aqr;
+                }
+                for row in v.iter_mut() {
+                    let (vrp, vrq) = (row[p], row[q]);
+                    row[p] = c * vrp - s * vrq;
+                    row[q] = s * vrp + c * vrq;
+                }
+            }
+        }
+    }
+    let mut d = [T::ZERO; N];
+    for i in 0..N {
+        d[i] = a[i][i];
+    }
+    (d, v)
+}
+
 /// Eigen-decomposition of a symmetric 4×4 matrix (only the upper triangle is read).
 ///
 /// Returns `(values, vectors)` with eigenvalues ascending; `vectors[k]` is the unit
@@ -25,68 +90,13 @@ use crate::real::Real;
 /// ```
 #[must_use]
 pub fn sym4_eigen<T: Real>(k: [[T; 4]; 4]) -> ([T; 4], [[T; 4]; 4]) {
-    let mut a = k;
-    for r in 0..4 {
-        for c in 0..r {
-            a[r][c] = a[c][r];
-        }
-    }
-    // v holds eigenvectors as columns
-    let mut v = [[T::ZERO; 4]; 4];
-    for i in 0..4 {
-        v[i][i] = T::ONE;
-    }
-    for _sweep in 0..32 {
-        let mut off = T::ZERO;
-        let mut diag = T::ZERO;
-        for p in 0..4 {
-            diag += a[p][p] * a[p][p];
-            for q in (p + 1)..4 {
-                off += a[p][q] * a[p][q];
-            }
-        }
-        if !(off > T::EPSILON * T::EPSILON * diag * T::from_f64(1e-4)) || !off.is_finite() {
-            break;
-        }
-        for p in 0..4 {
-            for q in (p + 1)..4 {
-                let apq = a[p][q];
-                if apq == T::ZERO {
-                    continue;
-                }
-                // Rotation angle from the stable tan formula (Golub & Van Loan §8.5.2).
-                let tau = (a[q][q] - a[p][p]) / (T::TWO * apq);
-                let t = T::ONE.copysign(tau) / (tau.abs() + (T::ONE + tau * tau).sqrt());
-                let t = if tau.is_finite() { t } else { T::ZERO };
-                let c = T::ONE / (T::ONE + t * t).sqrt();
-                let s = t * c;
-                for r in 0..4 {
-                    let arp = a[r][p];
-                    let arq = a[r][q];
-                    a[r][p] = c * arp - s * arq;
-                    a[r][q] = s * arp + c * arq;
-                }
-                for r in 0..4 {
-                    let apr = a[p][r];
-                    let aqr = a[q][r];
-                    a[p][r] = c * apr - s * aqr;
-                    a[q][r] = s * apr + c * aqr;
-                }
-                for r in 0..4 {
-                    let vrp = v[r][p];
-                    let vrq = v[r][q];
-                    v[r][p] = c * vrp - s * vrq;
-                    v[r][q] = s * vrp + c * vrq;
-                }
-            }
-        }
-    }
+    let (d, v) = jacobi(k);
     let mut order = [0usize, 1, 2, 3];
-    order.sort_by(|&i, &j| a[i][i].partial_cmp(&a[j][j]).unwrap_or(core::cmp::Ordering::Equal));
+    order.sort_by(|&i, &j| d[i].partial_cmp(&d[j]).unwrap_or(core::cmp::Ordering::Equal));
     let mut values = [T::ZERO; 4];
     let mut vectors = [[T::ZERO; 4]; 4];
     for (k, &i) in order.iter().enumerate() {
-        values[k] = a[i][i];
+        values[k] = d[i];
         let mut n2 = T::ZERO;
         for r in 0..4 {
             vectors[k][r] = v[r][i];

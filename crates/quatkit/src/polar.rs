@@ -86,51 +86,18 @@ fn inverse_transpose<T: Real>(m: &Mat3<T>) -> Option<Mat3<T>> {
     out.is_finite().then_some(out)
 }
 
-/// Eigen-decomposition of a symmetric 3×3 matrix by cyclic Jacobi: eigenvalues descending,
+/// Eigen-decomposition of a symmetric 3×3 matrix by cyclic Jacobi ([`crate::eigen::jacobi`]):
+/// eigenvalues descending,
 /// eigenvectors as the columns of a rotation matrix (det +1).
 #[must_use]
 pub fn sym3_eigen<T: Real>(s: &Mat3<T>) -> ([T; 3], Mat3<T>) {
-    let mut a = s.m;
-    let mut v = Mat3::<T>::IDENTITY.m;
-    for _sweep in 0..50 {
-        let off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
-        let diag = a[0][0] * a[0][0] + a[1][1] * a[1][1] + a[2][2] * a[2][2];
-        if !(off > T::EPSILON * T::EPSILON * diag * T::from_f64(1e-4)) || !off.is_finite() {
-            break;
-        }
-        for (p, q) in [(0, 1), (0, 2), (1, 2)] {
-            let apq = a[p][q];
-            if apq == T::ZERO {
-                continue;
-            }
-            let tau = (a[q][q] - a[p][p]) / (T::TWO * apq);
-            let t = T::ONE.copysign(tau) / (tau.abs() + (T::ONE + tau * tau).sqrt());
-            let t = if tau.is_finite() { t } else { T::ZERO };
-            let c = T::ONE / (T::ONE + t * t).sqrt();
-            let sn = t * c;
-            for r in 0..3 {
-                let (arp, arq) = (a[r][p], a[r][q]);
-                a[r][p] = c * arp - sn * arq;
-                a[r][q] = sn * arp + c * arq;
-            }
-            for r in 0..3 {
-                let (apr, aqr) = (a[p][r], a[q][r]);
-                a[p][r] = c * apr - sn * aqr;
-                a[q][r] = sn * apr + c * aqr;
-            }
-            for r in 0..3 {
-                let (vrp, vrq) = (v[r][p], v[r][q]);
-                v[r][p] = c * vrp - sn * vrq;
-                v[r][q] = sn * vrp + c * vrq;
-            }
-        }
-    }
+    let (d, v) = crate::eigen::jacobi(s.m);
     let mut order = [0usize, 1, 2];
-    order.sort_by(|&i, &j| a[j][j].partial_cmp(&a[i][i]).unwrap_or(core::cmp::Ordering::Equal));
+    order.sort_by(|&i, &j| d[j].partial_cmp(&d[i]).unwrap_or(core::cmp::Ordering::Equal));
     let mut vals = [T::ZERO; 3];
     let mut vecs = Mat3::<T>::IDENTITY;
     for (k, &i) in order.iter().enumerate() {
-        vals[k] = a[i][i];
+        vals[k] = d[i];
         for r in 0..3 {
             vecs.m[r][k] = v[r][i];
         }
