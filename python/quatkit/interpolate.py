@@ -109,6 +109,21 @@ def _keyframes(times: Any, rotations: Any, minimum: int, name: str):
     return contiguous(t.astype(dtype, copy=False)), contiguous(q.astype(dtype, copy=False))
 
 
+def _velocities(value: Any, times: np.ndarray, free_rows: bool) -> np.ndarray:
+    """Angular velocities at the keys, shape (n, 3), finite (rows of NaN allowed, meaning
+    "free", when ``free_rows``)."""
+    w = as_float_array(value, "angular_velocities", dtype=times.dtype)
+    if w.shape != (len(times), 3):
+        raise ValueError(
+            f"Expected `angular_velocities` of shape ({len(times)}, 3), got {w.shape}."
+        )
+    bad = np.isinf(w) if free_rows else ~np.isfinite(w)
+    if np.any(bad):
+        hint = " (NaN rows mean free)" if free_rows else ""
+        raise ValueError(f"`angular_velocities` must be finite{hint}")
+    return contiguous(w)
+
+
 def _messages() -> dict[str, str]:
     return {
         "domain": "Interpolation time outside the key range [{lo}, {hi}] with extrapolate='error'.",
@@ -322,13 +337,7 @@ class Hermite(Spline):
         align: bool = True,
     ):
         t, q = _keyframes(times, rotations, 2, "Hermite")
-        w = as_float_array(angular_velocities, "angular_velocities", dtype=t.dtype)
-        if w.shape != (len(t), 3):
-            raise ValueError(
-                f"Expected `angular_velocities` of shape ({len(t)}, 3), got {w.shape}."
-            )
-        if not np.all(np.isfinite(w)):
-            raise ValueError("`angular_velocities` must be finite")
+        w = _velocities(angular_velocities, t, free_rows=False)
         if frame not in _FRAMES:
             raise ValueError(f"`frame` must be 'body' or 'world', got {frame!r}")
         core = _core.Spline.hermite(t, q, align, contiguous(w), frame)
@@ -404,16 +413,11 @@ class MinimumAccelerationSpline(Spline):
         align: bool = True,
     ):
         t, q = _keyframes(times, rotations, 2, "MinimumAccelerationSpline")
-        w = None
-        if angular_velocities is not None:
-            w = as_float_array(angular_velocities, "angular_velocities", dtype=t.dtype)
-            if w.shape != (len(t), 3):
-                raise ValueError(
-                    f"Expected `angular_velocities` of shape ({len(t)}, 3), got {w.shape}."
-                )
-            if np.any(np.isinf(w)):
-                raise ValueError("`angular_velocities` must be finite (NaN rows mean free)")
-            w = contiguous(w)
+        w = (
+            None
+            if angular_velocities is None
+            else _velocities(angular_velocities, t, free_rows=True)
+        )
         core = kernel(_core.Spline.c2, t, q, align, "natural", w)
         super().__init__(core, t, q, extrapolate)
 
