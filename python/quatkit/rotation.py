@@ -35,6 +35,8 @@ from ._arrays import as_float_array, contiguous, kernel, result_dtype
 
 __all__ = ["Rotation"]
 
+_VECTOR_MESSAGES = {"nonfinite": "Found non-finite (NaN or inf) values in `vectors`."}
+
 _GIMBAL_WARNING = (
     "Gimbal lock detected. Setting third angle to zero since it is not possible to "
     "uniquely determine all angles."
@@ -746,6 +748,12 @@ class Rotation:
         v = as_float_array(vectors, "vectors")
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
+        q = self._quat
+        if v.shape == (3,) and q.shape == (4,) and v.dtype == q.dtype:
+            # fast path: one rotation, one vector
+            out = np.empty(3, q.dtype)
+            kernel(_core.rotate, q, contiguous(v), bool(inverse), out, messages=_VECTOR_MESSAGES)
+            return out
         dtype = result_dtype(self._quat, v)
         q = self._quat.astype(dtype, copy=False)
         v = v.astype(dtype, copy=False)
@@ -764,7 +772,7 @@ class Rotation:
             bool(inverse),
             out,
             batch_shape=shape,
-            messages={"nonfinite": "Found non-finite (NaN or inf) values in `vectors`."},
+            messages=_VECTOR_MESSAGES,
         )
         return out
 
