@@ -124,9 +124,12 @@ def _velocities(value: Any, times: np.ndarray, free_rows: bool) -> np.ndarray:
     return contiguous(w)
 
 
-def _messages() -> dict[str, str]:
+def _messages(times: np.ndarray) -> dict[str, str]:
+    """Error wording for evaluating a curve on ``times`` (built once per curve)."""
+    lo, hi = times[0], times[-1]
     return {
-        "domain": "Interpolation time outside the key range [{lo}, {hi}] with extrapolate='error'.",
+        "domain": f"Interpolation time outside the key range [{lo}, {hi}] "
+        "with extrapolate='error'.",
         "nonfinite": "Found non-finite (NaN or inf) values in the evaluation times.",
     }
 
@@ -145,6 +148,7 @@ class Spline:
         self._extrapolate = extrapolate
         self.times = times
         self.keys = Rotation.from_quat(keys)
+        self._messages = _messages(times)
 
     @property
     def dtype(self) -> np.dtype:
@@ -152,15 +156,12 @@ class Spline:
         return self.times.dtype
 
     def _times(self, t: Any) -> np.ndarray:
-        tt = as_float_array(t, "t", dtype=self.dtype)
-        return tt
+        return as_float_array(t, "t", dtype=self.dtype)
 
     def _run(self, fn, t: np.ndarray, width: int, *args):
         flat = contiguous(t).reshape(-1)
         out = np.empty((flat.size, width), self.dtype)
-        lo, hi = self.times[0], self.times[-1]
-        messages = {k: v.format(lo=lo, hi=hi) for k, v in _messages().items()}
-        kernel(fn, flat, *args, out, batch_shape=t.shape or (1,), messages=messages)
+        kernel(fn, flat, *args, out, batch_shape=t.shape or (1,), messages=self._messages)
         return out.reshape(t.shape + (width,))
 
     def __call__(self, t: Any) -> Rotation:
@@ -567,6 +568,7 @@ class ArcLengthSpline(Spline):
         self._extrapolate = spline._extrapolate
         self.times = spline.times
         self.keys = spline.keys
+        self._messages = spline._messages
         knots = np.asarray(spline._core.knots(), dtype=np.float64)
         edges = np.unique(
             np.concatenate([np.linspace(a, b, subdivisions + 1) for a, b in zip(knots, knots[1:])])

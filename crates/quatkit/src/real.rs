@@ -297,18 +297,6 @@ pub fn atan_ratio_from_sq<T: Real>(s2: T, w: T) -> T {
     }
 }
 
-/// `x / sin(x)` for `|x| < π`, exactly 1 at 0.
-#[inline]
-#[must_use]
-pub fn inv_sinc<T: Real>(x: T) -> T {
-    let x2 = x * x;
-    if x2 < T::EPSILON {
-        T::ONE + x2 / T::from_f64(6.0)
-    } else {
-        x / x.sin()
-    }
-}
-
 /// Angle in `[-π, π)`: `x` wrapped the way scipy wraps Euler angles, `(x + π) mod 2π − π`.
 #[inline]
 #[must_use]

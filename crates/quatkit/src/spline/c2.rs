@@ -203,52 +203,35 @@ pub fn build<T: Real>(
             let m = unknown.len();
             let (mut lo, mut di, mut up, mut rhs) =
                 (vec![Mat3::IDENTITY; m], vec![Mat3::IDENTITY; m], vec![Mat3::IDENTITY; m], vec![Vec3::ZERO; m]);
+            let zero = mat_scale(Mat3::IDENTITY, T::ZERO);
             for (row, &k) in unknown.iter().enumerate() {
-                let mut coef: [(Option<usize>, Mat3<T>); 3] =
-                    [(None, Mat3::IDENTITY), (Some(k), Mat3::IDENTITY), (None, Mat3::IDENTITY)];
-                let mut b = Vec3::ZERO;
-                let mut diag = mat_scale(Mat3::IDENTITY, T::ZERO);
+                // The neighbours' blocks couple to the adjacent unknown rows, or, for a key
+                // with a fixed velocity, move to the right-hand side.
+                let (mut l_blk, mut u_blk, mut diag, mut b) = (zero, zero, zero, Vec3::ZERO);
                 if k > 0 {
                     // end of segment k−1: 2A_inv/Δ ω_{k−1} + 4/Δ ω_k = 6r/Δ² − N
                     let d = dt[k - 1];
-                    coef[0] = (Some(k - 1), mat_scale(ainv[k - 1], two / d));
+                    let blk = mat_scale(ainv[k - 1], two / d);
                     diag = add(diag, Mat3::IDENTITY, four / d);
                     b = b + r[k - 1] * (six / (d * d)) - nl[k - 1];
+                    match fixed[k - 1] {
+                        Some(w) => b = b - blk * w,
+                        None => l_blk = blk,
+                    }
                 }
                 if k + 1 < n {
                     // start of segment k: 4/Δ ω_k + 2A/Δ ω_{k+1} = 6r/Δ²
                     let d = dt[k];
-                    coef[2] = (Some(k + 1), mat_scale(a[k], two / d));
+                    let blk = mat_scale(a[k], two / d);
                     diag = add(diag, Mat3::IDENTITY, four / d);
                     b = b + r[k] * (six / (d * d));
-                }
-                coef[1].1 = diag;
-                // move known neighbours to the right-hand side
-                let mut l_blk = mat_scale(Mat3::IDENTITY, T::ZERO);
-                let mut u_blk = l_blk;
-                for (slot, (idx, blk)) in coef.iter().enumerate() {
-                    let Some(j) = *idx else { continue };
-                    if slot == 1 {
-                        continue;
+                    match fixed[k + 1] {
+                        Some(w) => b = b - blk * w,
+                        None => u_blk = blk,
                     }
-                    if let Some(w) = fixed[j] {
-                        b = b - *blk * w;
-                    } else if slot == 0 {
-                        l_blk = *blk;
-                    } else {
-                        u_blk = *blk;
-                    }
-                }
-                // L/U blocks only couple consecutive unknowns; a fixed key between two
-                // unknowns breaks the coupling, which the zero blocks above express.
-                if row == 0 || unknown[row - 1] + 1 != k {
-                    l_blk = mat_scale(Mat3::IDENTITY, T::ZERO);
-                }
-                if row + 1 == m || unknown[row + 1] != k + 1 {
-                    u_blk = mat_scale(Mat3::IDENTITY, T::ZERO);
                 }
                 lo[row] = l_blk;
-                di[row] = coef[1].1;
+                di[row] = diag;
                 up[row] = u_blk;
                 rhs[row] = b;
             }
