@@ -5,6 +5,7 @@ PY     := $(VENV)/bin/python
 PIP    := $(PY) -m pip install --quiet --constraint constraints.txt
 STAMP  := $(VENV)/.deps-stamp
 BUILT  := $(VENV)/.built-stamp
+BROWSER := $(VENV)/.browser-stamp
 SOURCES := $(shell find crates -name '*.rs' -o -name Cargo.toml) Cargo.toml Cargo.lock pyproject.toml
 
 .PHONY: demo test test-rust test-python lint bench build clean
@@ -14,7 +15,7 @@ $(PY):
 	$(PY) -m pip install --quiet --upgrade pip
 
 $(STAMP): $(PY) constraints.txt pyproject.toml
-	$(PIP) maturin numpy scipy pytest hypothesis mpmath ruff matplotlib
+	$(PIP) maturin numpy scipy pytest hypothesis mpmath ruff matplotlib pygltflib tqdm selenium
 	touch $@
 
 # Release build of the extension, installed into the venv (editable: python/ is used in place).
@@ -32,7 +33,18 @@ test: test-rust test-python
 test-rust:
 	cargo test --workspace --exclude quatkit-py --quiet
 
-test-python: $(BUILT)
+# Debian's chromium and chromedriver for the viewer's browser test; where they cannot be
+# installed (not root, no apt) the test is skipped and says why.
+$(BROWSER):
+	@if command -v chromium >/dev/null && command -v chromedriver >/dev/null; then :; \
+	elif [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+	  echo "installing chromium and chromium-driver for the browser test"; \
+	  (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+	    chromium chromium-driver >/dev/null) || echo "chromium install failed: browser test skipped"; \
+	else echo "cannot install chromium here: the browser test will be skipped"; fi
+	@mkdir -p $(VENV) && touch $@
+
+test-python: $(BUILT) $(BROWSER)
 	$(PY) -m pytest -q
 
 lint: $(STAMP)

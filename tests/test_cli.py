@@ -27,23 +27,14 @@ def test_demo_figures_show_lerp_is_not_uniform_and_slerp_is():
 
 def test_python_dash_m_quatkit_demo_runs(tmp_path):
     out = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "quatkit",
-            "demo",
-            "--samples",
-            "11",
-            "--plot",
-            str(tmp_path / "s.png"),
-            "--shear-plot",
-            str(tmp_path / "shear.png"),
-        ],
+        [sys.executable, "-m", "quatkit", "demo", "--samples", "11", "--no-files"],
         capture_output=True,
         text=True,
         check=True,
+        cwd=tmp_path,
     )
     assert "slerp" in out.stdout and "Shear example" in out.stdout and out.stderr == ""
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_cli_errors_are_one_line_without_traceback(capsys):

@@ -1,56 +1,380 @@
 """The ``quatkit`` command line (also ``python -m quatkit``).
 
-Commands:
+Commands: ``interpolate`` (re-time keyframes with a method), ``convert`` (between rotation
+representations, for a value or a file), ``resample`` (glTF and BVH clips at a new frame
+rate), ``plot`` (angular speed, sphere path and Euler curves to PNG), ``view`` (the animated
+HTML viewer) and ``demo`` (the README's main job). ``quatkit COMMAND --help`` shows each
+command's options and an example.
 
-- ``quatkit demo``: lerp, nlerp and slerp between two built-in keyframes, the angular-speed
-  table, the conversion of the samples to matrices, then the spline family compared on
-  built-in keys (knot jumps, acceleration) with a PNG of angular speed.
-
-User mistakes end with a one-line message and exit status 2, never a traceback.
+User mistakes end with a one-line message and exit status 2, never a traceback; outputs are
+written to a temporary file and renamed, so a failed run leaves no partial file.
 """
 
 from __future__ import annotations
 
 import argparse
+import re
 import sys
+from pathlib import Path
+
+from .tracks import method_names
+
+REPRESENTATION_HELP = "quat (x,y,z,w), quat-wxyz, matrix (9 numbers, row-major), euler, rotvec"
 
 EXAMPLES = """examples:
-  quatkit demo                 interpolate the built-in keyframes (101 samples)
-  quatkit demo --samples 11    the same with 11 samples
-  quatkit demo --plot speed.png   write the angular-speed plot to speed.png
+  quatkit demo                                   the built-in keyframes, tables and figures
+  quatkit interpolate keys.json --method squad --fps 60 -o dense.csv
+  quatkit convert 0 0 0.7071068 0.7071068 --to euler --seq ZYX --degrees
+  quatkit convert keys.csv --to matrix -o keys-matrices.json
+  quatkit resample walk.bvh --fps 120 --method catmull-rom -o walk-120.bvh
+  quatkit resample robot.glb --fps 30 -o robot-30.glb
+  quatkit plot keys.json -o keys.png
+  quatkit view walk.bvh --track Hips -o walk.html
 """
+
+
+def _formatter(prog):
+    return argparse.RawDescriptionHelpFormatter(prog, max_help_position=32)
+
+
+def _add(sub, name: str, help_: str, description: str, example: str):
+    return sub.add_parser(
+        name,
+        help=help_,
+        description=description,
+        epilog="example:\n  " + example,
+        formatter_class=_formatter,
+    )
+
+
+def _method_arg(p, default: str, extra: tuple = ()) -> None:
+    choices = ", ".join((*extra, *method_names()))
+    p.add_argument(
+        "--method", default=default, help=f"interpolation method: {choices} (default {default})"
+    )
+
+
+def _rotation_args(p) -> None:
+    p.add_argument(
+        "--rotation",
+        default="quat",
+        help=f"rotation representation written to JSON/CSV: {REPRESENTATION_HELP} (default quat)",
+    )
+    p.add_argument("--seq", default="ZYX", help="Euler sequence (default ZYX: intrinsic z, y, x)")
+    p.add_argument(
+        "--degrees", action="store_true", help="Euler angles / rotation vectors in degrees"
+    )
 
 
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="quatkit",
-        description="Quaternion and rotation-interpolation tools.",
+        description="Quaternion and rotation-interpolation tools for keyframe work.",
         epilog=EXAMPLES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+        formatter_class=_formatter,
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    demo = sub.add_parser(
+
+    demo = _add(
+        sub,
         "demo",
-        help="lerp vs nlerp vs slerp on two built-in keyframes",
-        description="Interpolate two built-in keyframe orientations with lerp, nlerp and "
-        "slerp; print the angular speed along each and convert the samples to matrices.",
-        epilog="example:\n  quatkit demo --samples 21",
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+        "lerp vs slerp, the spline family and matrix interpolation on built-in keys",
+        "Interpolate built-in keyframes with lerp, nlerp and slerp (angular-speed table, samples "
+        "converted to matrices), compare the spline family on keys with uneven spacing, "
+        "interpolate a sheared matrix, and write the figures and the viewer page.",
+        "quatkit demo --samples 21 --out-dir report",
     )
     demo.add_argument(
         "--samples", type=int, default=101, help="samples along t in [0, 1] (default 101)"
     )
     demo.add_argument(
-        "--plot",
-        default="quatkit-demo-angular-speed.png",
-        help="PNG of angular speed per spline method (default %(default)s; '' for none)",
+        "--out-dir",
+        default="demo-report",
+        help="directory for the report files (default demo-report)",
     )
-    demo.add_argument(
-        "--shear-plot",
-        default="quatkit-demo-shear.png",
-        help="PNG of the shear example's interpolated squares (default %(default)s; '' for none)",
+    demo.add_argument("--no-files", action="store_true", help="print the tables only")
+
+    interp = _add(
+        sub,
+        "interpolate",
+        "re-time keyframes with an interpolation method",
+        "Read keyframe tracks (JSON, CSV, glTF or BVH), interpolate every track with the "
+        "method at FPS frames per unit time over its key range, and write JSON, CSV or glTF.",
+        "quatkit interpolate keys.json --method min-accel --fps 60 -o dense.glb",
+    )
+    interp.add_argument("keys", help="keyframe file (.json, .csv, .gltf, .glb, .bvh)")
+    _method_arg(interp, "slerp")
+    interp.add_argument("--fps", type=float, required=True, help="output frames per unit time")
+    interp.add_argument(
+        "-o", "--output", required=True, help="output file (.json, .csv, .gltf, .glb)"
+    )
+    _rotation_args(interp)
+
+    conv = _add(
+        sub,
+        "convert",
+        "convert rotations between representations (a value or a file)",
+        "Convert one rotation given on the command line, or every key of a keyframe file, "
+        f"between representations: {REPRESENTATION_HELP}.",
+        "quatkit convert 90 0 0 --from euler --seq ZYX --degrees --to quat",
+    )
+    conv.add_argument("value", nargs="+", help="numbers (commas or spaces) or a keyframe file")
+    conv.add_argument(
+        "--from", dest="source", default="quat", help="representation of a value (default quat)"
+    )
+    conv.add_argument("--to", required=True, help="representation to produce")
+    conv.add_argument(
+        "--seq", default="ZYX", help="Euler sequence for euler in or out (default ZYX)"
+    )
+    conv.add_argument("--degrees", action="store_true", help="angles in degrees (euler, rotvec)")
+    conv.add_argument("-o", "--output", help="output file (needed when converting a file)")
+
+    res = _add(
+        sub,
+        "resample",
+        "resample a glTF or BVH clip at a new frame rate",
+        "Resample every channel of a glTF animation (default: with the file's own samplers, "
+        "exactly as the specification evaluates them) or every joint of a BVH clip "
+        "(default slerp) at FPS frames per second, keeping the node hierarchy or skeleton.",
+        "quatkit resample walk.bvh --fps 60 --method squad -o walk.glb",
+    )
+    res.add_argument("input", help=".gltf, .glb or .bvh file")
+    res.add_argument("--fps", type=float, required=True, help="output frames per second")
+    _method_arg(res, "native for glTF, slerp for BVH", extra=("native (glTF only)",))
+    res.add_argument(
+        "-o", "--output", required=True, help="output (.gltf, .glb, .bvh, .json, .csv)"
+    )
+
+    plot = _add(
+        sub,
+        "plot",
+        "plot angular speed, the sphere path and Euler curves per method",
+        "Interpolate one track of a keyframe file with several methods and draw, in one PNG, "
+        "angular speed over time, the path of a body axis on the unit sphere and the Euler "
+        "angle curves.",
+        "quatkit plot keys.json --methods slerp,squad,min-accel -o keys.png",
+    )
+    view = _add(
+        sub,
+        "view",
+        "write the animated HTML viewer for a track",
+        "Write a self-contained HTML page that plays one track's motion with each method, "
+        "shows the keyframes, and draws angular speed and the sphere path; open it in a "
+        "browser (no network needed).",
+        "quatkit view walk.bvh --track Hips -o walk.html",
+    )
+    for p in (plot, view):
+        p.add_argument("keys", help="keyframe file (.json, .csv, .gltf, .glb, .bvh)")
+        p.add_argument("--track", help="track (glTF node / BVH joint) to show (default: the first)")
+        p.add_argument(
+            "--methods",
+            default="slerp,catmull-rom,squad,min-accel",
+            help=f"comma-separated, from {', '.join(method_names())}",
+        )
+        p.add_argument("-o", "--output", required=True, help="output file")
+    plot.add_argument(
+        "--seq", default="ZYX", help="Euler sequence of the Euler panel (default ZYX)"
+    )
+    plot.add_argument(
+        "--axis", default="z", choices=("x", "y", "z"), help="body axis traced on the sphere"
     )
     return parser
+
+
+def _methods(text: str) -> list[str]:
+    names = [m.strip() for m in text.split(",") if m.strip()]
+    if not names:
+        raise ValueError("--methods is empty")
+    for m in names:
+        if m not in method_names():
+            raise ValueError(f"unknown method {m!r}; choose from {', '.join(method_names())}")
+    return names
+
+
+def _check_method(method: str, allow_native: bool = False) -> None:
+    if method == "native" and allow_native:
+        return
+    if method not in method_names():
+        extra = "native, " if allow_native else ""
+        raise ValueError(
+            f"unknown method {method!r}; choose from {extra}{', '.join(method_names())}"
+        )
+
+
+def cmd_interpolate(args) -> None:
+    from .io import kind_of, read_tracks, write_tracks
+    from .tracks import resample
+
+    _check_method(args.method)
+    out_kind = kind_of(args.output)
+    tracks = read_tracks(args.keys)
+    if out_kind == "bvh":
+        raise ValueError("BVH output keeps a skeleton: use 'quatkit resample IN.bvh -o OUT.bvh'")
+    dense = [resample(tr, args.fps, args.method) for tr in tracks]
+    write_tracks(
+        args.output, dense, rotation=args.rotation, sequence=args.seq, degrees=args.degrees
+    )
+    frames = sum(len(t) for t in dense)
+    print(
+        f"{args.output}: {len(dense)} track(s), {frames} frames ({args.method} at {args.fps:g} fps)"
+    )
+
+
+def _numbers(words: list[str]) -> list[float]:
+    out = []
+    for w in words:
+        for part in re.split(r"[,\s]+", w.strip("[]() ")):
+            if not part:
+                continue
+            try:
+                out.append(float(part))
+            except ValueError:
+                raise ValueError(f"{part!r} is not a number") from None
+    return out
+
+
+def cmd_convert(args) -> None:
+    import numpy as np
+
+    from .io import REPRESENTATIONS, kind_of, read_tracks, write_tracks
+    from .io._common import WIDTH, from_rotation, to_rotation
+
+    for rep in (args.source, args.to):
+        if rep not in REPRESENTATIONS:
+            raise ValueError(
+                f"unknown representation {rep!r}; use one of {', '.join(REPRESENTATIONS)}"
+            )
+    if len(args.value) == 1 and Path(args.value[0]).suffix and not _looks_numeric(args.value[0]):
+        if not args.output:
+            raise ValueError("converting a file needs -o OUTPUT")
+        kind_of(args.output)
+        tracks = read_tracks(args.value[0])
+        write_tracks(args.output, tracks, rotation=args.to, sequence=args.seq, degrees=args.degrees)
+        print(f"{args.output}: {len(tracks)} track(s), rotations as {args.to}")
+        return
+    values = _numbers(args.value)
+    width = WIDTH[args.source]
+    if len(values) != width:
+        raise ValueError(f"{args.source} takes {width} numbers, got {len(values)}")
+    rot = to_rotation(np.array([values]), args.source, args.seq, args.degrees)
+    out = from_rotation(rot, args.to, args.seq, args.degrees)[0]
+    text = " ".join(f"{x:.17g}" for x in out)
+    if args.output:
+        raise ValueError("-o is for files; a single value is printed")
+    if args.to == "matrix":
+        text = "\n".join(" ".join(f"{x:.17g}" for x in out[3 * i : 3 * i + 3]) for i in range(3))
+    print(text)
+
+
+def _looks_numeric(text: str) -> bool:
+    try:
+        _numbers([text])
+        return True
+    except ValueError:
+        return False
+
+
+def cmd_resample(args) -> None:
+    from .io import kind_of, write_tracks
+
+    in_kind, out_kind = kind_of(args.input), kind_of(args.output)
+    if in_kind not in ("gltf", "bvh"):
+        raise ValueError(
+            f"{args.input}: resample reads .gltf, .glb or .bvh; use 'interpolate' for keys"
+        )
+    if args.method.startswith("native for"):
+        args.method = "native" if in_kind == "gltf" else "slerp"
+    _check_method(args.method, allow_native=in_kind == "gltf")
+    if in_kind == "gltf":
+        from .io import gltf
+
+        doc = gltf.read(args.input)
+        if not doc.animations:
+            raise ValueError(f"{args.input}: the file has no animations")
+        animations = gltf.resample(doc, args.fps, args.method)
+        if out_kind == "gltf":
+            gltf.write(args.output, doc, animations)
+        elif out_kind in ("json", "csv"):
+            dense = gltf.Document(doc.gltf, doc.path, animations).tracks()
+            write_tracks(args.output, dense)
+        else:
+            raise ValueError("glTF input resamples to .gltf, .glb, .json or .csv")
+        frames = max(len(c.times) for a in animations for c in a.channels)
+        print(f"{args.output}: {len(animations)} animation(s), {frames} frames at {args.fps:g} fps")
+        return
+    from .io import bvh
+
+    clip = bvh.read(args.input)
+    dense = clip.resample(args.fps, args.method)
+    if out_kind == "bvh":
+        bvh.write(args.output, dense)
+    elif out_kind == "gltf":
+        from .io import gltf
+
+        parents = [j.parent for j in dense.joints]
+        gltf.write_tracks(args.output, dense.tracks(), parents=parents)
+    else:
+        write_tracks(args.output, dense.tracks())
+    print(
+        f"{args.output}: {len(dense.joints)} joints, {dense.frame_count} frames at {args.fps:g} fps"
+    )
+
+
+def _one_track(args):
+    from .io import pick_track, read_tracks
+
+    return pick_track(read_tracks(args.keys), args.track, args.keys)
+
+
+def cmd_plot(args) -> None:
+    import numpy as np
+
+    from .plot import track_figure
+    from .tracks import curve
+
+    methods = _methods(args.methods)
+    track = _one_track(args)
+    if len(track) < 2:
+        raise ValueError(f"track {track.name!r} has one key; nothing to interpolate")
+    curves = {m: curve(track.times, track.rotations, m) for m in methods}
+    axis = np.eye(3)["xyz".index(args.axis)]
+    track_figure(
+        curves,
+        track.rotations,
+        track.times,
+        args.output,
+        title=f"{args.keys}: {track.name}",
+        sequence=args.seq,
+        axis=axis,
+    )
+    print(f"{args.output}: {len(methods)} methods through {len(track)} keys of {track.name!r}")
+
+
+def cmd_view(args) -> None:
+    from .viewer import write_page
+
+    methods = _methods(args.methods)
+    track = _one_track(args)
+    write_page(args.output, track, methods, title=f"{Path(args.keys).name}: {track.name}")
+    print(f"{args.output}: viewer for {track.name!r} ({len(track)} keys, {len(methods)} methods)")
+
+
+def cmd_demo(args) -> None:
+    if args.samples < 3:
+        raise ValueError("--samples must be at least 3")
+    from .demo import run_all
+
+    run_all(samples=args.samples, out_dir=None if args.no_files else args.out_dir)
+
+
+COMMANDS = {
+    "demo": cmd_demo,
+    "interpolate": cmd_interpolate,
+    "convert": cmd_convert,
+    "resample": cmd_resample,
+    "plot": cmd_plot,
+    "view": cmd_view,
+}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -61,17 +385,14 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 0
     try:
-        if args.command == "demo":
-            if args.samples < 3:
-                raise ValueError("--samples must be at least 3")
-            from .demo import run, run_shear, run_splines
-
-            run(samples=args.samples)
-            run_splines(png=args.plot or None)
-            run_shear(png=args.shear_plot or None)
-    except (ValueError, TypeError, OSError) as exc:
-        print(f"quatkit {args.command}: error: {exc}", file=sys.stderr)
+        COMMANDS[args.command](args)
+    except (ValueError, TypeError, OSError, ImportError) as exc:
+        message = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        print(f"quatkit {args.command}: error: {message}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"quatkit {args.command}: interrupted", file=sys.stderr)
+        return 130
     return 0
 
 

@@ -212,3 +212,51 @@ def run_shear(echo=print, png: str | None = None) -> dict[str, dict[str, float]]
         except ImportError:
             echo("(install matplotlib for the side-by-side squares)")
     return figures
+
+
+def demo_track():
+    """The spline demo's keys as a :class:`~quatkit.tracks.Track` (for the viewer and plots)."""
+    from .tracks import Track
+
+    return Track("demo keys", SPLINE_KEY_TIMES, Rotation.from_rotvec(SPLINE_KEY_ROTVECS))
+
+
+def run_all(samples: int = 101, out_dir: str | None = "demo-report", echo=print) -> dict:
+    """The whole demo: the three tables, and with ``out_dir`` the report files — angular speed
+    per method, the shear squares, the per-method panels of ``quatkit plot`` and the viewer
+    page — whose paths are printed at the end. Returns the tables' figures and the paths."""
+    from pathlib import Path
+
+    figures: dict = {"lerp_slerp": run(samples=samples, echo=echo)}
+    paths: dict[str, str] = {}
+    folder = None
+    if out_dir is not None:
+        folder = Path(out_dir)
+        folder.mkdir(parents=True, exist_ok=True)
+    png = str(folder / "angular-speed.png") if folder else None
+    figures["splines"] = run_splines(echo=echo, png=png)
+    shear_png = str(folder / "shear.png") if folder else None
+    figures["shear"] = run_shear(echo=echo, png=shear_png)
+    if folder is None:
+        return figures
+    from .tracks import curve
+    from .viewer import write_page
+
+    track = demo_track()
+    methods = ["slerp", "catmull-rom", "squad", "min-accel", "bspline"]
+    paths["viewer"] = str(write_page(folder / "viewer.html", track, methods, title="quatkit demo"))
+    try:
+        from .plot import track_figure
+
+        curves = {m: curve(track.times, track.rotations, m) for m in methods}
+        paths["panels"] = track_figure(
+            curves, track.rotations, track.times, str(folder / "panels.png"), title="quatkit demo"
+        )
+        paths["angular speed"], paths["shear"] = png, shear_png
+    except ImportError:
+        echo("(install matplotlib for the PNG figures)")
+    echo("\nDemo report:")
+    for name, path in paths.items():
+        echo(f"  {name:<14} {Path(path).resolve()}")
+    figures["paths"] = paths
+    return figures

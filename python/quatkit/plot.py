@@ -1,9 +1,14 @@
 """Figures with matplotlib (an optional dependency, imported only when a figure is made).
 
-This module provides :func:`angular_speed_figure`: angular speed over time for several
-interpolations of the same keys, with the key times marked — the picture of the lecture's
-point that lerp-like schemes speed up and slow down while slerp-based splines can be
-smooth.
+- :func:`angular_speed_figure`: angular speed over time for several interpolations of the
+  same keys, key times marked — the lecture's point that lerp-like schemes speed up and slow
+  down while slerp-based splines can be smooth;
+- :func:`sphere_path_figure`: the path a body axis traces on the unit sphere per method,
+  keys marked;
+- :func:`euler_figure`: Euler angle curves of each method (unwrapped, degrees);
+- :func:`track_figure`: the three above as panels of one figure, for ``quatkit plot``;
+- :func:`squares_figure`: the matrix-interpolation comparison (the unit square carried by
+  interpolated matrices).
 """
 
 from __future__ import annotations
@@ -75,6 +80,126 @@ def squares_figure(
         ax.set_ylim(-2.2, 1.8)
         ax.axis("off")
     fig.suptitle("Interpolating a shear: the unit square along each method", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def _speed_panel(ax, curves, key_times, t):
+    for label, curve in curves.items():
+        ax.plot(t, np.linalg.norm(curve.angular_velocity(t), axis=-1), label=label, linewidth=1.5)
+    for k in key_times:
+        ax.axvline(k, color="0.85", linewidth=0.8, zorder=0)
+    ax.set_xlabel("time")
+    ax.set_ylabel("angular speed (rad / unit time)")
+    ax.set_xlim(t[0], t[-1])
+    ax.set_ylim(bottom=0)
+    ax.set_title("Angular speed (grey: keys)", fontsize=10, loc="left")
+
+
+def _sphere_panel(ax, curves, keys, t, axis):
+    u, v = np.mgrid[0 : 2 * np.pi : 37j, 0 : np.pi : 19j]
+    ax.plot_wireframe(
+        np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v), color="0.88", linewidth=0.5
+    )
+    for label, curve in curves.items():
+        p = curve(t).apply(axis)
+        ax.plot(p[:, 0], p[:, 1], p[:, 2], label=label, linewidth=1.5)
+    k = keys.apply(axis)
+    ax.scatter(k[:, 0], k[:, 1], k[:, 2], color="k", s=18, depthshade=False, label="keys")
+    ax.set_box_aspect((1, 1, 1))
+    ax.set_xlim(-1, 1)
+    ax.set_ylim(-1, 1)
+    ax.set_zlim(-1, 1)
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
+    name = "xyz"[int(np.argmax(np.abs(axis)))] if np.count_nonzero(axis) == 1 else str(axis)
+    ax.set_title(f"Path of the body {name} axis", fontsize=10, loc="left")
+
+
+def _euler_panel(ax, curves, t, sequence):
+    from .io._common import unwrap_degrees
+
+    styles = ["-", "--", ":"]
+    for i, (label, curve) in enumerate(curves.items()):
+        angles = unwrap_degrees(curve(t).as_euler(sequence, degrees=True), True)
+        color = f"C{i % 10}"
+        for j in range(3):
+            ax.plot(
+                t,
+                angles[:, j],
+                styles[j],
+                color=color,
+                linewidth=1.2,
+                label=label if j == 0 else None,
+            )
+    ax.set_xlabel("time")
+    ax.set_ylabel("degrees")
+    ax.set_xlim(t[0], t[-1])
+    ax.set_title(
+        f"Euler angles {sequence} (solid: {sequence[0]}, dashed: {sequence[1]}, dotted: "
+        f"{sequence[2]})",
+        fontsize=10,
+        loc="left",
+    )
+
+
+def sphere_path_figure(curves, keys, path: str, axis=(0.0, 0.0, 1.0), samples: int = 800) -> str:
+    """The path of body ``axis`` on the unit sphere per curve, the keys as dots. ``keys`` is
+    a :class:`~quatkit.Rotation` of the key orientations; curves need ``times``."""
+    plt = _pyplot()
+    first = next(iter(curves.values()))
+    t = np.linspace(first.times[0], first.times[-1], samples)
+    fig = plt.figure(figsize=(6.4, 6), dpi=110)
+    ax = fig.add_subplot(projection="3d")
+    _sphere_panel(ax, curves, keys, t, np.asarray(axis, dtype=float))
+    ax.legend(fontsize=8, frameon=False, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def euler_figure(curves, path: str, sequence: str = "ZYX", samples: int = 1200) -> str:
+    """Euler angle curves (degrees, unwrapped) over time per curve."""
+    plt = _pyplot()
+    first = next(iter(curves.values()))
+    t = np.linspace(first.times[0], first.times[-1], samples)
+    fig, ax = plt.subplots(figsize=(9, 4.8), dpi=110)
+    _euler_panel(ax, curves, t, sequence)
+    ax.legend(ncol=2, fontsize=9, frameon=False)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def track_figure(
+    curves,
+    keys,
+    key_times,
+    path: str,
+    *,
+    title: str = "",
+    sequence: str = "ZYX",
+    axis=(0.0, 0.0, 1.0),
+    samples: int = 1200,
+) -> str:
+    """One figure with angular speed, the sphere path of a body axis and Euler curves of
+    every curve through the same keys (what ``quatkit plot`` draws). Returns ``path``."""
+    plt = _pyplot()
+    t = np.linspace(key_times[0], key_times[-1], samples)
+    fig = plt.figure(figsize=(14, 9), dpi=100)
+    grid = fig.add_gridspec(2, 2, width_ratios=(1.5, 1))
+    _speed_panel(fig.add_subplot(grid[0, 0]), curves, key_times, t)
+    _euler_panel(fig.add_subplot(grid[1, 0]), curves, t, sequence)
+    sphere = fig.add_subplot(grid[:, 1], projection="3d")
+    _sphere_panel(sphere, curves, keys, t[:: max(1, samples // 600)], np.asarray(axis, float))
+    handles, labels = sphere.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower right", ncol=2, fontsize=9, frameon=False)
+    fig.suptitle(title or "Interpolations of the same keyframes", fontsize=12)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)

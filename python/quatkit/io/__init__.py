@@ -1,0 +1,113 @@
+"""Reading and writing keyframes: JSON and CSV tracks, glTF 2.0 animations, BVH motion
+capture. Formats are chosen by file suffix.
+
+- :func:`read_tracks` gives :class:`quatkit.tracks.Track` objects from any of the formats
+  (glTF: one per rotation channel of the first animation; BVH: one per joint).
+- :func:`write_tracks` writes tracks as JSON, CSV or a new glTF document.
+- :mod:`quatkit.io.gltf` and :mod:`quatkit.io.bvh` keep a whole file (node hierarchy,
+  skeleton) for resampling and writing it back.
+
+Every reader raises :class:`FormatError` (a ``ValueError``) whose message names the file
+and the line, column, accessor or channel at fault. Every writer writes a temporary file
+and renames it, so a failure never leaves a partial output.
+
+Examples
+--------
+>>> import tempfile, pathlib
+>>> from quatkit import Rotation
+>>> from quatkit.io import read_tracks, write_tracks
+>>> from quatkit.tracks import Track
+>>> track = Track("arm", [0, 1], Rotation.from_euler("z", [[0], [90]], degrees=True))
+>>> path = pathlib.Path(tempfile.mkdtemp()) / "arm.csv"
+>>> write_tracks(path, [track], rotation="euler", sequence="ZYX", degrees=True)
+>>> path.read_text().splitlines()[0]
+'time,euler_ZYX_deg_1,euler_ZYX_deg_2,euler_ZYX_deg_3'
+>>> read_tracks(path)[0].rotations[1].as_euler("ZYX", degrees=True).round(12).tolist()
+[90.0, 0.0, 0.0]
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Optional
+
+from ..tracks import Track
+from ._common import REPRESENTATIONS, FormatError
+
+__all__ = ["FormatError", "REPRESENTATIONS", "read_tracks", "write_tracks", "kind_of"]
+
+KINDS = {".json": "json", ".csv": "csv", ".gltf": "gltf", ".glb": "gltf", ".bvh": "bvh"}
+
+
+def kind_of(path: str | os.PathLike) -> str:
+    """``json``, ``csv``, ``gltf`` or ``bvh`` from the suffix; ``ValueError`` otherwise."""
+    suffix = Path(path).suffix.lower()
+    if suffix not in KINDS:
+        raise ValueError(
+            f"{path}: unknown file type {suffix or '(no suffix)'!r}; use .json, .csv, .gltf, "
+            ".glb or .bvh"
+        )
+    return KINDS[suffix]
+
+
+def read_tracks(path: str | os.PathLike, animation: int = 0) -> list[Track]:
+    """Every track in the file at ``path`` (see the module docstring for what a track is in
+    each format)."""
+    kind = kind_of(path)
+    if kind == "json":
+        from . import keyframes_json
+
+        return keyframes_json.read(path)
+    if kind == "csv":
+        from . import keyframes_csv
+
+        return keyframes_csv.read(path)
+    if kind == "gltf":
+        from . import gltf
+
+        return gltf.read(path).tracks(animation)
+    from . import bvh
+
+    return bvh.read(path).tracks()
+
+
+def pick_track(tracks: list[Track], name: Optional[str], source: str = "") -> Track:
+    """The track called ``name`` (the first one when ``name`` is None)."""
+    if name is None:
+        return tracks[0]
+    for tr in tracks:
+        if tr.name == name:
+            return tr
+    names = ", ".join(repr(t.name) for t in tracks[:12])
+    raise ValueError(f"{source}: no track {name!r}; the file has {names}")
+
+
+def write_tracks(
+    path: str | os.PathLike,
+    tracks: list[Track],
+    rotation: str = "quat",
+    sequence: str = "",
+    degrees: bool = False,
+) -> None:
+    """Write ``tracks`` to ``path`` as JSON, CSV or glTF (by suffix; BVH needs a skeleton,
+    see :mod:`quatkit.io.bvh`). ``rotation`` is one of :data:`REPRESENTATIONS` (JSON/CSV)."""
+    kind = kind_of(path)
+    if rotation not in REPRESENTATIONS:
+        raise ValueError(
+            f"unknown rotation representation {rotation!r}; use one of {REPRESENTATIONS}"
+        )
+    if kind == "json":
+        from . import keyframes_json
+
+        keyframes_json.write(path, tracks, rotation=rotation, sequence=sequence, degrees=degrees)
+    elif kind == "csv":
+        from . import keyframes_csv
+
+        keyframes_csv.write(path, tracks, rotation=rotation, sequence=sequence, degrees=degrees)
+    elif kind == "gltf":
+        from . import gltf
+
+        gltf.write_tracks(path, tracks)
+    else:
+        raise ValueError(f"{path}: BVH output needs a skeleton; resample a BVH file instead")

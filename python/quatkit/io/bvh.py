@@ -1,0 +1,361 @@
+"""BVH motion capture: a strict reader and a writer.
+
+A BVH file has a ``HIERARCHY`` of joints (``ROOT``/``JOINT`` with an ``OFFSET``, a
+``CHANNELS`` list and children, ``End Site`` leaves) and a ``MOTION`` block of frames, one
+line per frame with every joint's channel values in hierarchy order.
+
+Rotation channels are Euler angles in degrees, applied in the order listed: ``Zrotation
+Xrotation Yrotation`` means ``R = Rz · Rx · Ry`` — intrinsic ``"ZXY"`` in
+:meth:`Rotation.from_euler` terms. Each joint may list its channels in any order; the
+sequence is read per joint and used both ways.
+
+No well-kept BVH parser on the package index covers arbitrary channel orders with error
+positions (the small ones there read only what they need and fail with an ``IndexError`` on
+a short line), so this one is written here: errors name the file, line and token.
+
+Examples
+--------
+>>> from quatkit.io.bvh import loads
+>>> clip = loads('''HIERARCHY
+... ROOT hip
+... {
+...   OFFSET 0 0 0
+...   CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+...   End Site
+...   {
+...     OFFSET 0 1 0
+...   }
+... }
+... MOTION
+... Frames: 2
+... Frame Time: 0.5
+... 0 0 0 0 0 0
+... 1 0 0 90 0 0
+... ''')
+>>> clip.joints[0].sequence, clip.frame_count, clip.duration
+('ZXY', 2, 0.5)
+>>> track = clip.tracks()[0]
+>>> [round(float(a)) for a in track.rotations[1].as_euler("ZXY", degrees=True)]
+[90, 0, 0]
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from typing import Optional
+
+import numpy as np
+
+from .._progress import progress
+from ..rotation import Rotation
+from ..tracks import Track, _vector_curve, evaluate
+from ._common import FormatError, atomic_output, read_text, unwrap_degrees
+
+CHANNELS = ("Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation")
+_CANONICAL = {c.lower(): c for c in CHANNELS}
+
+
+@dataclass
+class Joint:
+    """One joint: its name, offset from the parent, channels, parent index (-1 for the
+    root) and the offset of its ``End Site`` if it has one."""
+
+    name: str
+    offset: np.ndarray
+    channels: list[str]
+    parent: int
+    end_site: Optional[np.ndarray] = None
+
+    @property
+    def sequence(self) -> str:
+        """The intrinsic Euler sequence of the rotation channels, e.g. ``"ZXY"``."""
+        return "".join(c[0] for c in self.channels if c.endswith("rotation"))
+
+    @property
+    def rotation_channels(self) -> list[int]:
+        return [i for i, c in enumerate(self.channels) if c.endswith("rotation")]
+
+    @property
+    def position_channels(self) -> list[int]:
+        return [i for i, c in enumerate(self.channels) if c.endswith("position")]
+
+
+@dataclass
+class Clip:
+    """A BVH file in memory: joints in file order, the frame time and the frame values
+    (``(frames, channels)``, in joints' order)."""
+
+    joints: list[Joint]
+    frame_time: float
+    frames: np.ndarray
+    source: str = field(default="<memory>", repr=False)
+
+    @property
+    def frame_count(self) -> int:
+        return len(self.frames)
+
+    @property
+    def duration(self) -> float:
+        return (self.frame_count - 1) * self.frame_time
+
+    @property
+    def times(self) -> np.ndarray:
+        return np.arange(self.frame_count) * self.frame_time
+
+    def channel_slices(self) -> list[slice]:
+        """The columns of ``frames`` that belong to each joint."""
+        out, at = [], 0
+        for j in self.joints:
+            out.append(slice(at, at + len(j.channels)))
+            at += len(j.channels)
+        return out
+
+    def tracks(self, progress_bar: Optional[bool] = None) -> list[Track]:
+        """One :class:`Track` per joint: rotations from the Euler channels (identity when a
+        joint has none), translations from the position channels (else the offset)."""
+        out = []
+        n = self.frame_count
+        for joint, cols in progress(
+            list(zip(self.joints, self.channel_slices())),
+            total=len(self.joints),
+            work=self.frames.size,
+            desc="joints",
+            enabled=progress_bar,
+        ):
+            values = self.frames[:, cols]
+            seq = joint.sequence
+            if seq:
+                rot = Rotation.from_euler(seq, values[:, joint.rotation_channels], degrees=True)
+            else:
+                rot = Rotation.from_quat(np.tile([0.0, 0.0, 0.0, 1.0], (n, 1)))
+            translation = np.tile(joint.offset, (n, 1))
+            for i in joint.position_channels:
+                axis = "XYZ".index(joint.channels[i][0])
+                translation[:, axis] = values[:, i]
+            meta = {"sequence": seq, "parent": joint.parent}
+            out.append(Track(joint.name, self.times, rot, translation, meta=meta))
+        return out
+
+    def resample(self, fps: float, method: str = "slerp", progress_bar=None) -> Clip:
+        """The clip at ``fps`` frames per second (the whole frames that fit in its duration),
+        every joint's rotations interpolated with
+        ``method`` and written back in the joint's own Euler sequence (angles kept continuous
+        from frame to frame); position channels interpolated to match."""
+        if not np.isfinite(fps) or fps <= 0:
+            raise ValueError(f"--fps must be a positive number, got {fps}")
+        # BVH frames are evenly spaced: whole frames that fit in the clip (to 1e-9 frame).
+        t = np.arange(int(np.floor(self.duration * fps + 1e-9)) + 1) / fps
+        frames = np.empty((len(t), self.frames.shape[1]))
+        items = list(zip(self.joints, self.channel_slices()))
+        for joint, cols in progress(
+            items, total=len(items), work=self.frames.size, desc="joints", enabled=progress_bar
+        ):
+            values = self.frames[:, cols]
+            out = np.empty((len(t), len(joint.channels)))
+            rc, pc = joint.rotation_channels, joint.position_channels
+            if rc:
+                rot = Rotation.from_euler(joint.sequence, values[:, rc], degrees=True)
+                track = Track(joint.name, self.times, rot)
+                dense = evaluate(track, t, method).rotations
+                angles = euler_channels(dense, joint.sequence)
+                out[:, rc] = unwrap_degrees(angles, True, start=values[0, rc])
+            if pc:
+                if self.frame_count > 1:
+                    out[:, pc] = _vector_curve(self.times, values[:, pc], method, t)
+                else:
+                    out[:, pc] = values[:, pc]
+            frames[:, cols] = out
+        return Clip(self.joints, 1.0 / fps, frames, self.source)
+
+
+def euler_channels(rotations: Rotation, sequence: str) -> np.ndarray:
+    """Euler angles (degrees) of ``rotations`` for a joint's 1 to 3 rotation channels.
+
+    Fewer than 3 channels: the sequence is completed with the unused axes and the first
+    angles kept — exact when the rotations stay in the channels' span (as interpolating
+    between such keys with slerp does); otherwise the dropped angles are what is lost."""
+    full = sequence + "".join(a for a in "XYZ" if a not in sequence)[: 3 - len(sequence)]
+    return rotations.as_euler(full, degrees=True)[:, : len(sequence)]
+
+
+class _Tokens:
+    """The file as (line, token) pairs with a cursor, for error messages with positions."""
+
+    def __init__(self, text: str, source: str):
+        self.source = source
+        self.items = [
+            (n, tok) for n, line in enumerate(text.splitlines(), 1) for tok in line.split()
+        ]
+        self.i = 0
+        self.last_line = text.count("\n") + 1
+
+    def error(self, message: str, line: Optional[int] = None) -> FormatError:
+        if line is None:
+            line = self.items[self.i][0] if self.i < len(self.items) else self.last_line
+        return FormatError(f"{self.source}, line {line}: {message}")
+
+    def next(self, what: str) -> tuple[int, str]:
+        if self.i >= len(self.items):
+            raise self.error(f"unexpected end of file, expected {what}")
+        item = self.items[self.i]
+        self.i += 1
+        return item
+
+    def expect(self, word: str) -> int:
+        line, tok = self.next(repr(word))
+        if tok != word:
+            raise self.error(f"expected {word!r}, got {tok!r}", line)
+        return line
+
+    def number(self, what: str) -> float:
+        line, tok = self.next(what)
+        try:
+            x = float(tok)
+        except ValueError:
+            raise self.error(f"expected a number for {what}, got {tok!r}", line) from None
+        if not np.isfinite(x):
+            raise self.error(f"{what} is not finite ({tok})", line)
+        return x
+
+    def peek(self) -> Optional[str]:
+        return self.items[self.i][1] if self.i < len(self.items) else None
+
+
+def _offset(tok: _Tokens, what: str) -> np.ndarray:
+    tok.expect("OFFSET")
+    return np.array([tok.number(f"{what} OFFSET {axis}") for axis in "xyz"])
+
+
+def _joint(tok: _Tokens, name: str, parent: int, joints: list[Joint]) -> None:
+    tok.expect("{")
+    offset = _offset(tok, name)
+    line, word = tok.next("CHANNELS")
+    if word != "CHANNELS":
+        raise tok.error(f"expected 'CHANNELS' for joint {name!r}, got {word!r}", line)
+    cline, count = tok.next("the channel count")
+    if not count.isdigit():
+        raise tok.error(f"channel count of joint {name!r} must be an integer, got {count!r}", cline)
+    channels = []
+    for _ in range(int(count)):
+        line, ch = tok.next(f"a channel name for joint {name!r}")
+        canonical = _CANONICAL.get(ch.lower())
+        if canonical is None:
+            raise tok.error(f"unknown channel {ch!r} of joint {name!r}", line)
+        if canonical in channels:
+            raise tok.error(f"channel {ch!r} repeated in joint {name!r}", line)
+        channels.append(canonical)
+    me = len(joints)
+    joints.append(Joint(name, offset, channels, parent))
+    while True:
+        line, word = tok.next(f"'JOINT', 'End' or '}}' in joint {name!r}")
+        if word == "}":
+            return
+        if word == "JOINT":
+            _, child = tok.next("a joint name")
+            _joint(tok, child, me, joints)
+        elif word == "End":
+            tok.expect("Site")
+            tok.expect("{")
+            joints[me].end_site = _offset(tok, f"End Site of {name!r}")
+            tok.expect("}")
+        else:
+            raise tok.error(
+                f"expected 'JOINT', 'End Site' or '}}' in joint {name!r}, got {word!r}", line
+            )
+
+
+def loads(text: str, source: str = "<string>") -> Clip:
+    """A :class:`Clip` from BVH text; malformed input raises :class:`FormatError` naming
+    ``source``, the line and the token."""
+    tok = _Tokens(text, source)
+    tok.expect("HIERARCHY")
+    joints: list[Joint] = []
+    tok.expect("ROOT")
+    _, root = tok.next("the root joint's name")
+    _joint(tok, root, -1, joints)
+    while tok.peek() == "ROOT":
+        raise tok.error("more than one ROOT; quatkit reads one skeleton per file")
+    tok.expect("MOTION")
+    tok.expect("Frames:")
+    fline, count = tok.next("the frame count")
+    if not count.isdigit():
+        raise tok.error(f"frame count must be a non-negative integer, got {count!r}", fline)
+    tok.expect("Frame")
+    tok.expect("Time:")
+    frame_time = tok.number("Frame Time")
+    if frame_time <= 0:
+        raise tok.error(f"Frame Time must be positive, got {frame_time}")
+    width = sum(len(j.channels) for j in joints)
+    n = int(count)
+    rest = tok.items[tok.i :]
+    if len(rest) != n * width:
+        lines = sorted({ln for ln, _ in rest})
+        per_line: dict[int, int] = {}
+        for ln, _ in rest:
+            per_line[ln] = per_line.get(ln, 0) + 1
+        for k, ln in enumerate(lines):
+            if per_line[ln] != width:
+                raise tok.error(
+                    f"frame {k} has {per_line[ln]} values, the hierarchy has {width} channels", ln
+                )
+        raise tok.error(f"'Frames: {n}' but the file has {len(lines)} frame lines", fline)
+    try:
+        frames = np.array([float(t) for _, t in rest], dtype=np.float64).reshape(n, width)
+    except ValueError:
+        for ln, t in rest:
+            try:
+                float(t)
+            except ValueError:
+                raise tok.error(f"frame value {t!r} is not a number", ln) from None
+        raise
+    bad = np.argwhere(~np.isfinite(frames))
+    if bad.size:
+        ln = rest[bad[0][0] * width + bad[0][1]][0]
+        raise tok.error("frame value is not finite", ln)
+    if n == 0:
+        raise tok.error("the file has no frames", fline)
+    return Clip(joints, frame_time, frames, source)
+
+
+def read(path: str | os.PathLike) -> Clip:
+    """A :class:`Clip` from a BVH file."""
+    return loads(read_text(path), str(path))
+
+
+def _fmt(x: float) -> str:
+    return repr(float(x)) if x != int(x) or abs(x) >= 1e15 else str(int(x))
+
+
+def dumps(clip: Clip) -> str:
+    """BVH text for ``clip`` (tabs for indentation, values written exactly)."""
+    lines = ["HIERARCHY"]
+    children: dict[int, list[int]] = {}
+    for i, j in enumerate(clip.joints):
+        children.setdefault(j.parent, []).append(i)
+
+    def emit(i: int, depth: int) -> None:
+        j, pad = clip.joints[i], "\t" * depth
+        lines.append(f"{pad}{'ROOT' if j.parent < 0 else 'JOINT'} {j.name}")
+        lines.append(pad + "{")
+        lines.append(f"{pad}\tOFFSET {' '.join(_fmt(x) for x in j.offset)}")
+        lines.append(f"{pad}\tCHANNELS {len(j.channels)} {' '.join(j.channels)}".rstrip())
+        for c in children.get(i, []):
+            emit(c, depth + 1)
+        if j.end_site is not None:
+            lines.extend([f"{pad}\tEnd Site", pad + "\t{"])
+            lines.append(f"{pad}\t\tOFFSET {' '.join(_fmt(x) for x in j.end_site)}")
+            lines.append(pad + "\t}")
+        lines.append(pad + "}")
+
+    emit(0, 0)
+    lines += ["MOTION", f"Frames: {clip.frame_count}", f"Frame Time: {clip.frame_time!r}"]
+    lines += [" ".join(_fmt(x) for x in row) for row in clip.frames]
+    return "\n".join(lines) + "\n"
+
+
+def write(path: str | os.PathLike, clip: Clip) -> None:
+    """Write ``clip`` as BVH (atomically)."""
+    text = dumps(clip)
+    with atomic_output(path) as handle:
+        handle.write(text)

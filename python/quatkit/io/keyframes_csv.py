@@ -1,0 +1,190 @@
+"""Keyframe tracks as CSV: one key per row, named columns.
+
+Columns (header row required; order free):
+
+- ``time`` (required), ``track`` (optional: rows with the same name form one track, in file
+  order);
+- the rotation, one of: ``qx,qy,qz,qw`` (any column order, so scalar-first files read as
+  they are); ``m00,m01,...,m22`` (row-major 3×3); ``rx,ry,rz`` (rotation vector, radians);
+  Euler angles ``euler_<SEQ>_<unit>_1..3``, e.g. ``euler_ZYX_deg_1,euler_ZYX_deg_2,
+  euler_ZYX_deg_3`` (``SEQ`` as in :meth:`Rotation.from_euler`; unit ``deg`` or ``rad``);
+- optional ``tx,ty,tz`` (translation) and ``sx,sy,sz`` (scale).
+
+Errors name the file, the line and the column.
+"""
+
+from __future__ import annotations
+
+import csv
+import io as _io
+import os
+import re
+from typing import Optional
+
+import numpy as np
+
+from ..tracks import Track
+from ._common import FormatError, atomic_output, from_rotation, read_text, to_rotation
+
+_QUAT = ["qx", "qy", "qz", "qw"]
+_MATRIX = [f"m{i}{j}" for i in range(3) for j in range(3)]
+_ROTVEC = ["rx", "ry", "rz"]
+_EULER = re.compile(r"^euler_([xyzXYZ]{3})_(deg|rad)_([123])$")
+
+
+def _rotation_columns(header: list[str], source: str):
+    """``(kind, columns, sequence, degrees)`` of the one rotation the header describes."""
+    found = []
+    if all(c in header for c in _QUAT):
+        found.append(("quat", _QUAT, None, False))
+    if all(c in header for c in _MATRIX):
+        found.append(("matrix", _MATRIX, None, False))
+    if all(c in header for c in _ROTVEC):
+        found.append(("rotvec", _ROTVEC, None, False))
+    euler = {}
+    for c in header:
+        m = _EULER.match(c)
+        if m:
+            euler.setdefault((m.group(1), m.group(2)), {})[m.group(3)] = c
+    for (seq, unit), cols in euler.items():
+        if len(cols) != 3:
+            raise FormatError(f"{source}, line 1: Euler columns for {seq} need _1, _2 and _3")
+        found.append(("euler", [cols["1"], cols["2"], cols["3"]], seq, unit == "deg"))
+    if not found:
+        raise FormatError(
+            f"{source}, line 1: no rotation columns (qx,qy,qz,qw | m00..m22 | rx,ry,rz | "
+            "euler_<SEQ>_<deg|rad>_1..3)"
+        )
+    if len(found) > 1:
+        kinds = " and ".join(f[0] for f in found)
+        raise FormatError(f"{source}, line 1: more than one rotation given ({kinds})")
+    return found[0]
+
+
+def loads(text: str, source: str = "<string>") -> list[Track]:
+    """Tracks from CSV text (columns in the module docstring)."""
+    rows = list(csv.reader(_io.StringIO(text)))
+    lines = [(i + 1, r) for i, r in enumerate(rows) if r and any(c.strip() for c in r)]
+    if not lines:
+        raise FormatError(f"{source}: empty file")
+    _, header = lines[0]
+    header = [c.strip() for c in header]
+    dupes = {c for c in header if header.count(c) > 1}
+    if dupes:
+        raise FormatError(f"{source}, line 1: duplicate column {sorted(dupes)[0]!r}")
+    if "time" not in header:
+        raise FormatError(f"{source}, line 1: no 'time' column")
+    kind, rot_cols, seq, degrees = _rotation_columns(header, source)
+    optional = {
+        name: cols
+        for name, cols in (("translations", ["tx", "ty", "tz"]), ("scales", ["sx", "sy", "sz"]))
+        if any(c in header for c in cols)
+    }
+    for name, cols in optional.items():
+        missing = [c for c in cols if c not in header]
+        if missing:
+            raise FormatError(f"{source}, line 1: {name} column {missing[0]!r} missing")
+    numeric = ["time"] + rot_cols + [c for cols in optional.values() for c in cols]
+    index = {c: header.index(c) for c in header}
+    groups: dict[str, list] = {}
+    for lineno, row in lines[1:]:
+        if len(row) != len(header):
+            raise FormatError(
+                f"{source}, line {lineno}: {len(row)} fields, the header has {len(header)}"
+            )
+        values = []
+        for c in numeric:
+            cell = row[index[c]].strip()
+            try:
+                x = float(cell)
+            except ValueError:
+                raise FormatError(
+                    f"{source}, line {lineno}, column {c!r}: {cell!r} is not a number"
+                ) from None
+            if not np.isfinite(x):
+                raise FormatError(f"{source}, line {lineno}, column {c!r}: {cell} is not finite")
+            values.append(x)
+        name = row[index["track"]].strip() if "track" in index else "track"
+        groups.setdefault(name, []).append((lineno, values))
+    if not groups:
+        raise FormatError(f"{source}: header but no keys")
+    tracks = []
+    for name, entries in groups.items():
+        a = np.array([v for _, v in entries])
+        first = entries[0][0]
+        t, rot = a[:, 0], a[:, 1 : 1 + len(rot_cols)]
+        at = 1 + len(rot_cols)
+        extra = {}
+        for attr in optional:
+            extra[attr] = a[:, at : at + 3]
+            at += 3
+        bad = np.flatnonzero(np.diff(t) <= 0)
+        if bad.size:
+            line = entries[bad[0] + 1][0]
+            raise FormatError(
+                f"{source}, line {line}: time {t[bad[0] + 1]} does not increase "
+                f"(previous key at {t[bad[0]]})"
+            )
+        try:
+            rotations = to_rotation(rot, kind, seq, degrees)
+            tracks.append(Track(name, t, rotations, **extra))
+        except ValueError as exc:
+            raise FormatError(f"{source}, track {name!r} (from line {first}): {exc}") from None
+    return tracks
+
+
+def read(path: str | os.PathLike) -> list[Track]:
+    """Tracks from a CSV keyframe file."""
+    return loads(read_text(path), str(path))
+
+
+def _rotation_header(rotation: str, sequence: Optional[str], degrees: bool) -> list[str]:
+    if rotation == "quat":
+        return _QUAT
+    if rotation == "quat-wxyz":
+        return ["qw", "qx", "qy", "qz"]
+    if rotation == "matrix":
+        return _MATRIX
+    if rotation == "rotvec":
+        if degrees:
+            raise ValueError("CSV rotation vectors are in radians; drop --degrees")
+        return _ROTVEC
+    if rotation == "euler":
+        if not sequence:
+            raise ValueError("Euler angles need a sequence such as 'ZYX' or 'xyz'")
+        unit = "deg" if degrees else "rad"
+        return [f"euler_{sequence}_{unit}_{k}" for k in (1, 2, 3)]
+    raise ValueError(f"unknown rotation representation {rotation!r}")
+
+
+def dumps(tracks: list[Track], rotation: str = "quat", sequence: str = "", degrees=False) -> str:
+    """CSV text for ``tracks`` (a ``track`` column when there is more than one)."""
+    rot_header = _rotation_header(rotation, sequence, degrees)
+    with_t = any(tr.translations is not None for tr in tracks)
+    with_s = any(tr.scales is not None for tr in tracks)
+    header = (["track"] if len(tracks) > 1 else []) + ["time"] + rot_header
+    header += (["tx", "ty", "tz"] if with_t else []) + (["sx", "sy", "sz"] if with_s else [])
+    buf = _io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(header)
+    for tr in tracks:
+        kind = "quat" if rotation == "quat-wxyz" else rotation
+        rot = from_rotation(tr.rotations, kind, sequence, degrees)
+        if rotation == "quat-wxyz":
+            rot = rot[:, [3, 0, 1, 2]]
+        cols = [tr.times[:, None], rot]
+        if with_t:
+            cols.append(tr.translations if tr.translations is not None else np.zeros((len(tr), 3)))
+        if with_s:
+            cols.append(tr.scales if tr.scales is not None else np.ones((len(tr), 3)))
+        for row in np.hstack(cols):
+            cells = [repr(float(x)) for x in row]
+            w.writerow(([tr.name] if len(tracks) > 1 else []) + cells)
+    return buf.getvalue()
+
+
+def write(path: str | os.PathLike, tracks: list[Track], **options) -> None:
+    """Write ``tracks`` as CSV (atomically); ``options`` as for :func:`dumps`."""
+    text = dumps(tracks, **options)
+    with atomic_output(path) as handle:
+        handle.write(text)

@@ -1,0 +1,208 @@
+"""Keyframe tracks: orientations (and optional translation and scale) at increasing times,
+the unit that the file readers produce, the interpolation methods consume and the writers
+store.
+
+The lecture's cookbook in three calls: read keys (:mod:`quatkit.io`), :func:`resample` them
+with a method from :data:`METHODS`, convert the result to matrices
+(``track.rotations.as_matrix()`` or :meth:`Track.matrices`) to draw.
+
+Examples
+--------
+>>> import numpy as np
+>>> from quatkit import Rotation
+>>> from quatkit.tracks import Track, resample
+>>> keys = Track("lid", [0.0, 1.0, 2.0], Rotation.from_euler("x", [[0], [90], [0]], degrees=True))
+>>> dense = resample(keys, fps=4, method="squad")
+>>> dense.times.tolist()
+[0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0]
+>>> bool(np.allclose(dense.rotations[4].as_euler("xyz", degrees=True), [90, 0, 0]))
+True
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Callable, Optional
+
+import numpy as np
+
+from . import interpolate as qi
+from .rotation import Rotation
+from .rotation_splines import RotationSpline
+
+
+def _step(times, rotations):
+    return qi.GltfSampler(times, rotations.as_quat(), "STEP")
+
+
+#: Interpolation methods by their command-line name: ``(times, Rotation) -> curve`` with the
+#: ``quatkit.interpolate`` interface (call, ``angular_velocity``).
+METHODS: dict[str, Callable[[np.ndarray, Rotation], Any]] = {
+    "step": _step,
+    "slerp": qi.PiecewiseSlerp,
+    "catmull-rom": qi.CatmullRom,
+    "squad": qi.Squad,
+    "kochanek-bartels": qi.KochanekBartels,
+    "bspline": lambda t, r: qi.CumulativeBSpline(t, r, interpolating=True),
+    "min-accel": qi.MinimumAccelerationSpline,
+    "rotation-spline": RotationSpline,
+}
+
+#: Fewest keys each method accepts (the others take 2).
+_MIN_KEYS = {"step": 2}
+
+
+def method_names() -> list[str]:
+    """The names :func:`curve` accepts, in a stable order."""
+    return list(METHODS)
+
+
+def curve(times: Any, rotations: Rotation, method: str):
+    """The interpolating curve of ``method`` through the keys; ``ValueError`` names unknown
+    methods and lists the known ones."""
+    try:
+        build = METHODS[method]
+    except KeyError:
+        known = ", ".join(METHODS)
+        raise ValueError(f"unknown method {method!r}; choose one of: {known}") from None
+    return build(np.asarray(times), rotations)
+
+
+@dataclass
+class Track:
+    """One animated object: ``rotations`` at strictly increasing ``times``, optionally with
+    ``translations`` and ``scales`` (shape ``(n, 3)``) at the same times.
+
+    The constructor checks shapes, finiteness and ordering, and names the first bad key.
+    """
+
+    name: str
+    times: np.ndarray
+    rotations: Rotation
+    translations: Optional[np.ndarray] = None
+    scales: Optional[np.ndarray] = None
+    meta: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        t = np.array(self.times, dtype=np.float64)
+        where = f"track {self.name!r}"
+        if t.ndim != 1 or t.size == 0:
+            raise ValueError(f"{where}: times must be a non-empty 1-D list, got shape {t.shape}")
+        bad = np.flatnonzero(~np.isfinite(t))
+        if bad.size:
+            raise ValueError(f"{where}: time {bad[0]} is not finite ({t[bad[0]]})")
+        bad = np.flatnonzero(np.diff(t) <= 0)
+        if bad.size:
+            i = bad[0] + 1
+            raise ValueError(
+                f"{where}: times must increase strictly; key {i} (t = {t[i]}) does not come "
+                f"after key {i - 1} (t = {t[i - 1]})"
+            )
+        if not isinstance(self.rotations, Rotation):
+            raise TypeError(f"{where}: rotations must be a quatkit.Rotation")
+        if self.rotations.single or len(self.rotations) != len(t):
+            n = 1 if self.rotations.single else len(self.rotations)
+            raise ValueError(f"{where}: {len(t)} times but {n} rotations")
+        self.times = t
+        for attr in ("translations", "scales"):
+            value = getattr(self, attr)
+            if value is None:
+                continue
+            v = np.array(value, dtype=np.float64)
+            if v.shape != (len(t), 3):
+                raise ValueError(f"{where}: {attr} must have shape ({len(t)}, 3), got {v.shape}")
+            bad = np.flatnonzero(~np.all(np.isfinite(v), axis=1))
+            if bad.size:
+                raise ValueError(f"{where}: {attr} of key {bad[0]} is not finite")
+            setattr(self, attr, v)
+
+    def __len__(self) -> int:
+        return len(self.times)
+
+    @property
+    def duration(self) -> float:
+        """Time from the first key to the last."""
+        return float(self.times[-1] - self.times[0])
+
+    def matrices(self) -> np.ndarray:
+        """4×4 transforms ``T · R · S`` per key (translation and scale where present)."""
+        m = np.zeros((len(self), 4, 4))
+        r = self.rotations.as_matrix()
+        s = self.scales if self.scales is not None else np.ones((len(self), 3))
+        m[:, :3, :3] = r * s[:, None, :]
+        if self.translations is not None:
+            m[:, :3, 3] = self.translations
+        m[:, 3, 3] = 1.0
+        return m
+
+
+def sample_times(t0: float, t1: float, fps: float) -> np.ndarray:
+    """Frame times from ``t0`` at ``1/fps`` spacing, ending exactly on ``t1``.
+
+    The last frame is ``t1`` itself when the span is a whole number of frames (to 1e-9 of a
+    frame); otherwise ``t1`` is appended so the clip keeps its full length.
+    """
+    if not np.isfinite(fps) or fps <= 0:
+        raise ValueError(f"--fps must be a positive number, got {fps}")
+    frames = (t1 - t0) * fps
+    whole = round(frames)
+    if abs(frames - whole) <= 1e-9 * max(1.0, frames):
+        return t0 + np.arange(whole + 1) / fps if whole else np.array([t0])
+    n = int(np.floor(frames)) + 1
+    return np.append(t0 + np.arange(n) / fps, t1)
+
+
+def _vector_curve(times: np.ndarray, values: np.ndarray, method: str, t: np.ndarray):
+    """Translations or scales at ``t``: held for ``step``, linear for ``slerp``, otherwise a
+    C1 cubic Hermite with finite-difference (Catmull-Rom, non-uniform) tangents, which passes
+    through the keys like the rotation methods do."""
+    if len(times) == 1:
+        return np.repeat(values, len(t), axis=0)
+    i = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
+    if method == "step":
+        return values[np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 1)]
+    h = np.diff(times)
+    u = ((t - times[i]) / h[i])[:, None]
+    p0, p1 = values[i], values[i + 1]
+    if method == "slerp":
+        return p0 + u * (p1 - p0)
+    slope = np.diff(values, axis=0) / h[:, None]
+    m = np.empty_like(values)
+    m[0], m[-1] = slope[0], slope[-1]
+    m[1:-1] = (slope[:-1] * h[1:, None] + slope[1:] * h[:-1, None]) / (h[:-1] + h[1:])[:, None]
+    hh = h[i][:, None]
+    u2, u3 = u * u, u * u * u
+    return (
+        (2 * u3 - 3 * u2 + 1) * p0
+        + (u3 - 2 * u2 + u) * hh * m[i]
+        + (-2 * u3 + 3 * u2) * p1
+        + (u3 - u2) * hh * m[i + 1]
+    )
+
+
+def evaluate(track: Track, t: Any, method: str = "slerp") -> Track:
+    """The track interpolated with ``method`` at times ``t`` (inside the key range)."""
+    tt = np.asarray(t, dtype=np.float64)
+    if tt.ndim != 1:
+        raise ValueError(f"evaluation times must be 1-D, got shape {tt.shape}")
+    if len(track) == 1:
+        rot = Rotation.from_quat(np.repeat(track.rotations.as_quat(), len(tt), axis=0))
+    else:
+        if method not in METHODS:
+            curve(track.times, track.rotations, method)  # raises the message naming methods
+        need = _MIN_KEYS.get(method, 2)
+        if len(track) < need:
+            raise ValueError(f"method {method!r} needs at least {need} keys")
+        rot = curve(track.times, track.rotations, method)(np.clip(tt, *track.times[[0, -1]]))
+    extra = {
+        attr: _vector_curve(track.times, getattr(track, attr), method, tt)
+        for attr in ("translations", "scales")
+        if getattr(track, attr) is not None
+    }
+    return Track(track.name, tt, rot, meta=dict(track.meta), **extra)
+
+
+def resample(track: Track, fps: float, method: str = "slerp") -> Track:
+    """The track at ``fps`` frames per unit time over its key range (see
+    :func:`sample_times`), interpolated with ``method``."""
+    return evaluate(track, sample_times(track.times[0], track.times[-1], fps), method)

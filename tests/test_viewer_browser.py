@@ -1,0 +1,118 @@
+"""The viewer page in a real headless browser (Debian's chromium through chromedriver):
+it loads with no console errors, the animation advances, switching the method changes the
+drawn frames, scrubbing moves time; a screenshot is saved to tests/artifacts/.
+
+Skipped, with the reason shown, where chromium, chromedriver or selenium is missing
+(``make test`` installs them where it can)."""
+
+from __future__ import annotations
+
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from quatkit.demo import demo_track
+from quatkit.viewer import write_page
+
+ARTIFACTS = Path(__file__).parent / "artifacts"
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+DRIVER = shutil.which("chromedriver")
+
+webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is not installed")
+if not (CHROMIUM and DRIVER):
+    pytest.skip(
+        "chromium and chromedriver are not installed (apt: chromium chromium-driver)",
+        allow_module_level=True,
+    )
+
+
+@pytest.fixture(scope="module")
+def browser():
+    from selenium.webdriver.chrome.service import Service
+
+    options = webdriver.ChromeOptions()
+    options.binary_location = CHROMIUM
+    for arg in (
+        "--headless=new",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--window-size=1280,900",
+        "--disable-dev-shm-usage",
+    ):
+        options.add_argument(arg)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(DRIVER), options=options)
+    yield driver
+    driver.quit()
+
+
+def _wait(predicate, timeout=10.0):
+    """Poll the page until ``predicate()`` holds (the browser's own clock drives the page;
+    the test only waits for it)."""
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(0.05)
+    raise AssertionError("the page did not reach the expected state")
+
+
+def _pixels(driver, canvas):
+    """The canvas as a PNG data URL (what is drawn on it, byte for byte)."""
+    return driver.execute_script(
+        "return document.getElementById(arguments[0]).toDataURL();", canvas
+    )
+
+
+def test_viewer_plays_switches_methods_and_scrubs(browser, tmp_path):
+    page = write_page(tmp_path / "viewer.html", demo_track(), ["slerp", "squad", "min-accel"])
+    browser.get(page.resolve().as_uri())
+    state = _wait(
+        lambda: browser.execute_script(
+            "return window.quatkitViewer && window.quatkitViewer.ready && window.quatkitViewer"
+        )
+    )
+    t0, frames0 = state["time"], state["framesDrawn"]
+    later = _wait(
+        lambda: (
+            (s := browser.execute_script("return window.quatkitViewer"))["framesDrawn"]
+            > frames0 + 10
+            and s
+        )
+    )
+    assert later["time"] > t0  # the animation advances
+
+    # pause, scrub to a time between keys, compare the drawn frames of two methods
+    browser.find_element("id", "play").click()
+    browser.execute_script(
+        "const s = document.getElementById('time'); s.value = '190';"
+        "s.dispatchEvent(new Event('input'));"
+    )
+    state = browser.execute_script("return window.quatkitViewer")
+    assert state["playing"] is False and abs(state["time"] - 0.19 * 9.0) < 1e-9
+    slerp_q, slerp_px = state["quat"], _pixels(browser, "scene")
+    from selenium.webdriver.support.ui import Select
+
+    Select(browser.find_element("id", "method")).select_by_value("squad")
+    state = browser.execute_script("return window.quatkitViewer")
+    assert state["method"] == "squad"
+    squad_px = _pixels(browser, "scene")
+    assert np.linalg.norm(np.subtract(state["quat"], slerp_q)) > 1e-3
+    assert slerp_px != squad_px and len(squad_px) > 5000
+
+    # the page's quaternion agrees with quatkit's own squad at that time
+    from quatkit.tracks import curve
+
+    track = demo_track()
+    ref = curve(track.times, track.rotations, "squad")(state["time"]).as_quat()
+    assert abs(abs(float(np.dot(ref, state["quat"]))) - 1) < 1e-5
+
+    errors = [e for e in browser.get_log("browser") if e["level"] in ("SEVERE", "WARNING")]
+    assert errors == []
+    ARTIFACTS.mkdir(exist_ok=True)
+    shot = ARTIFACTS / "viewer.png"
+    assert browser.save_screenshot(str(shot)) and shot.stat().st_size > 10_000
