@@ -198,3 +198,13 @@ def test_demo_writes_the_report_and_prints_where(tmp_path):
     for name in ("viewer.html", "panels.png", "angular-speed.png", "shear.png"):
         path = tmp_path / "report" / name
         assert path.stat().st_size > 1000 and str(path) in res.stdout
+
+
+def test_progress_bar_is_tqdm_on_long_jobs_and_absent_on_short_ones():
+    from quatkit._progress import progress
+
+    items = [1, 2, 3]
+    assert progress(items, total=3, work=10, desc="x") is items
+    tqdm = pytest.importorskip("tqdm")
+    bar = progress(items, total=3, work=10**9, desc="joints", enabled=True)
+    assert isinstance(bar, tqdm.tqdm) and list(bar) == items
