@@ -8,7 +8,7 @@ BUILT  := $(VENV)/.built-stamp
 BROWSER := $(VENV)/.browser-stamp
 SOURCES := $(shell find crates -name '*.rs' -o -name Cargo.toml) Cargo.toml Cargo.lock pyproject.toml
 
-.PHONY: demo test test-rust test-python lint bench build clean
+.PHONY: demo test test-rust test-python lint bench build clean fuzz accuracy thorough
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -56,6 +56,33 @@ lint: $(STAMP)
 bench: $(BUILT)
 	$(PIP) numpy-quaternion quaternionic
 	$(PY) benchmarks/run.py $(BENCH_ARGS)
+
+# Accuracy against mpmath, quatkit and the peers side by side: writes benchmarks/ACCURACY.md.
+accuracy: $(BUILT)
+	$(PIP) numpy-quaternion quaternionic
+	$(PY) benchmarks/accuracy.py $(ACCURACY_ARGS)
+
+# Fuzzing, bounded: FUZZ_SECONDS per fuzzer (the two cargo fuzz targets run side by side,
+# then the atheris parser fuzzer). cargo fuzz runs on the stable toolchain with
+# --sanitizer none (no nightly needed); crashes land in fuzz/artifacts/.
+FUZZ_SECONDS ?= 600
+fuzz: $(BUILT)
+	command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked --version 0.13.2
+	$(PIP) atheris==3.0.0
+	mkdir -p fuzz/corpus/batch_kernels fuzz/corpus/splines fuzz/corpus/parsers
+	cd fuzz && cargo fuzz build -s none -O
+	cd fuzz && (cargo fuzz run -s none -O batch_kernels corpus/batch_kernels -- -max_len=1100 \
+	    -max_total_time=$(FUZZ_SECONDS) & \
+	  cargo fuzz run -s none -O splines corpus/splines -- -max_len=600 \
+	    -max_total_time=$(FUZZ_SECONDS) & wait)
+	$(PY) fuzz/python/make_seeds.py fuzz/corpus/parsers
+	cd fuzz && ../$(PY) python/fuzz_parsers.py corpus/parsers -max_total_time=$(FUZZ_SECONDS) \
+	  -timeout=20 -artifact_prefix=artifacts/
+
+# Property tests with many more cases (hypothesis "thorough" profile, 20k proptest cases).
+thorough: $(BUILT)
+	PROPTEST_CASES=20000 cargo test --workspace --exclude quatkit-py --release --quiet
+	HYPOTHESIS_PROFILE=thorough $(PY) -m pytest -q tests
 
 clean:
 	rm -rf $(VENV) target

@@ -173,3 +173,19 @@ def test_track_validation_names_the_key():
         Track("x", [0, 1, 2], r[:2])
     with pytest.raises(ValueError, match="translations of key 1 is not finite"):
         Track("x", [0, 1, 2], r, translations=[[0, 0, 0], [0, np.nan, 0], [0, 0, 0]])
+
+
+def test_fuzz_regressions_replay_without_other_exceptions():
+    """Inputs fuzz/python/fuzz_parsers.py found (each once raised something other than a
+    FormatError) are replayed through the same contract check."""
+    import pathlib
+    import sys
+
+    fuzz = pathlib.Path(__file__).resolve().parents[1] / "fuzz"
+    sys.path.insert(0, str(fuzz / "python"))
+    from parser_contract import check_input
+
+    inputs = sorted((fuzz / "regressions" / "parsers").iterdir())
+    assert inputs
+    for path in inputs:
+        check_input(path.read_bytes())

@@ -129,8 +129,8 @@ def test_to_rotation_normalizes():
         ),
         (lambda: Quaternion([1, 2, 3]), r"shape \(\.\.\., 4\)"),
         (
-            lambda: Quaternion([[0, 0, 0, 1], [np.nan, 0, 0, 1]]).log(),
-            "Non-finite quaternion. First at index 1",
+            lambda: Quaternion([[0, 0, 0, 1], [np.nan, 0, 0, 1]]),
+            r"Non-finite quaternion \(NaN or inf\). First at index 1",
         ),
         (
             lambda: (

@@ -60,6 +60,11 @@ class Quaternion:
                 raise ValueError(
                     f"Expected quaternion components of shape (..., 4), got {q.shape}."
                 )
+            bad = ~np.all(np.isfinite(q), axis=-1)
+            if np.any(bad):
+                where = np.argwhere(bad)[0]
+                at = int(where[0]) if len(where) == 1 else tuple(int(i) for i in where)
+                raise ValueError(f"Non-finite quaternion (NaN or inf). First at index {at}.")
             if scalar_first:
                 q = np.roll(q, -1, axis=-1)
             q = np.array(q, order="C", copy=True)

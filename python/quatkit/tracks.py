@@ -27,6 +27,7 @@ from typing import Any, Callable, Optional
 import numpy as np
 
 from . import interpolate as qi
+from ._arrays import as_float_array
 from .rotation import Rotation
 from .rotation_splines import RotationSpline
 
@@ -84,8 +85,8 @@ class Track:
     meta: dict = field(default_factory=dict)
 
     def __post_init__(self):
-        t = np.array(self.times, dtype=np.float64)
         where = f"track {self.name!r}"
+        t = np.array(as_float_array(self.times, f"{where}: times"), dtype=np.float64)
         if t.ndim != 1 or t.size == 0:
             raise ValueError(f"{where}: times must be a non-empty 1-D list, got shape {t.shape}")
         bad = np.flatnonzero(~np.isfinite(t))

@@ -30,6 +30,7 @@ pub(crate) fn kernel_error(e: Error) -> PyErr {
         Error::NonPositiveDeterminant { .. } => "determinant",
         Error::Antiparallel { .. } => "antiparallel",
         Error::Domain { .. } => "domain",
+        Error::Overflow { .. } => "overflow",
     };
     KernelError::new_err((e.to_string(), kind, e.index()))
 }

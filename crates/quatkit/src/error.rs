@@ -50,6 +50,14 @@ pub enum Error {
         /// Element index in the batch.
         index: usize,
     },
+    /// Finite inputs whose result does not fit the floating-point range (an intermediate or
+    /// the result overflowed or underflowed to a non-finite value).
+    Overflow {
+        /// Which operation.
+        what: &'static str,
+        /// Element index in the batch.
+        index: usize,
+    },
     /// An argument outside its domain (message says which and why).
     Domain {
         /// Human-readable description.
@@ -68,6 +76,7 @@ impl Error {
             | Error::ZeroNorm { index, .. }
             | Error::NonPositiveDeterminant { index }
             | Error::Antiparallel { index }
+            | Error::Overflow { index, .. }
             | Error::Domain { index, .. } => Some(*index),
             Error::Length { .. } | Error::Broadcast { .. } => None,
         }
@@ -83,6 +92,7 @@ impl Error {
             Error::NonPositiveDeterminant { .. } => Error::NonPositiveDeterminant { index: i },
             Error::Antiparallel { .. } => Error::Antiparallel { index: i },
             Error::Domain { message, .. } => Error::Domain { message, index: i },
+            Error::Overflow { what, .. } => Error::Overflow { what, index: i },
             other => other,
         }
     }
@@ -108,6 +118,9 @@ impl fmt::Display for Error {
             }
             Error::Antiparallel { index } => {
                 write!(f, "antiparallel vectors at index {index}: the arc between them is not unique")
+            }
+            Error::Overflow { what, index } => {
+                write!(f, "the result of `{what}` is outside the floating-point range at index {index}")
             }
             Error::Domain { message, index } => write!(f, "{message} at index {index}"),
         }

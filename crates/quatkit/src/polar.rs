@@ -221,6 +221,27 @@ pub fn polar<T: Real>(m: &Mat3<T>, rotation_only: bool, method: Method) -> Resul
     if !m.is_finite() {
         return Err(Error::NonFinite { what: "matrix", index: 0 });
     }
+    // M = Q·S gives c·M = Q·(c·S): work on M scaled by a power of two (exact) so its largest
+    // entry is in [1, 2), and scale S back. Without this, entries near the ends of the range
+    // (1e-22 in f32, 1e200 in f64) overflow or underflow in the squares and cofactors.
+    let largest = m.m.iter().flatten().fold(T::ZERO, |acc, &v| acc.max(v.abs()));
+    if largest == T::ZERO {
+        return polar_scaled(m, rotation_only, method);
+    }
+    // Two half-steps, so that the factors stay representable for subnormal and huge entries.
+    let exponent = largest.to_f64().log2().floor();
+    let half = (exponent / 2.0).floor();
+    let (down1, down2) = (T::from_f64((-half).exp2()), T::from_f64((half - exponent).exp2()));
+    let (up1, up2) = (T::from_f64(half.exp2()), T::from_f64((exponent - half).exp2()));
+    let mut p = polar_scaled(&scale(&scale(m, down1), down2), rotation_only, method)?;
+    p.s = scale(&scale(&p.s, up1), up2);
+    if !p.s.is_finite() {
+        return Err(Error::Overflow { what: "polar", index: 0 });
+    }
+    Ok(p)
+}
+
+fn polar_scaled<T: Real>(m: &Mat3<T>, rotation_only: bool, method: Method) -> Result<Polar<T>> {
     let mut q = *m;
     let mut iterations = 0u32;
     let mut scaling = true;

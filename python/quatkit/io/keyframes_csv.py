@@ -63,7 +63,11 @@ def _rotation_columns(header: list[str], source: str):
 
 def loads(text: str, source: str = "<string>") -> list[Track]:
     """Tracks from CSV text (columns in the module docstring)."""
-    rows = list(csv.reader(_io.StringIO(text)))
+    reader = csv.reader(_io.StringIO(text, newline=""))
+    try:
+        rows = list(reader)
+    except csv.Error as exc:
+        raise FormatError(f"{source}, line {reader.line_num}: {exc}") from None
     lines = [(i + 1, r) for i, r in enumerate(rows) if r and any(c.strip() for c in r)]
     if not lines:
         raise FormatError(f"{source}: empty file")

@@ -121,7 +121,7 @@ where
 
 /// Applies `f` to each element of `input` (width `wi`) writing `out` (width `wo`).
 #[inline]
-pub(crate) fn map<T: Copy + Send + Sync, F>(input: &[T], wi: usize, out: &mut [T], wo: usize, f: F) -> Result<()>
+pub(crate) fn map<T: crate::Real, F>(input: &[T], wi: usize, out: &mut [T], wo: usize, f: F) -> Result<()>
 where
     F: Fn(usize, &[T], &mut [T]) -> Result<()> + Sync,
 {
@@ -130,7 +130,9 @@ where
     parallel_rows(out, wo, |start, rows| {
         for (k, y) in rows.chunks_exact_mut(wo).enumerate() {
             let i = start + k;
-            f(i, &input[i * wi..(i + 1) * wi], y)?;
+            let x = &input[i * wi..(i + 1) * wi];
+            f(i, x, y)?;
+            finite_row(i, &[x], y)?;
         }
         Ok(())
     })
@@ -138,7 +140,7 @@ where
 
 /// Applies `f` to paired (or broadcast) elements of `a` (width `wa`) and `b` (width `wb`).
 #[inline]
-pub(crate) fn zip2<T: Copy + Send + Sync, F>(
+pub(crate) fn zip2<T: crate::Real, F>(
     a: &[T],
     wa: usize,
     b: &[T],
@@ -156,13 +158,33 @@ where
         for (k, y) in rows.chunks_exact_mut(wo).enumerate() {
             let i = start + k;
             let (ia, ib) = (i * sa * wa, i * sb * wb);
-            f(i, &a[ia..ia + wa], &b[ib..ib + wb], y)?;
+            let (x, z) = (&a[ia..ia + wa], &b[ib..ib + wb]);
+            f(i, x, z, y)?;
+            finite_row(i, &[x, z], y)?;
         }
         Ok(())
     })
 }
 
 /// Checks every scalar of `s` is finite; the error names the element of width `width`.
+/// The contract of every kernel: finite inputs give a finite row of results, or the call
+/// fails —
+/// with `NonFinite` when an input of that row was NaN/inf, else `Overflow` (finite inputs
+/// whose result leaves the floating-point range). One compare per output value, on data
+/// still in registers, so the check costs next to nothing in the streaming kernels.
+#[inline(always)]
+pub(crate) fn finite_row<T: crate::Real>(i: usize, inputs: &[&[T]], y: &[T]) -> Result<()> {
+    let inputs_finite = inputs.iter().all(|x| x.iter().all(|v| v.is_finite()));
+    if inputs_finite && y.iter().all(|v| v.is_finite()) {
+        return Ok(());
+    }
+    if !inputs_finite {
+        Err(Error::NonFinite { what: "input", index: i })
+    } else {
+        Err(Error::Overflow { what: "kernel", index: i })
+    }
+}
+
 #[inline]
 pub(crate) fn check_finite<T: crate::Real>(what: &'static str, s: &[T], width: usize) -> Result<()> {
     match s.iter().position(|v| !v.is_finite()) {

@@ -32,6 +32,7 @@ pub fn mean<T: Real>(q: &[T], weights: Option<&[T]>, groups: usize, out: &mut [T
         return Err(Error::Domain { message: "empty or ragged groups for the mean", index: 0 });
     }
     let n = total / groups;
+    check_finite("quaternions", q, 4)?;
     if let Some(w) = weights {
         if w.len() != total {
             return Err(Error::Length { what: "weights", expected: total, got: w.len() });
@@ -55,7 +56,11 @@ pub fn mean<T: Real>(q: &[T], weights: Option<&[T]>, groups: usize, out: &mut [T
             return Err(Error::Domain { message: "weights sum to zero", index: g });
         }
         let (_, vecs) = sym4_eigen(k);
-        Quat::from_array(vecs[3]).canonical().store(&mut out[4 * g..4 * g + 4]);
+        let m = Quat::from_array(vecs[3]).canonical();
+        if !m.is_finite() {
+            return Err(Error::Overflow { what: "mean", index: g });
+        }
+        m.store(&mut out[4 * g..4 * g + 4]);
     }
     Ok(())
 }

@@ -172,9 +172,18 @@ impl<T: Real> Quat<T> {
     #[inline]
     #[must_use]
     pub fn ln(self) -> Self {
+        let n2 = self.length_squared();
+        if !(n2 >= T::MIN_POSITIVE && n2.is_finite()) {
+            // |q|² under- or overflows: the angle part is scale-invariant, so take it from
+            // q/|q| (|q| by the scaled hypot) and the norm part from ln|q| directly.
+            let n = self.length();
+            if n > T::ZERO && n.is_finite() {
+                let u = Self::from_xyzw(self.x / n, self.y / n, self.z / n, self.w / n);
+                return Self::from_vector_scalar(u.ln().vector(), n.ln());
+            }
+        }
         let v = self.vector();
         let s = v.length();
-        let n2 = self.length_squared();
         // ln|q| = ½·ln|q|², with ln_1p near 1 where the plain logarithm loses digits.
         let d = n2 - T::ONE;
         let log_norm = if d.abs() < T::HALF { T::HALF * d.ln_1p() } else { self.length().ln() };

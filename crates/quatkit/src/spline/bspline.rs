@@ -10,7 +10,6 @@
 //! [`build`] (the keys are the control points: approximating) and [`build_interpolating`]
 //! (control points solved so that the curve passes through every key at its time).
 
-use super::keys::validate_times;
 use super::piecewise::{Piecewise, SegmentKind};
 use crate::error::{Error, Result};
 use crate::jet::Jet;
@@ -50,7 +49,7 @@ fn assemble<T: Real>(knots: &[T], ctrl: &[Quat<T>]) -> Piecewise<T> {
 
 /// The approximating cumulative B-spline with the keys as control points (at least 4).
 pub fn build<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
-    validate_times(times, 4)?;
+    super::keys::validate_keys(times, keys, 4)?;
     Ok(assemble(&knot_vector(times), keys))
 }
 
@@ -64,7 +63,7 @@ pub fn build<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
 /// keys. Steps are halved until the worst residual decreases; near the solution Newton
 /// converges quadratically to a residual at rounding level. Errors if it does not converge.
 pub fn build_interpolating<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
-    validate_times(times, 4)?;
+    super::keys::validate_keys(times, keys, 4)?;
     let n = keys.len();
     if n > MAX_INTERPOLATING_KEYS {
         return Err(Error::Domain { message: "too many keys for the interpolating B-spline", index: n });

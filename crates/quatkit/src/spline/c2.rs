@@ -21,7 +21,6 @@
 //! its inverse use series below |r| = 0.1, and the iteration runs to a few eps instead of
 //! 1e-9.
 
-use super::keys::validate_times;
 use super::piecewise::{Piecewise, SegmentKind};
 use crate::error::{Error, Result};
 use crate::jet::Jet;
@@ -159,7 +158,7 @@ pub fn build<T: Real>(
     boundary: Boundary,
     prescribed: Option<&[Option<Vec3<T>>]>,
 ) -> Result<Piecewise<T>> {
-    validate_times(times, 2)?;
+    super::keys::validate_keys(times, keys, 2)?;
     let n = keys.len();
     let dt: Vec<T> = times.windows(2).map(|w| w[1] - w[0]).collect();
     let r: Vec<Vec3<T>> = keys.windows(2).map(|w| (w[0].conjugate() * w[1]).to_scaled_axis()).collect();

@@ -78,7 +78,7 @@ pub fn bezier_controls<T: Real>(keys: &[Quat<T>], m: &[Quat<T>], s: &[T]) -> Vec
 
 /// The Catmull-Rom spline through `keys` (normalized, hemisphere-aligned) at `times`.
 pub fn build<T: Real>(times: &[T], keys: &[Quat<T>], p: Parameterization) -> Result<Piecewise<T>> {
-    super::keys::validate_times(times, 2)?;
+    super::keys::validate_keys(times, keys, 2)?;
     let logs = segment_logs(keys);
     let s = spacings(times, &logs, p);
     let m = tangents(&logs, &s);

@@ -15,7 +15,7 @@ use crate::vec3::Vec3;
 /// The Hermite spline through `keys` at `times` with angular velocity `omega[i]` (rad per
 /// unit time, in `frame`) at key `i`.
 pub fn build<T: Real>(times: &[T], keys: &[Quat<T>], omega: &[Vec3<T>], frame: Frame) -> Result<Piecewise<T>> {
-    super::keys::validate_times(times, 2)?;
+    super::keys::validate_keys(times, keys, 2)?;
     if omega.len() != keys.len() {
         return Err(Error::Length { what: "angular velocities", expected: keys.len(), got: omega.len() });
     }

@@ -20,6 +20,19 @@ pub enum Extrapolate {
     Error,
 }
 
+/// Checks the builders' inputs: `times` as [`validate_times`] does, one key per time, and
+/// every key finite.
+pub fn validate_keys<T: Real>(times: &[T], keys: &[Quat<T>], min: usize) -> Result<()> {
+    validate_times(times, min)?;
+    if keys.len() != times.len() {
+        return Err(Error::Length { what: "keys", expected: 4 * times.len(), got: 4 * keys.len() });
+    }
+    match keys.iter().position(|k| !k.is_finite()) {
+        Some(i) => Err(Error::NonFinite { what: "keys", index: i }),
+        None => Ok(()),
+    }
+}
+
 /// Checks that there are at least `min` times, all finite and strictly increasing.
 pub fn validate_times<T: Real>(times: &[T], min: usize) -> Result<()> {
     if times.len() < min {
@@ -31,6 +44,12 @@ pub fn validate_times<T: Real>(times: &[T], min: usize) -> Result<()> {
         }
         if i > 0 && !(*t > times[i - 1]) {
             return Err(Error::Domain { message: "times must be strictly increasing", index: i });
+        }
+    }
+    // The span must be finite, or the segment parameter (t - t0) / dt overflows.
+    if let (Some(&first), Some(&last)) = (times.first(), times.last()) {
+        if !(last - first).is_finite() {
+            return Err(Error::Domain { message: "the key times span more than the float range", index: 0 });
         }
     }
     Ok(())

@@ -19,7 +19,7 @@ pub fn build<T: Real>(
     continuity: &[T],
     bias: &[T],
 ) -> Result<Piecewise<T>> {
-    super::keys::validate_times(times, 2)?;
+    super::keys::validate_keys(times, keys, 2)?;
     let n = keys.len();
     for (what, v) in [("tension", tension), ("continuity", continuity), ("bias", bias)] {
         if v.len() != n {

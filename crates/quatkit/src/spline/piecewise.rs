@@ -186,6 +186,7 @@ impl<T: Real> Piecewise<T> {
         crate::batch::check_out(out.len(), t.len(), 4)?;
         for (k, (&tk, o)) in t.iter().zip(out.chunks_exact_mut(4)).enumerate() {
             self.eval_one(tk, mode, k)?.store(o);
+            crate::batch::finite_row(k, &[&[tk]], o)?;
         }
         Ok(())
     }
@@ -199,6 +200,7 @@ impl<T: Real> Piecewise<T> {
         crate::batch::check_out(out.len(), t.len(), 3)?;
         for (k, (&tk, o)) in t.iter().zip(out.chunks_exact_mut(3)).enumerate() {
             self.eval_angular_one(tk, order, frame, mode, k)?.store(o);
+            crate::batch::finite_row(k, &[&[tk]], o)?;
         }
         Ok(())
     }

@@ -16,7 +16,7 @@ use crate::real::Real;
 
 /// The squad spline through `keys` at `times`.
 pub fn build<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
-    super::keys::validate_times(times, 2)?;
+    super::keys::validate_keys(times, keys, 2)?;
     let logs = segment_logs(keys);
     let dt = spacings(times, &logs, Parameterization::Time);
     let m = tangents(&logs, &dt);
