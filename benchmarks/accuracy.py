@@ -456,6 +456,17 @@ def canonical_rotvec(r):
     return [c * (1 - 2 * mp.pi / a) for c in r]
 
 
+def rotvec_err(exact, got, eps):
+    """Relative error of a rotation vector; within a few eps of a half turn the sign of the
+    axis is not determined by the input (pi about a or about -a), so either is accepted."""
+    got = canonical_rotvec(got)
+    norm = mp.norm(exact)
+    err = vec_err(exact, got, eps)
+    if mp.pi - norm <= 4 * eps:
+        err = min(err, vec_err([-c for c in exact], got, eps))
+    return err / norm
+
+
 def canonical_angle(a):
     a = mp.mpf(float(a))
     return 2 * mp.pi - a if a > mp.pi else a
@@ -538,7 +549,7 @@ def run(samples: int, seed: int = 1) -> Report:
                 dtype,
                 "eps",
                 (q,),
-                lambda i, o: vec_err(rvec[i], canonical_rotvec(o), eps) / mp.norm(rvec[i]),
+                lambda i, o: rotvec_err(rvec[i], o, eps),
             )
             r_in = Rotation.from_quat(q.astype(np.float64)).as_rotvec().astype(dtype)
             exact_from_rv = [mp_from_rotvec(r) for r in r_in]

@@ -18,6 +18,7 @@ from __future__ import annotations
 import base64
 import copy
 import os
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional
@@ -307,7 +308,11 @@ def read(path: str | os.PathLike) -> Document:
     if not p.is_file():
         raise FormatError(f"{path}: no such file")
     try:
-        gltf = pygltflib.GLTF2().load(str(p))
+        with warnings.catch_warnings():
+            # pygltflib warns (instead of failing) on unknown GLB chunks; the checks below
+            # decide what is readable.
+            warnings.simplefilter("ignore")
+            gltf = pygltflib.GLTF2().load(str(p))
     except Exception as exc:  # pygltflib raises bare exceptions of many kinds on bad files
         raise FormatError(
             f"{path}: not a readable glTF file ({type(exc).__name__}: {exc})"

@@ -17,6 +17,7 @@ Returns a list of problems (empty: valid), each naming the object, e.g.
 from __future__ import annotations
 
 import os
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -170,7 +171,9 @@ def validate(path: str | os.PathLike) -> list[str]:
     """Problems found in the glTF file at ``path`` (an empty list when it is valid)."""
     pygltflib = _pygltflib()
     try:
-        gltf = pygltflib.GLTF2().load(str(path))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            gltf = pygltflib.GLTF2().load(str(path))
     except Exception as exc:  # a file pygltflib cannot parse
         return [f"cannot be parsed ({type(exc).__name__}: {exc})"]
     problems: list[str] = []
