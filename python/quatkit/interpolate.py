@@ -147,8 +147,20 @@ class Spline:
         self._core = core
         self._extrapolate = extrapolate
         self.times = times
-        self.keys = Rotation.from_quat(keys)
-        self._messages = _messages(times)
+        self._keys = keys
+        # Built on first use: a curve made for one evaluation should not pay for it.
+        self._message_cache = None
+
+    @property
+    def keys(self) -> Rotation:
+        """The key rotations (normalized)."""
+        return Rotation.from_quat(self._keys)
+
+    @property
+    def _messages(self) -> dict[str, str]:
+        if self._message_cache is None:
+            self._message_cache = _messages(self.times)
+        return self._message_cache
 
     @property
     def dtype(self) -> np.dtype:
@@ -567,7 +579,7 @@ class ArcLengthSpline(Spline):
         self._core = spline._core
         self._extrapolate = spline._extrapolate
         self.times = spline.times
-        self.keys = spline.keys
+        self._keys = spline._keys
         self._messages = spline._messages
         knots = np.asarray(spline._core.knots(), dtype=np.float64)
         edges = np.unique(

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, contiguous
+from ._arrays import as_float_array, contiguous, kernel
 from .interpolate import Spline
 from .rotation import Rotation
 
@@ -34,7 +34,7 @@ def _scipy_keys(times: Any, rotations: Any, cls: str):
             raise ValueError("`rotations` must be a sequence of rotations.")
         if len(rotations) == 1:
             raise ValueError("`rotations` must contain at least 2 rotations.")
-    q = rotations.as_quat()
+    q = rotations._quat  # unit and C-contiguous already; the core does not write to it
     if q.ndim > 2:
         raise ValueError("Rotations with more than 1 leading dimension are not supported.")
     t = as_float_array(times, "times", dtype=q.dtype)
@@ -49,8 +49,10 @@ def _scipy_keys(times: Any, rotations: Any, cls: str):
             "Expected number of rotations to be equal to number of timestamps given, got "
             f"{len(rotations)} rotations and {t.shape[0]} timestamps."
         )
-    bad = np.flatnonzero(~(np.diff(t) > 0))
-    if bad.size or not np.all(np.isfinite(t)):
+    increasing = np.diff(t) > 0
+    # Increasing differences leave only the ends to check: an inner inf or NaN breaks them.
+    if not (increasing.all() and np.isfinite(t[0]) and np.isfinite(t[-1])):
+        bad = np.flatnonzero(~increasing)
         where = f" (times[{bad[0] + 1}] = {t[bad[0] + 1]})" if bad.size else ""
         if cls == "Slerp":
             raise ValueError(f"Times must be in strictly increasing order.{where}")
@@ -90,10 +92,17 @@ class Slerp(Spline):
         t, q = _scipy_keys(times, rotations, "Slerp")
         # scipy slerps each segment along its shortest arc: align keys pairwise
         super().__init__(_core.Spline.slerp(t, q, True), t, q, extrapolate)
-        self.rotations = rotations[:-1]
+        self._rotations = rotations
+
+    @property
+    def rotations(self) -> Rotation:
+        """The key rotations but the last (scipy's attribute)."""
+        return self._rotations[:-1]
 
     def __call__(self, times: Any) -> Rotation:
         """Interpolated rotations at ``times`` (scalar or 1-D)."""
+        if type(times) is float or type(times) is int:
+            return self._call_one(float(times))
         tt, single = _scipy_times(times, self.dtype)
         lo, hi = self.times[0], self.times[-1]
         if self._extrapolate == "error" and np.any((tt < lo) | (tt > hi)):
@@ -102,6 +111,24 @@ class Slerp(Spline):
             )
         out = super().__call__(np.atleast_1d(tt))
         return out[0] if single else out
+
+    def _call_one(self, t: float) -> Rotation:
+        """One Python-number time: the per-call fast path (no array conversion, no
+        broadcasting, one kernel call on a 1-element array)."""
+        lo, hi = self.times[0], self.times[-1]
+        if self._extrapolate == "error" and not (lo <= t <= hi):
+            raise ValueError(
+                f"Interpolation times must be within the range [{lo}, {hi}], both inclusive."
+            )
+        out = np.empty(4, self.dtype)
+        kernel(
+            self._core.eval,
+            np.array((t,), self.dtype),
+            self._extrapolate,
+            out,
+            messages=self._messages,
+        )
+        return Rotation._from_raw(out)
 
 
 class RotationSpline(Spline):

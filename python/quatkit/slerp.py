@@ -44,7 +44,29 @@ _MESSAGES = {
 }
 
 
+def _single(fn, q0, q1, t):
+    """The per-call fast path: two float64 arrays of shape (4,) and a Python number, the
+    common single-interpolation call; ``None`` when the call is anything else."""
+    if (
+        type(q0) is np.ndarray
+        and type(q1) is np.ndarray
+        and q0.shape == (4,) == q1.shape
+        and q0.dtype == np.float64 == q1.dtype
+        and type(t) is float
+        and q0.flags.c_contiguous
+        and q1.flags.c_contiguous
+    ):
+        out = np.empty(4)
+        kernel(fn, q0, q1, np.array(t), out, messages=_MESSAGES["quaternions"])
+        return out
+    return None
+
+
 def _run(fn, q0, q1, t, width, out):
+    if out is None and width == 4:
+        fast = _single(fn, q0, q1, t)
+        if fast is not None:
+            return fast
     rotations = isinstance(q0, Rotation) and isinstance(q1, Rotation)
     a = q0._quat if isinstance(q0, Rotation) else as_float_array(q0, "q0")
     b = q1._quat if isinstance(q1, Rotation) else as_float_array(q1, "q1")
