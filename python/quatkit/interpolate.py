@@ -580,7 +580,7 @@ class ArcLengthSpline(Spline):
         self._extrapolate = spline._extrapolate
         self.times = spline.times
         self._keys = spline._keys
-        self._messages = spline._messages
+        self._message_cache = None
         knots = np.asarray(spline._core.knots(), dtype=np.float64)
         edges = np.unique(
             np.concatenate([np.linspace(a, b, subdivisions + 1) for a, b in zip(knots, knots[1:])])
