@@ -445,9 +445,69 @@ def main(argv: list[str] | None = None) -> int:
                 print(
                     f"{dtname:7} {name:32} N={n:<8} quatkit {ours / n * 1e9:10.1f} ns/elem  {speed}"
                 )
-    write(rows, args.out)
+    extras = import_and_memory()
+    write(rows, args.out, extras)
     print(f"wrote {args.out}")
     return 0
+
+
+def import_and_memory() -> list[str]:
+    """Import time of quatkit (fresh interpreter, median of 5; and which heavy modules the
+    import pulled in) and peak memory of batch operations at N = 1e6 (tracemalloc sees numpy's
+    allocations) against their inputs + outputs."""
+    import subprocess
+    import tracemalloc
+
+    code = (
+        "import sys, time; t0 = time.perf_counter(); import numpy; t1 = time.perf_counter(); "
+        "import quatkit; t2 = time.perf_counter(); heavy = [m for m in ('scipy', 'matplotlib', "
+        "'pygltflib', 'tqdm') if m in sys.modules]; print(t1 - t0, t2 - t1, ','.join(heavy) or '-')"
+    )
+    runs = [
+        subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, check=True
+        ).stdout.split()
+        for _ in range(7)
+    ]
+    numpy_s = sorted(float(r[0]) for r in runs)[3]
+    own_s = sorted(float(r[1]) for r in runs)[3]
+    lines = [
+        f"- `import quatkit`: {(numpy_s + own_s) * 1e3:.1f} ms in a fresh interpreter, of "
+        f"which numpy {numpy_s * 1e3:.1f} ms and quatkit itself {own_s * 1e3:.1f} ms "
+        f"(medians of 7); heavy modules imported with it: {runs[0][2]}."
+    ]
+    import quatkit
+
+    n = 1_000_000
+    q = unit_quats(n, np.float64)
+    v = vectors(n, np.float64)
+    t = params(n, np.float64)
+    r = quatkit.Rotation.from_quat(q)
+    q2 = q[::-1].copy()
+    r2 = quatkit.Rotation.from_quat(q2)
+    cases = {  # name: (call, input bytes, output bytes)
+        "Rotation.apply (N = 1e6)": (lambda: r.apply(v), q.nbytes + v.nbytes, v.nbytes),
+        "Rotation.as_matrix": (lambda: r.as_matrix(), q.nbytes, 9 * 8 * n),
+        "r1 * r2": (lambda: r * r2, 2 * q.nbytes, q.nbytes),
+        "slerp, per-element t": (
+            lambda: quatkit.slerp(q, q2, t),
+            2 * q.nbytes + t.nbytes,
+            q.nbytes,
+        ),
+    }
+    for name, (fn, in_bytes, out_bytes) in cases.items():
+        fn()
+        tracemalloc.start()
+        fn()
+        _, peak = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+        # the inputs exist before the call: what a call adds is its peak allocation
+        io_bytes = in_bytes + out_bytes
+        lines.append(
+            f"- peak memory, {name}: {(in_bytes + peak) / io_bytes:.3f} × (inputs + outputs) "
+            f"({peak / 1e6:.1f} MB allocated for {out_bytes / 1e6:.1f} MB of output)."
+        )
+    return lines
 
 
 def fmt_ns(t: float, n: int) -> str:
@@ -455,7 +515,7 @@ def fmt_ns(t: float, n: int) -> str:
     return f"{ns:.3g}" if ns < 1000 else f"{ns:,.0f}"
 
 
-def write(rows, path: str) -> None:
+def write(rows, path: str, extras: list[str] = ()) -> None:
     libs = ["quatkit", "quatkit out=", "scipy", "numpy-quaternion", "quaternionic", "numpy"]
     lines = [
         "# Benchmark results",
@@ -478,6 +538,21 @@ def write(rows, path: str) -> None:
         lines.append(
             f"| {dtname} | {name} | {n:g} | " + " | ".join(cells) + f" | {ratio} | {vs_copy} |"
         )
+    f32 = {(name, n): t["quatkit"] for dt, name, n, t, *_ in rows if dt == "float32"}
+    ratios = [
+        f"{name}: {t['quatkit'] / f32[(name, n)]:.2f}"
+        for dt, name, n, t, *_ in rows
+        if dt == "float64" and n >= 1_000_000 and (name, n) in f32
+    ]
+    if ratios:
+        lines += [
+            "",
+            "float64 time over float32 time at N = 1e6 (> 1: float32 is faster): "
+            + "; ".join(ratios)
+            + ".",
+        ]
+    if extras:
+        lines += ["", "## Import time and memory", ""] + list(extras)
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
 

@@ -64,7 +64,17 @@ fn interp3<T: Real>(
 /// assert_eq!(out, [0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0]);
 /// ```
 pub fn slerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
-    interp3(q0, q1, t, out, true, |a, b, t| a.slerp(b, t))
+    check_finite("t", t, 1)?;
+    check_unit("q0", q0, 4)?;
+    check_unit("q1", q1, 4)?;
+    let (n, [s0, s1, st]) = broadcast([count("q0", q0.len(), 4)?, count("q1", q1.len(), 4)?, t.len()])?;
+    check_out(out.len(), n, 4)?;
+    // Eight elements at a time on SIMD lanes (see `lanes`), the remainder scalar.
+    super::parallel_rows(out, 4, |start, rows| {
+        let done = super::lanes::slerp_rows(q0, q1, t, (s0, s1, st), start, rows);
+        super::lanes::slerp_rest(q0, q1, t, (s0, s1, st), start + done, &mut rows[4 * done..]);
+        Ok(())
+    })
 }
 
 /// Slerp along the arc as given, without the hemisphere flip (see [`Quat::slerp_long`]).

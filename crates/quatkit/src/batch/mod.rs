@@ -25,6 +25,7 @@
 mod algebra;
 mod convert;
 mod interp;
+mod lanes;
 mod matrix;
 mod rotate;
 mod stats;

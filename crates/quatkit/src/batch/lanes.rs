@@ -1,0 +1,348 @@
+//! Lane-parallel slerp: eight elements at a time, written as loops over fixed-size lane
+//! arrays that the compiler turns into SIMD instructions, compiled for AVX-512 and AVX2+FMA
+//! and chosen at run time (the `multiversion` crate; a portable build is the fallback).
+//!
+//! The scalar slerp spends its time in `atan2` and two `sin` calls from libm, which do not
+//! vectorize. Here they are replaced by polynomials evaluated on all lanes at once:
+//!
+//! - the half angle `u = atan(r)`, `r = |q1 − q0| / |q1 + q0| ∈ [0, 1]`, by reduction to
+//!   `|z| ≤ tan(π/16)` around `0`, `π/8` or `π/4` (`atan r = φ + atan((r − tan φ)/(1 + r tan φ))`)
+//!   and the Taylor series of `atan z` to `z²⁵` (truncation below 1e-19);
+//! - `sinc x = sin x / x`: its Taylor series to `x¹⁶` for `|x| ≤ π/4` (no division, exact at
+//!   0), otherwise Cody–Waite reduction by `π/2` (two-part constant, exact for the `|x| ≤ 1e5`
+//!   handled here) and the sine or cosine series of the remainder by quadrant.
+//!
+//! The arithmetic is done in f64 for both float types (f32 inputs are widened), so the lane
+//! path is as accurate as the scalar one: the tests compare them element by element (within
+//! 4 eps·(|1 − t| + |t|) per component, and bit-equal ends), and the mpmath accuracy tests run on this path. Chunks whose
+//! `t` is beyond ±1e5 (extrapolation far outside the keys) or shorter than a lane array go
+//! through the scalar code.
+
+use multiversion::multiversion;
+
+use crate::quat::Quat;
+use crate::real::Real;
+
+/// Elements per block: long enough that each lane loop is a real loop, which the compiler
+/// vectorizes (eight-element arrays were unrolled into scalar code instead).
+pub(crate) const LANES: usize = 64;
+
+/// Largest `|t|` the lane path takes (then `|tθ| ≤ 1e5·π/2`, inside the reduction's range).
+const T_LIMIT: f64 = 1e5;
+
+const TAN_PI_16: f64 = 0.198_912_367_379_658_02;
+const TAN_3PI_16: f64 = 0.668_178_637_919_298_9;
+const TAN_PI_8: f64 = 0.414_213_562_373_095_03;
+const FRAC_PI_8: f64 = core::f64::consts::FRAC_PI_8;
+const FRAC_PI_4: f64 = core::f64::consts::FRAC_PI_4;
+const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
+/// `π/2` in two parts: 33 significant bits (so `k·PIO2_HI` is exact for `|k| < 2²⁰`) and
+/// the rest (fdlibm's `pio2_1`, `pio2_1t`).
+const PIO2_HI: f64 = 1.570_796_326_734_125_6;
+const PIO2_LO: f64 = 6.077_100_506_506_192e-11;
+
+type Lane = [f64; LANES];
+
+/// `atan r` for `r ∈ [0, 1]`, every lane: reduction to `|z| ≤ tan(π/16)` around `φ = 0`,
+/// `π/8` or `π/4`, then `Σ (−1)ʲ z²ʲ⁺¹/(2j + 1)`, j = 0..12. Branch-free (selects), so the
+/// lane loops vectorize.
+#[inline(always)]
+fn atan_unit(r: &Lane) -> Lane {
+    let mut phi = [0.0; LANES];
+    let mut z = [0.0; LANES];
+    for l in 0..LANES {
+        let high = r[l] > TAN_3PI_16;
+        let mid = r[l] > TAN_PI_16;
+        let tan_phi = if high {
+            1.0
+        } else if mid {
+            TAN_PI_8
+        } else {
+            0.0
+        };
+        phi[l] = if high {
+            FRAC_PI_4
+        } else if mid {
+            FRAC_PI_8
+        } else {
+            0.0
+        };
+        let reduced = (r[l] - tan_phi) / (1.0 + r[l] * tan_phi);
+        // exact (z = r) on the first interval, where small angles need full relative accuracy
+        z[l] = if mid { reduced } else { r[l] };
+    }
+    let mut acc = [0.0; LANES];
+    for j in (0..13).rev() {
+        let c = if j % 2 == 0 { 1.0 } else { -1.0 } / (2 * j + 1) as f64;
+        for l in 0..LANES {
+            acc[l] = acc[l] * (z[l] * z[l]) + c;
+        }
+    }
+    let mut out = [0.0; LANES];
+    for l in 0..LANES {
+        out[l] = phi[l] + acc[l] * z[l];
+    }
+    out
+}
+
+/// `(sin r / r, cos r)` for `|r| ≤ π/4` from `r²`: Taylor to `r¹⁸`, every lane.
+#[inline(always)]
+fn sinc_cos_small(r2: &Lane) -> (Lane, Lane) {
+    let (mut s, mut c) = ([0.0; LANES], [0.0; LANES]);
+    for k in (0..=9).rev() {
+        let k2 = (2 * k) as f64;
+        let (ds, dc) = (1.0 / ((k2 + 2.0) * (k2 + 3.0)), 1.0 / ((k2 + 1.0) * (k2 + 2.0)));
+        for l in 0..LANES {
+            s[l] = 1.0 - r2[l] * s[l] * ds;
+            c[l] = 1.0 - r2[l] * c[l] * dc;
+        }
+    }
+    (s, c)
+}
+
+/// `sin x / x` for `|x| ≤ 1e5·π/2`, every lane: the series where `|x| ≤ π/4`, else
+/// Cody–Waite reduction by `π/2` and the series of the remainder by quadrant.
+#[inline(always)]
+fn sinc(x: &Lane) -> Lane {
+    let mut x2 = [0.0; LANES];
+    let mut r = [0.0; LANES];
+    let mut k = [0.0; LANES];
+    for l in 0..LANES {
+        x2[l] = x[l] * x[l];
+        k[l] = (x[l] * FRAC_2_PI).round();
+        r[l] = (x[l] - k[l] * PIO2_HI) - k[l] * PIO2_LO;
+    }
+    let (small, _) = sinc_cos_small(&x2);
+    let mut r2 = [0.0; LANES];
+    for l in 0..LANES {
+        r2[l] = r[l] * r[l];
+    }
+    let (s, c) = sinc_cos_small(&r2);
+    let mut out = [0.0; LANES];
+    for l in 0..LANES {
+        let quadrant = k[l] - 4.0 * (k[l] * 0.25).floor(); // 0, 1, 2 or 3
+        let sin_r = s[l] * r[l];
+        let sin_x = if quadrant == 0.0 {
+            sin_r
+        } else if quadrant == 1.0 {
+            c[l]
+        } else if quadrant == 2.0 {
+            -sin_r
+        } else {
+            -c[l]
+        };
+        out[l] = if x2[l] <= FRAC_PI_4 * FRAC_PI_4 { small[l] } else { sin_x / x[l] };
+    }
+    out
+}
+
+/// Slerp on eight f64 elements (components by lane: `a[c][l]`), the same formula as
+/// `Quat::slerp`: shorter arc, `θ = 2·atan2(|b − a|, |b + a|)`, sinc weights, lerp for
+/// coincident ends.
+#[inline(always)]
+fn slerp_lanes(a: &[Lane; 4], b: &[Lane; 4], t: &Lane) -> [Lane; 4] {
+    let mut b = *b;
+    let (mut minus, mut plus) = ([0.0; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        let d = a[0][l] * b[0][l] + a[1][l] * b[1][l] + a[2][l] * b[2][l] + a[3][l] * b[3][l];
+        let sign = if d < 0.0 { -1.0 } else { 1.0 };
+        for bc in b.iter_mut() {
+            bc[l] *= sign;
+        }
+        let (mut m, mut p) = (0.0, 0.0);
+        for c in 0..4 {
+            m += (b[c][l] - a[c][l]) * (b[c][l] - a[c][l]);
+            p += (b[c][l] + a[c][l]) * (b[c][l] + a[c][l]);
+        }
+        minus[l] = m.sqrt() / p.sqrt();
+        plus[l] = p;
+    }
+    let half = atan_unit(&minus);
+    let mut theta = [0.0; LANES];
+    let (mut ut, mut tt) = ([0.0; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        theta[l] = 2.0 * half[l];
+        ut[l] = (1.0 - t[l]) * theta[l];
+        tt[l] = t[l] * theta[l];
+    }
+    let (s, su, st) = (sinc(&theta), sinc(&ut), sinc(&tt));
+    let mut out = [[0.0; LANES]; 4];
+    for l in 0..LANES {
+        let (w0, w1) = ((1.0 - t[l]) * su[l] / s[l], t[l] * st[l] / s[l]);
+        for c in 0..4 {
+            let lerp = a[c][l] + (b[c][l] - a[c][l]) * t[l];
+            out[c][l] = if theta[l] == 0.0 { lerp } else { a[c][l] * w0 + b[c][l] * w1 };
+        }
+    }
+    out
+}
+
+/// Slerps the elements `start..start + out.len()/4` (of the broadcast batch: `s0`, `s1`,
+/// `st` are 0 for an operand given once, 1 otherwise) in lane arrays; returns how many
+/// leading elements it wrote (a multiple of [`LANES`]; the caller does the rest).
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
+pub(crate) fn slerp_rows<T: Real>(
+    q0: &[T],
+    q1: &[T],
+    t: &[T],
+    (s0, s1, st): (usize, usize, usize),
+    start: usize,
+    out: &mut [T],
+) -> usize {
+    let rows = out.len() / 4;
+    let mut done = 0;
+    while done + LANES <= rows {
+        let base = start + done;
+        let mut tl = [0.0f64; LANES];
+        for (l, x) in tl.iter_mut().enumerate() {
+            *x = t[st * (base + l)].to_f64();
+        }
+        if tl.iter().any(|x| !(x.abs() <= T_LIMIT)) {
+            break;
+        }
+        let mut a = [[0.0f64; LANES]; 4];
+        let mut b = [[0.0f64; LANES]; 4];
+        for l in 0..LANES {
+            for c in 0..4 {
+                a[c][l] = q0[4 * s0 * (base + l) + c].to_f64();
+                b[c][l] = q1[4 * s1 * (base + l) + c].to_f64();
+            }
+        }
+        let r = slerp_lanes(&a, &b, &tl);
+        for l in 0..LANES {
+            for c in 0..4 {
+                out[4 * (done + l) + c] = T::from_f64(r[c][l]);
+            }
+        }
+        done += LANES;
+    }
+    done
+}
+
+/// The scalar slerp for the rows the lane path left (see [`slerp_rows`]).
+pub(crate) fn slerp_rest<T: Real>(
+    q0: &[T],
+    q1: &[T],
+    t: &[T],
+    (s0, s1, st): (usize, usize, usize),
+    start: usize,
+    out: &mut [T],
+) {
+    for (k, o) in out.chunks_exact_mut(4).enumerate() {
+        let i = start + k;
+        Quat::load(&q0[4 * s0 * i..]).slerp(Quat::load(&q1[4 * s1 * i..]), t[st * i]).store(o);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lcg(state: &mut u64) -> f64 {
+        *state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        ((*state >> 11) as f64) / ((1u64 << 53) as f64)
+    }
+
+    fn unit(state: &mut u64) -> [f64; 4] {
+        let mut q = [0.0; 4];
+        for c in &mut q {
+            *c = 2.0 * lcg(state) - 1.0;
+        }
+        let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+        q.map(|x| x / n)
+    }
+
+    #[test]
+    fn polynomial_pieces_match_libm_to_an_ulp_or_two() {
+        let mut s = 7u64;
+        for _ in 0..300 {
+            let r: Lane = core::array::from_fn(|_| lcg(&mut s));
+            let x: Lane = core::array::from_fn(|_| (lcg(&mut s) - 0.5) * 2.0e3);
+            let (at, sc) = (atan_unit(&r), sinc(&x));
+            for l in 0..LANES {
+                let e = (at[l] - r[l].atan()).abs();
+                assert!(e <= 2.0 * f64::EPSILON * r[l].atan().max(f64::MIN_POSITIVE), "atan {}: {e}", r[l]);
+                let want = x[l].sin() / x[l];
+                let tol = 4.0 * f64::EPSILON * (1.0 / x[l].abs()).max(want.abs());
+                assert!((sc[l] - want).abs() <= tol, "sinc {}", x[l]);
+            }
+        }
+        let edges = [0.0, 1e-300, 1e-8, 0.785, 0.786, core::f64::consts::FRAC_PI_2, core::f64::consts::PI, 1e5];
+        let x: Lane = core::array::from_fn(|l| edges[l % edges.len()]);
+        let sc = sinc(&x);
+        for l in 0..LANES {
+            let want = if x[l] == 0.0 { 1.0 } else { f64::sin(x[l]) / x[l] };
+            assert!((sc[l] - want).abs() <= 4.0 * f64::EPSILON * want.abs().max(1.0 / x[l].max(1.0)));
+        }
+    }
+
+    fn compare<T: Real>(n: usize, offset: usize, scalar_t: bool, tol_ulps: f64) {
+        let mut s = 11u64 + n as u64;
+        let mut q0 = vec![T::from_f64(0.0); 4 * (n + offset)];
+        let mut q1 = q0.clone();
+        let mut t = vec![T::from_f64(0.0); n + offset + 4];
+        for i in 0..n + offset + 4 {
+            if i >= n + offset {
+                t[i] = T::from_f64(0.3);
+                continue;
+            }
+            let (a, b) = (unit(&mut s), unit(&mut s));
+            for c in 0..4 {
+                q0[4 * i + c] = T::from_f64(a[c]);
+                q1[4 * i + c] = T::from_f64(if i % 5 == 0 { a[c] } else { b[c] });
+            }
+            t[i] = T::from_f64(match i % 7 {
+                0 => 0.0,
+                1 => 1.0,
+                2 => -3.5,
+                _ => lcg(&mut s) * 1.5 - 0.25,
+            });
+        }
+        // unaligned: start `offset` elements in
+        let (a, b, tt) = (&q0[4 * offset..], &q1[4 * offset..], &t[offset..offset + n.max(4)]);
+        let strides = (1, 1, usize::from(!scalar_t));
+        let tt = if scalar_t { &tt[3..4] } else { tt };
+        let mut fast = vec![T::from_f64(0.0); 4 * n];
+        let mut slow = fast.clone();
+        let done = slerp_rows(a, b, tt, strides, 0, &mut fast);
+        assert_eq!(done, n / LANES * LANES);
+        slerp_rest(a, b, tt, strides, done, &mut fast[4 * done..]);
+        slerp_rest(a, b, tt, strides, 0, &mut slow);
+        for i in 0..n {
+            // components of unit quaternions: absolute error, scaled by the weights' size
+            // (|1 − t| + |t|, which grows when slerp extrapolates)
+            let ti = tt[strides.2 * i].to_f64();
+            let ulp = T::EPSILON.to_f64() * ((1.0 - ti).abs() + ti.abs());
+            for c in 0..4 {
+                let (f, w) = (fast[4 * i + c].to_f64(), slow[4 * i + c].to_f64());
+                assert!((f - w).abs() <= tol_ulps * ulp, "n {n} elem {i} comp {c}: {f} vs {w}");
+            }
+            // t = 0 and t = 1 give the ends exactly, like the scalar path
+            if ti == 0.0 || ti == 1.0 {
+                for c in 0..4 {
+                    assert_eq!(fast[4 * i + c], slow[4 * i + c], "end at elem {i}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn lane_path_equals_the_scalar_path_for_any_length_alignment_and_dtype() {
+        for n in [0, 1, 7, 8, 9, 15, 16, 17, 100, 1003] {
+            for offset in [0, 1, 3] {
+                compare::<f64>(n, offset, false, 4.0);
+                compare::<f64>(n, offset, true, 4.0);
+                compare::<f32>(n, offset, false, 4.0);
+            }
+        }
+    }
+
+    #[test]
+    fn far_extrapolation_falls_back_to_the_scalar_path() {
+        let q0 = [0.0f64, 0.0, 0.0, 1.0].repeat(LANES);
+        let q1 = [0.0f64, 0.0, 1.0, 0.0].repeat(LANES);
+        let t = [1e6f64; LANES];
+        let mut out = vec![0.0; 4 * LANES];
+        assert_eq!(slerp_rows(&q0, &q1, &t, (1, 1, 1), 0, &mut out), 0);
+    }
+}
