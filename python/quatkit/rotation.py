@@ -144,6 +144,12 @@ def _rng(rng: Any) -> Any:
     return np.random.default_rng(rng)
 
 
+_QUAT_MESSAGES = {
+    "zeronorm": "Found zero norm quaternions in `quat`.",
+    "nonfinite": "Found non-finite (NaN or inf) values in `quat`.",
+}
+
+
 class Rotation:
     """Rotations in 3 dimensions, stored as unit quaternions ``[x, y, z, w]``.
 
@@ -173,6 +179,19 @@ class Rotation:
         copy: bool = True,
         scalar_first: bool = False,
     ):
+        if (
+            normalize
+            and type(quat) is np.ndarray
+            and quat.shape == (4,)
+            and quat.dtype == np.float64
+            and not scalar_first
+        ):
+            # one float64 quaternion: the per-call fast path (no conversion, no broadcasting)
+            out = np.empty(4)
+            kernel(_core.normalize, contiguous(quat), out, messages=_QUAT_MESSAGES)
+            self._quat = out
+            self._single = True
+            return
         q = as_float_array(quat, "quat")
         if q.ndim == 0 or q.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
@@ -185,10 +204,7 @@ class Rotation:
                 contiguous(q),
                 out,
                 batch_shape=q.shape[:-1],
-                messages={
-                    "zeronorm": "Found zero norm quaternions in `quat`.",
-                    "nonfinite": "Found non-finite (NaN or inf) values in `quat`.",
-                },
+                messages=_QUAT_MESSAGES,
             )
             q = out
         elif copy or not q.flags.c_contiguous or not q.flags.writeable:
