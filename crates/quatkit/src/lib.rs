@@ -1,6 +1,7 @@
 //! # quatkit
 //!
-//! Quaternions, rotations and rotation interpolation, in pure Rust with no dependencies.
+//! Quaternions, rotations and rotation interpolation, in pure Rust (one dependency,
+//! `multiversion`, which picks the AVX-512 or AVX2 build of the SIMD kernels at run time).
 //! The core of the `quatkit` Python package, usable on its own.
 //!
 //! ## Conventions (stated once, used everywhere)

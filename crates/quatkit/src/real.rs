@@ -7,8 +7,8 @@
 //!   slerp accurate near zero without thresholds that cost digits.
 //!
 //! Why our own trait rather than `num-traits::Float`: the set of operations is small, the
-//! trait must stay sealed so that SIMD kernels can later specialise on the two concrete
-//! types, and the crate has no dependencies.
+//! trait must stay sealed so that SIMD kernels can specialise on the two concrete types, and
+//! a math-traits dependency would buy nothing (the crate's one dependency is multiversion).
 
 use core::fmt::{Debug, Display};
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
