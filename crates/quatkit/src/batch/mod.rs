@@ -129,11 +129,14 @@ where
     let n = count("input", input.len(), wi)?;
     check_out(out.len(), n, wo)?;
     parallel_rows(out, wo, |start, rows| {
-        for (k, y) in rows.chunks_exact_mut(wo).enumerate() {
-            let i = start + k;
-            let x = &input[i * wi..(i + 1) * wi];
-            f(i, x, y)?;
-            finite_row(i, &[x], y)?;
+        for (b, block) in rows.chunks_mut(CHECK_BLOCK * wo).enumerate() {
+            let first = start + b * CHECK_BLOCK;
+            for (k, y) in block.chunks_exact_mut(wo).enumerate() {
+                let i = first + k;
+                f(i, &input[i * wi..(i + 1) * wi], y)?;
+            }
+            let m = block.len() / wo.max(1);
+            finite_block(first, &[(&input[first * wi..(first + m) * wi], wi)], block, wo)?;
         }
         Ok(())
     })
@@ -156,18 +159,58 @@ where
     let (n, [sa, sb]) = broadcast([count("a", a.len(), wa)?, count("b", b.len(), wb)?])?;
     check_out(out.len(), n, wo)?;
     parallel_rows(out, wo, |start, rows| {
-        for (k, y) in rows.chunks_exact_mut(wo).enumerate() {
-            let i = start + k;
-            let (ia, ib) = (i * sa * wa, i * sb * wb);
-            let (x, z) = (&a[ia..ia + wa], &b[ib..ib + wb]);
-            f(i, x, z, y)?;
-            finite_row(i, &[x, z], y)?;
+        for (blk, block) in rows.chunks_mut(CHECK_BLOCK * wo).enumerate() {
+            let first = start + blk * CHECK_BLOCK;
+            for (k, y) in block.chunks_exact_mut(wo).enumerate() {
+                let i = first + k;
+                let (ia, ib) = (i * sa * wa, i * sb * wb);
+                f(i, &a[ia..ia + wa], &b[ib..ib + wb], y)?;
+            }
+            let m = block.len() / wo.max(1);
+            // a broadcast operand (stride 0) is its single element
+            let (xa, xb) = (block_rows(a, sa, wa, first, m), block_rows(b, sb, wb, first, m));
+            finite_block(first, &[(xa, wa), (xb, wb)], block, wo)?;
         }
         Ok(())
     })
 }
 
 /// Checks every scalar of `s` is finite; the error names the element of width `width`.
+/// Rows per finiteness check in `map`/`zip2`: the rows are computed first (a loop without
+/// branches, which vectorizes), then the block's inputs and outputs are checked with one
+/// branch-free pass while still in L1, and only a failing block is searched row by row.
+const CHECK_BLOCK: usize = 256;
+
+/// Rows `first..first + m` of an operand with `stride` 0 (broadcast: its one element) or 1.
+#[inline(always)]
+fn block_rows<T>(x: &[T], stride: usize, w: usize, first: usize, m: usize) -> &[T] {
+    if stride == 0 {
+        x
+    } else {
+        &x[first * w..(first + m) * w]
+    }
+}
+
+#[inline(always)]
+fn all_finite<T: crate::Real>(s: &[T]) -> bool {
+    s.iter().fold(true, |ok, v| ok & v.is_finite())
+}
+
+/// [`finite_row`] for a block of rows starting at `first`: `inputs` are the block's slices of
+/// each operand with their widths (a broadcast operand: its one element).
+#[inline(always)]
+pub(crate) fn finite_block<T: crate::Real>(first: usize, inputs: &[(&[T], usize)], out: &[T], wo: usize) -> Result<()> {
+    if all_finite(out) && inputs.iter().all(|(x, _)| all_finite(x)) {
+        return Ok(());
+    }
+    for (k, y) in out.chunks_exact(wo).enumerate() {
+        let rows: Vec<&[T]> =
+            inputs.iter().map(|&(x, w)| if x.len() == w { x } else { &x[k * w..(k + 1) * w] }).collect();
+        finite_row(first + k, &rows, y)?;
+    }
+    Ok(())
+}
+
 /// The contract of every kernel: finite inputs give a finite row of results, or the call
 /// fails —
 /// with `NonFinite` when an input of that row was NaN/inf, else `Overflow` (finite inputs
