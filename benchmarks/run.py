@@ -360,7 +360,14 @@ def available(lib: str) -> bool:
 
 
 def median_time(fn: Callable[[], object], n: int, quick: bool) -> float:
+    t0 = timeit.default_timer()
     fn()  # warm up (and numba compilation for quaternionic)
+    if timeit.default_timer() - t0 > 2.0:
+        # a call of seconds (a peer's Python loop over 1e6 elements): one more timed call
+        # is enough, and repeating it would take minutes
+        t0 = timeit.default_timer()
+        fn()
+        return timeit.default_timer() - t0
     budget = 0.05 if quick else 0.2
     t0 = timeit.default_timer()
     fn()
