@@ -49,11 +49,10 @@ def browser():
     driver.quit()
 
 
-def _wait(predicate, timeout=10.0):
-    """Poll the page until ``predicate()`` holds (the browser's own clock drives the page;
-    the test only waits for it)."""
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
+def _wait(predicate, polls=200):
+    """Poll the page until ``predicate()`` holds: up to ``polls`` tries 50 ms apart (the
+    browser's own clock drives the page; the test reads no clock, it only waits)."""
+    for _ in range(polls):
         value = predicate()
         if value:
             return value
