@@ -30,10 +30,19 @@ pub fn compose<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
 ///
 /// See [`Quat::renormalize`]: one Newton step, no square root or division.
 pub fn compose_normalized<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
-    zip2(a, 4, b, 4, out, 4, |_, x, y, o| {
-        (Quat::load(x) * Quat::load(y)).renormalize().store(o);
-        Ok(())
-    })
+    super::zip2_blocks(
+        a,
+        4,
+        b,
+        4,
+        out,
+        4,
+        |_, x, y, o| {
+            (Quat::load(x) * Quat::load(y)).renormalize().store(o);
+            Ok(())
+        },
+        super::lanes::compose_normalized_rows,
+    )
 }
 
 /// Conjugates `(-v, w)`.

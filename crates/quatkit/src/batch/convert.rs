@@ -15,10 +15,17 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// 3×3 rotation matrices (9 scalars each, row-major) of unit quaternions.
 pub fn to_matrix<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
-    map(q, 4, out, 9, |_, x, o| {
-        Quat::load(x).to_mat3().store(o);
-        Ok(())
-    })
+    super::map_blocks(
+        q,
+        4,
+        out,
+        9,
+        |_, x, o| {
+            Quat::load(x).to_mat3().store(o);
+            Ok(())
+        },
+        super::lanes::to_matrix_rows,
+    )
 }
 
 /// 4×4 homogeneous matrices (16 scalars each): row-major, or column-major as OpenGL takes

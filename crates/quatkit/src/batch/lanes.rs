@@ -234,6 +234,153 @@ pub(crate) fn slerp_rest<T: Real>(
     }
 }
 
+/// Rows `base..base + LANES` of an operand of width `W` with stride 0 (one element, given
+/// once) or 1, transposed to lanes (`out[c][l]`). The stride test is outside the lane loop,
+/// so each case is a plain loop the compiler vectorizes.
+#[inline(always)]
+fn load_rows<T: Real, const W: usize>(x: &[T], stride: usize, base: usize) -> [[T; LANES]; W] {
+    let mut out = [[T::ZERO; LANES]; W];
+    if stride == 0 {
+        for (c, lane) in out.iter_mut().enumerate() {
+            *lane = [x[c]; LANES];
+        }
+    } else {
+        let rows = &x[W * base..W * (base + LANES)];
+        for l in 0..LANES {
+            for c in 0..W {
+                out[c][l] = rows[W * l + c];
+            }
+        }
+    }
+    out
+}
+
+/// Lanes back to rows of width `W` at `out[W * done..]`.
+#[inline(always)]
+fn store_rows<T: Real, const W: usize>(r: &[[T; LANES]; W], out: &mut [T], done: usize) {
+    let rows = &mut out[W * done..W * (done + LANES)];
+    for l in 0..LANES {
+        for c in 0..W {
+            rows[W * l + c] = r[c][l];
+        }
+    }
+}
+
+/// Hamilton products `a·b`, renormalized like `Quat::renormalize` (one Newton step when
+/// `| |q|² − 1 | < 1e-6`, else a division by the norm; both computed, one selected), on
+/// lane blocks in the working type. Returns the rows written (a multiple of [`LANES`]).
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
+pub(crate) fn compose_normalized_rows<T: Real>(
+    a: &[T],
+    b: &[T],
+    (sa, sb): (usize, usize),
+    start: usize,
+    out: &mut [T],
+) -> usize {
+    let rows = out.len() / 4;
+    let mut done = 0;
+    let (half, one, tiny) = (T::HALF, T::ONE, T::from_f64(1e-6));
+    while done + LANES <= rows {
+        let base = start + done;
+        let p: [[T; LANES]; 4] = load_rows(a, sa, base);
+        let q: [[T; LANES]; 4] = load_rows(b, sb, base);
+        let mut r = [[T::ZERO; LANES]; 4];
+        for l in 0..LANES {
+            let (px, py, pz, pw) = (p[0][l], p[1][l], p[2][l], p[3][l]);
+            let (qx, qy, qz, qw) = (q[0][l], q[1][l], q[2][l], q[3][l]);
+            let x = pw * qx + px * qw + py * qz - pz * qy;
+            let y = pw * qy + py * qw + pz * qx - px * qz;
+            let z = pw * qz + pz * qw + px * qy - py * qx;
+            let w = pw * qw - px * qx - py * qy - pz * qz;
+            let n2 = x * x + y * y + z * z + w * w;
+            let delta = n2 - one;
+            let newton = one - half * delta;
+            let exact = one / n2.sqrt();
+            let s = if delta.abs() < tiny { newton } else { exact };
+            r[0][l] = x * s;
+            r[1][l] = y * s;
+            r[2][l] = z * s;
+            r[3][l] = w * s;
+        }
+        store_rows(&r, out, done);
+        done += LANES;
+    }
+    done
+}
+
+/// `q·v·q*` (or with `q*` when `inverse`) for unit quaternions, the cross-product form of
+/// `Quat::mul_vec3`, on lane blocks. Returns the rows written.
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
+pub(crate) fn rotate_rows<T: Real>(
+    q: &[T],
+    v: &[T],
+    (sq, sv): (usize, usize),
+    inverse: bool,
+    start: usize,
+    out: &mut [T],
+) -> usize {
+    let rows = out.len() / 3;
+    let mut done = 0;
+    let sign = if inverse { -T::ONE } else { T::ONE };
+    while done + LANES <= rows {
+        let base = start + done;
+        let u: [[T; LANES]; 4] = load_rows(q, sq, base);
+        let x: [[T; LANES]; 3] = load_rows(v, sv, base);
+        let mut r = [[T::ZERO; LANES]; 3];
+        for l in 0..LANES {
+            let (ux, uy, uz, w) = (u[0][l] * sign, u[1][l] * sign, u[2][l] * sign, u[3][l]);
+            let (vx, vy, vz) = (x[0][l], x[1][l], x[2][l]);
+            let (tx, ty, tz) =
+                (T::TWO * (uy * vz - uz * vy), T::TWO * (uz * vx - ux * vz), T::TWO * (ux * vy - uy * vx));
+            r[0][l] = vx + tx * w + (uy * tz - uz * ty);
+            r[1][l] = vy + ty * w + (uz * tx - ux * tz);
+            r[2][l] = vz + tz * w + (ux * ty - uy * tx);
+        }
+        store_rows(&r, out, done);
+        done += LANES;
+    }
+    done
+}
+
+/// Rotation matrices of (not necessarily unit) quaternions, `Quat::to_mat3`'s formula
+/// (`s = 2/|q|²`), on lane blocks. Returns the rows written.
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
+pub(crate) fn to_matrix_rows<T: Real>(q: &[T], start: usize, out: &mut [T]) -> usize {
+    let rows = out.len() / 9;
+    let mut done = 0;
+    while done + LANES <= rows {
+        let base = start + done;
+        let u: [[T; LANES]; 4] = load_rows(q, 1, base);
+        let mut m = [[T::ZERO; LANES]; 9];
+        for l in 0..LANES {
+            let (x, y, z, w) = (u[0][l], u[1][l], u[2][l], u[3][l]);
+            let s = T::TWO / (x * x + y * y + z * z + w * w);
+            let (x2, y2, z2) = (x * s, y * s, z * s);
+            let (xx, yy, zz) = (x * x2, y * y2, z * z2);
+            let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+            let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+            let one = T::ONE;
+            let e = [
+                one - (yy + zz),
+                xy - wz,
+                xz + wy,
+                xy + wz,
+                one - (xx + zz),
+                yz - wx,
+                xz - wy,
+                yz + wx,
+                one - (xx + yy),
+            ];
+            for (k, v) in e.into_iter().enumerate() {
+                m[k][l] = v;
+            }
+        }
+        store_rows(&m, out, done);
+        done += LANES;
+    }
+    done
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -335,6 +482,62 @@ mod tests {
                 compare::<f32>(n, offset, false, 4.0);
             }
         }
+    }
+
+    fn quats<T: Real>(n: usize, seed: u64) -> Vec<T> {
+        let mut s = seed;
+        (0..n).flat_map(|_| unit(&mut s)).map(T::from_f64).collect()
+    }
+
+    fn close<T: Real>(fast: &[T], slow: &[T], what: &str) {
+        for (i, (f, w)) in fast.iter().zip(slow).enumerate() {
+            let (f, w) = (f.to_f64(), w.to_f64());
+            assert!((f - w).abs() <= 2.0 * T::EPSILON.to_f64() * w.abs().max(1.0), "{what} [{i}]: {f} vs {w}");
+        }
+    }
+
+    fn streaming_kernels_match_scalar<T: Real>() {
+        for n in [0usize, 1, 63, 64, 65, 200, 1000] {
+            let (a, b) = (quats::<T>(n + 2, 3), quats::<T>(n + 2, 5));
+            let (a, b) = (&a[4..], &b[4..]); // unaligned
+            let v: Vec<T> = quats::<T>(n + 1, 9).chunks(4).flat_map(|c| [c[0], c[1], c[2]]).collect();
+            for (sa, sb) in [(1, 1), (0, 1), (1, 0)] {
+                let (a1, b1) = (if sa == 0 { &a[..4] } else { a }, if sb == 0 { &b[..4] } else { b });
+                let mut fast = vec![T::ZERO; 4 * n];
+                let done = compose_normalized_rows(a1, b1, (sa, sb), 0, &mut fast);
+                assert_eq!(done, n / LANES * LANES);
+                for i in 0..done {
+                    let want = (Quat::load(&a1[4 * sa * i..]) * Quat::load(&b1[4 * sb * i..])).renormalize();
+                    close(&fast[4 * i..4 * i + 4], &want.to_array(), "compose");
+                }
+                let vs = if sb == 0 { &v[..3.min(v.len())] } else { &v[..] };
+                if n > 0 {
+                    for inverse in [false, true] {
+                        let mut fast = vec![T::ZERO; 3 * n];
+                        let done = rotate_rows(a1, vs, (sa, sb), inverse, 0, &mut fast);
+                        for i in 0..done {
+                            let q = Quat::load(&a1[4 * sa * i..]);
+                            let q = if inverse { q.conjugate() } else { q };
+                            let want = q.mul_vec3(crate::vec3::Vec3::load(&vs[3 * sb * i..]));
+                            close(&fast[3 * i..3 * i + 3], &want.to_array(), "rotate");
+                        }
+                    }
+                }
+            }
+            let mut fast = vec![T::ZERO; 9 * n];
+            let done = to_matrix_rows(a, 0, &mut fast);
+            for i in 0..done {
+                let m = Quat::load(&a[4 * i..]).to_mat3();
+                let want: Vec<T> = m.m.iter().flatten().copied().collect();
+                close(&fast[9 * i..9 * i + 9], &want, "to_matrix");
+            }
+        }
+    }
+
+    #[test]
+    fn streaming_lane_kernels_match_the_scalar_formulas() {
+        streaming_kernels_match_scalar::<f64>();
+        streaming_kernels_match_scalar::<f32>();
     }
 
     #[test]

@@ -181,6 +181,75 @@ where
 /// branch-free pass while still in L1, and only a failing block is searched row by row.
 const CHECK_BLOCK: usize = 256;
 
+/// [`zip2`] with a block kernel: in each check block, `block(a, b, (sa, sb), first, rows)`
+/// computes as many leading rows as it can on SIMD lanes and returns how many; `f` does the
+/// rest; the finiteness contract is checked per block as in `zip2`.
+#[inline]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn zip2_blocks<T: crate::Real, F, B>(
+    a: &[T],
+    wa: usize,
+    b: &[T],
+    wb: usize,
+    out: &mut [T],
+    wo: usize,
+    f: F,
+    block: B,
+) -> Result<()>
+where
+    F: Fn(usize, &[T], &[T], &mut [T]) -> Result<()> + Sync,
+    B: Fn(&[T], &[T], (usize, usize), usize, &mut [T]) -> usize + Sync,
+{
+    let (n, [sa, sb]) = broadcast([count("a", a.len(), wa)?, count("b", b.len(), wb)?])?;
+    check_out(out.len(), n, wo)?;
+    parallel_rows(out, wo, |start, rows| {
+        for (blk, chunk) in rows.chunks_mut(CHECK_BLOCK * wo).enumerate() {
+            let first = start + blk * CHECK_BLOCK;
+            let done = block(a, b, (sa, sb), first, chunk);
+            for (k, y) in chunk.chunks_exact_mut(wo).enumerate().skip(done) {
+                let i = first + k;
+                let (ia, ib) = (i * sa * wa, i * sb * wb);
+                f(i, &a[ia..ia + wa], &b[ib..ib + wb], y)?;
+            }
+            let m = chunk.len() / wo.max(1);
+            let (xa, xb) = (block_rows(a, sa, wa, first, m), block_rows(b, sb, wb, first, m));
+            finite_block(first, &[(xa, wa), (xb, wb)], chunk, wo)?;
+        }
+        Ok(())
+    })
+}
+
+/// [`map`] with a block kernel (see [`zip2_blocks`]).
+#[inline]
+pub(crate) fn map_blocks<T: crate::Real, F, B>(
+    input: &[T],
+    wi: usize,
+    out: &mut [T],
+    wo: usize,
+    f: F,
+    block: B,
+) -> Result<()>
+where
+    F: Fn(usize, &[T], &mut [T]) -> Result<()> + Sync,
+    B: Fn(&[T], usize, &mut [T]) -> usize + Sync,
+{
+    let n = count("input", input.len(), wi)?;
+    check_out(out.len(), n, wo)?;
+    parallel_rows(out, wo, |start, rows| {
+        for (b, chunk) in rows.chunks_mut(CHECK_BLOCK * wo).enumerate() {
+            let first = start + b * CHECK_BLOCK;
+            let done = block(input, first, chunk);
+            for (k, y) in chunk.chunks_exact_mut(wo).enumerate().skip(done) {
+                let i = first + k;
+                f(i, &input[i * wi..(i + 1) * wi], y)?;
+            }
+            let m = chunk.len() / wo.max(1);
+            finite_block(first, &[(&input[first * wi..(first + m) * wi], wi)], chunk, wo)?;
+        }
+        Ok(())
+    })
+}
+
 /// Rows `first..first + m` of an operand with `stride` 0 (broadcast: its one element) or 1.
 #[inline(always)]
 fn block_rows<T>(x: &[T], stride: usize, w: usize, first: usize, m: usize) -> &[T] {

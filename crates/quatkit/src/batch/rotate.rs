@@ -3,7 +3,7 @@
 //! This file provides [`rotate`]: `out[i] = q[i]·v[i]·q[i]⁻¹` (or by the inverse rotation),
 //! with either operand broadcast.
 
-use super::{check_finite, zip2};
+use super::check_finite;
 use crate::error::Result;
 use crate::quat::Quat;
 use crate::real::Real;
@@ -20,10 +20,19 @@ use crate::vec3::Vec3;
 /// ```
 pub fn rotate<T: Real>(q: &[T], v: &[T], inverse: bool, out: &mut [T]) -> Result<()> {
     check_finite("vectors", v, 3)?;
-    zip2(q, 4, v, 3, out, 3, |_, a, b, o| {
-        let q = Quat::load(a);
-        let q = if inverse { q.conjugate() } else { q };
-        q.mul_vec3(Vec3::load(b)).store(o);
-        Ok(())
-    })
+    super::zip2_blocks(
+        q,
+        4,
+        v,
+        3,
+        out,
+        3,
+        |_, a, b, o| {
+            let q = Quat::load(a);
+            let q = if inverse { q.conjugate() } else { q };
+            q.mul_vec3(Vec3::load(b)).store(o);
+            Ok(())
+        },
+        |q, v, strides, start, rows| super::lanes::rotate_rows(q, v, strides, inverse, start, rows),
+    )
 }
