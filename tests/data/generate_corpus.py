@@ -9,12 +9,16 @@ Line format: ``op | inputs | expected | tolerance in ulps`` with numbers in ``re
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import mpmath as mp
 import numpy as np
 
-mp.mp.prec = 160
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+import references as ref  # noqa: E402  (quaternion product, matrix, slerp, Euler in mpmath)
+
+mp.mp.prec = 160  # after the import, which sets 120
 
 
 def mpf(x):
@@ -27,30 +31,9 @@ def unit(q):
     return [c / n for c in q]
 
 
-def qmul(p, q):
-    px, py, pz, pw = p
-    qx, qy, qz, qw = q
-    return [
-        pw * qx + px * qw + py * qz - pz * qy,
-        pw * qy + py * qw + pz * qx - px * qz,
-        pw * qz + pz * qw + px * qy - py * qx,
-        pw * qw - px * qx - py * qy - pz * qz,
-    ]
-
-
 def matrix(q):
-    x, y, z, w = unit(q)
-    return [
-        1 - 2 * (y * y + z * z),
-        2 * (x * y - z * w),
-        2 * (x * z + y * w),
-        2 * (x * y + z * w),
-        1 - 2 * (x * x + z * z),
-        2 * (y * z - x * w),
-        2 * (x * z - y * w),
-        2 * (y * z + x * w),
-        1 - 2 * (x * x + y * y),
-    ]
+    """The rotation matrix of q/|q|, row by row (9 numbers)."""
+    return [c for row in ref.matrix(ref.mpq(q)) for c in row]
 
 
 def canonical(q):
@@ -76,34 +59,6 @@ def from_rotvec(r):
     a = mp.sqrt(sum(c * c for c in r))
     s = mp.sin(a / 2) / a if a else mp.mpf(0.5)
     return [c * s for c in r] + [mp.cos(a / 2)]
-
-
-def slerp(a, b, t):
-    a, b = unit(a), unit(b)
-    d = sum(x * y for x, y in zip(a, b))
-    if d < 0:
-        b, d = [-c for c in b], -d
-    th = mp.acos(min(d, mp.mpf(1)))
-    if th == 0:
-        return a
-    return [(x * mp.sin((1 - t) * th) + y * mp.sin(t * th)) / mp.sin(th) for x, y in zip(a, b)]
-
-
-def elementary(axis, angle):
-    q = [mp.mpf(0)] * 4
-    q[axis] = mp.sin(angle / 2)
-    q[3] = mp.cos(angle / 2)
-    return q
-
-
-def from_euler(seq, angles):
-    qs = [elementary("xyz".index(c.lower()), mpf(a)) for c, a in zip(seq, angles)]
-    if seq.islower():
-        qs = qs[::-1]
-    out = qs[0]
-    for q in qs[1:]:
-        out = qmul(out, q)
-    return out
 
 
 def angle(q):
@@ -171,7 +126,7 @@ def main():
         a, b = qs[rng.integers(len(qs))], qs[rng.integers(len(qs))]
         a, b = [float(c) for c in unit(a)], [float(c) for c in unit(b)]
         for t in (0.0, 1e-9, 0.25, 0.5, 1.0 - 1e-9, 1.0):
-            want = slerp(a, b, mpf(t))
+            want = ref.slerp(ref.mpq(a), ref.mpq(b), mpf(t))
             if sum(x * y for x, y in zip(unit(a), unit(b))) == 0:
                 continue  # antipodal rotations: the arc is not unique
             lines.append(f"slerp | {fmt(a + b + [t])} | {fmt(want)} | 4")
@@ -181,7 +136,7 @@ def main():
             for sign in (1, -1):
                 mid = (0.0 if proper else np.pi / 2) * sign + sign * 10.0**-k
                 angles = [0.7, mid, -2.1]
-                want = canonical(from_euler(seq, angles))
+                want = canonical(ref.from_euler(seq, angles))
                 lines.append(f"from_euler:{seq} | {fmt(angles)} | {fmt(want)} | 4")
     Path(__file__).with_name("edge_cases.txt").write_text("\n".join(lines) + "\n")
     print(f"{len(lines) - 2} cases")

@@ -126,20 +126,7 @@ pub(crate) fn map<T: crate::Real, F>(input: &[T], wi: usize, out: &mut [T], wo: 
 where
     F: Fn(usize, &[T], &mut [T]) -> Result<()> + Sync,
 {
-    let n = count("input", input.len(), wi)?;
-    check_out(out.len(), n, wo)?;
-    parallel_rows(out, wo, |start, rows| {
-        for (b, block) in rows.chunks_mut(CHECK_BLOCK * wo).enumerate() {
-            let first = start + b * CHECK_BLOCK;
-            for (k, y) in block.chunks_exact_mut(wo).enumerate() {
-                let i = first + k;
-                f(i, &input[i * wi..(i + 1) * wi], y)?;
-            }
-            let m = block.len() / wo.max(1);
-            finite_block(first, &[(&input[first * wi..(first + m) * wi], wi)], block, wo)?;
-        }
-        Ok(())
-    })
+    map_blocks(input, wi, out, wo, f, |_, _, _| 0)
 }
 
 /// Applies `f` to paired (or broadcast) elements of `a` (width `wa`) and `b` (width `wb`).
@@ -156,34 +143,17 @@ pub(crate) fn zip2<T: crate::Real, F>(
 where
     F: Fn(usize, &[T], &[T], &mut [T]) -> Result<()> + Sync,
 {
-    let (n, [sa, sb]) = broadcast([count("a", a.len(), wa)?, count("b", b.len(), wb)?])?;
-    check_out(out.len(), n, wo)?;
-    parallel_rows(out, wo, |start, rows| {
-        for (blk, block) in rows.chunks_mut(CHECK_BLOCK * wo).enumerate() {
-            let first = start + blk * CHECK_BLOCK;
-            for (k, y) in block.chunks_exact_mut(wo).enumerate() {
-                let i = first + k;
-                let (ia, ib) = (i * sa * wa, i * sb * wb);
-                f(i, &a[ia..ia + wa], &b[ib..ib + wb], y)?;
-            }
-            let m = block.len() / wo.max(1);
-            // a broadcast operand (stride 0) is its single element
-            let (xa, xb) = (block_rows(a, sa, wa, first, m), block_rows(b, sb, wb, first, m));
-            finite_block(first, &[(xa, wa), (xb, wb)], block, wo)?;
-        }
-        Ok(())
-    })
+    zip2_blocks(a, wa, b, wb, out, wo, f, |_, _, _, _, _| 0)
 }
 
-/// Checks every scalar of `s` is finite; the error names the element of width `width`.
 /// Rows per finiteness check in `map`/`zip2`: the rows are computed first (a loop without
 /// branches, which vectorizes), then the block's inputs and outputs are checked with one
 /// branch-free pass while still in L1, and only a failing block is searched row by row.
 const CHECK_BLOCK: usize = 256;
 
 /// [`zip2`] with a block kernel: in each check block, `block(a, b, (sa, sb), first, rows)`
-/// computes as many leading rows as it can on SIMD lanes and returns how many; `f` does the
-/// rest; the finiteness contract is checked per block as in `zip2`.
+/// computes as many leading rows as it can on SIMD lanes and returns how many (`zip2` itself
+/// passes one that does none); `f` does the rest; then the block's finiteness is checked.
 #[inline]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn zip2_blocks<T: crate::Real, F, B>(
@@ -298,6 +268,7 @@ pub(crate) fn finite_row<T: crate::Real>(i: usize, inputs: &[&[T]], y: &[T]) -> 
     }
 }
 
+/// Checks every scalar of `s` is finite; the error names the element of width `width`.
 #[inline]
 pub(crate) fn check_finite<T: crate::Real>(what: &'static str, s: &[T], width: usize) -> Result<()> {
     match s.iter().position(|v| !v.is_finite()) {
