@@ -308,8 +308,8 @@ pub(crate) fn compose_normalized_rows<T: Real>(
     done
 }
 
-/// `q·v·q*` (or with `q*` when `inverse`) for unit quaternions, the cross-product form of
-/// `Quat::mul_vec3`, on lane blocks. Returns the rows written.
+/// `q·v·q*` (or with `q*` when `inverse`), `Quat::mul_vec3`'s form: the rotation matrix
+/// (`s = 2/|q|²`) times `v`, on lane blocks. Returns the rows written.
 #[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
 pub(crate) fn rotate_rows<T: Real>(
     q: &[T],
@@ -328,18 +328,28 @@ pub(crate) fn rotate_rows<T: Real>(
         let x: [[T; LANES]; 3] = load_rows(v, sv, base);
         let mut r = [[T::ZERO; LANES]; 3];
         for l in 0..LANES {
-            let (ux, uy, uz, w) = (u[0][l] * sign, u[1][l] * sign, u[2][l] * sign, u[3][l]);
+            let m = matrix_entries(u[0][l] * sign, u[1][l] * sign, u[2][l] * sign, u[3][l]);
             let (vx, vy, vz) = (x[0][l], x[1][l], x[2][l]);
-            let (tx, ty, tz) =
-                (T::TWO * (uy * vz - uz * vy), T::TWO * (uz * vx - ux * vz), T::TWO * (ux * vy - uy * vx));
-            r[0][l] = vx + tx * w + (uy * tz - uz * ty);
-            r[1][l] = vy + ty * w + (uz * tx - ux * tz);
-            r[2][l] = vz + tz * w + (ux * ty - uy * tx);
+            r[0][l] = m[0] * vx + m[1] * vy + m[2] * vz;
+            r[1][l] = m[3] * vx + m[4] * vy + m[5] * vz;
+            r[2][l] = m[6] * vx + m[7] * vy + m[8] * vz;
         }
         store_rows(&r, out, done);
         done += LANES;
     }
     done
+}
+
+/// The rotation matrix of `(x, y, z, w)`, row-major, by `Quat::to_mat3`'s formula.
+#[inline(always)]
+fn matrix_entries<T: Real>(x: T, y: T, z: T, w: T) -> [T; 9] {
+    let s = T::TWO / (x * x + y * y + z * z + w * w);
+    let (x2, y2, z2) = (x * s, y * s, z * s);
+    let (xx, yy, zz) = (x * x2, y * y2, z * z2);
+    let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+    let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+    let one = T::ONE;
+    [one - (yy + zz), xy - wz, xz + wy, xy + wz, one - (xx + zz), yz - wx, xz - wy, yz + wx, one - (xx + yy)]
 }
 
 /// Rotation matrices of (not necessarily unit) quaternions, `Quat::to_mat3`'s formula
@@ -353,24 +363,7 @@ pub(crate) fn to_matrix_rows<T: Real>(q: &[T], start: usize, out: &mut [T]) -> u
         let u: [[T; LANES]; 4] = load_rows(q, 1, base);
         let mut m = [[T::ZERO; LANES]; 9];
         for l in 0..LANES {
-            let (x, y, z, w) = (u[0][l], u[1][l], u[2][l], u[3][l]);
-            let s = T::TWO / (x * x + y * y + z * z + w * w);
-            let (x2, y2, z2) = (x * s, y * s, z * s);
-            let (xx, yy, zz) = (x * x2, y * y2, z * z2);
-            let (xy, xz, yz) = (x * y2, x * z2, y * z2);
-            let (wx, wy, wz) = (w * x2, w * y2, w * z2);
-            let one = T::ONE;
-            let e = [
-                one - (yy + zz),
-                xy - wz,
-                xz + wy,
-                xy + wz,
-                one - (xx + zz),
-                yz - wx,
-                xz - wy,
-                yz + wx,
-                one - (xx + yy),
-            ];
+            let e = matrix_entries(u[0][l], u[1][l], u[2][l], u[3][l]);
             for (k, v) in e.into_iter().enumerate() {
                 m[k][l] = v;
             }
