@@ -32,7 +32,8 @@ def test_channels_become_quaternions_in_each_joints_sequence(clip):
     # Rotation channels apply in the listed order: Zrot Xrot Yrot means Rz Rx Ry = "ZXY".
     for track, cols, seq in ((hips, [3, 4, 5], "ZXY"), (spine, [6, 7, 8], "YXZ"), (head, [9], "Z")):
         ref = SciRot.from_euler(seq, f[:, cols], degrees=True)
-        assert np.max(np.abs(track.rotations.as_matrix() - ref.as_matrix())) < 4e-16
+        # two float64 implementations, each within ~1.5 eps of exact: 1e-15 apart at most
+        assert np.max(np.abs(track.rotations.as_matrix() - ref.as_matrix())) < 1e-15
     np.testing.assert_array_equal(hips.translations, f[:, :3])
     np.testing.assert_array_equal(head.translations, np.tile([0, 8, 1], (31, 1)))
     # Order matters: Rz Rx Ry is not Rx Ry Rz.

@@ -25,10 +25,13 @@ fn overflowing_products_are_errors_not_infinities() {
     let q = [1e200f64, 1e200, 1e200, 1e200];
     let mut out = [0f64; 4];
     assert!(matches!(batch::compose(&q, &q, &mut out), Err(Error::Overflow { index: 0, .. })));
-    // to_matrix normalizes first: the same input gives a finite rotation matrix
+    // |q|² overflows: an error, not the identity matrix the `2/|q|²` form used to return
+    // silently for this input (the true answer is 120° about (1, 1, 1))
     let mut m = [0f64; 9];
-    batch::to_matrix(&q, &mut m).unwrap();
-    assert!(all_finite(&m));
+    assert!(matches!(batch::to_matrix(&q, &mut m), Err(Error::Overflow { index: 0, .. })));
+    // a quaternion of ordinary size but not unit still gives the exact rotation of q/|q|
+    batch::to_matrix(&[2.0, 2.0, 2.0, 2.0], &mut m).unwrap();
+    assert_eq!(m, [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
     assert!(matches!(batch::exp(&[0.0, 0.0, 0.0, 1000.0], &mut out), Err(Error::Overflow { .. })));
 }
 

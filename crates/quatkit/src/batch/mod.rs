@@ -37,6 +37,8 @@ pub use matrix::*;
 pub use rotate::*;
 pub use stats::*;
 
+pub(crate) use lanes::matrix_entries;
+
 use crate::error::{Error, Result};
 
 /// Number of elements of `width` scalars in `s`, or a length error.

@@ -77,18 +77,8 @@ impl<T: Real> Quat<T> {
     #[inline]
     #[must_use]
     pub fn to_mat3(self) -> Mat3<T> {
-        let Quat { x, y, z, w } = self;
-        let s = T::TWO / self.length_squared();
-        let (x2, y2, z2) = (x * s, y * s, z * s);
-        let (xx, yy, zz) = (x * x2, y * y2, z * z2);
-        let (xy, xz, yz) = (x * y2, x * z2, y * z2);
-        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
-        let one = T::ONE;
-        Mat3::from_rows([
-            [one - (yy + zz), xy - wz, xz + wy],
-            [xy + wz, one - (xx + zz), yz - wx],
-            [xz - wy, yz + wx, one - (xx + yy)],
-        ])
+        let e = crate::batch::matrix_entries(self.x, self.y, self.z, self.w);
+        Mat3::from_rows([[e[0], e[1], e[2]], [e[3], e[4], e[5]], [e[6], e[7], e[8]]])
     }
 
     /// The 4×4 homogeneous matrix `[[R, 0], [0, 1]]` (row-major like every matrix here).
