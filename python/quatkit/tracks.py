@@ -49,24 +49,23 @@ METHODS: dict[str, Callable[[np.ndarray, Rotation], Any]] = {
     "rotation-spline": RotationSpline,
 }
 
-#: Fewest keys each method accepts (the others take 2).
-_MIN_KEYS = {"step": 2}
-
 
 def method_names() -> list[str]:
     """The names :func:`curve` accepts, in a stable order."""
     return list(METHODS)
 
 
-def curve(times: Any, rotations: Rotation, method: str):
-    """The interpolating curve of ``method`` through the keys; ``ValueError`` names unknown
-    methods and lists the known ones."""
-    try:
-        build = METHODS[method]
-    except KeyError:
+def check_method(method: str) -> None:
+    """``ValueError`` naming an unknown method and listing the known ones."""
+    if method not in METHODS:
         known = ", ".join(METHODS)
-        raise ValueError(f"unknown method {method!r}; choose one of: {known}") from None
-    return build(np.asarray(times), rotations)
+        raise ValueError(f"unknown method {method!r}; choose one of: {known}")
+
+
+def curve(times: Any, rotations: Rotation, method: str):
+    """The interpolating curve of ``method`` through the keys (see :func:`check_method`)."""
+    check_method(method)
+    return METHODS[method](np.asarray(times), rotations)
 
 
 @dataclass
@@ -159,9 +158,10 @@ def _vector_curve(times: np.ndarray, values: np.ndarray, method: str, t: np.ndar
     through the keys like the rotation methods do."""
     if len(times) == 1:
         return np.repeat(values, len(t), axis=0)
-    i = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
+    key = np.searchsorted(times, t, side="right") - 1
     if method == "step":
-        return values[np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 1)]
+        return values[np.clip(key, 0, len(times) - 1)]
+    i = np.clip(key, 0, len(times) - 2)
     h = np.diff(times)
     u = ((t - times[i]) / h[i])[:, None]
     p0, p1 = values[i], values[i + 1]
@@ -186,14 +186,10 @@ def evaluate(track: Track, t: Any, method: str = "slerp") -> Track:
     tt = np.asarray(t, dtype=np.float64)
     if tt.ndim != 1:
         raise ValueError(f"evaluation times must be 1-D, got shape {tt.shape}")
+    check_method(method)
     if len(track) == 1:
         rot = Rotation.from_quat(np.repeat(track.rotations.as_quat(), len(tt), axis=0))
     else:
-        if method not in METHODS:
-            curve(track.times, track.rotations, method)  # raises the message naming methods
-        need = _MIN_KEYS.get(method, 2)
-        if len(track) < need:
-            raise ValueError(f"method {method!r} needs at least {need} keys")
         rot = curve(track.times, track.rotations, method)(np.clip(tt, *track.times[[0, -1]]))
     extra = {
         attr: _vector_curve(track.times, getattr(track, attr), method, tt)

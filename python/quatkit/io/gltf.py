@@ -28,7 +28,7 @@ import numpy as np
 from .._progress import progress
 from ..interpolate import GltfSampler
 from ..rotation import Rotation
-from ..tracks import METHODS, Track, _vector_curve, curve, sample_times
+from ..tracks import Track, _vector_curve, check_method, curve, sample_times
 from ._common import FormatError, atomic_output
 
 #: componentType -> (numpy dtype, divisor of the normalized form)
@@ -102,8 +102,7 @@ class Channel:
             keys = Rotation.from_quat(self.key_values)
             values = curve(self.times, keys, method)(np.clip(t, *self.times[[0, -1]])).as_quat()
         elif len(self.times) > 1:
-            if method not in METHODS:
-                curve(self.times, None, method)  # the unknown-method message
+            check_method(method)
             values = _vector_curve(self.times, self.key_values, method, t)
         else:
             values = np.repeat(self.key_values, len(t), axis=0)
