@@ -134,23 +134,9 @@ def mp_matrix_of(q):
 
 
 def mp_rotvec(q):
-    x, y, z, w = mp_unit(q)
-    if w < 0:
-        x, y, z, w = -x, -y, -z, -w
-    v = mp.sqrt(x * x + y * y + z * z)
-    if v == 0:
-        return [mp.mpf(0)] * 3
-    k = 2 * mp.atan2(v, w) / v
-    return [x * k, y * k, z * k]
-
-
-def mp_from_rotvec(r):
-    r = [mp.mpf(float(c)) for c in r]
-    a = mp.sqrt(sum(c * c for c in r))
-    if a == 0:
-        return [mp.mpf(0)] * 3 + [mp.mpf(1)]
-    s = mp.sin(a / 2) / a
-    return [r[0] * s, r[1] * s, r[2] * s, mp.cos(a / 2)]
+    """Rotation vector of the float quaternion q, the representative with w >= 0."""
+    u = mp_unit(q)
+    return ref.rotvec(u if u[3] >= 0 else [-c for c in u])
 
 
 def mp_mrp(q):
@@ -552,7 +538,7 @@ def run(samples: int, seed: int = 1) -> Report:
                 lambda i, o: rotvec_err(rvec[i], o, eps),
             )
             r_in = Rotation.from_quat(q.astype(np.float64)).as_rotvec().astype(dtype)
-            exact_from_rv = [mp_from_rotvec(r) for r in r_in]
+            exact_from_rv = [ref.from_rotvec(r) for r in r_in]
             measure(
                 report,
                 "from_rotvec",

@@ -72,6 +72,27 @@ def slerp(q0: list, q1: list, t: mp.mpf) -> list:
     return [(x * mp.sin((1 - t) * theta) + y * mp.sin(t * theta)) / s for x, y in zip(a, b)]
 
 
+def rotvec(q: list) -> list:
+    """Rotation vector of the mpf quaternion ``q`` as given, normalized first (angle
+    2·atan2(|v|, w): the caller picks the sign of ``q``, w >= 0 for angles up to pi)."""
+    x, y, z, w = normalize(q)
+    v = mp.sqrt(x * x + y * y + z * z)
+    if v == 0:
+        return [mp.mpf(0)] * 3
+    k = 2 * mp.atan2(v, w) / v
+    return [x * k, y * k, z * k]
+
+
+def from_rotvec(r) -> list:
+    """Unit quaternion of a rotation vector given as floats."""
+    r = [mp.mpf(float(c)) for c in r]
+    a = mp.sqrt(sum(c * c for c in r))
+    if a == 0:
+        return [mp.mpf(0)] * 3 + [mp.mpf(1)]
+    s = mp.sin(a / 2) / a
+    return [c * s for c in r] + [mp.cos(a / 2)]
+
+
 def qlog(q: list) -> list:
     v = mp.sqrt(q[0] ** 2 + q[1] ** 2 + q[2] ** 2)
     n = mp.sqrt(v * v + q[3] ** 2)

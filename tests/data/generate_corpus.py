@@ -46,19 +46,7 @@ def canonical(q):
 
 
 def rotvec(q):
-    x, y, z, w = canonical(unit(q))
-    v = mp.sqrt(x * x + y * y + z * z)
-    if v == 0:
-        return [mp.mpf(0)] * 3
-    k = 2 * mp.atan2(v, w) / v
-    return [x * k, y * k, z * k]
-
-
-def from_rotvec(r):
-    r = [mpf(c) for c in r]
-    a = mp.sqrt(sum(c * c for c in r))
-    s = mp.sin(a / 2) / a if a else mp.mpf(0.5)
-    return [c * s for c in r] + [mp.cos(a / 2)]
+    return ref.rotvec(canonical(unit(q)))
 
 
 def angle(q):
@@ -120,7 +108,7 @@ def main():
         lines.append(f"to_rotvec | {fmt(u)} | {fmt(rotvec(u))} | 4")
         lines.append(f"magnitude | {fmt(u)} | {fmt([angle(u)])} | 4")
         r = [float(c) for c in rotvec(u)]
-        lines.append(f"from_rotvec | {fmt(r)} | {fmt(canonical(from_rotvec(r)))} | 4")
+        lines.append(f"from_rotvec | {fmt(r)} | {fmt(canonical(ref.from_rotvec(r)))} | 4")
     rng = np.random.default_rng(0)
     for _ in range(12):
         a, b = qs[rng.integers(len(qs))], qs[rng.integers(len(qs))]
