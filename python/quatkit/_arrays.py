@@ -23,12 +23,17 @@ __all__ = [
     "result_dtype",
     "contiguous",
     "kernel",
+    "kernel_error",
     "position",
+    "F32",
+    "F64",
 ]
 
 
-_F32 = np.dtype(np.float32)
-_F64 = np.dtype(np.float64)
+F32 = _F32 = np.dtype(np.float32)
+#: numpy's float64 descriptor; ``a.dtype is F64`` is the cheap exact test the per-call fast
+#: paths use (a False for an equal but distinct descriptor only sends a call the long way).
+F64 = _F64 = np.dtype(np.float64)
 
 
 def result_dtype(*arrays: np.ndarray) -> np.dtype:
@@ -45,8 +50,14 @@ def as_float_array(value: Any, name: str, dtype: np.dtype | None = None) -> np.n
 
     Raises ``TypeError`` for complex, object or string data.
     """
+    if type(value) is np.ndarray and dtype is None:
+        d = value.dtype
+        if d is _F64 or d is _F32:  # already a kernel dtype: the per-call fast path
+            return value
     if isinstance(value, np.ndarray):
         arr = value
+    elif dtype is not None and type(value) is list and _plain_numbers(value):
+        return np.array(value, dtype)  # one conversion instead of two (times as a list)
     else:
         try:
             arr = np.asarray(value)
@@ -66,6 +77,17 @@ def as_float_array(value: Any, name: str, dtype: np.dtype | None = None) -> np.n
     if arr.dtype != target:
         arr = arr.astype(target)
     return arr
+
+
+def _plain_numbers(values: list) -> bool:
+    """Whether a short list holds only Python floats and ints (not bool or str)."""
+    if len(values) > 16:
+        return False
+    for v in values:
+        t = type(v)
+        if t is not float and t is not int:
+            return False
+    return True
 
 
 def contiguous(arr: np.ndarray) -> np.ndarray:
@@ -95,10 +117,18 @@ def kernel(
     try:
         return fn(*args)
     except _core.KernelError as exc:
-        message, kind, index = exc.args
-        # The Rust message names the flat index; the N-D position is appended below instead.
-        default = message.split(" at index ")[0]
-        text = (messages or {}).get(kind, default[0].upper() + default[1:] + ".")
-        if index is not None and batch_shape:
-            text = f"{text} First at index {position(index, batch_shape)}."
-        raise ValueError(text) from None
+        raise kernel_error(exc, messages, batch_shape) from None
+
+
+def kernel_error(
+    exc: Exception, messages: Mapping[str, str] | None = None, batch_shape: tuple[int, ...] = ()
+) -> ValueError:
+    """The ``ValueError`` for a ``_core.KernelError`` (see :func:`kernel`); per-call fast paths
+    that call ``_core`` directly raise it from their own ``except`` clause."""
+    message, kind, index = exc.args
+    # The Rust message names the flat index; the N-D position is appended below instead.
+    default = message.split(" at index ")[0]
+    text = (messages or {}).get(kind, default[0].upper() + default[1:] + ".")
+    if index is not None and batch_shape:
+        text = f"{text} First at index {position(index, batch_shape)}."
+    return ValueError(text)

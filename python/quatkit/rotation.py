@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, contiguous, kernel, result_dtype
+from ._arrays import F32, F64, as_float_array, contiguous, kernel, kernel_error, result_dtype
 
 __all__ = ["Rotation"]
 
@@ -150,6 +150,18 @@ _QUAT_MESSAGES = {
 }
 
 
+def _normalized(quat: np.ndarray) -> np.ndarray | None:
+    """The fast path for quaternions already in a kernel dtype, shape (..., 4): normalized by
+    the kernel, which also allocates the result (no ``np.empty``, no conversion); ``None``
+    for a strided view, which the general path copies first."""
+    try:
+        return _core.normalize(quat)
+    except _core.KernelError as exc:
+        raise kernel_error(exc, _QUAT_MESSAGES, quat.shape[:-1]) from None
+    except ValueError:  # not C-contiguous (the only other refusal for such an array)
+        return None
+
+
 class Rotation:
     """Rotations in 3 dimensions, stored as unit quaternions ``[x, y, z, w]``.
 
@@ -180,33 +192,27 @@ class Rotation:
         scalar_first: bool = False,
     ):
         if (
-            normalize
-            and type(quat) is np.ndarray
+            type(quat) is np.ndarray
+            and quat.dtype is F64
             and quat.shape == (4,)
-            and quat.dtype == np.float64
+            and normalize
             and not scalar_first
         ):
-            # one float64 quaternion: the per-call fast path (no conversion, no broadcasting)
-            out = np.empty(4)
-            kernel(_core.normalize, contiguous(quat), out, messages=_QUAT_MESSAGES)
-            self._quat = out
-            self._single = True
-            return
+            fast = _normalized(quat)
+            if fast is not None:
+                self._quat = fast
+                self._single = True
+                return
         q = as_float_array(quat, "quat")
         if q.ndim == 0 or q.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
         if scalar_first:
             q = np.roll(q, -1, axis=-1)
         if normalize:
-            out = np.empty(q.shape, dtype=q.dtype)
-            kernel(
-                _core.normalize,
-                contiguous(q),
-                out,
-                batch_shape=q.shape[:-1],
-                messages=_QUAT_MESSAGES,
-            )
-            q = out
+            try:  # the kernel allocates the result
+                q = _core.normalize(contiguous(q))
+            except _core.KernelError as exc:
+                raise kernel_error(exc, _QUAT_MESSAGES, q.shape[:-1]) from None
         elif copy or not q.flags.c_contiguous or not q.flags.writeable:
             q = np.array(q, order="C", copy=True)
         self._quat = q
@@ -225,7 +231,8 @@ class Rotation:
         return self._quat.reshape(-1, 4)
 
     def _map(self, fn, width: int, *extra: Any) -> np.ndarray:
-        """Run a unary kernel ``fn(q, *extra, out)`` producing ``width`` values each."""
+        """Run a unary kernel ``fn(q, *extra, out)`` producing ``width`` values each (for
+        kernels that allocate their own output, call ``fn(self._quat)`` instead)."""
         out = np.empty(self._quat.shape[:-1] + ((width,) if width else ()), self._quat.dtype)
         # kernels read flat slices: contiguous arrays of any shape are passed as they are
         fn(self._quat, *extra, out)
@@ -261,6 +268,15 @@ class Rotation:
         >>> Rotation.from_quat([1, 0, 0, 0], scalar_first=True).as_quat()
         array([0., 0., 0., 1.])
         """
+        if type(quat) is np.ndarray and not scalar_first:
+            d, shape = quat.dtype, quat.shape
+            if (d is F64 or d is F32) and shape and shape[-1] == 4:
+                fast = _normalized(quat)
+                if fast is not None:
+                    rot = Rotation.__new__(Rotation)
+                    rot._quat = fast
+                    rot._single = len(shape) == 1
+                    return rot
         return Rotation(quat, normalize=True, scalar_first=scalar_first)
 
     @staticmethod
@@ -620,7 +636,7 @@ class Rotation:
         array([-0., -0., -0.,  1.])
         """
         if canonical:
-            q = self._map(_core.canonical, 4)
+            q = _core.canonical(self._quat)
         else:
             q = self._quat.copy()
         if scalar_first:
@@ -638,7 +654,8 @@ class Rotation:
                [ 1.,  0.,  0.],
                [ 0.,  0.,  1.]])
         """
-        return self._map(_core.to_matrix, 9).reshape(self._quat.shape[:-1] + (3, 3))
+        # the kernel allocates the (..., 3, 3) result; rotations are never invalid here
+        return _core.to_matrix(self._quat)
 
     def as_matrix4(self, *, opengl: bool = False) -> np.ndarray:
         """Homogeneous 4x4 matrices ``[[R, 0], [0, 1]]``, shape (..., 4, 4).
@@ -664,7 +681,7 @@ class Rotation:
         >>> Rotation.from_euler("x", 1e-10).as_rotvec()
         array([1.e-10, 0.e+00, 0.e+00])
         """
-        r = self._map(_core.to_rotvec, 3)
+        r = _core.to_rotvec(self._quat)
         return np.rad2deg(r) if degrees else r
 
     def as_mrp(self) -> np.ndarray:
@@ -676,7 +693,7 @@ class Rotation:
         >>> Rotation.from_rotvec([0, 0, np.pi]).as_mrp().round(12)
         array([0., 0., 1.])
         """
-        return self._map(_core.to_mrp, 3)
+        return _core.to_mrp(self._quat)
 
     def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False):
         """Euler angles for ``seq``, shape (..., 3).
@@ -765,11 +782,12 @@ class Rotation:
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
         q = self._quat
-        if v.shape == (3,) and q.shape == (4,) and v.dtype == q.dtype:
-            # fast path: one rotation, one vector
-            out = np.empty(3, q.dtype)
-            kernel(_core.rotate, q, contiguous(v), bool(inverse), out, messages=_VECTOR_MESSAGES)
-            return out
+        if v.shape == (3,) and q.shape == (4,) and v.dtype is q.dtype:
+            # fast path: one rotation, one vector; the kernel allocates the result
+            try:
+                return _core.rotate(q, contiguous(v), bool(inverse))
+            except _core.KernelError as exc:
+                raise kernel_error(exc, _VECTOR_MESSAGES) from None
         dtype = result_dtype(self._quat, v)
         q = self._quat.astype(dtype, copy=False)
         v = v.astype(dtype, copy=False)
@@ -807,10 +825,12 @@ class Rotation:
             return NotImplemented
         qa, qb = self._quat, other._quat
         if qa.shape == qb.shape and qa.dtype == qb.dtype:
-            # fast path (single rotations and equal shapes): no broadcasting, no casts
-            out = np.empty(qa.shape, qa.dtype)
-            _core.compose_normalized(qa, qb, out)
-            return Rotation._from_raw(out)
+            # fast path (single rotations and equal shapes): no broadcasting, no casts, and
+            # the kernel allocates the result
+            rot = Rotation.__new__(Rotation)
+            rot._quat = _core.compose_normalized(qa, qb)
+            rot._single = self._single
+            return rot
         dtype = result_dtype(self._quat, other._quat)
         a = self._quat.astype(dtype, copy=False)
         b = other._quat.astype(dtype, copy=False)
@@ -857,7 +877,7 @@ class Rotation:
         >>> (r * r.inv()).magnitude() < 1e-15
         np.True_
         """
-        return Rotation._from_raw(self._map(_core.conjugate, 4))
+        return Rotation._from_raw(_core.conjugate(self._quat))
 
     def magnitude(self):
         """Rotation angles in ``[0, pi]`` (``2*atan2(|v|, |w|)``, accurate for tiny angles).
@@ -868,7 +888,7 @@ class Rotation:
         >>> Rotation.from_rotvec([1e-12, 0, 0]).magnitude()
         np.float64(1e-12)
         """
-        out = self._map(_core.magnitude, 0)
+        out = _core.magnitude(self._quat)
         return out[()] if self._single else out
 
     def angle_to(self, other: Rotation):

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, contiguous, kernel
+from ._arrays import as_float_array, contiguous, kernel_error
 from .interpolate import Spline
 from .rotation import Rotation
 
@@ -27,14 +27,16 @@ __all__ = ["Slerp", "RotationSpline"]
 def _scipy_keys(times: Any, rotations: Any, cls: str):
     if not isinstance(rotations, Rotation):
         raise TypeError("`rotations` must be a `Rotation` instance.")
-    if cls == "Slerp" and (rotations.single or len(rotations) <= 1):
+    q = rotations._quat  # unit and C-contiguous already; the core does not write to it
+    # (the array's own shape, not len()/single: this runs on every curve built)
+    count = 0 if q.ndim == 1 else q.shape[0]
+    if cls == "Slerp" and count <= 1:
         raise ValueError("`rotations` must be a sequence of at least 2 rotations.")
     if cls == "RotationSpline":
-        if rotations.single:
+        if q.ndim == 1:
             raise ValueError("`rotations` must be a sequence of rotations.")
-        if len(rotations) == 1:
+        if count == 1:
             raise ValueError("`rotations` must contain at least 2 rotations.")
-    q = rotations._quat  # unit and C-contiguous already; the core does not write to it
     if q.ndim > 2:
         raise ValueError("Rotations with more than 1 leading dimension are not supported.")
     t = as_float_array(times, "times", dtype=q.dtype)
@@ -44,20 +46,31 @@ def _scipy_keys(times: Any, rotations: Any, cls: str):
                 f"Expected times to be specified in a 1 dimensional array, got {t.ndim} dimensions."
             )
         raise ValueError("`times` must be 1-dimensional.")
-    if t.shape[0] != len(rotations):
+    if t.shape[0] != count:
         raise ValueError(
             "Expected number of rotations to be equal to number of timestamps given, got "
-            f"{len(rotations)} rotations and {t.shape[0]} timestamps."
+            f"{count} rotations and {t.shape[0]} timestamps."
         )
-    increasing = np.diff(t) > 0
-    # Increasing differences leave only the ends to check: an inner inf or NaN breaks them.
-    if not (increasing.all() and np.isfinite(t[0]) and np.isfinite(t[-1])):
-        bad = np.flatnonzero(~increasing)
-        where = f" (times[{bad[0] + 1}] = {t[bad[0] + 1]})" if bad.size else ""
+    # finite, strictly increasing times: checked by the curve builder (see `_build`)
+    return contiguous(t), q
+
+
+def _build(builder, t: np.ndarray, q: np.ndarray, cls: str, *args: Any):
+    """``builder(t, q, *args)``, with its complaints about ``times`` in scipy's words (the
+    Rust builders check the times in one pass, which is cheaper than checking them here)."""
+    try:
+        return builder(t, q, *args)
+    except _core.KernelError as exc:
+        message, kind, index = exc.args
+        bad_time = kind == "nonfinite" or "increasing" in message
+        if not bad_time or index is None or not 0 <= index < len(t):
+            raise kernel_error(exc) from None
+        where = f" (times[{index}] = {t[index]})"
         if cls == "Slerp":
-            raise ValueError(f"Times must be in strictly increasing order.{where}")
-        raise ValueError(f"Values in `times` must be in a strictly increasing order.{where}")
-    return contiguous(t), contiguous(q)
+            raise ValueError(f"Times must be in strictly increasing order.{where}") from None
+        raise ValueError(
+            f"Values in `times` must be in a strictly increasing order.{where}"
+        ) from None
 
 
 def _scipy_times(t: Any, dtype) -> tuple[np.ndarray, bool]:
@@ -91,7 +104,7 @@ class Slerp(Spline):
     def __init__(self, times: Any, rotations: Rotation, *, extrapolate: str = "error"):
         t, q = _scipy_keys(times, rotations, "Slerp")
         # scipy slerps each segment along its shortest arc: align keys pairwise
-        super().__init__(_core.Spline.slerp(t, q, True), t, q, extrapolate)
+        super().__init__(_build(_core.Spline.slerp, t, q, "Slerp", True), t, q, extrapolate)
         self._rotations = rotations
 
     @property
@@ -113,22 +126,21 @@ class Slerp(Spline):
         return out[0] if single else out
 
     def _call_one(self, t: float) -> Rotation:
-        """One Python-number time: the per-call fast path (no array conversion, no
-        broadcasting, one kernel call on a 1-element array)."""
-        lo, hi = self.times[0], self.times[-1]
-        if self._extrapolate == "error" and not (lo <= t <= hi):
-            raise ValueError(
-                f"Interpolation times must be within the range [{lo}, {hi}], both inclusive."
-            )
-        out = np.empty(4, self.dtype)
-        kernel(
-            self._core.eval,
-            np.array((t,), self.dtype),
-            self._extrapolate,
-            out,
-            messages=self._messages,
-        )
-        return Rotation._from_raw(out)
+        """One Python-number time: the per-call fast path (the curve evaluates the number and
+        allocates the result; no arrays made here, messages only on failure)."""
+        try:
+            q = self._core.eval_one(t, self._extrapolate)
+        except _core.KernelError as exc:
+            if exc.args[1] == "domain":
+                lo, hi = self.times[0], self.times[-1]
+                raise ValueError(
+                    f"Interpolation times must be within the range [{lo}, {hi}], both inclusive."
+                ) from None
+            raise kernel_error(exc, self._messages) from None
+        rot = Rotation.__new__(Rotation)
+        rot._quat = q
+        rot._single = True
+        return rot
 
 
 class RotationSpline(Spline):
@@ -153,7 +165,8 @@ class RotationSpline(Spline):
 
     def __init__(self, times: Any, rotations: Rotation, *, extrapolate: str = "extrapolate"):
         t, q = _scipy_keys(times, rotations, "RotationSpline")
-        super().__init__(_core.Spline.c2(t, q, False, "chord", None), t, q, extrapolate)
+        core = _build(_core.Spline.c2, t, q, "RotationSpline", False, "chord", None)
+        super().__init__(core, t, q, extrapolate)
         self.rotations = rotations
 
     def __call__(self, times: Any, order: int = 0):

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, contiguous, kernel, result_dtype
+from ._arrays import F64, as_float_array, contiguous, kernel, kernel_error, result_dtype
 from .rotation import Rotation
 
 __all__ = ["slerp", "nlerp", "lerp", "slerp_nd"]
@@ -44,27 +44,40 @@ _MESSAGES = {
 }
 
 
-def _single(fn, q0, q1, t):
+# the `_core` kernel at one Python-number `t`, for each array kernel
+_AT = {
+    _core.slerp: _core.slerp_at,
+    _core.slerp_long: _core.slerp_long_at,
+    _core.slerp_approx: _core.slerp_approx_at,
+    _core.nlerp: _core.nlerp_at,
+    _core.lerp: _core.lerp_at,
+}
+
+
+def _single(fn_at, q0, q1, t):
     """The per-call fast path: two float64 arrays of shape (4,) and a Python number, the
-    common single-interpolation call; ``None`` when the call is anything else."""
+    common single-interpolation call (``fn_at``, the kernel at one number ``t``, allocates
+    the result); ``None`` when the call is anything else."""
     if (
         type(q0) is np.ndarray
         and type(q1) is np.ndarray
+        and (type(t) is float or type(t) is int)
+        and q0.dtype is F64
+        and q1.dtype is F64
         and q0.shape == (4,) == q1.shape
-        and q0.dtype == np.float64 == q1.dtype
-        and type(t) is float
-        and q0.flags.c_contiguous
-        and q1.flags.c_contiguous
     ):
-        out = np.empty(4)
-        kernel(fn, q0, q1, np.array(t), out, messages=_MESSAGES["quaternions"])
-        return out
+        try:
+            return fn_at(q0, q1, t)
+        except _core.KernelError as exc:
+            raise kernel_error(exc, _MESSAGES["quaternions"]) from None
+        except ValueError:  # a strided view: the general path copies it
+            return None
     return None
 
 
 def _run(fn, q0, q1, t, width, out):
     if out is None and width == 4:
-        fast = _single(fn, q0, q1, t)
+        fast = _single(_AT[fn], q0, q1, t)
         if fast is not None:
             return fast
     rotations = isinstance(q0, Rotation) and isinstance(q1, Rotation)
@@ -72,7 +85,12 @@ def _run(fn, q0, q1, t, width, out):
     b = q1._quat if isinstance(q1, Rotation) else as_float_array(q1, "q1")
     tt = as_float_array(t, "t")
     dtype = result_dtype(a, b) if rotations else result_dtype(a, b, tt)
-    a, b, tt = (x if x.dtype == dtype else x.astype(dtype) for x in (a, b, tt))
+    if a.dtype != dtype:
+        a = a.astype(dtype)
+    if b.dtype != dtype:
+        b = b.astype(dtype)
+    if tt.dtype != dtype:
+        tt = tt.astype(dtype)
     w = a.shape[-1] if a.ndim else 0
     if width is not None and w != width:
         raise ValueError(f"Expected `q0` to have shape (..., {width}), got {a.shape}.")
@@ -81,7 +99,7 @@ def _run(fn, q0, q1, t, width, out):
             f"Expected `q1` to have shape (..., {w or width}) like `q0`, got {b.shape}."
         )
     sa, sb = a.shape[:-1], b.shape[:-1]
-    if sa == sb and tt.ndim == 0:
+    if sa == sb and (tt.ndim == 0 or tt.shape == sa):
         shape = sa
     else:
         try:
@@ -90,7 +108,10 @@ def _run(fn, q0, q1, t, width, out):
             raise ValueError(
                 f"Cannot broadcast shapes {sa}, {sb} and {tt.shape} of `q0`, `q1` and `t`."
             ) from None
-    a2, b2, t2 = _flatten((a, b, tt), ((w,), (w,), ()), shape)
+    if sa == sb == tt.shape:  # nothing to broadcast
+        a2, b2, t2 = contiguous(a), contiguous(b), contiguous(tt)
+    else:
+        a2, b2, t2 = _flatten((a, b, tt), ((w,), (w,), ()), shape)
     if out is None:
         out = np.empty(shape + (w,), dtype)
     elif out.shape != shape + (w,) or out.dtype != dtype or not out.flags.c_contiguous:
@@ -144,6 +165,10 @@ def slerp(
     >>> quatkit.slerp(q0, q1, 0.5).round(12)
     array([0.        , 0.        , 0.70710678, 0.70710678])
     """
+    if out is None and shortest and not approximate:
+        fast = _single(_core.slerp_at, q0, q1, t)
+        if fast is not None:
+            return fast
     if approximate and not shortest:
         raise ValueError("approximate slerp takes the shorter arc only")
     fn = _core.slerp_approx if approximate else _core.slerp if shortest else _core.slerp_long

@@ -7,13 +7,16 @@
 //! carrying `(message, kind, index)` so that the Python layer can phrase them in scipy's
 //! words and name the N-D position. The kernels never panic; there is no unwrap on data.
 
-use numpy::{Element, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyReadwriteArrayDyn};
+use numpy::{PyArrayDyn, PyUntypedArrayMethods};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use quatkit::{batch, Error, EulerSeq, Real};
 
 mod spline;
+mod views;
+
+use views::{check_apart, input, views};
 
 create_exception!(_core, KernelError, PyValueError, "A quatkit kernel rejected its input.");
 
@@ -35,32 +38,18 @@ pub(crate) fn kernel_error(e: Error) -> PyErr {
     KernelError::new_err((e.to_string(), kind, e.index()))
 }
 
-pub(crate) fn readonly<'py, T: Element>(a: &Bound<'py, PyAny>, name: &str) -> PyResult<PyReadonlyArrayDyn<'py, T>> {
-    let arr = a
-        .cast::<PyArrayDyn<T>>()
-        .map_err(|_| PyTypeError::new_err(format!("`{name}` must be a numpy array of the kernel's dtype")))?;
-    arr.try_readonly().map_err(|e| PyValueError::new_err(format!("`{name}`: {e}")))
+/// Runs `f`, releasing the GIL when the work (`size` scalars) is large.
+pub(crate) fn detach_if_large<R: Send>(py: Python<'_>, size: usize, f: impl FnOnce() -> R + Send) -> R {
+    if size > RELEASE_GIL_ABOVE {
+        py.detach(f)
+    } else {
+        f()
+    }
 }
 
-pub(crate) fn readwrite<'py, T: Element>(a: &Bound<'py, PyAny>) -> PyResult<PyReadwriteArrayDyn<'py, T>> {
-    let arr = a
-        .cast::<PyArrayDyn<T>>()
-        .map_err(|_| PyTypeError::new_err("`out` must be a numpy array of the input dtype"))?;
-    arr.try_readwrite().map_err(|e| PyValueError::new_err(format!("`out` must not overlap the inputs: {e}")))
-}
-
-pub(crate) fn slice<'a, T: Element>(a: &'a PyReadonlyArrayDyn<'_, T>) -> PyResult<&'a [T]> {
-    a.as_slice().map_err(|_| PyValueError::new_err("input arrays must be C-contiguous"))
-}
-
-pub(crate) fn slice_mut<'a, T: Element>(a: &'a mut PyReadwriteArrayDyn<'_, T>) -> PyResult<&'a mut [T]> {
-    a.as_slice_mut().map_err(|_| PyValueError::new_err("`out` must be C-contiguous"))
-}
-
-/// Runs `f`, releasing the GIL when the output is large.
+/// [`detach_if_large`] for a kernel, its error turned into `KernelError`.
 fn run<R: Send>(py: Python<'_>, size: usize, f: impl FnOnce() -> quatkit::Result<R> + Send) -> PyResult<R> {
-    let r = if size > RELEASE_GIL_ABOVE { py.detach(f) } else { f() };
-    r.map_err(kernel_error)
+    detach_if_large(py, size, f).map_err(kernel_error)
 }
 
 /// Runs `$body` with `$T` bound to the element type of `$probe` (f64 or f32).
@@ -78,45 +67,108 @@ macro_rules! dispatch {
     }};
 }
 
-/// A pyfunction `name(in..., out)` over a kernel `f(in..., out)` of the same arity.
+/// A new uninitialized C-contiguous array for a kernel's output: the batch shape of `like`
+/// (its shape without the last axis) followed by `tail`. Kernels write every element or
+/// fail, and on failure the array is dropped unseen.
+fn new_output<'py, T: numpy::Element>(like: &Bound<'py, PyAny>, tail: &[usize]) -> PyResult<Bound<'py, PyAny>> {
+    let like = like.cast::<numpy::PyUntypedArray>().map_err(|_| PyTypeError::new_err("expected a numpy array"))?;
+    let shape = like.shape();
+    let mut dims: Vec<usize> = shape[..shape.len().saturating_sub(1)].to_vec();
+    dims.extend_from_slice(tail);
+    // SAFETY: the kernel overwrites every element before Python can see the array.
+    let arr = unsafe { PyArrayDyn::<T>::new(like.py(), dims, false) };
+    Ok(arr.into_any())
+}
+
+/// A pyfunction `name(in..., out=None)` over a kernel `f(in..., out)` of the same arity.
+/// (The second form, without `tail`, always takes `out`.) Without `out` the first form returns a new array shaped as the first input's batch shape followed by
+/// `tail` (the per-call fast path: one allocation, no Python-level `np.empty`); operands of
+/// other shapes (broadcasting) must come with an `out` of the broadcast shape.
 macro_rules! kernel {
+    ($name:ident, $f:path, [$first:ident $(, $arg:ident)*], tail = [$($tail:expr),*]) => {
+        #[pyfunction]
+        #[pyo3(signature = ($first, $($arg,)* out = None))]
+        fn $name<'py>(
+            py: Python<'py>,
+            $first: &Bound<'py, PyAny>,
+            $($arg: &Bound<'py, PyAny>,)*
+            out: Option<&Bound<'py, PyAny>>,
+        ) -> PyResult<Option<Bound<'py, PyAny>>> {
+            dispatch!($first, |T| {
+                let mut fresh = None;
+                let target = match out {
+                    Some(o) => o,
+                    None => &*fresh.insert(new_output::<T>($first, &[$($tail),*])?),
+                };
+                let ([$first, $($arg),*], [o]) =
+                    views::<T, _, _>([($first, stringify!($first)), $(($arg, stringify!($arg))),*], [target])?;
+                run(py, o.len(), || $f($first, $($arg,)* o))?;
+                Ok(fresh)
+            })
+        }
+    };
     ($name:ident, $f:path, [$($arg:ident),*]) => {
         #[pyfunction]
         fn $name(py: Python<'_>, $($arg: &Bound<'_, PyAny>,)* out: &Bound<'_, PyAny>) -> PyResult<()> {
             dispatch!(out, |T| {
-                $(let $arg = readonly::<T>($arg, stringify!($arg))?;)*
-                let mut o = readwrite::<T>(out)?;
-                $(let $arg = slice(&$arg)?;)*
-                let o = slice_mut(&mut o)?;
+                let ([$($arg),*], [o]) = views::<T, _, _>([$(($arg, stringify!($arg))),*], [out])?;
                 run(py, o.len(), || $f($($arg,)* o))
             })
         }
     };
 }
 
-kernel!(compose, batch::compose, [a, b]);
-kernel!(compose_normalized, batch::compose_normalized, [a, b]);
-kernel!(conjugate, batch::conjugate, [q]);
-kernel!(inverse, batch::inverse, [q]);
-kernel!(normalize, batch::normalize, [q]);
-kernel!(canonical, batch::canonical, [q]);
-kernel!(magnitude, batch::magnitude, [q]);
-kernel!(angle_between, batch::angle_between, [a, b]);
-kernel!(norm, batch::norm, [q]);
-kernel!(exp, batch::exp, [q]);
-kernel!(ln, batch::ln, [q]);
-kernel!(powf, batch::powf, [q, t]);
-kernel!(to_matrix, batch::to_matrix, [q]);
-kernel!(to_rotvec, batch::to_rotvec, [q]);
-kernel!(from_rotvec, batch::from_rotvec, [r]);
-kernel!(to_mrp, batch::to_mrp, [q]);
-kernel!(from_mrp, batch::from_mrp, [p]);
-kernel!(slerp, batch::slerp, [q0, q1, t]);
-kernel!(slerp_long, batch::slerp_long, [q0, q1, t]);
-kernel!(slerp_approx, batch::slerp_approx, [q0, q1, t]);
-kernel!(nlerp, batch::nlerp, [q0, q1, t]);
-kernel!(lerp, batch::lerp, [q0, q1, t]);
+kernel!(compose, batch::compose, [a, b], tail = [4]);
+kernel!(compose_normalized, batch::compose_normalized, [a, b], tail = [4]);
+kernel!(conjugate, batch::conjugate, [q], tail = [4]);
+kernel!(inverse, batch::inverse, [q], tail = [4]);
+kernel!(normalize, batch::normalize, [q], tail = [4]);
+kernel!(canonical, batch::canonical, [q], tail = [4]);
+kernel!(magnitude, batch::magnitude, [q], tail = []);
+kernel!(angle_between, batch::angle_between, [a, b], tail = []);
+kernel!(norm, batch::norm, [q], tail = []);
+kernel!(exp, batch::exp, [q], tail = [4]);
+kernel!(ln, batch::ln, [q], tail = [4]);
+kernel!(powf, batch::powf, [q, t], tail = [4]);
+kernel!(to_matrix, batch::to_matrix, [q], tail = [3, 3]);
+kernel!(to_rotvec, batch::to_rotvec, [q], tail = [3]);
+kernel!(from_rotvec, batch::from_rotvec, [r], tail = [4]);
+kernel!(to_mrp, batch::to_mrp, [q], tail = [3]);
+kernel!(from_mrp, batch::from_mrp, [p], tail = [4]);
+kernel!(slerp, batch::slerp, [q0, q1, t], tail = [4]);
+kernel!(slerp_long, batch::slerp_long, [q0, q1, t], tail = [4]);
+kernel!(slerp_approx, batch::slerp_approx, [q0, q1, t], tail = [4]);
+kernel!(nlerp, batch::nlerp, [q0, q1, t], tail = [4]);
+kernel!(lerp, batch::lerp, [q0, q1, t], tail = [4]);
 kernel!(bezier, batch::bezier, [controls, t]);
+
+/// A pyfunction `name(q0, q1, t)` over an interpolation kernel at one parameter value `t`
+/// given as a Python number: into a new array shaped like `q0` (`q0` and `q1` of one shape).
+/// The per-call fast path of `quatkit.slerp(q0, q1, 0.3)`: no array made for `t`.
+macro_rules! kernel_at {
+    ($name:ident, $f:path) => {
+        #[pyfunction]
+        fn $name<'py>(
+            py: Python<'py>,
+            q0: &Bound<'py, PyAny>,
+            q1: &Bound<'py, PyAny>,
+            t: f64,
+        ) -> PyResult<Bound<'py, PyAny>> {
+            dispatch!(q0, |T| {
+                let fresh = new_output::<T>(q0, &[4])?;
+                let ([a, b], [o]) = views::<T, _, _>([(q0, "q0"), (q1, "q1")], [&fresh])?;
+                run(py, o.len(), || $f(a, b, &[t as T], o))?;
+                Ok(fresh)
+            })
+        }
+    };
+}
+
+kernel_at!(slerp_at, batch::slerp);
+kernel_at!(slerp_long_at, batch::slerp_long);
+kernel_at!(slerp_approx_at, batch::slerp_approx);
+kernel_at!(nlerp_at, batch::nlerp);
+kernel_at!(lerp_at, batch::lerp);
 
 #[pyfunction]
 fn bezier_nd(
@@ -127,32 +179,38 @@ fn bezier_nd(
     out: &Bound<'_, PyAny>,
 ) -> PyResult<()> {
     dispatch!(out, |T| {
-        let (c, t, mut o) = (readonly::<T>(controls, "controls")?, readonly::<T>(t, "t")?, readwrite::<T>(out)?);
-        let (c, t, o) = (slice(&c)?, slice(&t)?, slice_mut(&mut o)?);
+        let ([c, t], [o]) = views::<T, _, _>([(controls, "controls"), (t, "t")], [out])?;
         run(py, o.len(), || batch::bezier_nd(c, t, dim, o))
     })
 }
 
+/// Rotates `v` by `q` into `out`; without `out`, into a new array shaped like `v` (so for
+/// `v` of the broadcast shape).
 #[pyfunction]
-fn rotate(
-    py: Python<'_>,
-    q: &Bound<'_, PyAny>,
-    v: &Bound<'_, PyAny>,
+#[pyo3(signature = (q, v, inverse, out = None))]
+fn rotate<'py>(
+    py: Python<'py>,
+    q: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
     inverse: bool,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
-    dispatch!(out, |T| {
-        let (q, v, mut o) = (readonly::<T>(q, "q")?, readonly::<T>(v, "v")?, readwrite::<T>(out)?);
-        let (q, v, o) = (slice(&q)?, slice(&v)?, slice_mut(&mut o)?);
-        run(py, o.len(), || batch::rotate(q, v, inverse, o))
+    out: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    dispatch!(v, |T| {
+        let mut fresh = None;
+        let target = match out {
+            Some(o) => o,
+            None => &*fresh.insert(new_output::<T>(v, &[3])?),
+        };
+        let ([q, v], [o]) = views::<T, _, _>([(q, "q"), (v, "v")], [target])?;
+        run(py, o.len(), || batch::rotate(q, v, inverse, o))?;
+        Ok(fresh)
     })
 }
 
 #[pyfunction]
 fn to_matrix4(py: Python<'_>, q: &Bound<'_, PyAny>, column_major: bool, out: &Bound<'_, PyAny>) -> PyResult<()> {
     dispatch!(out, |T| {
-        let (q, mut o) = (readonly::<T>(q, "q")?, readwrite::<T>(out)?);
-        let (q, o) = (slice(&q)?, slice_mut(&mut o)?);
+        let ([q], [o]) = views::<T, _, _>([(q, "q")], [out])?;
         run(py, o.len(), || batch::to_matrix4(q, column_major, o))
     })
 }
@@ -160,8 +218,7 @@ fn to_matrix4(py: Python<'_>, q: &Bound<'_, PyAny>, column_major: bool, out: &Bo
 #[pyfunction]
 fn from_matrix(py: Python<'_>, m: &Bound<'_, PyAny>, assume_valid: bool, out: &Bound<'_, PyAny>) -> PyResult<()> {
     dispatch!(out, |T| {
-        let (m, mut o) = (readonly::<T>(m, "m")?, readwrite::<T>(out)?);
-        let (m, o) = (slice(&m)?, slice_mut(&mut o)?);
+        let ([m], [o]) = views::<T, _, _>([(m, "m")], [out])?;
         run(py, o.len(), || batch::from_matrix(m, assume_valid, o))
     })
 }
@@ -169,8 +226,7 @@ fn from_matrix(py: Python<'_>, m: &Bound<'_, PyAny>, assume_valid: bool, out: &B
 #[pyfunction]
 fn rotation_pow(py: Python<'_>, q: &Bound<'_, PyAny>, n: f64, out: &Bound<'_, PyAny>) -> PyResult<()> {
     dispatch!(out, |T| {
-        let (q, mut o) = (readonly::<T>(q, "q")?, readwrite::<T>(out)?);
-        let (q, o) = (slice(&q)?, slice_mut(&mut o)?);
+        let ([q], [o]) = views::<T, _, _>([(q, "q")], [out])?;
         run(py, o.len(), || batch::rotation_pow(q, n as T, o))
     })
 }
@@ -183,8 +239,7 @@ fn parse_seq(seq: &str) -> PyResult<EulerSeq> {
 fn from_euler(py: Python<'_>, angles: &Bound<'_, PyAny>, seq: &str, out: &Bound<'_, PyAny>) -> PyResult<()> {
     let seq = parse_seq(seq)?;
     dispatch!(out, |T| {
-        let (a, mut o) = (readonly::<T>(angles, "angles")?, readwrite::<T>(out)?);
-        let (a, o) = (slice(&a)?, slice_mut(&mut o)?);
+        let ([a], [o]) = views::<T, _, _>([(angles, "angles")], [out])?;
         run(py, o.len(), || batch::from_euler(a, seq, o))
     })
 }
@@ -194,8 +249,7 @@ fn from_euler(py: Python<'_>, angles: &Bound<'_, PyAny>, seq: &str, out: &Bound<
 fn to_euler(py: Python<'_>, q: &Bound<'_, PyAny>, seq: &str, out: &Bound<'_, PyAny>) -> PyResult<Option<usize>> {
     let seq = parse_seq(seq)?;
     dispatch!(out, |T| {
-        let (q, mut o) = (readonly::<T>(q, "q")?, readwrite::<T>(out)?);
-        let (q, o) = (slice(&q)?, slice_mut(&mut o)?);
+        let ([q], [o]) = views::<T, _, _>([(q, "q")], [out])?;
         run(py, o.len(), || batch::to_euler(q, seq, o))
     })
 }
@@ -210,8 +264,7 @@ fn from_davenport(
     out: &Bound<'_, PyAny>,
 ) -> PyResult<()> {
     dispatch!(out, |T| {
-        let (ax, an, mut o) = (readonly::<T>(axes, "axes")?, readonly::<T>(angles, "angles")?, readwrite::<T>(out)?);
-        let (ax, an, o) = (slice(&ax)?, slice(&an)?, slice_mut(&mut o)?);
+        let ([ax, an], [o]) = views::<T, _, _>([(axes, "axes"), (angles, "angles")], [out])?;
         run(py, o.len(), || batch::from_davenport(ax, an, k, extrinsic, o))
     })
 }
@@ -225,8 +278,7 @@ fn to_davenport(
     out: &Bound<'_, PyAny>,
 ) -> PyResult<Option<usize>> {
     dispatch!(out, |T| {
-        let (q, ax, mut o) = (readonly::<T>(q, "q")?, readonly::<T>(axes, "axes")?, readwrite::<T>(out)?);
-        let (q, ax, o) = (slice(&q)?, slice(&ax)?, slice_mut(&mut o)?);
+        let ([q, ax], [o]) = views::<T, _, _>([(q, "q"), (axes, "axes")], [out])?;
         run(py, o.len(), || batch::to_davenport(q, ax, extrinsic, o))
     })
 }
@@ -242,9 +294,7 @@ fn slerp_nd(
     out: &Bound<'_, PyAny>,
 ) -> PyResult<()> {
     dispatch!(out, |T| {
-        let (a, b, t, mut o) =
-            (readonly::<T>(a, "a")?, readonly::<T>(b, "b")?, readonly::<T>(t, "t")?, readwrite::<T>(out)?);
-        let (a, b, t, o) = (slice(&a)?, slice(&b)?, slice(&t)?, slice_mut(&mut o)?);
+        let ([a, b, t], [o]) = views::<T, _, _>([(a, "a"), (b, "b"), (t, "t")], [out])?;
         run(py, o.len(), || batch::slerp_nd(a, b, t, dim, o))
     })
 }
@@ -259,13 +309,16 @@ fn mean(
     out: &Bound<'_, PyAny>,
 ) -> PyResult<()> {
     dispatch!(out, |T| {
-        let q = readonly::<T>(q, "q")?;
-        let w = weights.map(|w| readonly::<T>(w, "weights")).transpose()?;
-        let mut o = readwrite::<T>(out)?;
-        let q = slice(&q)?;
-        let w = w.as_ref().map(slice).transpose()?;
-        let o = slice_mut(&mut o)?;
-        run(py, q.len(), || batch::mean(q, w, groups, o))
+        match weights {
+            Some(w) => {
+                let ([q, w], [o]) = views::<T, _, _>([(q, "q"), (w, "weights")], [out])?;
+                run(py, q.len(), || batch::mean(q, Some(w), groups, o))
+            }
+            None => {
+                let ([q], [o]) = views::<T, _, _>([(q, "q")], [out])?;
+                run(py, q.len(), || batch::mean(q, None, groups, o))
+            }
+        }
     })
 }
 
@@ -279,17 +332,10 @@ fn reduce(
     left_index: &Bound<'_, PyAny>,
     right_index: &Bound<'_, PyAny>,
 ) -> PyResult<()> {
-    let mut li = readwrite::<usize>(left_index)?;
-    let mut ri = readwrite::<usize>(right_index)?;
-    let (li, ri) = (slice_mut(&mut li)?, slice_mut(&mut ri)?);
+    check_apart(&[left_index, right_index], &[p, left, right, out])?;
+    let ([], [li, ri]) = views::<usize, _, _>([], [left_index, right_index])?;
     dispatch!(out, |T| {
-        let (p, l, r, mut o) = (
-            readonly::<T>(p, "p")?,
-            readonly::<T>(left, "left")?,
-            readonly::<T>(right, "right")?,
-            readwrite::<T>(out)?,
-        );
-        let (p, l, r, o) = (slice(&p)?, slice(&l)?, slice(&r)?, slice_mut(&mut o)?);
+        let ([p, l, r], [o]) = views::<T, _, _>([(p, "p"), (left, "left"), (right, "right")], [out])?;
         run(py, p.len() * (l.len() + r.len()), || batch::reduce(p, l, r, o, li, ri))
     })
 }
@@ -304,11 +350,10 @@ fn polar(
     s_out: &Bound<'_, PyAny>,
     iterations: &Bound<'_, PyAny>,
 ) -> PyResult<()> {
-    let mut it = readwrite::<usize>(iterations)?;
-    let it = slice_mut(&mut it)?;
+    check_apart(&[iterations], &[m, q_out, s_out])?;
+    let ([], [it]) = views::<usize, _, _>([], [iterations])?;
     dispatch!(q_out, |T| {
-        let (m, mut q, mut s) = (readonly::<T>(m, "m")?, readwrite::<T>(q_out)?, readwrite::<T>(s_out)?);
-        let (m, q, s) = (slice(&m)?, slice_mut(&mut q)?, slice_mut(&mut s)?);
+        let ([m], [q, s]) = views::<T, _, _>([(m, "m")], [q_out, s_out])?;
         run(py, m.len() * 8, || batch::polar(m, rotation_only, newton, q, s, it))
     })
 }
@@ -322,17 +367,7 @@ type Arrays5<'py> = (Bound<'py, PyAny>, Bound<'py, PyAny>, Bound<'py, PyAny>, Bo
 fn decompose_affine(py: Python<'_>, m: &Bound<'_, PyAny>, t: &Bound<'_, PyAny>, outs: Arrays5<'_>) -> PyResult<()> {
     let (ot, of, or, ou, ok) = outs;
     dispatch!(m, |T| {
-        let (m, t) = (readonly::<T>(m, "m")?, readonly::<T>(t, "t")?);
-        let (mut a, mut b, mut c, mut d, mut e) = (
-            readwrite::<T>(&ot)?,
-            readwrite::<T>(&of)?,
-            readwrite::<T>(&or)?,
-            readwrite::<T>(&ou)?,
-            readwrite::<T>(&ok)?,
-        );
-        let (m, t) = (slice(&m)?, slice(&t)?);
-        let (a, b, c, d, e) =
-            (slice_mut(&mut a)?, slice_mut(&mut b)?, slice_mut(&mut c)?, slice_mut(&mut d)?, slice_mut(&mut e)?);
+        let ([m, t], [a, b, c, d, e]) = views::<T, _, _>([(m, "m"), (t, "t")], [&ot, &of, &or, &ou, &ok])?;
         run(py, m.len() * 8, || batch::decompose_affine(m, t, a, b, c, d, e))
     })
 }
@@ -341,15 +376,7 @@ fn decompose_affine(py: Python<'_>, m: &Bound<'_, PyAny>, t: &Bound<'_, PyAny>, 
 fn compose_affine(py: Python<'_>, parts: Arrays5<'_>, out: &Bound<'_, PyAny>) -> PyResult<()> {
     let (t, f, r, u, k) = parts;
     dispatch!(out, |T| {
-        let (t, f, r, u, k) = (
-            readonly::<T>(&t, "t")?,
-            readonly::<T>(&f, "f")?,
-            readonly::<T>(&r, "r")?,
-            readonly::<T>(&u, "u")?,
-            readonly::<T>(&k, "k")?,
-        );
-        let mut o = readwrite::<T>(out)?;
-        let (t, f, r, u, k, o) = (slice(&t)?, slice(&f)?, slice(&r)?, slice(&u)?, slice(&k)?, slice_mut(&mut o)?);
+        let ([t, f, r, u, k], [o]) = views::<T, _, _>([(&t, "t"), (&f, "f"), (&r, "r"), (&u, "u"), (&k, "k")], [out])?;
         run(py, o.len(), || batch::compose_affine(t, f, r, u, k, o))
     })
 }
@@ -364,10 +391,8 @@ fn align_vectors(
     weights: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<(Vec<f64>, f64, Vec<f64>)> {
     dispatch!(a, |T| {
-        let (a, b) = (readonly::<T>(a, "a")?, readonly::<T>(b, "b")?);
-        let w = weights.map(|w| readonly::<T>(w, "weights")).transpose()?;
-        let (a, b) = (slice(&a)?, slice(&b)?);
-        let w = w.as_ref().map(slice).transpose()?;
+        let ([a, b], []) = views::<T, _, _>([(a, "a"), (b, "b")], [])?;
+        let w = weights.map(|w| input::<T>(w, "weights")).transpose()?;
         let r = run(py, a.len(), || batch::align_vectors(a, b, w))?;
         Ok((
             r.rotation.to_array().iter().map(|&v| Real::to_f64(v)).collect(),
@@ -414,6 +439,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nlerp, m)?)?;
     m.add_function(wrap_pyfunction!(lerp, m)?)?;
     m.add_function(wrap_pyfunction!(slerp_nd, m)?)?;
+    m.add_function(wrap_pyfunction!(slerp_at, m)?)?;
+    m.add_function(wrap_pyfunction!(slerp_long_at, m)?)?;
+    m.add_function(wrap_pyfunction!(slerp_approx_at, m)?)?;
+    m.add_function(wrap_pyfunction!(nlerp_at, m)?)?;
+    m.add_function(wrap_pyfunction!(lerp_at, m)?)?;
     m.add_function(wrap_pyfunction!(bezier, m)?)?;
     m.add_function(wrap_pyfunction!(bezier_nd, m)?)?;
     m.add_function(wrap_pyfunction!(mean, m)?)?;

@@ -1,7 +1,8 @@
 //! `quatkit._core.Spline`: a built keyframe curve (`quatkit::spline::Piecewise`) held by
 //! Python, in f64 or f32, with constructors for every method and vectorized evaluation.
 
-use crate::{kernel_error, readonly, readwrite, slice, slice_mut};
+use crate::views::{input, views};
+use crate::{detach_if_large, kernel_error};
 use numpy::PyArrayDyn;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -52,16 +53,14 @@ macro_rules! build_from_keys {
     ($times:expr, $keys:expr, $align:expr, |$t:ident, $k:ident, $T:ident| $body:expr) => {{
         if $times.cast::<PyArrayDyn<f64>>().is_ok() {
             type $T = f64;
-            let (tr, kr) = (readonly::<$T>($times, "times")?, readonly::<$T>($keys, "keys")?);
-            let ($t, kflat) = (slice(&tr)?, slice(&kr)?);
+            let ([$t, kflat], []) = views::<$T, _, _>([($times, "times"), ($keys, "keys")], [])?;
             let mut $k = quats(kflat);
             spline::align_hemispheres(&mut $k, $align).map_err(kernel_error)?;
             let built: quatkit::Result<Piecewise<$T>> = $body;
             Ok(Spline { curve: Curve::F64(built.map_err(kernel_error)?) })
         } else if $times.cast::<PyArrayDyn<f32>>().is_ok() {
             type $T = f32;
-            let (tr, kr) = (readonly::<$T>($times, "times")?, readonly::<$T>($keys, "keys")?);
-            let ($t, kflat) = (slice(&tr)?, slice(&kr)?);
+            let ([$t, kflat], []) = views::<$T, _, _>([($times, "times"), ($keys, "keys")], [])?;
             let mut $k = quats(kflat);
             spline::align_hemispheres(&mut $k, $align).map_err(kernel_error)?;
             let built: quatkit::Result<Piecewise<$T>> = $body;
@@ -122,12 +121,9 @@ impl Spline {
         bias: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
         build_from_keys!(times, keys, align, |t, k, T| {
-            let (a, b, c) = (
-                readonly::<T>(tension, "tension")?,
-                readonly::<T>(continuity, "continuity")?,
-                readonly::<T>(bias, "bias")?,
-            );
-            spline::kochanek_bartels::build(t, &k, slice(&a)?, slice(&b)?, slice(&c)?)
+            let ([a, b, c], []) =
+                views::<T, _, _>([(tension, "tension"), (continuity, "continuity"), (bias, "bias")], [])?;
+            spline::kochanek_bartels::build(t, &k, a, b, c)
         })
     }
 
@@ -142,8 +138,8 @@ impl Spline {
     ) -> PyResult<Self> {
         let frame = parse_frame(frame)?;
         build_from_keys!(times, keys, align, |t, k, T| {
-            let w = readonly::<T>(omega, "angular_velocities")?;
-            spline::hermite::build(t, &k, &vecs(slice(&w)?), frame)
+            let w = input::<T>(omega, "angular_velocities")?;
+            spline::hermite::build(t, &k, &vecs(w), frame)
         })
     }
 
@@ -176,13 +172,9 @@ impl Spline {
             _ => return Err(PyValueError::new_err(format!("unknown boundary {boundary:?}"))),
         };
         build_from_keys!(times, keys, align, |t, k, T| {
-            let w = omega.map(|o| readonly::<T>(o, "angular_velocities")).transpose()?;
-            let fixed: Option<Vec<Option<Vec3<T>>>> = match &w {
-                Some(w) => {
-                    Some(vecs(slice(w)?).into_iter().map(|v| if v.x.is_nan() { None } else { Some(v) }).collect())
-                }
-                None => None,
-            };
+            let w = omega.map(|o| input::<T>(o, "angular_velocities")).transpose()?;
+            let fixed: Option<Vec<Option<Vec3<T>>>> =
+                w.map(|w| vecs(w).into_iter().map(|v| if v.x.is_nan() { None } else { Some(v) }).collect());
             spline::c2::build(t, &k, boundary, fixed.as_deref())
         })
     }
@@ -204,17 +196,16 @@ impl Spline {
         };
         macro_rules! go {
             ($T:ty, $variant:ident) => {{
-                let (tr, vr) = (readonly::<$T>(times, "times")?, readonly::<$T>(values, "values")?);
-                let (ir, or) =
-                    (readonly::<$T>(in_tangents, "in_tangents")?, readonly::<$T>(out_tangents, "out_tangents")?);
-                let c = spline::gltf::build(
-                    slice(&tr)?,
-                    &quats(slice(&vr)?),
-                    interp,
-                    &quats(slice(&ir)?),
-                    &quats(slice(&or)?),
-                )
-                .map_err(kernel_error)?;
+                let ([tr, vr, ir, or], []) = views::<$T, _, _>(
+                    [
+                        (times, "times"),
+                        (values, "values"),
+                        (in_tangents, "in_tangents"),
+                        (out_tangents, "out_tangents"),
+                    ],
+                    [],
+                )?;
+                let c = spline::gltf::build(tr, &quats(vr), interp, &quats(ir), &quats(or)).map_err(kernel_error)?;
                 Ok(Spline { curve: Curve::$variant(c) })
             }};
         }
@@ -232,9 +223,25 @@ impl Spline {
         let mode = parse_extrapolate(extrapolate)?;
         macro_rules! go {
             ($c:expr, $T:ty) => {{
-                let (tr, mut o) = (readonly::<$T>(t, "t")?, readwrite::<$T>(out)?);
-                let (ts, os) = (slice(&tr)?, slice_mut(&mut o)?);
-                py.detach(|| $c.eval(ts, mode, os)).map_err(kernel_error)
+                let ([ts], [os]) = views::<$T, _, _>([(t, "t")], [out])?;
+                detach_if_large(py, os.len(), || $c.eval(ts, mode, os)).map_err(kernel_error)
+            }};
+        }
+        match &self.curve {
+            Curve::F64(c) => go!(c, f64),
+            Curve::F32(c) => go!(c, f32),
+        }
+    }
+
+    /// The rotation at one time given as a Python number, as a new array of 4 (the per-call
+    /// fast path of `Slerp(...)(0.3)`: no arrays made for `t` or the result in Python).
+    fn eval_one<'py>(&self, py: Python<'py>, t: f64, extrapolate: &str) -> PyResult<Bound<'py, PyAny>> {
+        let mode = parse_extrapolate(extrapolate)?;
+        macro_rules! go {
+            ($c:expr, $T:ty) => {{
+                let mut q = [0.0 as $T; 4];
+                $c.eval(&[t as $T], mode, &mut q).map_err(kernel_error)?;
+                Ok(numpy::PyArray1::from_slice(py, &q).into_any())
             }};
         }
         match &self.curve {
@@ -256,9 +263,8 @@ impl Spline {
         let (mode, frame) = (parse_extrapolate(extrapolate)?, parse_frame(frame)?);
         macro_rules! go {
             ($c:expr, $T:ty) => {{
-                let (tr, mut o) = (readonly::<$T>(t, "t")?, readwrite::<$T>(out)?);
-                let (ts, os) = (slice(&tr)?, slice_mut(&mut o)?);
-                py.detach(|| $c.eval_angular(ts, order, frame, mode, os)).map_err(kernel_error)
+                let ([ts], [os]) = views::<$T, _, _>([(t, "t")], [out])?;
+                detach_if_large(py, os.len(), || $c.eval_angular(ts, order, frame, mode, os)).map_err(kernel_error)
             }};
         }
         match &self.curve {
