@@ -494,3 +494,13 @@ def test_arc_length_reparameterization_has_constant_speed_on_the_same_path():
         vel, acc = rotation_finite_difference(s, tt, 1e-3)
         assert np.allclose(s.angular_velocity(tt), vel, atol=1e-8)
         assert np.allclose(s.angular_acceleration(tt), acc, atol=1e-5)
+
+
+def test_rotation_spline_whose_rate_iteration_diverges_is_an_error_not_nan():
+    # unrelated random keys 0.01 s apart on average, some far closer: the angular-rate
+    # fixed-point iteration blows up; the builder must say so instead of returning NaN
+    rng = np.random.default_rng(0)
+    q = rng.normal(size=(10_000, 4))
+    times = np.sort(rng.random(10_000)) * 100
+    with pytest.raises(ValueError, match="iteration diverged"):
+        RotationSpline(times, Rotation.from_quat(q))

@@ -62,9 +62,9 @@ def _build(builder, t: np.ndarray, q: np.ndarray, cls: str, *args: Any):
         return builder(t, q, *args)
     except _core.KernelError as exc:
         message, kind, index = exc.args
-        bad_time = kind == "nonfinite" or "increasing" in message
+        bad_time = "increasing" in message or (kind == "nonfinite" and "`times`" in message)
         if not bad_time or index is None or not 0 <= index < len(t):
-            raise kernel_error(exc) from None
+            raise kernel_error(exc, None, t.shape) from None
         where = f" (times[{index}] = {t[index]})"
         if cls == "Slerp":
             raise ValueError(f"Times must be in strictly increasing order.{where}") from None

@@ -77,12 +77,8 @@ impl Spline {
     #[staticmethod]
     fn slerp(times: &Bound<'_, PyAny>, keys: &Bound<'_, PyAny>, align: bool) -> PyResult<Self> {
         build_from_keys!(times, keys, align, |t, k, T| {
-            spline::keys::validate_times(t, 2).map(|_| Piecewise {
-                knots: t.to_vec(),
-                kind: spline::SegmentKind::Slerp,
-                controls: k.windows(2).map(|w| [w[0], w[1], w[0], w[1]]).collect(),
-                local_knots: vec![],
-            })
+            let controls = k.windows(2).map(|w| [w[0], w[1], w[0], w[1]]).collect();
+            Piecewise::new(t.to_vec(), spline::SegmentKind::Slerp, controls, vec![])
         })
     }
 
@@ -276,17 +272,17 @@ impl Spline {
     /// The knot times (segment boundaries) as a list of floats.
     fn knots(&self) -> Vec<f64> {
         match &self.curve {
-            Curve::F64(c) => c.knots.clone(),
-            Curve::F32(c) => c.knots.iter().map(|&v| f64::from(v)).collect(),
+            Curve::F64(c) => c.knots().to_vec(),
+            Curve::F32(c) => c.knots().iter().map(|&v| f64::from(v)).collect(),
         }
     }
 
     /// The controls as a flat list (segments × 4 × [x, y, z, w]).
     fn controls(&self) -> Vec<f64> {
         match &self.curve {
-            Curve::F64(c) => c.controls.iter().flat_map(|s| s.iter().flat_map(|q| q.to_array())).collect(),
+            Curve::F64(c) => c.controls().iter().flat_map(|s| s.iter().flat_map(|q| q.to_array())).collect(),
             Curve::F32(c) => {
-                c.controls.iter().flat_map(|s| s.iter().flat_map(|q| q.to_array().map(f64::from))).collect()
+                c.controls().iter().flat_map(|s| s.iter().flat_map(|q| q.to_array().map(f64::from))).collect()
             }
         }
     }

@@ -31,7 +31,7 @@ pub fn knot_vector<T: Real>(times: &[T]) -> Vec<T> {
 }
 
 /// The piecewise curve of control points `ctrl` on knot vector `knots` (`len = n + 4`).
-fn assemble<T: Real>(knots: &[T], ctrl: &[Quat<T>]) -> Piecewise<T> {
+fn assemble<T: Real>(knots: &[T], ctrl: &[Quat<T>]) -> Result<Piecewise<T>> {
     let n = ctrl.len();
     let mut seg_knots = vec![knots[3]];
     let mut controls = vec![];
@@ -44,13 +44,13 @@ fn assemble<T: Real>(knots: &[T], ctrl: &[Quat<T>]) -> Piecewise<T> {
         controls.push([ctrl[j - 3], ctrl[j - 2], ctrl[j - 1], ctrl[j]]);
         local.push([knots[j - 2], knots[j - 1], knots[j], knots[j + 1], knots[j + 2], knots[j + 3]]);
     }
-    Piecewise { knots: seg_knots, kind: SegmentKind::CumulativeBSpline, controls, local_knots: local }
+    Piecewise::new(seg_knots, SegmentKind::CumulativeBSpline, controls, local)
 }
 
 /// The approximating cumulative B-spline with the keys as control points (at least 4).
 pub fn build<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
     super::keys::validate_keys(times, keys, 4)?;
-    Ok(assemble(&knot_vector(times), keys))
+    assemble(&knot_vector(times), keys)
 }
 
 /// The interpolating cumulative B-spline: control points `c` such that `q(τ_k) = key_k`.
@@ -72,7 +72,7 @@ pub fn build_interpolating<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Pie
     let spans: Vec<usize> = times.iter().map(|&t| basis_span(&knots, n, t)).collect();
     let mut ctrl = keys.to_vec();
     for _iteration in 0..50 {
-        let curve = assemble(&knots, &ctrl);
+        let curve = assemble(&knots, &ctrl)?;
         let mut e = vec![T::ZERO; 3 * n];
         let mut worst = T::ZERO;
         let mut q_at = Vec::with_capacity(n);
@@ -112,7 +112,7 @@ pub fn build_interpolating<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Pie
                     (Quat::from_vector_scalar(d, T::ZERO).exp() * ctrl[j]).normalize()
                 })
                 .collect();
-            let trial_curve = assemble(&knots, &trial);
+            let trial_curve = assemble(&knots, &trial)?;
             let mut trial_worst = T::ZERO;
             for k in 0..n {
                 let q = trial_curve.eval_one(times[k], super::keys::Extrapolate::Clamp, k)?;

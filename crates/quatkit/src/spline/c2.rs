@@ -235,6 +235,15 @@ pub fn build<T: Real>(
                 rhs[row] = b;
             }
             let x = solve_block_tridiagonal(&lo, &di, &up, &rhs)?;
+            if let Some(row) = x.iter().position(|w| !w.is_finite()) {
+                // the fixed-point iteration diverged (keys far apart for their spacing in
+                // time): an error naming the key, not a curve of NaN controls
+                return Err(Error::Domain {
+                    message:
+                        "the C2 spline's angular-rate iteration diverged (keys too far apart for their time spacing?)",
+                    index: unknown[row],
+                });
+            }
             let mut change = T::ZERO;
             let mut size = T::ZERO;
             for (row, &k) in unknown.iter().enumerate() {
@@ -257,7 +266,7 @@ pub fn build<T: Real>(
             [keys[k], pure(c3), pure(c2), pure(omega[k])]
         })
         .collect();
-    Ok(Piecewise { knots: times.to_vec(), kind: SegmentKind::RotvecCubic, controls, local_knots: vec![] })
+    Piecewise::new(times.to_vec(), SegmentKind::RotvecCubic, controls, vec![])
 }
 
 fn mat_scale<T: Real>(m: Mat3<T>, s: T) -> Mat3<T> {

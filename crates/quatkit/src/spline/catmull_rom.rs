@@ -82,10 +82,5 @@ pub fn build<T: Real>(times: &[T], keys: &[Quat<T>], p: Parameterization) -> Res
     let logs = segment_logs(keys);
     let s = spacings(times, &logs, p);
     let m = tangents(&logs, &s);
-    Ok(Piecewise {
-        knots: times.to_vec(),
-        kind: SegmentKind::Bezier,
-        controls: bezier_controls(keys, &m, &s),
-        local_knots: vec![],
-    })
+    Piecewise::new(times.to_vec(), SegmentKind::Bezier, bezier_controls(keys, &m, &s), vec![])
 }

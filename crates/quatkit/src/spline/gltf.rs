@@ -74,5 +74,5 @@ pub fn build<T: Real>(
             (SegmentKind::GltfCubic, controls)
         }
     };
-    Ok(Piecewise { knots: times.to_vec(), kind, controls, local_knots: vec![] })
+    Piecewise::new(times.to_vec(), kind, controls, vec![])
 }

@@ -66,11 +66,77 @@ pub fn align_hemispheres<T: Real>(keys: &mut [Quat<T>], align: bool) -> Result<(
     Ok(())
 }
 
+/// The segment of a time in O(1) on average instead of a binary search over all knots (a
+/// binary search over 10⁴ knots is ~14 dependent cache misses per time; measured at a third
+/// of the cost of evaluating a many-key curve): the span of the knots is cut into as many
+/// equal cells as there are segments, and for each cell boundary the table holds the segment
+/// containing it; a time's segment is then searched only between its cell's two entries.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub(crate) struct SegmentIndex<T> {
+    /// `start[c]`: the segment containing `knots[0] + c / scale`, for `c = 0..=cells`.
+    start: Vec<u32>,
+    /// Cells per unit time.
+    scale: T,
+}
+
+impl<T: Real> SegmentIndex<T> {
+    /// The table for strictly increasing `knots` (at least 2) with a finite span.
+    pub(crate) fn new(knots: &[T]) -> Self {
+        let n = knots.len();
+        let cells = (n - 1).min(1 << 22);
+        let scale = T::from_f64(cells as f64) / (knots[n - 1] - knots[0]);
+        let mut start = Vec::with_capacity(cells + 1);
+        let mut seg = 0usize;
+        for c in 0..=cells {
+            let at = knots[0] + T::from_f64(c as f64) / scale;
+            while seg + 2 < n && knots[seg + 1] <= at {
+                seg += 1;
+            }
+            start.push(seg as u32);
+        }
+        SegmentIndex { start, scale }
+    }
+
+    /// The largest `i ≤ n − 2` with `knots[i] <= t`, or 0 (`t` finite). The table is only a
+    /// hint: the search range is widened until it brackets `t`, so rounding in the cell
+    /// arithmetic cannot give a wrong segment.
+    #[inline]
+    pub(crate) fn segment(&self, knots: &[T], t: T) -> usize {
+        let last = knots.len() - 2;
+        let cells = self.start.len() - 1;
+        let x = ((t - knots[0]) * self.scale).to_f64();
+        let c = if x > 0.0 { (x as usize).min(cells - 1) } else { 0 };
+        let (mut lo, mut hi) = (self.start[c] as usize, self.start[c + 1] as usize);
+        while lo > 0 && knots[lo] > t {
+            lo -= 1;
+        }
+        while hi < last && knots[hi + 1] <= t {
+            hi += 1;
+        }
+        while lo < hi {
+            let mid = (lo + hi).div_ceil(2);
+            if knots[mid] <= t {
+                lo = mid;
+            } else {
+                hi = mid - 1;
+            }
+        }
+        lo
+    }
+}
+
 /// Segment index and local parameter `u = (t − t_i)/(t_{i+1} − t_i)` for time `t`.
 /// Outside the knots: `Clamp` gives `u` clamped to the end segment's 0 or 1, `Extrapolate`
-/// gives `u` outside [0, 1] on the end segment, `Error` fails. Needs at least 2 knots.
+/// gives `u` outside [0, 1] on the end segment, `Error` fails. Needs at least 2 knots and
+/// `index` built on them.
 #[inline]
-pub(crate) fn locate<T: Real>(knots: &[T], t: T, mode: Extrapolate, index: usize) -> Result<(usize, T, bool)> {
+pub(crate) fn locate<T: Real>(
+    knots: &[T],
+    lookup: &SegmentIndex<T>,
+    t: T,
+    mode: Extrapolate,
+    index: usize,
+) -> Result<(usize, T, bool)> {
     let n = knots.len();
     let (first, last) = (knots[0], knots[n - 1]);
     if !t.is_finite() {
@@ -80,14 +146,44 @@ pub(crate) fn locate<T: Real>(knots: &[T], t: T, mode: Extrapolate, index: usize
     if outside && mode == Extrapolate::Error {
         return Err(Error::Domain { message: "time outside the key range", index });
     }
-    // Largest i with knots[i] <= t, limited to the segments 0..n-2.
-    let i = match knots.binary_search_by(|k| k.partial_cmp(&t).unwrap_or(core::cmp::Ordering::Less)) {
-        Ok(i) => i,
-        Err(i) => i.saturating_sub(1),
-    }
-    .min(n - 2);
+    let i = lookup.segment(knots, t);
     let u = (t - knots[i]) / (knots[i + 1] - knots[i]);
     let clamped = outside && mode == Extrapolate::Clamp;
     let u = if clamped { u.max(T::ZERO).min(T::ONE) } else { u };
     Ok((i, u, clamped))
+}
+
+#[cfg(test)]
+mod segment_index_tests {
+    use super::SegmentIndex;
+
+    /// The definition: the largest `i ≤ n − 2` with `knots[i] <= t`, else 0.
+    fn by_definition(knots: &[f64], t: f64) -> usize {
+        (0..knots.len() - 1).rev().find(|&i| knots[i] <= t).unwrap_or(0)
+    }
+
+    #[test]
+    fn the_table_finds_the_segment_of_the_definition() {
+        let mut cases: Vec<Vec<f64>> = vec![vec![0.0, 1.0], vec![-3.0, 1e-300, 2.0]];
+        // uniform, clustered (most knots in one cell), geometric, and huge/tiny spans
+        cases.push((0..100).map(|i| i as f64 * 0.1).collect());
+        cases.push((0..200).map(|i| if i < 190 { i as f64 * 1e-9 } else { (i - 189) as f64 * 10.0 }).collect());
+        cases.push((0..60).map(|i| 1.5f64.powi(i)).collect());
+        cases.push((0..50).map(|i| i as f64 * 1e290).collect());
+        cases.push((0..50).map(|i| 1.0 + i as f64 * f64::EPSILON * 4.0).collect());
+        for knots in &cases {
+            let index = SegmentIndex::new(knots);
+            let (first, last) = (knots[0], knots[knots.len() - 1]);
+            let mut times: Vec<f64> = knots.clone();
+            times.extend(knots.windows(2).map(|w| w[0] + (w[1] - w[0]) * 0.5));
+            times.extend(knots.iter().map(|&k| f64::from_bits(k.to_bits().wrapping_sub(1))));
+            times.extend([first - 1.0, last + 1.0, last * 2.0, f64::MAX, -f64::MAX, first, last]);
+            for k in 0..1000 {
+                times.push(first + (last - first) * (k as f64 / 999.0));
+            }
+            for &t in times.iter().filter(|t| t.is_finite()) {
+                assert_eq!(index.segment(knots, t), by_definition(knots, t), "t = {t:e} in {knots:?}");
+            }
+        }
+    }
 }

@@ -58,5 +58,5 @@ pub fn build<T: Real>(
             [a, a * (out * (dt * third)).exp(), b * (inc * (-dt * third)).exp(), b]
         })
         .collect();
-    Ok(Piecewise { knots: times.to_vec(), kind: SegmentKind::Bezier, controls, local_knots: vec![] })
+    Piecewise::new(times.to_vec(), SegmentKind::Bezier, controls, vec![])
 }

@@ -4,7 +4,7 @@
 //! the rotation (`eval`) and for angular velocity or acceleration (`eval_angular`, the same
 //! code on [`Jet`] numbers).
 
-use super::keys::{locate, validate_times, Extrapolate};
+use super::keys::{locate, validate_times, Extrapolate, SegmentIndex};
 use super::kinematics::{angular, Frame};
 use crate::error::{Error, Result};
 use crate::jet::Jet;
@@ -37,16 +37,22 @@ pub enum SegmentKind {
 }
 
 /// A piecewise curve on the unit 3-sphere.
+///
+/// Checked once when made ([`Piecewise::new`], which every builder ends with)
+/// and immutable after, so evaluation does not re-check it: an O(keys) check on every call
+/// was most of the cost of evaluating a many-key curve at one time.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Piecewise<T> {
     /// Knot times (segment boundaries), strictly increasing, at least 2.
-    pub knots: Vec<T>,
+    pub(crate) knots: Vec<T>,
     /// The kind shared by all segments.
-    pub kind: SegmentKind,
+    pub(crate) kind: SegmentKind,
     /// Four controls per segment (`knots.len() − 1` of them).
-    pub controls: Vec<[Quat<T>; 4]>,
+    pub(crate) controls: Vec<[Quat<T>; 4]>,
     /// For `CumulativeBSpline`: six local knots per segment; empty otherwise.
-    pub local_knots: Vec<[T; 6]>,
+    pub(crate) local_knots: Vec<[T; 6]>,
+    /// Finds the segment of a time; made by `validated()` (empty before).
+    pub(crate) lookup: SegmentIndex<T>,
 }
 
 #[inline]
@@ -135,6 +141,48 @@ fn segment<R: Real>(kind: SegmentKind, c: &[Quat<R>; 4], knots: &[R; 6], t0: R, 
 }
 
 impl<T: Real> Piecewise<T> {
+    /// A curve from its parts, checked (see [`Piecewise::validate`]).
+    ///
+    /// ```
+    /// use quatkit::spline::{Extrapolate, Piecewise, SegmentKind};
+    /// use quatkit::Quat;
+    /// let (a, b) = (Quat::<f64>::IDENTITY, Quat::from_xyzw(0.0, 0.0, 1.0, 0.0));
+    /// let curve = Piecewise::new(vec![0.0, 1.0], SegmentKind::Slerp, vec![[a, b, a, b]], vec![]).unwrap();
+    /// let mid = curve.eval_one(0.5, Extrapolate::Error, 0).unwrap();
+    /// assert!((mid.z - 0.5f64.sqrt()).abs() < 1e-15);
+    /// assert!(Piecewise::new(vec![1.0, 0.0], SegmentKind::Slerp, vec![[a, b, a, b]], vec![]).is_err());
+    /// ```
+    pub fn new(
+        knots: Vec<T>,
+        kind: SegmentKind,
+        controls: Vec<[Quat<T>; 4]>,
+        local_knots: Vec<[T; 6]>,
+    ) -> Result<Self> {
+        Piecewise { knots, kind, controls, local_knots, lookup: SegmentIndex::default() }.validated()
+    }
+
+    /// `self` once [`Piecewise::validate`] passes, with its segment lookup table built.
+    fn validated(mut self) -> Result<Self> {
+        self.validate()?;
+        self.lookup = SegmentIndex::new(&self.knots);
+        Ok(self)
+    }
+
+    /// Knot times (segment boundaries).
+    pub fn knots(&self) -> &[T] {
+        &self.knots
+    }
+
+    /// The kind shared by all segments.
+    pub fn kind(&self) -> SegmentKind {
+        self.kind
+    }
+
+    /// Four controls per segment.
+    pub fn controls(&self) -> &[[Quat<T>; 4]] {
+        &self.controls
+    }
+
     /// Checks the structure: knots valid, one control set (and local knots for B-splines)
     /// per segment, controls finite.
     pub fn validate(&self) -> Result<()> {
@@ -160,7 +208,7 @@ impl<T: Real> Piecewise<T> {
 
     /// The rotation at time `t` (`index` names `t` in errors).
     pub fn eval_one(&self, t: T, mode: Extrapolate, index: usize) -> Result<Quat<T>> {
-        let (i, u, _) = locate(&self.knots, t, mode, index)?;
+        let (i, u, _) = locate(&self.knots, &self.lookup, t, mode, index)?;
         let (t0, dt) = (self.knots[i], self.knots[i + 1] - self.knots[i]);
         Ok(segment(self.kind, &self.controls[i], &self.local(i), t0, dt, t0 + u * dt))
     }
@@ -168,7 +216,7 @@ impl<T: Real> Piecewise<T> {
     /// Angular velocity (`order` 1) or acceleration (`order` 2) at `t`, exact by automatic
     /// differentiation of the same segment formula. Clamped times give zero.
     pub fn eval_angular_one(&self, t: T, order: u8, frame: Frame, mode: Extrapolate, index: usize) -> Result<Vec3<T>> {
-        let (i, u, clamped) = locate(&self.knots, t, mode, index)?;
+        let (i, u, clamped) = locate(&self.knots, &self.lookup, t, mode, index)?;
         if clamped || self.kind == SegmentKind::Step {
             return Ok(Vec3::ZERO);
         }
@@ -180,28 +228,33 @@ impl<T: Real> Piecewise<T> {
         Ok(angular(q, order, frame))
     }
 
-    /// Rotations at every time in `t`, written as `[x, y, z, w]` to `out` (4 per time).
+    /// Rotations at every time in `t`, written as `[x, y, z, w]` to `out` (4 per time);
+    /// on both cores for long `t` (each time is evaluated by the same code either way).
     pub fn eval(&self, t: &[T], mode: Extrapolate, out: &mut [T]) -> Result<()> {
-        self.validate()?;
         crate::batch::check_out(out.len(), t.len(), 4)?;
-        for (k, (&tk, o)) in t.iter().zip(out.chunks_exact_mut(4)).enumerate() {
-            self.eval_one(tk, mode, k)?.store(o);
-            crate::batch::finite_row(k, &[&[tk]], o)?;
-        }
-        Ok(())
+        crate::batch::parallel_rows(out, 4, |start, rows| {
+            for (k, o) in rows.chunks_exact_mut(4).enumerate() {
+                let (i, tk) = (start + k, t[start + k]);
+                self.eval_one(tk, mode, i)?.store(o);
+                crate::batch::finite_row(i, &[&[tk]], o)?;
+            }
+            Ok(())
+        })
     }
 
     /// Angular velocities or accelerations at every time in `t` (3 per time).
     pub fn eval_angular(&self, t: &[T], order: u8, frame: Frame, mode: Extrapolate, out: &mut [T]) -> Result<()> {
-        self.validate()?;
         if !(order == 1 || order == 2) {
             return Err(Error::Domain { message: "derivative order must be 1 or 2", index: 0 });
         }
         crate::batch::check_out(out.len(), t.len(), 3)?;
-        for (k, (&tk, o)) in t.iter().zip(out.chunks_exact_mut(3)).enumerate() {
-            self.eval_angular_one(tk, order, frame, mode, k)?.store(o);
-            crate::batch::finite_row(k, &[&[tk]], o)?;
-        }
-        Ok(())
+        crate::batch::parallel_rows(out, 3, |start, rows| {
+            for (k, o) in rows.chunks_exact_mut(3).enumerate() {
+                let (i, tk) = (start + k, t[start + k]);
+                self.eval_angular_one(tk, order, frame, mode, i)?.store(o);
+                crate::batch::finite_row(i, &[&[tk]], o)?;
+            }
+            Ok(())
+        })
     }
 }

@@ -28,5 +28,5 @@ pub fn build<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
             [a, s_out, s_in, b]
         })
         .collect();
-    Ok(Piecewise { knots: times.to_vec(), kind: SegmentKind::Squad, controls, local_knots: vec![] })
+    Piecewise::new(times.to_vec(), SegmentKind::Squad, controls, vec![])
 }
