@@ -496,11 +496,35 @@ def test_arc_length_reparameterization_has_constant_speed_on_the_same_path():
         assert np.allclose(s.angular_acceleration(tt), acc, atol=1e-5)
 
 
-def test_rotation_spline_whose_rate_iteration_diverges_is_an_error_not_nan():
-    # unrelated random keys 0.01 s apart on average, some far closer: the angular-rate
-    # fixed-point iteration blows up; the builder must say so instead of returning NaN
+def test_rotation_spline_whose_rate_iteration_fails_is_an_error_not_a_wrong_curve():
+    # unrelated random keys 0.01 s apart on average, some far closer: no iteration finds
+    # rates that solve the C2 equations (scipy's stops after 10 steps and returns what it
+    # has); the builder must say so instead of returning NaN or rates that do not solve them
     rng = np.random.default_rng(0)
     q = rng.normal(size=(10_000, 4))
     times = np.sort(rng.random(10_000)) * 100
-    with pytest.raises(ValueError, match="iteration diverged"):
+    with pytest.raises(ValueError, match="iteration did not converge"):
         RotationSpline(times, Rotation.from_quat(q))
+
+
+@pytest.mark.parametrize("step", [1.0, 2.0, 2.8])
+def test_rotation_spline_on_keys_radians_apart_is_c2_and_interpolates(step):
+    # keys a radian or more apart: the regime where iterating on the nonlinear term alone
+    # (scipy) converges slowly; the rates must still solve the C2 equations
+    times = np.cumsum(np.random.default_rng(7).uniform(0.5, 1.5, size=40))
+    keys = walk_keys(len(times), seed=8, step=step)
+    s = RotationSpline(times, keys)
+    assert np.max(s(times).angle_to(keys)) < 1e-14
+    # acceleration jumps at the knots, the left limit extrapolated from two points inside
+    # the left segment (so the jerk over the offset does not count as a jump)
+    for t in times[1:-1]:
+        h = 1e-6 * t
+        a1, a2 = s(np.array([t - h, t - 2 * h]), 2)
+        right = s(np.array([t]), 2)[0]
+        assert np.linalg.norm(2 * a1 - a2 - right) < 1e-6 * max(1.0, np.linalg.norm(right))
+    # and the result agrees with scipy's where scipy's 10-step iteration has converged
+    ref = SciRotationSpline(times, SciRotation.from_quat(keys.as_quat()))
+    t = np.linspace(times[0], times[-1], 301)
+    got = Rotation.from_quat(ref(t).as_quat())
+    if step == 1.0:
+        assert np.max(s(t).angle_to(got)) < 1e-6

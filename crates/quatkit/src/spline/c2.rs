@@ -124,30 +124,200 @@ fn inverse3<T: Real>(m: &Mat3<T>) -> Option<Mat3<T>> {
     Some(out)
 }
 
-/// Solves the block-tridiagonal system `L_k x_{k−1} + D_k x_k + U_k x_{k+1} = b_k` (block
-/// Thomas algorithm; the systems here are block diagonally dominant).
-fn solve_block_tridiagonal<T: Real>(
-    l: &[Mat3<T>],
-    d: &[Mat3<T>],
-    u: &[Mat3<T>],
-    b: &[Vec3<T>],
-) -> Result<Vec<Vec3<T>>> {
-    let n = d.len();
-    let mut dp = d.to_vec();
-    let mut bp = b.to_vec();
-    for k in 1..n {
-        let inv = inverse3(&dp[k - 1]).ok_or(Error::Domain { message: "singular C2 system", index: k - 1 })?;
-        let f = l[k] * inv;
-        dp[k] = add(dp[k], f * u[k - 1], -T::ONE);
-        bp[k] = bp[k] - f * bp[k - 1];
+/// The linear part of the knot-rate equations: one row per unknown key `k`, the blocks of
+/// `ω_{k−1}`, `ω_k`, `ω_{k+1}` and the right-hand side without the nonlinear term (fixed
+/// neighbours' velocities moved to it). Row `k` (k > 0) also has `+N(r_{k−1}, A_{k−1}·ω_k)`.
+struct RateSystem<T> {
+    lo: Vec<Mat3<T>>,
+    di: Vec<Mat3<T>>,
+    up: Vec<Mat3<T>>,
+    rhs: Vec<Vec3<T>>,
+}
+
+#[allow(clippy::too_many_arguments)]
+fn rate_system<T: Real>(
+    unknown: &[usize],
+    fixed: &[Option<Vec3<T>>],
+    dt: &[T],
+    r: &[Vec3<T>],
+    a: &[Mat3<T>],
+    ainv: &[Mat3<T>],
+) -> RateSystem<T> {
+    let n = fixed.len();
+    let (two, zero) = (T::TWO, mat_scale(Mat3::IDENTITY, T::ZERO));
+    let (four, six) = (two + two, two + two + two);
+    let m = unknown.len();
+    let mut sys = RateSystem { lo: vec![zero; m], di: vec![zero; m], up: vec![zero; m], rhs: vec![Vec3::ZERO; m] };
+    for (row, &k) in unknown.iter().enumerate() {
+        // The neighbours' blocks couple to the adjacent unknown rows, or, for a key with a
+        // fixed velocity, move to the right-hand side.
+        let (mut l_blk, mut u_blk, mut diag, mut b) = (zero, zero, zero, Vec3::ZERO);
+        if k > 0 {
+            // end of segment k−1: 2A_inv/Δ ω_{k−1} + 4/Δ ω_k = 6r/Δ² − N
+            let d = dt[k - 1];
+            let blk = mat_scale(ainv[k - 1], two / d);
+            diag = add(diag, Mat3::IDENTITY, four / d);
+            b = b + r[k - 1] * (six / (d * d));
+            match fixed[k - 1] {
+                Some(w) => b = b - blk * w,
+                None => l_blk = blk,
+            }
+        }
+        if k + 1 < n {
+            // start of segment k: 4/Δ ω_k + 2A/Δ ω_{k+1} = 6r/Δ²
+            let d = dt[k];
+            let blk = mat_scale(a[k], two / d);
+            diag = add(diag, Mat3::IDENTITY, four / d);
+            b = b + r[k] * (six / (d * d));
+            match fixed[k + 1] {
+                Some(w) => b = b - blk * w,
+                None => u_blk = blk,
+            }
+        }
+        (sys.lo[row], sys.di[row], sys.up[row], sys.rhs[row]) = (l_blk, diag, u_blk, b);
     }
-    let mut x = vec![Vec3::ZERO; n];
-    for k in (0..n).rev() {
-        let rhs = if k + 1 < n { bp[k] - u[k] * x[k + 1] } else { bp[k] };
-        let inv = inverse3(&dp[k]).ok_or(Error::Domain { message: "singular C2 system", index: k })?;
-        x[k] = inv * rhs;
+    sys
+}
+
+/// A block-tridiagonal matrix factored for repeated solves (block Thomas algorithm: the
+/// systems here are block diagonally dominant).
+struct BlockThomas<T> {
+    /// `L_k · D'_{k−1}⁻¹` (row 0 unused).
+    f: Vec<Mat3<T>>,
+    /// `D'_k⁻¹`, the inverses of the eliminated diagonal blocks.
+    dinv: Vec<Mat3<T>>,
+    up: Vec<Mat3<T>>,
+}
+
+impl<T: Real> BlockThomas<T> {
+    fn new(lo: &[Mat3<T>], di: &[Mat3<T>], up: &[Mat3<T>]) -> Result<Self> {
+        let n = di.len();
+        let singular = |index| Error::Domain { message: "singular C2 system", index };
+        let mut f = vec![Mat3::IDENTITY; n];
+        let mut dinv = Vec::with_capacity(n);
+        dinv.push(inverse3(&di[0]).ok_or(singular(0))?);
+        for k in 1..n {
+            f[k] = lo[k] * dinv[k - 1];
+            let dp = add(di[k], f[k] * up[k - 1], -T::ONE);
+            dinv.push(inverse3(&dp).ok_or(singular(k))?);
+        }
+        Ok(BlockThomas { f, dinv, up: up.to_vec() })
     }
-    Ok(x)
+
+    fn solve(&self, b: &mut [Vec3<T>]) {
+        let n = b.len();
+        for k in 1..n {
+            b[k] = b[k] - self.f[k] * b[k - 1];
+        }
+        b[n - 1] = self.dinv[n - 1] * b[n - 1];
+        for k in (0..n - 1).rev() {
+            b[k] = self.dinv[k] * (b[k] - self.up[k] * b[k + 1]);
+        }
+    }
+}
+
+/// `∂N(p, v)/∂v`. `N` is a quadratic form in `v` (`α = J_r(p)·p̈ + Σᵢ ∂ᵢJ_r(p)·vᵢ·v`), so the
+/// central difference `[N(v + h·e) − N(v − h·e)]/2h` is its exact directional derivative for
+/// any `h`; `h = |v|` balances the rounding of the two terms.
+fn nonlinear_jacobian<T: Real>(p: Vec3<T>, v: Vec3<T>) -> Mat3<T> {
+    let h = v.length().max(T::from_f64(1e-3));
+    let mut cols = [Vec3::ZERO; 3];
+    for (j, col) in cols.iter_mut().enumerate() {
+        let mut e = [T::ZERO; 3];
+        e[j] = h;
+        let e = Vec3::new(e[0], e[1], e[2]);
+        *col = (nonlinear_term(p, v + e) - nonlinear_term(p, v - e)) / (T::TWO * h);
+    }
+    Mat3::from_rows([
+        [cols[0].x, cols[1].x, cols[2].x],
+        [cols[0].y, cols[1].y, cols[2].y],
+        [cols[0].z, cols[1].z, cols[2].z],
+    ])
+}
+
+/// Solves the knot-rate equations for the `unknown` rates in `omega` (the others fixed): a
+/// Newton iteration whose Jacobian (the linear blocks plus `∂N/∂ω` on the diagonal) is
+/// factored once and kept while it converges fast, refactored when the step shrinks by less
+/// than 8× (Shamanskii's variant of Newton). scipy iterates on `N` alone (a fixed point
+/// whose error shrinks by ~0.6 per step on keys a radian or more apart, so 64 steps did not
+/// reach 4 eps on 10⁴ random keys); this reaches it in about ten steps of one evaluation of
+/// `N` per key, and the answer solves the same equations.
+#[allow(clippy::too_many_arguments)]
+fn solve_rates<T: Real>(
+    unknown: &[usize],
+    fixed: &[Option<Vec3<T>>],
+    dt: &[T],
+    r: &[Vec3<T>],
+    a: &[Mat3<T>],
+    ainv: &[Mat3<T>],
+    omega: &mut [Vec3<T>],
+) -> Result<()> {
+    let sys = rate_system(unknown, fixed, dt, r, a, ainv);
+    let m = unknown.len();
+    let nl_arg = |k: usize, w: &[Vec3<T>]| a[k - 1] * w[k];
+    let mut factor: Option<BlockThomas<T>> = None;
+    let mut previous = T::INFINITY;
+    let mut step = vec![Vec3::ZERO; m];
+    let not_converged = |index| Error::Domain {
+        message: "the C2 spline's angular-rate iteration did not converge (keys too far apart for their time spacing?)",
+        index,
+    };
+    for _iteration in 0..64 {
+        if factor.is_none() {
+            let di: Vec<Mat3<T>> = unknown
+                .iter()
+                .enumerate()
+                .map(|(row, &k)| {
+                    if k == 0 {
+                        sys.di[row]
+                    } else {
+                        add(sys.di[row], nonlinear_jacobian(r[k - 1], nl_arg(k, omega)) * a[k - 1], T::ONE)
+                    }
+                })
+                .collect();
+            factor = Some(BlockThomas::new(&sys.lo, &di, &sys.up)?);
+        }
+        // residual F(ω) = L ω_{k−1} + D ω_k + U ω_{k+1} + N_k − b, and the step −J⁻¹F
+        for (row, &k) in unknown.iter().enumerate() {
+            let mut f = sys.di[row] * omega[k] - sys.rhs[row];
+            if k > 0 {
+                f = f + sys.lo[row] * omega[k - 1] + nonlinear_term(r[k - 1], nl_arg(k, omega));
+            }
+            if k + 1 < omega.len() {
+                f = f + sys.up[row] * omega[k + 1];
+            }
+            step[row] = -f;
+        }
+        if let Some(f) = &factor {
+            f.solve(&mut step);
+        }
+        let (mut change, mut size) = (T::ZERO, T::ZERO);
+        for (row, &k) in unknown.iter().enumerate() {
+            if !step[row].is_finite() {
+                // diverged (keys far apart for their spacing in time): an error naming the
+                // key, not a curve of NaN controls
+                return Err(not_converged(k));
+            }
+            omega[k] = omega[k] + step[row];
+            change = change.max(step[row].length());
+            size = size.max(omega[k].length());
+        }
+        if change <= T::from_f64(4.0) * T::EPSILON * (T::ONE + size) {
+            return Ok(());
+        }
+        if change > previous * T::from_f64(0.125) {
+            factor = None; // slow progress: a fresh Jacobian at the current rates
+        }
+        previous = change;
+    }
+    // Newton converges quadratically where it converges; a last step still above rounding
+    // level means rates that do not solve the equations: an error, not a wrong curve.
+    let size = unknown.iter().fold(T::ZERO, |s, &k| s.max(omega[k].length()));
+    if previous <= T::from_f64(64.0) * T::EPSILON * (T::ONE + size) {
+        Ok(())
+    } else {
+        Err(not_converged(0))
+    }
 }
 
 /// The C2 spline through `keys` (normalized) at `times`. `prescribed[i]`, if given, fixes the
@@ -191,70 +361,7 @@ pub fn build<T: Real>(
     let mut omega: Vec<Vec3<T>> = (0..n).map(|i| fixed[i].unwrap_or(r[i.min(n - 2)] / dt[i.min(n - 2)])).collect();
     let unknown: Vec<usize> = (0..n).filter(|&i| fixed[i].is_none()).collect();
     if !unknown.is_empty() {
-        let two = T::TWO;
-        let four = two + two;
-        let six = four + two;
-        for _iteration in 0..64 {
-            // N at the end of every segment with the current velocities
-            let nl: Vec<Vec3<T>> = (0..n - 1).map(|k| nonlinear_term(r[k], a[k] * omega[k + 1])).collect();
-            // One row per key: the acceleration condition there (continuity inside, zero
-            // at a natural free end), unknowns ω_{k−1}, ω_k, ω_{k+1}.
-            let m = unknown.len();
-            let (mut lo, mut di, mut up, mut rhs) =
-                (vec![Mat3::IDENTITY; m], vec![Mat3::IDENTITY; m], vec![Mat3::IDENTITY; m], vec![Vec3::ZERO; m]);
-            let zero = mat_scale(Mat3::IDENTITY, T::ZERO);
-            for (row, &k) in unknown.iter().enumerate() {
-                // The neighbours' blocks couple to the adjacent unknown rows, or, for a key
-                // with a fixed velocity, move to the right-hand side.
-                let (mut l_blk, mut u_blk, mut diag, mut b) = (zero, zero, zero, Vec3::ZERO);
-                if k > 0 {
-                    // end of segment k−1: 2A_inv/Δ ω_{k−1} + 4/Δ ω_k = 6r/Δ² − N
-                    let d = dt[k - 1];
-                    let blk = mat_scale(ainv[k - 1], two / d);
-                    diag = add(diag, Mat3::IDENTITY, four / d);
-                    b = b + r[k - 1] * (six / (d * d)) - nl[k - 1];
-                    match fixed[k - 1] {
-                        Some(w) => b = b - blk * w,
-                        None => l_blk = blk,
-                    }
-                }
-                if k + 1 < n {
-                    // start of segment k: 4/Δ ω_k + 2A/Δ ω_{k+1} = 6r/Δ²
-                    let d = dt[k];
-                    let blk = mat_scale(a[k], two / d);
-                    diag = add(diag, Mat3::IDENTITY, four / d);
-                    b = b + r[k] * (six / (d * d));
-                    match fixed[k + 1] {
-                        Some(w) => b = b - blk * w,
-                        None => u_blk = blk,
-                    }
-                }
-                lo[row] = l_blk;
-                di[row] = diag;
-                up[row] = u_blk;
-                rhs[row] = b;
-            }
-            let x = solve_block_tridiagonal(&lo, &di, &up, &rhs)?;
-            if let Some(row) = x.iter().position(|w| !w.is_finite()) {
-                // the fixed-point iteration diverged (keys far apart for their spacing in
-                // time): an error naming the key, not a curve of NaN controls
-                return Err(Error::Domain {
-                    message:
-                        "the C2 spline's angular-rate iteration diverged (keys too far apart for their time spacing?)",
-                    index: unknown[row],
-                });
-            }
-            let mut change = T::ZERO;
-            let mut size = T::ZERO;
-            for (row, &k) in unknown.iter().enumerate() {
-                change = change.max((x[row] - omega[k]).length());
-                size = size.max(x[row].length());
-                omega[k] = x[row];
-            }
-            if change <= T::from_f64(4.0) * T::EPSILON * (T::ONE + size) {
-                break;
-            }
-        }
+        solve_rates(&unknown, &fixed, &dt, &r, &a, &ainv, &mut omega)?;
     }
     let controls = (0..n - 1)
         .map(|k| {
