@@ -134,15 +134,18 @@ struct RateSystem<T> {
     rhs: Vec<Vec3<T>>,
 }
 
-#[allow(clippy::too_many_arguments)]
-fn rate_system<T: Real>(
-    unknown: &[usize],
-    fixed: &[Option<Vec3<T>>],
-    dt: &[T],
-    r: &[Vec3<T>],
-    a: &[Mat3<T>],
-    ainv: &[Mat3<T>],
-) -> RateSystem<T> {
+/// What the knot-rate equations are made of: per segment its duration `Δ`, rotation vector
+/// `r`, `A = J_r(r)⁻¹` and `A⁻¹`; per key its prescribed rate, if any.
+struct RateInputs<'a, T> {
+    fixed: &'a [Option<Vec3<T>>],
+    dt: &'a [T],
+    r: &'a [Vec3<T>],
+    a: &'a [Mat3<T>],
+    ainv: &'a [Mat3<T>],
+}
+
+fn rate_system<T: Real>(unknown: &[usize], inputs: &RateInputs<'_, T>) -> RateSystem<T> {
+    let RateInputs { fixed, dt, r, a, ainv } = *inputs;
     let n = fixed.len();
     let (two, zero) = (T::TWO, mat_scale(Mat3::IDENTITY, T::ZERO));
     let (four, six) = (two + two, two + two + two);
@@ -242,17 +245,9 @@ fn nonlinear_jacobian<T: Real>(p: Vec3<T>, v: Vec3<T>) -> Mat3<T> {
 /// whose error shrinks by ~0.6 per step on keys a radian or more apart, so 64 steps did not
 /// reach 4 eps on 10⁴ random keys); this reaches it in about ten steps of one evaluation of
 /// `N` per key, and the answer solves the same equations.
-#[allow(clippy::too_many_arguments)]
-fn solve_rates<T: Real>(
-    unknown: &[usize],
-    fixed: &[Option<Vec3<T>>],
-    dt: &[T],
-    r: &[Vec3<T>],
-    a: &[Mat3<T>],
-    ainv: &[Mat3<T>],
-    omega: &mut [Vec3<T>],
-) -> Result<()> {
-    let sys = rate_system(unknown, fixed, dt, r, a, ainv);
+fn solve_rates<T: Real>(unknown: &[usize], inputs: &RateInputs<'_, T>, omega: &mut [Vec3<T>]) -> Result<()> {
+    let sys = rate_system(unknown, inputs);
+    let (r, a) = (inputs.r, inputs.a);
     let m = unknown.len();
     let nl_arg = |k: usize, w: &[Vec3<T>]| a[k - 1] * w[k];
     let mut factor: Option<BlockThomas<T>> = None;
@@ -361,7 +356,8 @@ pub fn build<T: Real>(
     let mut omega: Vec<Vec3<T>> = (0..n).map(|i| fixed[i].unwrap_or(r[i.min(n - 2)] / dt[i.min(n - 2)])).collect();
     let unknown: Vec<usize> = (0..n).filter(|&i| fixed[i].is_none()).collect();
     if !unknown.is_empty() {
-        solve_rates(&unknown, &fixed, &dt, &r, &a, &ainv, &mut omega)?;
+        let inputs = RateInputs { fixed: &fixed, dt: &dt, r: &r, a: &a, ainv: &ainv };
+        solve_rates(&unknown, &inputs, &mut omega)?;
     }
     let controls = (0..n - 1)
         .map(|k| {
