@@ -35,6 +35,22 @@ pub struct EulerSeq {
 }
 
 impl EulerSeq {
+    /// The axes `(i, j, k)` of the extraction (Bernardes & Viollet 2022, step 1: the
+    /// sequence read in extrinsic order, `k` the third axis of a symmetric sequence), whether
+    /// the sequence is symmetric (`i == k` as given), and whether `(i, j, k)` is in cyclic
+    /// order (its Levi-Civita symbol is +1).
+    pub(crate) fn permutation(self) -> ([usize; 3], bool, bool) {
+        let [mut i, j, mut k] = self.axes;
+        if !self.extrinsic {
+            core::mem::swap(&mut i, &mut k);
+        }
+        let symmetric = i == k;
+        if symmetric {
+            k = 3 - i - j;
+        }
+        ([i, j, k], symmetric, (i + 1) % 3 == j)
+    }
+
     /// Parses scipy's notation: three of `xyz` (extrinsic) or three of `XYZ` (intrinsic),
     /// no two consecutive equal.
     ///
@@ -174,16 +190,8 @@ impl<T: Real> Quat<T> {
     #[must_use]
     pub fn to_euler(self, seq: EulerSeq) -> ([T; 3], bool) {
         let q = [self.x, self.y, self.z];
-        let [mut i, j, mut k] = seq.axes;
-        if !seq.extrinsic {
-            core::mem::swap(&mut i, &mut k);
-        }
-        let symmetric = i == k;
-        if symmetric {
-            k = 3 - i - j;
-        }
-        // Levi-Civita symbol of (i, j, k): +1 for cyclic order, -1 otherwise.
-        let sign = if (i + 1) % 3 == j { T::ONE } else { -T::ONE };
+        let ([i, j, k], symmetric, cyclic) = seq.permutation();
+        let sign = if cyclic { T::ONE } else { -T::ONE };
         let permuted = if symmetric {
             [self.w, q[i], q[j], q[k] * sign]
         } else {

@@ -4,7 +4,7 @@
 //! `to_matrix4` (row-major or OpenGL column-major), `to_rotvec` / `from_rotvec`,
 //! `to_mrp` / `from_mrp`, `to_euler` / `from_euler`, `to_davenport` / `from_davenport`.
 
-use super::{broadcast, check_finite, check_out, count, map};
+use super::{broadcast, check_finite, check_out, count, map, map_blocks};
 use crate::error::{Error, Result};
 use crate::euler::EulerSeq;
 use crate::mat3::Mat3;
@@ -103,14 +103,28 @@ pub fn from_euler<T: Real>(angles: &[T], seq: EulerSeq, out: &mut [T]) -> Result
 /// first rotation at gimbal lock, if any (its third angle is then set to zero).
 pub fn to_euler<T: Real>(q: &[T], seq: EulerSeq, out: &mut [T]) -> Result<Option<usize>> {
     let first_lock = AtomicUsize::new(usize::MAX);
-    map(q, 4, out, 3, |i, x, o| {
-        let (a, locked) = Quat::load(x).to_euler(seq);
-        if locked {
-            first_lock.fetch_min(i, Ordering::Relaxed);
-        }
-        o.copy_from_slice(&a);
-        Ok(())
-    })?;
+    let note_lock = |i: usize| {
+        first_lock.fetch_min(i, Ordering::Relaxed);
+    };
+    map_blocks(
+        q,
+        4,
+        out,
+        3,
+        |i, x, o| {
+            let (a, locked) = Quat::load(x).to_euler(seq);
+            if locked {
+                note_lock(i);
+            }
+            o.copy_from_slice(&a);
+            Ok(())
+        },
+        |input, first, rows| {
+            let (done, lock) = super::euler_lanes::to_euler_rows(input, seq, first, rows);
+            lock.into_iter().for_each(note_lock);
+            done
+        },
+    )?;
     let i = first_lock.into_inner();
     Ok((i != usize::MAX).then_some(i))
 }

@@ -41,13 +41,13 @@ const FRAC_2_PI: f64 = core::f64::consts::FRAC_2_PI;
 const PIO2_HI: f64 = 1.570_796_326_734_125_6;
 const PIO2_LO: f64 = 6.077_100_506_506_192e-11;
 
-type Lane = [f64; LANES];
+pub(crate) type Lane = [f64; LANES];
 
 /// `atan r` for `r ∈ [0, 1]`, every lane: reduction to `|z| ≤ tan(π/16)` around `φ = 0`,
 /// `π/8` or `π/4`, then `Σ (−1)ʲ z²ʲ⁺¹/(2j + 1)`, j = 0..12. Branch-free (selects), so the
 /// lane loops vectorize.
 #[inline(always)]
-fn atan_unit(r: &Lane) -> Lane {
+pub(crate) fn atan_unit(r: &Lane) -> Lane {
     let mut phi = [0.0; LANES];
     let mut z = [0.0; LANES];
     for l in 0..LANES {
@@ -238,7 +238,7 @@ pub(crate) fn slerp_rest<T: Real>(
 /// once) or 1, transposed to lanes (`out[c][l]`). The stride test is outside the lane loop,
 /// so each case is a plain loop the compiler vectorizes.
 #[inline(always)]
-fn load_rows<T: Real, const W: usize>(x: &[T], stride: usize, base: usize) -> [[T; LANES]; W] {
+pub(crate) fn load_rows<T: Real, const W: usize>(x: &[T], stride: usize, base: usize) -> [[T; LANES]; W] {
     let mut out = [[T::ZERO; LANES]; W];
     if stride == 0 {
         for (c, lane) in out.iter_mut().enumerate() {
@@ -257,7 +257,7 @@ fn load_rows<T: Real, const W: usize>(x: &[T], stride: usize, base: usize) -> [[
 
 /// Lanes back to rows of width `W` at `out[W * done..]`.
 #[inline(always)]
-fn store_rows<T: Real, const W: usize>(r: &[[T; LANES]; W], out: &mut [T], done: usize) {
+pub(crate) fn store_rows<T: Real, const W: usize>(r: &[[T; LANES]; W], out: &mut [T], done: usize) {
     let rows = &mut out[W * done..W * (done + LANES)];
     for l in 0..LANES {
         for c in 0..W {

@@ -24,6 +24,7 @@
 
 mod algebra;
 mod convert;
+mod euler_lanes;
 mod interp;
 mod lanes;
 mod matrix;
