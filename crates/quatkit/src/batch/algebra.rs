@@ -19,10 +19,29 @@ use crate::real::Real;
 /// assert_eq!(out, b);
 /// ```
 pub fn compose<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
-    zip2(a, 4, b, 4, out, 4, |_, x, y, o| {
-        (Quat::load(x) * Quat::load(y)).store(o);
-        Ok(())
-    })
+    super::zip2_blocks(
+        a,
+        4,
+        b,
+        4,
+        out,
+        4,
+        |_, x, y, o| {
+            (Quat::load(x) * Quat::load(y)).store(o);
+            Ok(())
+        },
+        // pairs one-to-one: the whole block as one loop of fixed-width rows (vectorizes)
+        |a, b, strides, first, rows| {
+            if strides != (1, 1) {
+                return 0;
+            }
+            let pairs = a[4 * first..].chunks_exact(4).zip(b[4 * first..].chunks_exact(4));
+            for (o, (x, y)) in rows.chunks_exact_mut(4).zip(pairs) {
+                (Quat::load(x) * Quat::load(y)).store(o);
+            }
+            rows.len() / 4
+        },
+    )
 }
 
 /// Hamilton products of unit quaternions, renormalized so that rounding does not
@@ -41,16 +60,29 @@ pub fn compose_normalized<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()
             (Quat::load(x) * Quat::load(y)).renormalize().store(o);
             Ok(())
         },
-        super::lanes::compose_normalized_rows,
+        super::streaming::compose_normalized_rows,
     )
 }
 
 /// Conjugates `(-v, w)`.
 pub fn conjugate<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
-    map(q, 4, out, 4, |_, x, o| {
-        Quat::load(x).conjugate().store(o);
-        Ok(())
-    })
+    super::map_blocks(
+        q,
+        4,
+        out,
+        4,
+        |_, x, o| {
+            Quat::load(x).conjugate().store(o);
+            Ok(())
+        },
+        // the whole block as one loop of fixed-width rows, which vectorizes
+        |input, first, rows| {
+            for (o, x) in rows.chunks_exact_mut(4).zip(input[4 * first..].chunks_exact(4)) {
+                o.copy_from_slice(&[-x[0], -x[1], -x[2], x[3]]);
+            }
+            rows.len() / 4
+        },
+    )
 }
 
 /// Inverses `q*/|q|²` of general quaternions; errors on zero or non-finite input.

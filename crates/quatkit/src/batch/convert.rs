@@ -24,7 +24,7 @@ pub fn to_matrix<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
             Quat::load(x).to_mat3().store(o);
             Ok(())
         },
-        super::lanes::to_matrix_rows,
+        super::streaming::to_matrix_rows,
     )
 }
 

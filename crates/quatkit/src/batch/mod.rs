@@ -9,9 +9,12 @@
 //! `from_euler`, `from_mrp`, `rotate`, ...) validate it and report the first bad element's
 //! index; kernels on rotations the library made itself trust them.
 //!
-//! The loop bodies are the scalar `Quat` methods, so batch and scalar results are
-//! identical; a later SIMD or threaded version replaces the loops here without touching
-//! callers.
+//! The loop bodies are the scalar `Quat` methods (or the same arithmetic written out for
+//! the compiler to vectorize), so batch and scalar results are identical; where a kernel's
+//! transcendental functions are replaced by lane polynomials (slerp, Euler angles) they agree
+//! to the ulps their tests state. Rows are split over both cores above
+//! [`PARALLEL_MIN_ELEMENTS`], and each thread's loop is compiled for AVX-512, AVX2 and the
+//! baseline, picked at run time.
 //!
 //! This module provides:
 //! - `algebra.rs`: compose, conjugate, inverse, normalize, canonical, magnitude,
@@ -20,7 +23,10 @@
 //! - `convert.rs`: matrices (3×3, 4×4), rotation vectors, MRPs, Euler and Davenport angles;
 //! - `interp.rs`: slerp, nlerp and lerp with per-element `t`;
 //! - `stats.rs`: chordal mean, reduction by symmetry groups, vector alignment (Wahba);
-//! - `matrix.rs`: polar decomposition, nearest rotations, affine decomposition.
+//! - `matrix.rs`: polar decomposition, nearest rotations, affine decomposition;
+//! - `streaming.rs`: the block loops of renormalized compose, rotate and to_matrix;
+//! - `lanes.rs`: slerp on lane blocks (polynomial atan and sinc);
+//! - `euler_lanes.rs`: Euler angles on lane blocks (polynomial atan2).
 
 mod algebra;
 mod convert;
@@ -30,6 +36,7 @@ mod lanes;
 mod matrix;
 mod rotate;
 mod stats;
+mod streaming;
 
 pub use algebra::*;
 pub use convert::*;
@@ -38,7 +45,7 @@ pub use matrix::*;
 pub use rotate::*;
 pub use stats::*;
 
-pub(crate) use lanes::matrix_entries;
+pub(crate) use streaming::matrix_entries;
 
 use crate::error::{Error, Result};
 
@@ -175,21 +182,40 @@ where
 {
     let (n, [sa, sb]) = broadcast([count("a", a.len(), wa)?, count("b", b.len(), wb)?])?;
     check_out(out.len(), n, wo)?;
-    parallel_rows(out, wo, |start, rows| {
-        for (blk, chunk) in rows.chunks_mut(CHECK_BLOCK * wo).enumerate() {
-            let first = start + blk * CHECK_BLOCK;
-            let done = block(a, b, (sa, sb), first, chunk);
-            for (k, y) in chunk.chunks_exact_mut(wo).enumerate().skip(done) {
-                let i = first + k;
-                let (ia, ib) = (i * sa * wa, i * sb * wb);
-                f(i, &a[ia..ia + wa], &b[ib..ib + wb], y)?;
-            }
-            let m = chunk.len() / wo.max(1);
-            let (xa, xb) = (block_rows(a, sa, wa, first, m), block_rows(b, sb, wb, first, m));
-            finite_block(first, &[(xa, wa), (xb, wb)], chunk, wo)?;
+    parallel_rows(out, wo, |start, rows| zip2_range((a, wa, sa), (b, wb, sb), wo, start, rows, &f, &block))
+}
+
+/// The rows `start..` of [`zip2_blocks`] on one thread, compiled for AVX-512 and AVX2 as well
+/// as the baseline and picked at run time, so that the scalar element code, the block kernel
+/// when inlined, and the finiteness checks get the wide instructions too (with the baseline
+/// build alone, compose over 1000 rows in cache took 7.3 ns per row against 5.0).
+#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
+fn zip2_range<T: crate::Real, F, B>(
+    (a, wa, sa): (&[T], usize, usize),
+    (b, wb, sb): (&[T], usize, usize),
+    wo: usize,
+    start: usize,
+    rows: &mut [T],
+    f: &F,
+    block: &B,
+) -> Result<()>
+where
+    F: Fn(usize, &[T], &[T], &mut [T]) -> Result<()> + Sync,
+    B: Fn(&[T], &[T], (usize, usize), usize, &mut [T]) -> usize + Sync,
+{
+    for (blk, chunk) in rows.chunks_mut(CHECK_BLOCK * wo).enumerate() {
+        let first = start + blk * CHECK_BLOCK;
+        let done = block(a, b, (sa, sb), first, chunk);
+        for (k, y) in chunk.chunks_exact_mut(wo).enumerate().skip(done) {
+            let i = first + k;
+            let (ia, ib) = (i * sa * wa, i * sb * wb);
+            f(i, &a[ia..ia + wa], &b[ib..ib + wb], y)?;
         }
-        Ok(())
-    })
+        let m = chunk.len() / wo.max(1);
+        let (xa, xb) = (block_rows(a, sa, wa, first, m), block_rows(b, sb, wb, first, m));
+        finite_block(first, &[(xa, wa), (xb, wb)], chunk, wo)?;
+    }
+    Ok(())
 }
 
 /// [`map`] with a block kernel (see [`zip2_blocks`]).
@@ -208,19 +234,12 @@ where
 {
     let n = count("input", input.len(), wi)?;
     check_out(out.len(), n, wo)?;
-    parallel_rows(out, wo, |start, rows| {
-        for (b, chunk) in rows.chunks_mut(CHECK_BLOCK * wo).enumerate() {
-            let first = start + b * CHECK_BLOCK;
-            let done = block(input, first, chunk);
-            for (k, y) in chunk.chunks_exact_mut(wo).enumerate().skip(done) {
-                let i = first + k;
-                f(i, &input[i * wi..(i + 1) * wi], y)?;
-            }
-            let m = chunk.len() / wo.max(1);
-            finite_block(first, &[(&input[first * wi..(first + m) * wi], wi)], chunk, wo)?;
-        }
-        Ok(())
-    })
+    // a one-operand `zip2_range`: the second operand empty (width 0, given once)
+    let (f, block) = (
+        |i, x: &[T], _: &[T], y: &mut [T]| f(i, x, y),
+        |x: &[T], _: &[T], _, first, rows: &mut [T]| block(x, first, rows),
+    );
+    parallel_rows(out, wo, |start, rows| zip2_range((input, wi, 1), (&[], 0, 0), wo, start, rows, &f, &block))
 }
 
 /// Rows `first..first + m` of an operand with `stride` 0 (broadcast: its one element) or 1.

@@ -33,6 +33,6 @@ pub fn rotate<T: Real>(q: &[T], v: &[T], inverse: bool, out: &mut [T]) -> Result
             q.mul_vec3(Vec3::load(b)).store(o);
             Ok(())
         },
-        |q, v, strides, start, rows| super::lanes::rotate_rows(q, v, strides, inverse, start, rows),
+        |q, v, strides, start, rows| super::streaming::rotate_rows(q, v, strides, inverse, start, rows),
     )
 }

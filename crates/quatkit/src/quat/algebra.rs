@@ -117,7 +117,7 @@ impl<T: Real> Quat<T> {
     /// With `|q|² = 1 + δ`, one Newton step for `1/|q|` gives `q·(1 − δ/2)` (that is,
     /// `q·(3 − |q|²)/2`) with `|q|² = 1 − O(δ²)`: for the few-eps drift of a product of unit
     /// quaternions, unit to rounding, with no square root or division. Farther from unit
-    /// (`|δ| ≥ 1e-6`) it divides by the norm.
+    /// (`|δ| ≥ 1e-6`) it scales by the reciprocal norm.
     ///
     /// ```
     /// use quatkit::Quat;
@@ -127,12 +127,12 @@ impl<T: Real> Quat<T> {
     #[inline]
     #[must_use]
     pub fn renormalize(self) -> Self {
-        let delta = self.length_squared() - T::ONE;
-        if delta.abs() < T::from_f64(1e-6) {
-            self * (T::ONE - T::HALF * delta)
-        } else {
-            self.normalize()
-        }
+        let n2 = self.length_squared();
+        let delta = n2 - T::ONE;
+        // Both scale factors computed and one selected (no branch, one multiply per
+        // component), so that batch loops over this method vectorize.
+        let (newton, exact) = (T::ONE - T::HALF * delta, T::ONE / n2.sqrt());
+        self * if delta.abs() < T::from_f64(1e-6) { newton } else { exact }
     }
 
     /// `true` if `| |q| − 1 |` is within a few eps.
