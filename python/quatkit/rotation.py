@@ -782,12 +782,13 @@ class Rotation:
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
         q = self._quat
-        if v.shape == (3,) and q.shape == (4,) and v.dtype is q.dtype:
-            # fast path: one rotation, one vector; the kernel allocates the result
+        if v.dtype is q.dtype and (q.ndim == 1 or q.shape[:-1] == v.shape[:-1]):
+            # fast path: no broadcasting beyond one rotation for many vectors, no casts; the
+            # kernel allocates the result (shaped like `v`)
             try:
                 return _core.rotate(q, contiguous(v), bool(inverse))
             except _core.KernelError as exc:
-                raise kernel_error(exc, _VECTOR_MESSAGES) from None
+                raise kernel_error(exc, _VECTOR_MESSAGES, v.shape[:-1]) from None
         dtype = result_dtype(self._quat, v)
         q = self._quat.astype(dtype, copy=False)
         v = v.astype(dtype, copy=False)
