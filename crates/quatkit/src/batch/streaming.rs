@@ -27,7 +27,12 @@ use crate::real::Real;
 #[inline(always)]
 pub(crate) fn matrix_entries<T: Real>(x: T, y: T, z: T, w: T) -> [T; 9] {
     let (xx, yy, zz, ww) = (x * x, y * y, z * z, w * w);
-    let inv = T::ONE / ((xx + yy) + (zz + ww));
+    let n2 = (xx + yy) + (zz + ww);
+    // 1/|q|²: for a unit quaternion up to rounding (|d| < 1e-6, d = |q|² − 1) the series
+    // 1 − d + d² (error d³ < 1e-18, below an ulp) instead of a division, whose latency was
+    // half the cost of rotating one vector
+    let d = n2 - T::ONE;
+    let inv = if d.abs() < T::from_f64(1e-6) { (T::ONE - d) + d * d } else { T::ONE / n2 };
     let s = inv + inv;
     let (xy, xz, yz) = (x * y * s, x * z * s, y * z * s);
     let (wx, wy, wz) = (w * x * s, w * y * s, w * z * s);
