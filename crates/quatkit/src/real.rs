@@ -259,12 +259,14 @@ pub fn sinc<T: Real>(x: T) -> T {
 #[must_use]
 pub fn cos_sinc_from_sq<T: Real>(x2: T) -> (T, T) {
     if x2 < T::from_f64(1e-2) {
-        // cos x = Σ (-x²)^k/(2k)!, sinc x = Σ (-x²)^k/(2k+1)!, Horner from k = 7 down.
+        // cos x = Σ (-x²)^k/(2k)!, sinc x = Σ (-x²)^k/(2k+1)!, Horner from k = 7 down; by
+        // reciprocals of the constants, not divisions (a chain of 16 dependent divisions was
+        // most of the cost of a rotation vector's quaternion)
         let (mut c, mut s) = (T::ZERO, T::ZERO);
         for k in (0..=7).rev() {
             let k2 = (2 * k) as f64;
-            c = T::ONE - x2 * c / T::from_f64((k2 + 1.0) * (k2 + 2.0));
-            s = T::ONE - x2 * s / T::from_f64((k2 + 2.0) * (k2 + 3.0));
+            c = T::ONE - x2 * c * T::from_f64(1.0 / ((k2 + 1.0) * (k2 + 2.0)));
+            s = T::ONE - x2 * s * T::from_f64(1.0 / ((k2 + 2.0) * (k2 + 3.0)));
         }
         (c, s)
     } else {
@@ -288,7 +290,7 @@ pub fn atan_ratio_from_sq<T: Real>(s2: T, w: T) -> T {
         let mut acc = T::ZERO;
         for k in (0..10).rev() {
             let sign = if k % 2 == 0 { T::ONE } else { -T::ONE };
-            acc = acc * x2 + sign / T::from_f64((2 * k + 1) as f64);
+            acc = acc * x2 + sign * T::from_f64(1.0 / (2 * k + 1) as f64);
         }
         acc / w
     } else {

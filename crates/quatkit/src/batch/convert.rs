@@ -67,10 +67,17 @@ pub fn to_rotvec<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 /// Unit quaternions of rotation vectors; errors on non-finite input.
 pub fn from_rotvec<T: Real>(r: &[T], out: &mut [T]) -> Result<()> {
     check_finite("rotvec", r, 3)?;
-    map(r, 3, out, 4, |_, x, o| {
-        Quat::from_scaled_axis(Vec3::load(x)).store(o);
-        Ok(())
-    })
+    map_blocks(
+        r,
+        3,
+        out,
+        4,
+        |_, x, o| {
+            Quat::from_scaled_axis(Vec3::load(x)).store(o);
+            Ok(())
+        },
+        super::lanes::from_rotvec_rows,
+    )
 }
 
 /// Modified Rodrigues parameters (shortest, `|p| ≤ 1`) of unit quaternions.

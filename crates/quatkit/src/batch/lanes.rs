@@ -1,4 +1,5 @@
-//! Lane-parallel slerp: eight elements at a time, written as loops over fixed-size lane
+//! Lane-parallel slerp (and the rotation vector's quaternion, which needs the same sine and
+//! cosine): many elements at a time, written as loops over fixed-size lane
 //! arrays that the compiler turns into SIMD instructions, compiled for AVX-512 and AVX2+FMA
 //! and chosen at run time (the `multiversion` crate; a portable build is the fallback).
 //!
@@ -28,7 +29,7 @@ use crate::real::Real;
 pub(crate) const LANES: usize = 64;
 
 /// Largest `|t|` the lane path takes (then `|tθ| ≤ 1e5·π/2`, inside the reduction's range).
-const T_LIMIT: f64 = 1e5;
+pub(crate) const T_LIMIT: f64 = 1e5;
 
 const TAN_PI_16: f64 = 0.198_912_367_379_658_02;
 const TAN_3PI_16: f64 = 0.668_178_637_919_298_9;
@@ -87,7 +88,7 @@ pub(crate) fn atan_unit(r: &Lane) -> Lane {
 
 /// `(sin r / r, cos r)` for `|r| ≤ π/4` from `r²`: Taylor to `r¹⁸`, every lane.
 #[inline(always)]
-fn sinc_cos_small(r2: &Lane) -> (Lane, Lane) {
+pub(crate) fn sinc_cos_small(r2: &Lane) -> (Lane, Lane) {
     let (mut s, mut c) = ([0.0; LANES], [0.0; LANES]);
     for k in (0..=9).rev() {
         let k2 = (2 * k) as f64;
@@ -100,10 +101,10 @@ fn sinc_cos_small(r2: &Lane) -> (Lane, Lane) {
     (s, c)
 }
 
-/// `sin x / x` for `|x| ≤ 1e5·π/2`, every lane: the series where `|x| ≤ π/4`, else
-/// Cody–Waite reduction by `π/2` and the series of the remainder by quadrant.
+/// `(sin x / x, cos x)` for `|x| ≤ 1e5·π/2`, every lane: the series where `|x| ≤ π/4`,
+/// else Cody–Waite reduction by `π/2` and the series of the remainder by quadrant.
 #[inline(always)]
-fn sinc(x: &Lane) -> Lane {
+pub(crate) fn sinc_cos(x: &Lane) -> (Lane, Lane) {
     let mut x2 = [0.0; LANES];
     let mut r = [0.0; LANES];
     let mut k = [0.0; LANES];
@@ -112,28 +113,36 @@ fn sinc(x: &Lane) -> Lane {
         k[l] = (x[l] * FRAC_2_PI).round();
         r[l] = (x[l] - k[l] * PIO2_HI) - k[l] * PIO2_LO;
     }
-    let (small, _) = sinc_cos_small(&x2);
+    let (small_s, small_c) = sinc_cos_small(&x2);
     let mut r2 = [0.0; LANES];
     for l in 0..LANES {
         r2[l] = r[l] * r[l];
     }
     let (s, c) = sinc_cos_small(&r2);
-    let mut out = [0.0; LANES];
+    let (mut sinc_out, mut cos_out) = ([0.0; LANES], [0.0; LANES]);
     for l in 0..LANES {
         let quadrant = k[l] - 4.0 * (k[l] * 0.25).floor(); // 0, 1, 2 or 3
         let sin_r = s[l] * r[l];
-        let sin_x = if quadrant == 0.0 {
-            sin_r
+        let (sin_x, cos_x) = if quadrant == 0.0 {
+            (sin_r, c[l])
         } else if quadrant == 1.0 {
-            c[l]
+            (c[l], -sin_r)
         } else if quadrant == 2.0 {
-            -sin_r
+            (-sin_r, -c[l])
         } else {
-            -c[l]
+            (-c[l], sin_r)
         };
-        out[l] = if x2[l] <= FRAC_PI_4 * FRAC_PI_4 { small[l] } else { sin_x / x[l] };
+        let small = x2[l] <= FRAC_PI_4 * FRAC_PI_4;
+        sinc_out[l] = if small { small_s[l] } else { sin_x / x[l] };
+        cos_out[l] = if small { small_c[l] } else { cos_x };
     }
-    out
+    (sinc_out, cos_out)
+}
+
+/// `sin x / x` (see [`sinc_cos`]).
+#[inline(always)]
+fn sinc(x: &Lane) -> Lane {
+    sinc_cos(x).0
 }
 
 /// Slerp on eight f64 elements (components by lane: `a[c][l]`), the same formula as
@@ -213,6 +222,44 @@ pub(crate) fn slerp_rows<T: Real>(
             for c in 0..4 {
                 out[4 * (done + l) + c] = T::from_f64(r[c][l]);
             }
+        }
+        done += LANES;
+    }
+    done
+}
+
+/// Unit quaternions of rotation vectors, `Quat::from_scaled_axis`'s formula
+/// `(r·sinc(|r|/2)/2, cos(|r|/2))` with [`sinc_cos`] on lane blocks, in f64 for both float
+/// types (libm's `sin`/`cos` and the scalar series were ~90% of the time). Blocks holding a
+/// half angle beyond the reduction's range (or NaN) stop the lane path; returns the rows
+/// written (a multiple of [`LANES`]; the caller does the rest).
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
+pub(crate) fn from_rotvec_rows<T: Real>(r: &[T], start: usize, out: &mut [T]) -> usize {
+    let rows = out.len() / 4;
+    let mut done = 0;
+    while done + LANES <= rows {
+        let v: [[T; LANES]; 3] = load_rows(r, 1, start + done);
+        let mut vf = [[0.0f64; LANES]; 3];
+        let mut half = [0.0; LANES];
+        for l in 0..LANES {
+            for c in 0..3 {
+                vf[c][l] = v[c][l].to_f64();
+            }
+            half[l] = (vf[0][l] * vf[0][l] + vf[1][l] * vf[1][l] + vf[2][l] * vf[2][l]).sqrt() * 0.5;
+        }
+        if half.iter().any(|h| !(*h <= T_LIMIT)) {
+            break;
+        }
+        let (s, c) = sinc_cos(&half);
+        let rows_out = &mut out[4 * done..4 * (done + LANES)];
+        for l in 0..LANES {
+            let k = 0.5 * s[l];
+            rows_out[4 * l..4 * l + 4].copy_from_slice(&[
+                T::from_f64(vf[0][l] * k),
+                T::from_f64(vf[1][l] * k),
+                T::from_f64(vf[2][l] * k),
+                T::from_f64(c[l]),
+            ]);
         }
         done += LANES;
     }
@@ -354,6 +401,38 @@ mod tests {
                 compare::<f64>(n, offset, false, 4.0);
                 compare::<f64>(n, offset, true, 4.0);
                 compare::<f32>(n, offset, false, 4.0);
+            }
+        }
+    }
+
+    #[test]
+    fn lane_from_rotvec_matches_the_scalar_path() {
+        let mut s = 21u64;
+        for n in [0usize, 63, 64, 130, 1000] {
+            // magnitudes from 1e-12 to 3e4 rad, signed zeros, whole and quarter turns
+            let mut r = Vec::with_capacity(3 * n);
+            for m in 0..n {
+                let scale = [1e-12, 1e-6, 0.3, 1.0, core::f64::consts::PI, core::f64::consts::TAU, 40.0, 3e4][m % 8];
+                r.extend([0; 3].map(|_| (2.0 * lcg(&mut s) - 1.0) * scale));
+                if m % 17 == 3 {
+                    r[3 * m..3 * m + 3].copy_from_slice(&[-0.0, 0.0, -0.0]);
+                }
+            }
+            for offset in [0usize, 1] {
+                let r = &r[3 * offset.min(n)..];
+                let m = r.len() / 3;
+                let mut fast = vec![0.0; 4 * m];
+                let done = from_rotvec_rows(r, 0, &mut fast);
+                assert_eq!(done, m / LANES * LANES);
+                for i in 0..done {
+                    let want = Quat::from_scaled_axis(crate::vec3::Vec3::load(&r[3 * i..])).to_array();
+                    for c in 0..4 {
+                        let (f, w) = (fast[4 * i + c], want[c]);
+                        // relative, so tiny angles keep their digits; w near 0 absolute
+                        let scale = if c == 3 { 1.0 } else { w.abs() };
+                        assert!((f - w).abs() <= 4.0 * f64::EPSILON * scale, "row {i} comp {c}: {f:e} vs {w:e}");
+                    }
+                }
             }
         }
     }

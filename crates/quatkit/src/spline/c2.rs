@@ -64,7 +64,7 @@ fn right_jacobian<T: Real>(p: Vec3<T>) -> Mat3<T> {
         let mut acc = T::ZERO;
         for (k, f) in [(4, 39916800.0), (3, 362880.0), (2, 5040.0), (1, 120.0), (0, 6.0)] {
             let sign = if k % 2 == 0 { T::ONE } else { -T::ONE };
-            acc = acc * t2 + sign / T::from_f64(f);
+            acc = acc * t2 + sign * T::from_f64(1.0 / f);
         }
         acc
     } else {
@@ -83,7 +83,7 @@ fn right_jacobian_inverse<T: Real>(p: Vec3<T>) -> Mat3<T> {
         // 1/12 + θ²/720 + θ⁴/30240 + θ⁶/1209600 + θ⁸/47900160
         let mut acc = T::ZERO;
         for f in [47900160.0, 1209600.0, 30240.0, 720.0, 12.0] {
-            acc = acc * t2 + T::ONE / T::from_f64(f);
+            acc = acc * t2 + T::from_f64(1.0 / f);
         }
         acc
     } else {
