@@ -22,6 +22,11 @@ import platform
 import sys
 import timeit
 from collections.abc import Callable
+
+# numpy's OpenBLAS keeps worker threads spinning after a BLAS call; on a 2-core machine they
+# take a core from the threaded kernels. No measured operation uses threaded BLAS (the peers
+# are single-threaded), so the workers are switched off before numpy is imported.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 from importlib import metadata
 
 import numpy as np

@@ -99,6 +99,13 @@ def _run(fn, q0, q1, t, width, out):
             f"Expected `q1` to have shape (..., {w or width}) like `q0`, got {b.shape}."
         )
     sa, sb = a.shape[:-1], b.shape[:-1]
+    if out is None and width == 4 and sa == sb and (tt.ndim == 0 or tt.shape == sa):
+        # no broadcasting beyond one t for all: the kernel allocates the result
+        try:
+            q = fn(contiguous(a), contiguous(b), contiguous(tt))
+        except _core.KernelError as exc:
+            raise kernel_error(exc, _MESSAGES["quaternions"], sa) from None
+        return Rotation._from_raw(q) if rotations else q
     if sa == sb and (tt.ndim == 0 or tt.shape == sa):
         shape = sa
     else:
