@@ -435,3 +435,18 @@ def test_non_contiguous_and_readonly_inputs_work():
     assert np.allclose(
         Rotation.from_quat(q).apply(wide[:, :6:2]), SciRotation.from_quat(q).apply(wide[:, :6:2])
     )
+
+
+@pytest.mark.parametrize("weighted", [False, True])
+def test_mean_of_many_rotations_matches_scipy(weighted):
+    # above the kernel's threading threshold and not a multiple of its four accumulators
+    n = 200_003
+    rng = np.random.default_rng(42)
+    base = SciRotation.from_rotvec([0.3, -0.2, 0.5])
+    spread = SciRotation.from_rotvec(rng.normal(scale=0.3, size=(n, 3)))
+    q = (base * spread).as_quat()
+    q[::3] *= -1  # the mean ignores signs
+    w = rng.uniform(0.1, 2.0, size=n) if weighted else None
+    ours = Rotation.from_quat(q).mean(weights=w)
+    ref = SciRotation.from_quat(q).mean(weights=w)
+    assert ours.angle_to(Rotation.from_quat(ref.as_quat())) < 1e-12

@@ -293,6 +293,11 @@ pub(crate) fn finite_row<T: crate::Real>(i: usize, inputs: &[&[T]], y: &[T]) -> 
 /// Checks every scalar of `s` is finite; the error names the element of width `width`.
 #[inline]
 pub(crate) fn check_finite<T: crate::Real>(what: &'static str, s: &[T], width: usize) -> Result<()> {
+    // a branch-free pass per chunk first (it vectorizes; `position` with its early exit did
+    // not, and cost as much as the mean's whole accumulation), the search only on failure
+    if s.chunks(4096).all(all_finite) {
+        return Ok(());
+    }
     match s.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
         Some(p) => Err(Error::NonFinite { what, index: p / width }),
