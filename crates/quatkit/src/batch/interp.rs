@@ -15,8 +15,15 @@ pub const UNIT_TOLERANCE: f64 = 2e-6;
 
 /// Errors on the first element of `s` (width `w`) that is non-finite or not of unit norm.
 pub(crate) fn check_unit<T: Real>(what: &'static str, s: &[T], w: usize) -> Result<()> {
-    check_finite(what, s, w)?;
     let tol = T::from_f64(UNIT_TOLERANCE).max(T::from_f64(2000.0) * T::EPSILON);
+    // One branch-free pass first (NaN or inf anywhere fails it too); only a failing input
+    // is searched for the first bad element and its kind. The early-exit loops alone cost
+    // as much as the slerp kernel on both cores.
+    let unit = |x: &[T]| (x.iter().fold(T::ZERO, |acc, &v| acc + v * v) - T::ONE).abs() <= tol;
+    if w > 0 && s.chunks(4096 * w).all(|c| c.chunks_exact(w).fold(true, |ok, x| ok & unit(x))) {
+        return Ok(());
+    }
+    check_finite(what, s, w)?;
     for (i, x) in s.chunks_exact(w).enumerate() {
         let n2 = x.iter().fold(T::ZERO, |acc, &v| acc + v * v);
         if !((n2 - T::ONE).abs() <= tol) {
