@@ -30,19 +30,20 @@ __all__ = [
 ]
 
 
-F32 = _F32 = np.dtype(np.float32)
-#: numpy's float64 descriptor; ``a.dtype is F64`` is the cheap exact test the per-call fast
-#: paths use (a False for an equal but distinct descriptor only sends a call the long way).
-F64 = _F64 = np.dtype(np.float64)
+#: numpy's float32 and float64 descriptors; ``a.dtype is F64`` is the cheap exact test the
+#: per-call fast paths use (a False for an equal but distinct descriptor only sends a call
+#: the long way).
+F32 = np.dtype(np.float32)
+F64 = np.dtype(np.float64)
 
 
 def result_dtype(*arrays: np.ndarray) -> np.dtype:
     """float32 if every array is float32, otherwise float64."""
     # (a plain loop: this runs on every call of the public API, generators cost ~0.4 µs)
     for a in arrays:
-        if a.dtype != _F32:
-            return _F64
-    return _F32 if arrays else _F64
+        if a.dtype != F32:
+            return F64
+    return F32 if arrays else F64
 
 
 def as_float_array(value: Any, name: str, dtype: np.dtype | None = None) -> np.ndarray:
@@ -52,7 +53,7 @@ def as_float_array(value: Any, name: str, dtype: np.dtype | None = None) -> np.n
     """
     if type(value) is np.ndarray and dtype is None:
         d = value.dtype
-        if d is _F64 or d is _F32:  # already a kernel dtype: the per-call fast path
+        if d is F64 or d is F32:  # already a kernel dtype: the per-call fast path
             return value
     if isinstance(value, np.ndarray):
         arr = value

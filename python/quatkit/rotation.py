@@ -150,10 +150,16 @@ _QUAT_MESSAGES = {
 }
 
 
-def _normalized(quat: np.ndarray) -> np.ndarray | None:
-    """The fast path for quaternions already in a kernel dtype, shape (..., 4): normalized by
-    the kernel, which also allocates the result (no ``np.empty``, no conversion); ``None``
-    for a strided view, which the general path copies first."""
+def _normalized(quat: Any, scalar_first: bool) -> np.ndarray | None:
+    """The fast path for quaternions given as an array already in a kernel dtype, shape
+    (..., 4), scalar last: normalized by the kernel, which also allocates the result (no
+    ``np.empty``, no conversion); ``None`` for anything else (a strided view, a list, another
+    dtype), which the general path converts first."""
+    if type(quat) is not np.ndarray or scalar_first:
+        return None
+    d, shape = quat.dtype, quat.shape
+    if not (d is F64 or d is F32) or not shape or shape[-1] != 4:
+        return None
     try:
         return _core.normalize(quat)
     except _core.KernelError as exc:
@@ -191,18 +197,11 @@ class Rotation:
         copy: bool = True,
         scalar_first: bool = False,
     ):
-        if (
-            type(quat) is np.ndarray
-            and quat.dtype is F64
-            and quat.shape == (4,)
-            and normalize
-            and not scalar_first
-        ):
-            fast = _normalized(quat)
-            if fast is not None:
-                self._quat = fast
-                self._single = True
-                return
+        fast = _normalized(quat, scalar_first) if normalize else None
+        if fast is not None:
+            self._quat = fast
+            self._single = fast.ndim == 1
+            return
         q = as_float_array(quat, "quat")
         if q.ndim == 0 or q.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
@@ -268,15 +267,12 @@ class Rotation:
         >>> Rotation.from_quat([1, 0, 0, 0], scalar_first=True).as_quat()
         array([0., 0., 0., 1.])
         """
-        if type(quat) is np.ndarray and not scalar_first:
-            d, shape = quat.dtype, quat.shape
-            if (d is F64 or d is F32) and shape and shape[-1] == 4:
-                fast = _normalized(quat)
-                if fast is not None:
-                    rot = Rotation.__new__(Rotation)
-                    rot._quat = fast
-                    rot._single = len(shape) == 1
-                    return rot
+        fast = _normalized(quat, scalar_first)
+        if fast is not None:
+            rot = Rotation.__new__(Rotation)
+            rot._quat = fast
+            rot._single = fast.ndim == 1
+            return rot
         return Rotation(quat, normalize=True, scalar_first=scalar_first)
 
     @staticmethod
