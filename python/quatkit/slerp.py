@@ -172,10 +172,6 @@ def slerp(
     >>> quatkit.slerp(q0, q1, 0.5).round(12)
     array([0.        , 0.        , 0.70710678, 0.70710678])
     """
-    if out is None and shortest and not approximate:
-        fast = _single(_core.slerp_at, q0, q1, t)
-        if fast is not None:
-            return fast
     if approximate and not shortest:
         raise ValueError("approximate slerp takes the shorter arc only")
     fn = _core.slerp_approx if approximate else _core.slerp if shortest else _core.slerp_long

@@ -80,10 +80,25 @@ fn new_output<'py, T: numpy::Element>(like: &Bound<'py, PyAny>, tail: &[usize]) 
     Ok(arr.into_any())
 }
 
+/// `out` if given, else a new output shaped like `like`'s batch shape followed by `tail`,
+/// kept in `fresh` so the caller can return it.
+fn out_or_new<'a, 'py, T: numpy::Element>(
+    out: Option<&'a Bound<'py, PyAny>>,
+    fresh: &'a mut Option<Bound<'py, PyAny>>,
+    like: &Bound<'py, PyAny>,
+    tail: &[usize],
+) -> PyResult<&'a Bound<'py, PyAny>> {
+    Ok(match out {
+        Some(o) => o,
+        None => &*fresh.insert(new_output::<T>(like, tail)?),
+    })
+}
+
 /// A pyfunction `name(in..., out=None)` over a kernel `f(in..., out)` of the same arity.
-/// (The second form, without `tail`, always takes `out`.) Without `out` the first form returns a new array shaped as the first input's batch shape followed by
+/// Without `out` it returns a new array shaped as the first input's batch shape followed by
 /// `tail` (the per-call fast path: one allocation, no Python-level `np.empty`); operands of
-/// other shapes (broadcasting) must come with an `out` of the broadcast shape.
+/// other shapes (broadcasting) must come with an `out` of the broadcast shape. The second
+/// form, without `tail`, always takes `out`.
 macro_rules! kernel {
     ($name:ident, $f:path, [$first:ident $(, $arg:ident)*], tail = [$($tail:expr),*]) => {
         #[pyfunction]
@@ -96,10 +111,7 @@ macro_rules! kernel {
         ) -> PyResult<Option<Bound<'py, PyAny>>> {
             dispatch!($first, |T| {
                 let mut fresh = None;
-                let target = match out {
-                    Some(o) => o,
-                    None => &*fresh.insert(new_output::<T>($first, &[$($tail),*])?),
-                };
+                let target = out_or_new::<T>(out, &mut fresh, $first, &[$($tail),*])?;
                 let ([$first, $($arg),*], [o]) =
                     views::<T, _, _>([($first, stringify!($first)), $(($arg, stringify!($arg))),*], [target])?;
                 run(py, o.len(), || $f($first, $($arg,)* o))?;
@@ -197,10 +209,7 @@ fn rotate<'py>(
 ) -> PyResult<Option<Bound<'py, PyAny>>> {
     dispatch!(v, |T| {
         let mut fresh = None;
-        let target = match out {
-            Some(o) => o,
-            None => &*fresh.insert(new_output::<T>(v, &[3])?),
-        };
+        let target = out_or_new::<T>(out, &mut fresh, v, &[3])?;
         let ([q, v], [o]) = views::<T, _, _>([(q, "q"), (v, "v")], [target])?;
         run(py, o.len(), || batch::rotate(q, v, inverse, o))?;
         Ok(fresh)
