@@ -21,6 +21,7 @@ Conventions
 
 from . import interpolate, matrix
 from ._core import __version__
+from .continuity import sign_continuous
 from .quaternion import Quaternion
 from .rotation import Rotation
 from .rotation2d import Rotation2D
@@ -37,6 +38,7 @@ __all__ = [
     "nlerp",
     "slerp",
     "slerp_nd",
+    "sign_continuous",
     "interpolate",
     "matrix",
     "__version__",
