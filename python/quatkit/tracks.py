@@ -136,20 +136,81 @@ class Track:
         return m
 
 
-def sample_times(t0: float, t1: float, fps: float) -> np.ndarray:
-    """Frame times from ``t0`` at ``1/fps`` spacing, ending exactly on ``t1``.
+#: Default bound on the frames one resample may produce (per track): 1e6 frames is 4.6 hours
+#: at 60 fps. ``--max-frames`` raises it; the bound exists so that a typo such as
+#: ``--fps 1e10`` ends with a message instead of exhausting memory.
+MAX_FRAMES = 1_000_000
 
-    The last frame is ``t1`` itself when the span is a whole number of frames (to 1e-9 of a
-    frame); otherwise ``t1`` is appended so the clip keeps its full length.
+#: How far from a whole number of frames a span may be and still end on its last key: 1e-3
+#: of a frame, or 2e-5 of the span in frames. The second term covers frame times printed to
+#: five significant digits (BVH's ``Frame Time: 0.033333`` is 1/30 s to 1e-5), whose spans
+#: drift by that fraction of their length.
+END_TOLERANCE = (1e-3, 2e-5)
+
+
+def frame_count(span: float, fps: float, max_frames: int = MAX_FRAMES) -> tuple[int, bool]:
+    """``(n, whole)``: the number of whole frame steps in ``span`` at ``fps`` (rounded to the
+    nearest when within :data:`END_TOLERANCE`, ``whole`` is then True; else the floor), after
+    checking that ``fps`` is a positive finite number and that the output stays within
+    ``max_frames`` frames.
+
+    Examples
+    --------
+    >>> from quatkit.tracks import frame_count
+    >>> frame_count(454 * 0.033333, 60)      # 30 fps printed as 0.033333, to 60 fps
+    (908, True)
+    >>> frame_count(1.1, 4)
+    (4, False)
     """
+    if isinstance(fps, bool) or not isinstance(fps, (int, float, np.floating, np.integer)):
+        raise TypeError(f"--fps must be a number, got {type(fps).__name__}")
+    fps = float(fps)
     if not np.isfinite(fps) or fps <= 0:
-        raise ValueError(f"--fps must be a positive number, got {fps}")
-    frames = (t1 - t0) * fps
+        raise ValueError(f"--fps must be a positive finite number, got {fps:g}")
+    with np.errstate(over="ignore"):
+        frames = float(span) * fps
+    if not np.isfinite(frames) or frames + 1 > max_frames:
+        raise ValueError(
+            f"--fps {fps:g} over a span of {float(span):g} s gives {frames:.3g} frames, more "
+            f"than the limit of {max_frames}; lower --fps or raise the limit with --max-frames"
+        )
     whole = round(frames)
-    if abs(frames - whole) <= 1e-9 * max(1.0, frames):
-        return t0 + np.arange(whole + 1) / fps if whole else np.array([t0])
-    n = int(np.floor(frames)) + 1
-    return np.append(t0 + np.arange(n) / fps, t1)
+    tol = max(END_TOLERANCE[0], END_TOLERANCE[1] * frames)
+    if abs(frames - whole) <= tol:
+        return int(whole), True
+    return int(np.floor(frames)), False
+
+
+def sample_times(
+    t0: float, t1: float, fps: float, max_frames: int = MAX_FRAMES, uniform: bool = False
+) -> np.ndarray:
+    """Frame times from ``t0`` at ``1/fps`` spacing that span ``[t0, t1]``.
+
+    When the span is within :data:`END_TOLERANCE` of a whole number of frames, the last
+    frame *is* ``t1`` (the last key is kept, not dropped by a rounding error in the file's
+    frame time). Otherwise ``t1`` is appended after the last whole frame so the clip keeps its
+    full length, unless ``uniform`` (formats whose frames are evenly spaced, BVH), which stops
+    at the last whole frame. More than ``max_frames`` frames is a ``ValueError``.
+
+    Examples
+    --------
+    >>> from quatkit.tracks import sample_times
+    >>> t = sample_times(0.0, 454 * 0.033333, 60)
+    >>> len(t), float(t[-1]) == 454 * 0.033333
+    (909, True)
+    >>> sample_times(0.0, 1.1, 4).tolist()
+    [0.0, 0.25, 0.5, 0.75, 1.0, 1.1]
+    >>> sample_times(0.0, 1.1, 4, uniform=True).tolist()
+    [0.0, 0.25, 0.5, 0.75, 1.0]
+    """
+    n, whole = frame_count(t1 - t0, fps, max_frames)
+    t = t0 + np.arange(n + 1) / float(fps)
+    if whole:
+        if n == 0:  # a span far below one frame: both ends, or the one key
+            return np.array([t0, t1]) if t1 > t0 else t
+        t[-1] = t1
+        return t
+    return t if uniform else np.append(t, t1)
 
 
 def _vector_curve(times: np.ndarray, values: np.ndarray, method: str, t: np.ndarray):
@@ -199,7 +260,11 @@ def evaluate(track: Track, t: Any, method: str = "slerp") -> Track:
     return Track(track.name, tt, rot, meta=dict(track.meta), **extra)
 
 
-def resample(track: Track, fps: float, method: str = "slerp") -> Track:
+def resample(
+    track: Track, fps: float, method: str = "slerp", max_frames: int = MAX_FRAMES
+) -> Track:
     """The track at ``fps`` frames per unit time over its key range (see
-    :func:`sample_times`), interpolated with ``method``."""
-    return evaluate(track, sample_times(track.times[0], track.times[-1], fps), method)
+    :func:`sample_times`: first and last key kept), interpolated with ``method``."""
+    check_method(method)
+    t = sample_times(track.times[0], track.times[-1], fps, max_frames=max_frames)
+    return evaluate(track, t, method)

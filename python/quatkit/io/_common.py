@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import os
+import signal
+import stat
 import tempfile
+import threading
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Iterator, Optional
@@ -79,16 +82,61 @@ def unwrap_degrees(angles: np.ndarray, degrees: bool, start: Optional[np.ndarray
     return a
 
 
+def _umask() -> int:
+    # os.umask can only be read by setting it; set it back at once (single-threaded CLI use;
+    # a thread creating files in between would get 0o077 for that instant, never wider).
+    mask = os.umask(0o077)
+    os.umask(mask)
+    return mask
+
+
+def _install_signal_cleanup(tmp: str):
+    """Make SIGTERM raise in the main thread (SIGINT already raises KeyboardInterrupt), so the
+    ``except`` below removes ``tmp``; returns a function restoring the previous handler."""
+    if threading.current_thread() is not threading.main_thread():
+        return lambda: None
+    try:
+        previous = signal.getsignal(signal.SIGTERM)
+    except (ValueError, AttributeError):  # pragma: no cover - platforms without SIGTERM
+        return lambda: None
+
+    def on_term(signum, frame):
+        raise SystemExit(128 + signum)
+
+    if previous in (signal.SIG_DFL, None):
+        signal.signal(signal.SIGTERM, on_term)
+        return lambda: signal.signal(signal.SIGTERM, previous)
+    return lambda: None
+
+
 @contextmanager
 def atomic_output(path: str | os.PathLike, mode: str = "w") -> Iterator:
     """Open a temporary file beside ``path`` and rename it over ``path`` only when the block
-    ends without an exception, so a failed write never leaves a partial file."""
+    ends without an exception, so a failed write never leaves a partial file.
+
+    Permissions are those a plain ``open(path, "w")`` would give, not the temporary file's
+    0600: a new file gets ``0666 & ~umask``, an existing target keeps its mode. A symlink
+    at ``path`` is written through: its target file is replaced and the link stays. An
+    exception, ``KeyboardInterrupt`` (SIGINT) or SIGTERM during the write removes the
+    temporary file.
+    """
     target = Path(path)
+    if target.is_symlink():
+        # Write through the link (what open() does), keeping the link itself.
+        target = Path(os.path.realpath(target))
     directory = target.parent if str(target.parent) else Path(".")
     if not directory.is_dir():
-        raise OSError(f"{target}: directory {directory} does not exist")
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".part", dir=directory)
+        raise OSError(f"{path}: directory {directory} does not exist")
+    if target.is_dir():
+        raise OSError(f"{path}: is a directory")
     try:
+        mode_bits = stat.S_IMODE(target.stat().st_mode)
+    except FileNotFoundError:
+        mode_bits = 0o666 & ~_umask()
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".part", dir=directory)
+    restore = _install_signal_cleanup(tmp)
+    try:
+        os.fchmod(fd, mode_bits)
         newline = "" if "b" not in mode else None
         with os.fdopen(fd, mode, newline=newline) as handle:
             yield handle
@@ -99,6 +147,8 @@ def atomic_output(path: str | os.PathLike, mode: str = "w") -> Iterator:
         except FileNotFoundError:
             pass
         raise
+    finally:
+        restore()
 
 
 def read_text(path: str | os.PathLike) -> str:

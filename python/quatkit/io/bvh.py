@@ -42,6 +42,7 @@ Examples
 from __future__ import annotations
 
 import os
+import warnings
 from dataclasses import dataclass, field
 from typing import Optional
 
@@ -49,7 +50,7 @@ import numpy as np
 
 from .._progress import progress
 from ..rotation import Rotation
-from ..tracks import Track, _vector_curve, evaluate
+from ..tracks import MAX_FRAMES, Track, _vector_curve, check_method, evaluate, sample_times
 from ._common import FormatError, atomic_output, read_text, unwrap_degrees
 
 CHANNELS = ("Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation")
@@ -90,6 +91,8 @@ class Clip:
     frame_time: float
     frames: np.ndarray
     source: str = field(default="<memory>", repr=False)
+    #: What lenient reading fixed (see :func:`loads`); empty for a file read as it is.
+    fixes: list[str] = field(default_factory=list, repr=False)
 
     @property
     def frame_count(self) -> int:
@@ -137,15 +140,22 @@ class Clip:
             out.append(Track(joint.name, self.times, rot, translation, meta=meta))
         return out
 
-    def resample(self, fps: float, method: str = "slerp", progress_bar=None) -> Clip:
-        """The clip at ``fps`` frames per second (the whole frames that fit in its duration),
-        every joint's rotations interpolated with
-        ``method`` and written back in the joint's own Euler sequence (angles kept continuous
-        from frame to frame); position channels interpolated to match."""
-        if not np.isfinite(fps) or fps <= 0:
-            raise ValueError(f"--fps must be a positive number, got {fps}")
-        # BVH frames are evenly spaced: whole frames that fit in the clip (to 1e-9 frame).
-        t = np.arange(int(np.floor(self.duration * fps + 1e-9)) + 1) / fps
+    def resample(
+        self, fps: float, method: str = "slerp", progress_bar=None, max_frames: int = MAX_FRAMES
+    ) -> Clip:
+        """The clip at ``fps`` frames per second over its whole duration, every joint's
+        rotations interpolated with ``method`` and written back in the joint's own Euler
+        sequence (angles kept continuous from frame to frame); position channels
+        interpolated to match.
+
+        BVH frames are evenly spaced, so the output has the whole frames that fit; when the
+        duration is a whole number of output frames up to the rounding of the file's
+        printed frame time (``0.0333333`` for 1/30 s), the last output frame is the last
+        input frame (:func:`quatkit.tracks.sample_times`), so 30 -> 60 fps of 455 frames
+        gives 909 and resampling at the file's own rate gives the file back.
+        """
+        check_method(method)
+        t = sample_times(0.0, self.duration, fps, max_frames=max_frames, uniform=True)
         frames = np.empty((len(t), self.frames.shape[1]))
         items = list(zip(self.joints, self.channel_slices()))
         for joint, cols in progress(
@@ -227,15 +237,27 @@ def _offset(tok: _Tokens, what: str) -> np.ndarray:
     return np.array([tok.number(f"{what} OFFSET {axis}") for axis in "xyz"])
 
 
-def _joint(tok: _Tokens, name: str, parent: int, joints: list[Joint]) -> None:
+#: Deepest joint nesting read (real skeletons are a few dozen deep); deeper files are an
+#: error instead of a RecursionError in the recursive descent.
+MAX_DEPTH = 200
+
+
+def _joint(tok: _Tokens, name: str, parent: int, joints: list[Joint], depth: int = 0) -> None:
+    if depth > MAX_DEPTH:
+        raise tok.error(f"joint {name!r} is nested more than {MAX_DEPTH} levels deep")
     tok.expect("{")
     offset = _offset(tok, name)
     line, word = tok.next("CHANNELS")
     if word != "CHANNELS":
         raise tok.error(f"expected 'CHANNELS' for joint {name!r}, got {word!r}", line)
     cline, count = tok.next("the channel count")
-    if not count.isdigit():
-        raise tok.error(f"channel count of joint {name!r} must be an integer, got {count!r}", cline)
+    # isdigit() alone accepts '²' and other non-ASCII digits that int() then rejects.
+    if not (count.isascii() and count.isdigit()) or int(count) > len(CHANNELS):
+        raise tok.error(
+            f"channel count of joint {name!r} must be an integer from 0 to {len(CHANNELS)}, "
+            f"got {count!r}",
+            cline,
+        )
     channels = []
     for _ in range(int(count)):
         line, ch = tok.next(f"a channel name for joint {name!r}")
@@ -253,7 +275,7 @@ def _joint(tok: _Tokens, name: str, parent: int, joints: list[Joint]) -> None:
             return
         if word == "JOINT":
             _, child = tok.next("a joint name")
-            _joint(tok, child, me, joints)
+            _joint(tok, child, me, joints, depth + 1)
         elif word == "End":
             tok.expect("Site")
             tok.expect("{")
@@ -265,9 +287,38 @@ def _joint(tok: _Tokens, name: str, parent: int, joints: list[Joint]) -> None:
             )
 
 
-def loads(text: str, source: str = "<string>") -> Clip:
+class LenientWarning(UserWarning):
+    """What lenient reading (``strict=False``) fixed in a file, one warning per fix."""
+
+
+def loads(text: str, source: str = "<string>", strict: bool = True) -> Clip:
     """A :class:`Clip` from BVH text; malformed input raises :class:`FormatError` naming
-    ``source``, the line and the token."""
+    ``source``, the line and the token.
+
+    ``strict=False`` reads what is there where the file contradicts itself in ways real
+    exporters produce: a ``Frames:`` count that differs from the frame lines present
+    (assimp's ``Boxing_Toes.bvh`` says 3069 and has 3070) and an incomplete last frame line
+    (dropped). Each fix is reported as a :class:`LenientWarning` and listed in
+    ``clip.fixes``; everything else is still an error.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> from quatkit.io.bvh import loads
+    >>> text = ("HIERARCHY ROOT a { OFFSET 0 0 0 CHANNELS 1 Zrotation } "
+    ...         "MOTION\\nFrames: 1\\nFrame Time: 0.1\\n0\\n90\\n")
+    >>> try:
+    ...     loads(text, "a.bvh")
+    ... except ValueError as exc:
+    ...     print(str(exc).split(";")[0])
+    a.bvh, line 2: 'Frames: 1' but the file has 2 frame lines
+    >>> with warnings.catch_warnings(record=True):
+    ...     clip = loads(text, "a.bvh", strict=False)
+    >>> clip.frame_count, clip.fixes
+    (2, ["a.bvh, line 2: 'Frames: 1' but 2 frame lines; read all 2"])
+    """
+    if not isinstance(text, str):
+        raise TypeError(f"{source}: BVH text must be a str, got {type(text).__name__}")
     tok = _Tokens(text, source)
     tok.expect("HIERARCHY")
     joints: list[Joint] = []
@@ -279,7 +330,7 @@ def loads(text: str, source: str = "<string>") -> Clip:
     tok.expect("MOTION")
     tok.expect("Frames:")
     fline, count = tok.next("the frame count")
-    if not count.isdigit():
+    if not (count.isascii() and count.isdigit()):
         raise tok.error(f"frame count must be a non-negative integer, got {count!r}", fline)
     tok.expect("Frame")
     tok.expect("Time:")
@@ -287,40 +338,71 @@ def loads(text: str, source: str = "<string>") -> Clip:
     if frame_time <= 0:
         raise tok.error(f"Frame Time must be positive, got {frame_time}")
     width = sum(len(j.channels) for j in joints)
+    if width == 0:
+        raise tok.error("the hierarchy has no channels, so the frames carry no motion", fline)
+    # The declared count is only compared with the values present, never used to allocate:
+    # a 90-byte file claiming 'Frames: 100000000' must not cost memory.
     n = int(count)
     rest = tok.items[tok.i :]
-    if len(rest) != n * width:
-        lines = sorted({ln for ln, _ in rest})
-        per_line: dict[int, int] = {}
-        for ln, _ in rest:
-            per_line[ln] = per_line.get(ln, 0) + 1
-        for k, ln in enumerate(lines):
-            if per_line[ln] != width:
-                raise tok.error(
-                    f"frame {k} has {per_line[ln]} values, the hierarchy has {width} channels", ln
+    fixes: list[str] = []
+    per_line: dict[int, int] = {}
+    for ln, _ in rest:
+        per_line[ln] = per_line.get(ln, 0) + 1
+    lines = list(per_line)
+    for k, ln in enumerate(lines):
+        if per_line[ln] != width:
+            if not strict and k == len(lines) - 1 and per_line[ln] < width:
+                fixes.append(
+                    f"{source}, line {ln}: last frame line has {per_line[ln]} of {width} "
+                    "values; dropped"
                 )
-        raise tok.error(f"'Frames: {n}' but the file has {len(lines)} frame lines", fline)
-    try:
-        frames = np.array([float(t) for _, t in rest], dtype=np.float64).reshape(n, width)
-    except ValueError:
-        for ln, t in rest:
-            try:
-                float(t)
-            except ValueError:
-                raise tok.error(f"frame value {t!r} is not a number", ln) from None
-        raise
+                rest = rest[: len(rest) - per_line[ln]]
+                lines = lines[:-1]
+                break
+            raise tok.error(
+                f"frame {k} has {per_line[ln]} values, the hierarchy has {width} channels", ln
+            )
+    if len(lines) != n:
+        if strict:
+            raise tok.error(
+                f"'Frames: {n}' but the file has {len(lines)} frame lines; correct the count, "
+                f"or read it leniently (--lenient, strict=False) to take the {len(lines)} "
+                "lines present",
+                fline,
+            )
+        fixes.append(
+            f"{source}, line {fline}: 'Frames: {n}' but {len(lines)} frame lines; "
+            f"read all {len(lines)}"
+        )
+        n = len(lines)
+    if n == 0:
+        raise tok.error("the file has no frames", fline)
+    if not np.isfinite(frame_time * (n - 1)):
+        raise tok.error(
+            f"Frame Time {frame_time:g} times {n - 1} frames is not a finite duration",
+            fline + 1,
+        )
+    values = np.empty(n * width, dtype=np.float64)
+    for k, (ln, t) in enumerate(rest):
+        try:
+            values[k] = float(t)
+        except ValueError:
+            raise tok.error(f"frame value {t!r} is not a number", ln) from None
+    frames = values.reshape(n, width)
     bad = np.argwhere(~np.isfinite(frames))
     if bad.size:
         ln = rest[bad[0][0] * width + bad[0][1]][0]
         raise tok.error("frame value is not finite", ln)
-    if n == 0:
-        raise tok.error("the file has no frames", fline)
-    return Clip(joints, frame_time, frames, source)
+    for message in fixes:
+        warnings.warn(message, LenientWarning, stacklevel=2)
+    clip = Clip(joints, frame_time, frames, source)
+    clip.fixes = fixes
+    return clip
 
 
-def read(path: str | os.PathLike) -> Clip:
-    """A :class:`Clip` from a BVH file."""
-    return loads(read_text(path), str(path))
+def read(path: str | os.PathLike, strict: bool = True) -> Clip:
+    """A :class:`Clip` from a BVH file (``strict=False``: see :func:`loads`)."""
+    return loads(read_text(path), str(path), strict=strict)
 
 
 def _fmt(x: float) -> str:
