@@ -61,8 +61,10 @@ def group_quaternions(group: str, axis: str = "Z") -> np.ndarray:
         raise ValueError("`axis` must be one of " + ", ".join(permitted))
     if group in _GENERATORS:
         return _closure(_GENERATORS[group], _ORDERS[group])
-    if group[:1] in ("C", "D") and group[1:].isdigit() and int(group[1:]) > 0:
+    if group[:1] in ("C", "D") and group[1:].isdigit():
         n = int(group[1:])
+        if n < 1:
+            raise ValueError(f"Group order must be positive, got `group` {group!r}")
         a = "xyz".index(axis.lower())
         turns = np.zeros((n, 3))
         turns[:, a] = 2 * np.pi * np.arange(n) / n

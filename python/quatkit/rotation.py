@@ -23,9 +23,11 @@ Extras: ``as_matrix4``, ``slerp``, ``angle_to``, ``as_quaternion``.
 
 from __future__ import annotations
 
+import inspect
 import math
+import operator
 import warnings
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
 import numpy as np
@@ -115,6 +117,44 @@ def _check_orthogonal_axes(axes: np.ndarray, strict: bool) -> None:
         raise ValueError("Consecutive axes must be orthogonal.")
 
 
+def _per_axes_set(
+    axes: np.ndarray,
+    rows: np.ndarray,
+    batch: tuple[int, ...],
+    width: int,
+    call: Callable[[np.ndarray, np.ndarray, np.ndarray], Any],
+    messages: dict[str, str],
+) -> tuple[np.ndarray, list[Any]]:
+    """Davenport angles with a different axes set per element (axes of shape (..., k, 3)).
+
+    The kernels take one axes set per call, so the elements are grouped by their axes set
+    and each group is one kernel call: N-d axes give exactly the numbers of the 2-d path.
+    ``rows`` (..., m) and ``axes`` broadcast to ``batch``; ``call(axes_flat, rows, out)``
+    fills ``out`` (n, width). Returns the (batch + (width,)) result and the calls' results.
+    """
+    k = axes.shape[-2]
+    ax = np.broadcast_to(axes, batch + axes.shape[-2:]).reshape(-1, k * 3)
+    rw = np.broadcast_to(rows, batch + rows.shape[-1:]).reshape(-1, rows.shape[-1])
+    out = np.empty((ax.shape[0], width), rows.dtype)
+    if ax.shape[0] == 0:
+        return out.reshape(batch + (width,)), []
+    sets, inverse = np.unique(ax, axis=0, return_inverse=True)
+    order = np.argsort(inverse.reshape(-1), kind="stable")
+    starts = np.concatenate([[0], np.cumsum(np.bincount(inverse.reshape(-1)))])
+    results = []
+    for g, axes_set in enumerate(sets):
+        members = order[starts[g] : starts[g + 1]]
+        part = np.empty((len(members), width), rows.dtype)
+        try:
+            results.append(call(np.ascontiguousarray(axes_set), contiguous(rw[members]), part))
+        except _core.KernelError as exc:
+            message, kind, index = exc.args
+            flat = None if index is None else int(members[index])
+            raise kernel_error(Exception(message, kind, flat), messages, batch) from None
+        out[members] = part
+    return out.reshape(batch + (width,)), results
+
+
 def _vectors3(value: Any, name: str, scipy_name: str) -> np.ndarray:
     """``value`` as a float array of 3-vectors, with scipy's shape messages."""
     v = as_float_array(value, name)
@@ -138,10 +178,53 @@ def _from_vectors3(fn, v: np.ndarray, name: str) -> Rotation:
     return Rotation._from_raw(out)
 
 
-def _rng(rng: Any) -> Any:
-    if isinstance(rng, (np.random.Generator, np.random.RandomState)):
-        return rng
-    return np.random.default_rng(rng)
+def _batch_shape(shape: Any) -> tuple[int, ...]:
+    """``shape=`` of ``identity``/``random``: an int or a tuple of ints (scipy's rule)."""
+    if isinstance(shape, (int, np.integer)) and not isinstance(shape, bool):
+        return (int(shape),)
+    if isinstance(shape, tuple):
+        return tuple(operator.index(n) for n in shape)
+    raise ValueError("`shape` must be an int or a tuple of ints or None.")
+
+
+def _random_args(args: tuple, kwargs: dict) -> tuple[Any, Any, Any]:
+    """``(num, generator, shape)`` from ``Rotation.random``'s arguments, with scipy 1.17's
+    seeding rules so that the same call draws the same rotations:
+
+    - ``rng=`` by keyword goes through ``np.random.default_rng`` (SPEC 7);
+    - a generator given by position, as ``random_state=`` (still accepted by scipy), or not
+      at all follows the legacy ``check_random_state``: ``None`` is numpy's global
+      ``RandomState`` (so ``np.random.seed`` applies), an int seeds a new ``RandomState``.
+    """
+    if len(args) > 2:
+        raise TypeError(
+            f"random() takes from 0 to 2 positional arguments but {len(args)} were given"
+        )
+    unknown = set(kwargs) - {"num", "rng", "shape", "random_state"}
+    if unknown:
+        raise TypeError(f"random() got an unexpected keyword argument '{sorted(unknown)[0]}'")
+    if args and "num" in kwargs:
+        raise TypeError("random() got multiple values for argument 'num'")
+    num = args[0] if args else kwargs.get("num")
+    ways = (len(args) == 2) + ("rng" in kwargs) + ("random_state" in kwargs)
+    if ways > 1:
+        raise TypeError(
+            "random() got multiple values for argument now known as `rng`. Specify one of "
+            "`rng` or `random_state`."
+        )
+    if "rng" in kwargs:
+        gen = np.random.default_rng(kwargs["rng"])
+    else:
+        seed = args[1] if len(args) == 2 else kwargs.get("random_state")
+        if seed is None or seed is np.random:
+            gen = np.random.mtrand._rand
+        elif isinstance(seed, (int, np.integer)) and not isinstance(seed, bool):
+            gen = np.random.RandomState(seed)
+        elif isinstance(seed, (np.random.RandomState, np.random.Generator)):
+            gen = seed
+        else:
+            raise ValueError(f"'{seed}' cannot be used to seed a numpy.random.RandomState instance")
+    return num, gen, kwargs.get("shape")
 
 
 _QUAT_MESSAGES = {
@@ -427,8 +510,6 @@ class Rotation:
         k = ax.shape[-2]
         if k < 1 or k > 3:
             raise ValueError(f"Expected up to 3 axes, got {k}")
-        if ax.ndim > 2:
-            raise ValueError("Axes with more than 2 dimensions are not supported.")
         norms = np.linalg.norm(ax, axis=-1)
         if not np.all(np.isfinite(ax)) or np.any(norms == 0):
             raise ValueError("Axes must be finite vectors of non-zero length.")
@@ -442,6 +523,26 @@ class Rotation:
         dtype = result_dtype(ax, a)
         if degrees:
             a = np.deg2rad(a)
+        messages = {"nonfinite": "Found non-finite (NaN or inf) values in `angles`."}
+        if ax.ndim > 2:  # an axes set per element, broadcast against the angles like scipy
+            try:
+                batch = np.broadcast_shapes(ax.shape[:-2], a.shape[:-1])
+            except ValueError:
+                raise ValueError(
+                    f"`axes` of shape {ax.shape} and `angles` of shape {a.shape} do not "
+                    "broadcast (axes (..., k, 3) against angles (..., k))."
+                ) from None
+            quat, _ = _per_axes_set(
+                ax.astype(dtype, copy=False),
+                a.astype(dtype, copy=False),
+                batch,
+                4,
+                lambda axes_set, rows, part: _core.from_davenport(
+                    axes_set, rows, k, extrinsic, part
+                ),
+                messages,
+            )
+            return Rotation._from_raw(quat)
         out = np.empty(a.shape[:-1] + (4,), dtype)
         kernel(
             _core.from_davenport,
@@ -451,7 +552,7 @@ class Rotation:
             extrinsic,
             out,
             batch_shape=a.shape[:-1],
-            messages={"nonfinite": "Found non-finite (NaN or inf) values in `angles`."},
+            messages=messages,
         )
         return Rotation._from_raw(out)
 
@@ -468,37 +569,43 @@ class Rotation:
         if num is not None and shape is not None:
             raise ValueError("Only one of `num` or `shape` can be specified.")
         if num is not None:
-            shape = (int(num),)
+            size: tuple[int, ...] = (int(num),)
         elif shape is None:
-            shape = ()
-        elif isinstance(shape, (int, np.integer)):
-            shape = (int(shape),)
-        q = np.zeros(tuple(shape) + (4,))
+            size = ()
+        else:
+            size = _batch_shape(shape)
+        q = np.zeros(size + (4,))
         q[..., 3] = 1.0
         return Rotation._from_raw(q)
 
     @staticmethod
-    def random(num: int | None = None, rng: Any = None, *, shape: Any = None) -> Rotation:
+    def random(*args: Any, **kwargs: Any) -> Rotation:
         """Rotations drawn uniformly from SO(3) (normalized 4-D Gaussian samples).
 
-        With the same seed this draws exactly the rotations scipy draws.
+        Signature ``random(num=None, rng=None, *, shape=None, random_state=None)``, scipy's.
+        With the same seed this draws exactly the rotations scipy 1.17 draws: ``rng=`` by
+        keyword is normalized by ``np.random.default_rng``; a generator by position, by the
+        legacy ``random_state=`` or none at all follows numpy's legacy seeding (``None`` is
+        the global ``RandomState``, an int seeds a ``RandomState``).
 
         Examples
         --------
         >>> from quatkit import Rotation
         >>> Rotation.random(5, rng=0).shape
         (5,)
+        >>> Rotation.random(shape=(2, 3), rng=0).shape
+        (2, 3)
         """
+        num, gen, shape = _random_args(args, kwargs)
         if num is not None and shape is not None:
             raise ValueError("Only one of `num` or `shape` can be specified.")
-        gen = _rng(rng)
         if num is not None:
-            size: tuple[int, ...] = (int(num), 4)
+            size: tuple[int, ...] = (int(num),)
         elif shape is not None:
-            size = ((int(shape),) if isinstance(shape, (int, np.integer)) else tuple(shape)) + (4,)
+            size = _batch_shape(shape)
         else:
-            size = (4,)
-        return Rotation(gen.normal(size=size), normalize=True, copy=False)
+            size = ()
+        return Rotation(gen.normal(size=size + (4,)), normalize=True, copy=False)
 
     @staticmethod
     def concatenate(rotations: Rotation | Iterable[Rotation]) -> Rotation:
@@ -731,11 +838,28 @@ class Rotation:
             raise ValueError(f"Expected 3 axes, got {ax.shape[-2] if ax.ndim >= 2 else ax.shape}.")
         if ax.shape[-1] != 3:
             raise ValueError("Axes must be vectors of length 3.")
-        if ax.ndim > 2:
-            raise ValueError("Axes with more than 2 dimensions are not supported.")
         if not np.all(np.isfinite(ax)) or np.any(np.linalg.norm(ax, axis=-1) == 0):
             raise ValueError("Axes must be finite vectors of non-zero length.")
         _check_orthogonal_axes(ax, strict=False)
+        if ax.ndim > 2:  # an axes set per element, broadcast against the rotations' shape
+            try:
+                batch = np.broadcast_shapes(self._quat.shape[:-1], ax.shape[:-2])
+            except ValueError:
+                raise ValueError(
+                    f"`axes` of shape {ax.shape} do not broadcast against rotations of shape "
+                    f"{self.shape}."
+                ) from None
+            out, locks = _per_axes_set(
+                ax,
+                self._quat,
+                batch,
+                3,
+                lambda axes_set, rows, part: _core.to_davenport(rows, axes_set, extrinsic, part),
+                {},
+            )
+            if any(lock is not None for lock in locks) and not suppress_warnings:
+                warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
+            return np.rad2deg(out) if degrees else out
         out = np.empty(self._quat.shape[:-1] + (3,), self._quat.dtype)
         lock = kernel(
             _core.to_davenport,
@@ -1129,6 +1253,19 @@ class Rotation:
         m = f"{self.as_matrix()!r}".splitlines()
         m[1:] = [" " * 21 + line for line in m[1:]]
         return "Rotation.from_matrix(" + "\n".join(m) + ")"
+
+
+# Rotation.random takes *args/**kwargs to tell a generator given by position from one given
+# as ``rng=`` (scipy seeds them differently); introspection shows scipy's signature.
+_P = inspect.Parameter
+Rotation.random.__signature__ = inspect.Signature(
+    [
+        _P("num", _P.POSITIONAL_OR_KEYWORD, default=None),
+        _P("rng", _P.POSITIONAL_OR_KEYWORD, default=None),
+        _P("shape", _P.KEYWORD_ONLY, default=None),
+        _P("random_state", _P.KEYWORD_ONLY, default=None),
+    ]
+)
 
 
 def _index(indexer: Any) -> Any:

@@ -13,11 +13,11 @@ from __future__ import annotations
 
 import inspect
 
-import quatkit
 from scipy._lib._array_api import xp_capabilities_table
+from scipy.conftest import *  # noqa: F403  (fixtures, markers, hypothesis profiles)
 from scipy.spatial import transform as _scipy_transform
 
-from scipy.conftest import *  # noqa: F403  (fixtures, markers, hypothesis profiles)
+import quatkit
 
 _CLASSES = ("Rotation", "Slerp", "RotationSpline")
 
