@@ -304,7 +304,7 @@ def loads(text: str, source: str = "<string>", strict: bool = True) -> Clip:
     Examples
     --------
     >>> import warnings
-    >>> from quatkit.io.bvh import loads
+    >>> from quatkit.io.bvh import LenientWarning, loads
     >>> text = ("HIERARCHY ROOT a { OFFSET 0 0 0 CHANNELS 1 Zrotation } "
     ...         "MOTION\\nFrames: 1\\nFrame Time: 0.1\\n0\\n90\\n")
     >>> try:
@@ -312,7 +312,8 @@ def loads(text: str, source: str = "<string>", strict: bool = True) -> Clip:
     ... except ValueError as exc:
     ...     print(str(exc).split(";")[0])
     a.bvh, line 2: 'Frames: 1' but the file has 2 frame lines
-    >>> with warnings.catch_warnings(record=True):
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore", LenientWarning)
     ...     clip = loads(text, "a.bvh", strict=False)
     >>> clip.frame_count, clip.fixes
     (2, ["a.bvh, line 2: 'Frames: 1' but 2 frame lines; read all 2"])
