@@ -23,6 +23,7 @@ from typing import Optional
 
 import numpy as np
 
+from ..continuity import sign_continuous
 from ..tracks import Track
 from ._common import FormatError, atomic_output, from_rotation, read_text, to_rotation
 
@@ -32,7 +33,7 @@ _ROTVEC = ["rx", "ry", "rz"]
 _EULER = re.compile(r"^euler_([xyzXYZ]{3})_(deg|rad)_([123])$")
 
 
-def _rotation_columns(header: list[str], source: str):
+def _rotation_columns(header: dict[str, int], source: str):
     """``(kind, columns, sequence, degrees)`` of the one rotation the header describes."""
     found = []
     if all(c in header for c in _QUAT):
@@ -73,23 +74,28 @@ def loads(text: str, source: str = "<string>") -> list[Track]:
         raise FormatError(f"{source}: empty file")
     _, header = lines[0]
     header = [c.strip() for c in header]
-    dupes = {c for c in header if header.count(c) > 1}
-    if dupes:
-        raise FormatError(f"{source}, line 1: duplicate column {sorted(dupes)[0]!r}")
-    if "time" not in header:
+    # One pass into a dict: list.count/list.index per column made a 100 000-column header
+    # take over a minute.
+    index: dict[str, int] = {}
+    for k, c in enumerate(header):
+        if c in index:
+            raise FormatError(
+                f"{source}, line 1: duplicate column {c!r} (columns {index[c] + 1} and {k + 1})"
+            )
+        index[c] = k
+    if "time" not in index:
         raise FormatError(f"{source}, line 1: no 'time' column")
-    kind, rot_cols, seq, degrees = _rotation_columns(header, source)
+    kind, rot_cols, seq, degrees = _rotation_columns(index, source)
     optional = {
         name: cols
         for name, cols in (("translations", ["tx", "ty", "tz"]), ("scales", ["sx", "sy", "sz"]))
-        if any(c in header for c in cols)
+        if any(c in index for c in cols)
     }
     for name, cols in optional.items():
-        missing = [c for c in cols if c not in header]
+        missing = [c for c in cols if c not in index]
         if missing:
             raise FormatError(f"{source}, line 1: {name} column {missing[0]!r} missing")
     numeric = ["time"] + rot_cols + [c for cols in optional.values() for c in cols]
-    index = {c: header.index(c) for c in header}
     groups: dict[str, list] = {}
     for lineno, row in lines[1:]:
         if len(row) != len(header):
@@ -174,6 +180,10 @@ def dumps(tracks: list[Track], rotation: str = "quat", sequence: str = "", degre
     for tr in tracks:
         kind = "quat" if rotation == "quat-wxyz" else rotation
         rot = from_rotation(tr.rotations, kind, sequence, degrees)
+        if kind == "quat":
+            # Neighbouring keys in one hemisphere, so readers that blend components (nlerp)
+            # do not take the long way round.
+            rot = sign_continuous(rot)
         if rotation == "quat-wxyz":
             rot = rot[:, [3, 0, 1, 2]]
         cols = [tr.times[:, None], rot]

@@ -27,10 +27,11 @@ from __future__ import annotations
 import json
 import math
 import os
-from typing import Any
+from typing import Any, Optional
 
 import numpy as np
 
+from ..continuity import sign_continuous
 from ..tracks import Track
 from ._common import (
     REPRESENTATIONS,
@@ -45,67 +46,172 @@ from ._common import (
 FORMAT = "quatkit-keyframes"
 
 
-def _array(value: Any, where: str, width: int, n: int) -> np.ndarray:
+def _is_number(x: Any) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _float(x: Any, where: str, i: int) -> float:
+    """``x`` (item ``i`` of the list at ``where``) as a finite float; anything else (strings,
+    booleans, null, 400-digit integers, NaN/Infinity) is an error naming the place."""
+    if not _is_number(x):
+        raise FormatError(f"{where}: expected a list of numbers; item {i} is {_kind(x)}")
     try:
-        a = np.array(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise FormatError(f"{where}: expected a list of numbers per key") from None
-    if width == 9 and a.ndim == 3 and a.shape[1:] == (3, 3):
-        a = a.reshape(len(a), 9)
-    if a.ndim != 2 or a.shape != (n, width):
-        raise FormatError(f"{where}: expected {n} keys of {width} numbers, got shape {a.shape}")
-    bad = np.argwhere(~np.isfinite(a))
-    if bad.size:
-        raise FormatError(f"{where}[{bad[0][0]}]: value is not finite")
-    return a
+        v = float(x)
+    except OverflowError:
+        raise FormatError(
+            f"{where}: item {i} ({len(str(x))}-digit integer) is too large for a float"
+        ) from None
+    if not math.isfinite(v):
+        raise FormatError(f"{where}: value is not finite (item {i})")
+    return v
+
+
+def _kind(x: Any) -> str:
+    if x is None:
+        return "null"
+    if isinstance(x, bool):
+        return f"the boolean {json.dumps(x)}"
+    if isinstance(x, str):
+        return f"the string {json.dumps(x[:40])}"
+    return {dict: "an object", list: "a list"}.get(type(x), type(x).__name__)
+
+
+def _numbers(value: Any, where: str, n: Optional[int] = None) -> list[float]:
+    if not isinstance(value, list):
+        raise FormatError(f"{where}: expected a list of numbers, got {_kind(value)}")
+    if n is not None and len(value) != n:
+        raise FormatError(f"{where}: expected {n} numbers, got {len(value)}")
+    return [_float(x, where, i) for i, x in enumerate(value)]
+
+
+def _array(value: Any, where: str, width: int, n: int) -> np.ndarray:
+    """``n`` keys of ``width`` numbers each (a 3×3 nested list per key when ``width`` is 9),
+    every element type-checked so that strings or booleans never convert silently."""
+    if not isinstance(value, list):
+        raise FormatError(f"{where}: expected a list of keys, got {_kind(value)}")
+    if len(value) != n:
+        raise FormatError(
+            f"{where}: expected {n} keys of {width} numbers (one per time), got {len(value)}"
+        )
+    out = np.empty((n, width))
+    for i, key in enumerate(value):
+        at = f"{where}[{i}]"
+        if width == 9 and isinstance(key, list) and key and isinstance(key[0], list):
+            if len(key) != 3:
+                raise FormatError(f"{at}: expected 3 rows of a 3×3 matrix, got {len(key)}")
+            out[i] = [x for r, row in enumerate(key) for x in _numbers(row, f"{at}[{r}]", 3)]
+        else:
+            out[i] = _numbers(key, at, width)
+    return out
+
+
+def _string(entry: dict, key: str, where: str, default: Optional[str] = None) -> Optional[str]:
+    value = entry.get(key, default)
+    if value is not None and not isinstance(value, str):
+        raise FormatError(f"{where}.{key}: expected a string, got {_kind(value)}")
+    return value
 
 
 def _track(entry: Any, where: str) -> Track:
     if not isinstance(entry, dict):
-        raise FormatError(f"{where}: a track must be a JSON object")
+        raise FormatError(f"{where}: a track must be a JSON object, got {_kind(entry)}")
     for key in ("times", "rotation"):
         if key not in entry:
             raise FormatError(f"{where}: missing {key!r}")
-    name = str(entry.get("name", "track"))
-    times = entry["times"]
-    if not isinstance(times, list) or not all(
-        isinstance(x, (int, float)) and not isinstance(x, bool) for x in times
-    ):
-        raise FormatError(f"{where}.times: expected a list of numbers")
+    name = _string(entry, "name", where, "track")
+    times = _numbers(entry["times"], f"{where}.times")
     if not times:
         raise FormatError(f"{where}.times: no keys")
     n = len(times)
     rot = entry["rotation"]
     if not isinstance(rot, dict) or "values" not in rot:
         raise FormatError(f"{where}.rotation: expected an object with 'type' and 'values'")
-    kind = rot.get("type", "quat")
+    kind = _string(rot, "type", f"{where}.rotation", "quat")
     if kind not in REPRESENTATIONS:
         raise FormatError(
             f"{where}.rotation.type: {kind!r} is not one of {', '.join(REPRESENTATIONS)}"
         )
+    sequence = _string(rot, "sequence", f"{where}.rotation")
+    if kind == "euler" and sequence is None:
+        raise FormatError(f"{where}.rotation.sequence: Euler angles need a sequence like 'ZYX'")
+    degrees = rot.get("degrees", False)
+    if not isinstance(degrees, bool):
+        raise FormatError(f"{where}.rotation.degrees: expected true or false, got {_kind(degrees)}")
     values = _array(rot["values"], f"{where}.rotation.values", WIDTH[kind], n)
+    extra = {
+        attr: _array(entry[key], f"{where}.{key}", 3, n)
+        for attr, key in (("translations", "translation"), ("scales", "scale"))
+        if entry.get(key) is not None
+    }
     try:
-        rotations = to_rotation(values, kind, rot.get("sequence"), bool(rot.get("degrees")))
-        extra = {
-            attr: _array(entry[key], f"{where}.{key}", 3, n)
-            for attr, key in (("translations", "translation"), ("scales", "scale"))
-            if entry.get(key) is not None
-        }
+        rotations = to_rotation(values, kind, sequence, degrees)
         return Track(name, np.array(times, dtype=np.float64), rotations, **extra)
-    except FormatError:
-        raise
     except ValueError as exc:
         raise FormatError(f"{where}: {exc}") from None
 
 
+#: Deepest JSON nesting accepted; the schema needs 5 levels. Checked before parsing so the
+#: standard library's recursive decoder never hits the recursion limit.
+MAX_DEPTH = 64
+
+
+def _check_depth(text: str, source: str) -> None:
+    depth, in_string, escape = 0, False, False
+    if text.count("[") + text.count("{") <= MAX_DEPTH:
+        return
+    for k, ch in enumerate(text):
+        if in_string:
+            if escape:
+                escape = False
+            elif ch == "\\":
+                escape = True
+            elif ch == '"':
+                in_string = False
+        elif ch == '"':
+            in_string = True
+        elif ch in "[{":
+            depth += 1
+            if depth > MAX_DEPTH:
+                line = text.count("\n", 0, k) + 1
+                raise FormatError(
+                    f"{source}, line {line}: nested more than {MAX_DEPTH} levels deep"
+                )
+        elif ch in "]}":
+            depth -= 1
+
+
 def loads(text: str, source: str = "<string>") -> list[Track]:
-    """Tracks from JSON text; errors name ``source`` and the JSON path of the bad value."""
+    """Tracks from JSON text; errors name ``source`` and the JSON path of the bad value.
+
+    Every field is type-checked (``"degrees": "false"`` is an error, not true).
+
+    Examples
+    --------
+    >>> from quatkit.io.keyframes_json import loads
+    >>> loads('{"times": [0], "rotation": {"values": [[0, 0, 0, 1]]}}')[0].name
+    'track'
+    >>> loads('{"times": [0], "rotation": {"type": "euler", "sequence": "ZYX", '
+    ...       '"degrees": "false", "values": [[0, 0, 0]]}}', "k.json")
+    Traceback (most recent call last):
+    ...
+    quatkit.io._common.FormatError: k.json.rotation.degrees: expected true or false, got \
+the string "false"
+    """
+    if not isinstance(text, str):
+        raise TypeError(f"{source}: JSON text must be a str, got {type(text).__name__}")
+    _check_depth(text, source)
     try:
         doc = json.loads(text, parse_constant=lambda c: math.nan)
     except json.JSONDecodeError as exc:
         raise FormatError(f"{source}, line {exc.lineno}: invalid JSON ({exc.msg})") from None
+    except RecursionError:  # pragma: no cover - _check_depth stops this first
+        raise FormatError(f"{source}: nested too deeply") from None
     if not isinstance(doc, dict):
-        raise FormatError(f"{source}: the top level must be a JSON object")
+        raise FormatError(f"{source}: the top level must be a JSON object, got {_kind(doc)}")
+    if "format" in doc and doc["format"] != FORMAT:
+        raise FormatError(f"{source}.format: expected {FORMAT!r}, got {_kind(doc['format'])}")
+    if "version" in doc and doc["version"] != 1:
+        raise FormatError(f"{source}.version: this reader knows version 1, got {doc['version']!r}")
     if "tracks" in doc:
         entries = doc["tracks"]
         if not isinstance(entries, list) or not entries:
@@ -129,6 +235,8 @@ def dumps(tracks: list[Track], rotation: str = "quat", sequence: str = "", degre
         if rotation in ("euler", "rotvec"):
             spec["degrees"] = bool(degrees)
         values = from_rotation(tr.rotations, rotation, sequence, degrees)
+        if rotation in ("quat", "quat-wxyz"):
+            values = sign_continuous(values)  # neighbours in one hemisphere (see continuity)
         if rotation == "matrix":
             values = values.reshape(-1, 3, 3)
         spec["values"] = values.tolist()
