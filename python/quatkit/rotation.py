@@ -706,7 +706,16 @@ class Rotation:
                 "nonfinite": "Found non-finite (NaN or inf) values in the vectors.",
             },
         )
-        rot = Rotation._from_raw(np.asarray(quat, dtype=dtype))
+        quat = np.asarray(quat, dtype=dtype)
+        if n_inf == 0:
+            # scipy's quaternion is Shepperd's (from_matrix) of the SVD's matrix; the
+            # q-method's eigenvector has either sign. Take the sign from_matrix gives the
+            # same rotation, so results equal scipy's quaternions, not just their rotations.
+            shepperd = np.empty((1, 4), dtype)
+            _core.from_matrix(_core.to_matrix(quat.reshape(1, 4)), True, shepperd)
+            if float(quat @ shepperd[0]) < 0:
+                quat = -quat
+        rot = Rotation._from_raw(quat)
         if return_sensitivity:
             return rot, float(rssd), np.asarray(sens, dtype=dtype).reshape(3, 3)
         return rot, float(rssd)
