@@ -26,15 +26,45 @@ use crate::vec3::Vec3;
 /// An Euler axis sequence: three axes (0 = x, 1 = y, 2 = z), consecutive ones different,
 /// and whether they are extrinsic (fixed frame, lower case `"xyz"`) or intrinsic (moving
 /// frame, upper case `"XYZ"`).
+///
+/// The fields are private so that every value is a valid sequence: made only by
+/// [`EulerSeq::new`], [`EulerSeq::parse`] or [`EulerSeq::all`] (an axis 5 or `[0, 0, 1]`
+/// built from public fields made `from_euler` index out of bounds).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct EulerSeq {
-    /// The axes in the order the angles are given.
-    pub axes: [usize; 3],
-    /// `true` for extrinsic rotations (about the fixed axes).
-    pub extrinsic: bool,
+    axes: [usize; 3],
+    extrinsic: bool,
 }
 
 impl EulerSeq {
+    /// The sequence of `axes` (each 0, 1 or 2, consecutive ones different); an error
+    /// otherwise.
+    ///
+    /// ```
+    /// use quatkit::EulerSeq;
+    /// assert_eq!(EulerSeq::new([2, 1, 0], false).unwrap(), EulerSeq::parse("ZYX").unwrap());
+    /// assert!(EulerSeq::new([0, 0, 5], true).is_err());
+    /// assert!(EulerSeq::new([0, 0, 1], true).is_err());
+    /// ```
+    pub fn new(axes: [usize; 3], extrinsic: bool) -> Result<Self> {
+        if axes.iter().any(|&a| a > 2) || axes[0] == axes[1] || axes[1] == axes[2] {
+            return Err(Error::Domain { message: "invalid Euler sequence", index: 0 });
+        }
+        Ok(Self { axes, extrinsic })
+    }
+
+    /// The axes in the order the angles are given (0 = x, 1 = y, 2 = z).
+    #[must_use]
+    pub fn axes(self) -> [usize; 3] {
+        self.axes
+    }
+
+    /// `true` for extrinsic rotations (about the fixed axes).
+    #[must_use]
+    pub fn extrinsic(self) -> bool {
+        self.extrinsic
+    }
+
     /// The axes `(i, j, k)` of the extraction (Bernardes & Viollet 2022, step 1: the
     /// sequence read in extrinsic order, `k` the third axis of a symmetric sequence), whether
     /// the sequence is symmetric (`i == k` as given), and whether `(i, j, k)` is in cyclic
@@ -56,7 +86,7 @@ impl EulerSeq {
     ///
     /// ```
     /// use quatkit::EulerSeq;
-    /// assert!(EulerSeq::parse("ZYX").unwrap().extrinsic == false);
+    /// assert!(!EulerSeq::parse("ZYX").unwrap().extrinsic());
     /// assert!(EulerSeq::parse("xxy").is_err());
     /// assert!(EulerSeq::parse("xYz").is_err());
     /// ```
@@ -202,15 +232,18 @@ impl<T: Real> Quat<T> {
 
     /// The rotation given by angles about up to three arbitrary unit axes (Davenport
     /// angles); extrinsic applies the first axis first about the fixed frame, intrinsic
-    /// about the moving frame. `axes` and `angles` must have the same length.
-    #[must_use]
-    pub fn from_davenport(axes: &[Vec3<T>], angles: &[T], extrinsic: bool) -> Self {
+    /// about the moving frame. `axes` and `angles` must have the same length (an error
+    /// otherwise, instead of silently dropping the unpaired ones).
+    pub fn from_davenport(axes: &[Vec3<T>], angles: &[T], extrinsic: bool) -> Result<Self> {
+        if axes.len() != angles.len() {
+            return Err(Error::Length { what: "angles", expected: axes.len(), got: angles.len() });
+        }
         let mut q = Self::IDENTITY;
         for (axis, &angle) in axes.iter().zip(angles) {
             let qi = Self::from_axis_angle(*axis, angle);
             q = if extrinsic { qi * q } else { q * qi };
         }
-        q
+        Ok(q)
     }
 
     /// Davenport angles of a unit quaternion about unit axes `n1, n2, n3` (with `n1 ⊥ n2`
@@ -220,7 +253,7 @@ impl<T: Real> Quat<T> {
     /// ```
     /// use quatkit::{Quat, Vec3};
     /// let axes = [Vec3::Z, Vec3::X, Vec3::Z];
-    /// let q = Quat::from_davenport(&axes, &[0.1f64, 0.7, -0.4], true);
+    /// let q = Quat::from_davenport(&axes, &[0.1f64, 0.7, -0.4], true).unwrap();
     /// let (angles, _) = q.to_davenport(axes, true);
     /// assert!((angles[1] - 0.7).abs() < 1e-15);
     /// ```

@@ -228,6 +228,38 @@ pub(crate) fn norm_from_squares<T: Real>(sum_sq: T, slow: impl FnOnce() -> T) ->
     }
 }
 
+/// The binary exponent `e` of a finite positive `x` (`2^e ≤ x < 2^(e+1)`), subnormals
+/// included.
+pub(crate) fn exponent_of<T: Real>(x: T) -> i32 {
+    let x = x.to_f64(); // exact for f32 and f64
+    let bits = x.to_bits();
+    let biased = ((bits >> 52) & 0x7ff) as i32;
+    if biased == 0 {
+        // subnormal: the leading one of the mantissa gives the exponent
+        let mantissa = bits & ((1u64 << 52) - 1);
+        -1011 - mantissa.leading_zeros() as i32
+    } else {
+        biased - 1023
+    }
+}
+
+/// `x·2^e`, exact whenever the result is a normal number (the factor is applied in steps that
+/// each stay in `T`'s normal range: 2^1074 does not fit in one f64).
+pub(crate) fn mul_pow2<T: Real>(x: T, e: i32) -> T {
+    let lim = -exponent_of(T::MIN_POSITIVE); // 1022 for f64, 126 for f32
+    let pow2 = |k: i32| T::from_f64(f64::from_bits(((k + 1023) as u64) << 52));
+    let (mut x, mut e) = (x, e);
+    while e > lim {
+        x = x * pow2(lim);
+        e -= lim;
+    }
+    while e < -lim {
+        x = x * pow2(-lim);
+        e += lim;
+    }
+    x * pow2(e)
+}
+
 /// `sin(x)/x`, exactly 1 at 0, accurate to an ulp or so everywhere.
 ///
 /// Below `x² < eps` the series `1 - x²/6` is already exact in the working precision; above,

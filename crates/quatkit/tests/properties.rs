@@ -90,9 +90,9 @@ macro_rules! properties {
                 fn davenport_matches_euler_for_basis_axes(q in unit_quat::<T>()) {
                     let basis = [Vec3::<T>::X, Vec3::Y, Vec3::Z];
                     for seq in EulerSeq::all() {
-                        let axes = [basis[seq.axes[0]], basis[seq.axes[1]], basis[seq.axes[2]]];
-                        let (angles, _) = q.to_davenport(axes, seq.extrinsic);
-                        let back = Quat::from_davenport(&axes, &angles, seq.extrinsic);
+                        let axes = seq.axes().map(|a| basis[a]);
+                        let (angles, _) = q.to_davenport(axes, seq.extrinsic());
+                        let back = Quat::from_davenport(&axes, &angles, seq.extrinsic()).unwrap();
                         prop_assert!(back.angle_between(q).to_f64() <= eps::<T>(32.0), "{:?}", seq);
                     }
                 }

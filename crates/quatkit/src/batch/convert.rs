@@ -154,7 +154,7 @@ pub fn from_davenport<T: Real>(axes: &[T], angles: &[T], k: usize, extrinsic: bo
         for j in 0..k {
             unit[j] = Vec3::load(&ax[3 * j..]).try_normalize().ok_or(Error::ZeroNorm { what: "axes", index: i })?;
         }
-        Quat::from_davenport(&unit[..k], an, extrinsic).store(o);
+        Quat::from_davenport(&unit[..k], an, extrinsic).map_err(|e| e.at(i))?.store(o);
     }
     Ok(())
 }

@@ -59,7 +59,7 @@ pub(crate) fn to_euler_rows<T: Real>(q: &[T], seq: EulerSeq, start: usize, out: 
     // the constants of `Quat::to_euler` for this sequence
     let ([i, j, k], symmetric, cyclic) = seq.permutation();
     let sign = if cyclic { 1.0 } else { -1.0 };
-    let extrinsic = seq.extrinsic;
+    let extrinsic = seq.extrinsic();
     let noise = 2.0 * T::EPSILON.to_f64();
     let rows = out.len() / 3;
     let (mut done, mut first_lock) = (0, None);
@@ -128,7 +128,7 @@ mod tests {
         let mut out = Vec::with_capacity(4 * n);
         for m in 0..n {
             let mut angles = [0.0; 3].map(|_| (2.0 * lcg(&mut s) - 1.0) * PI);
-            let lock = if seq.axes[0] == seq.axes[2] { [0.0, PI] } else { [-FRAC_PI_2, FRAC_PI_2] };
+            let lock = if seq.axes()[0] == seq.axes()[2] { [0.0, PI] } else { [-FRAC_PI_2, FRAC_PI_2] };
             match m % 8 {
                 0 => angles[1] = lock[m / 8 % 2],
                 1 => angles[1] = lock[m / 8 % 2] + (lcg(&mut s) - 0.5) * 1e-15,

@@ -55,6 +55,9 @@ fn interp3<T: Real>(
         for (k, o) in rows.chunks_exact_mut(4).enumerate() {
             let i = start + k;
             f(Quat::load(&q0[4 * s0 * i..]), Quat::load(&q1[4 * s1 * i..]), t[st * i]).store(o);
+            // lerp of finite inputs can leave the float range (|t| near 1e308): an error,
+            // not inf or NaN
+            super::finite_row(i, &[&[t[st * i]]], o)?;
         }
         Ok(())
     })
@@ -80,6 +83,18 @@ pub fn slerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> 
     super::parallel_rows(out, 4, |start, rows| {
         let done = super::lanes::slerp_rows(q0, q1, t, (s0, s1, st), start, rows);
         super::lanes::slerp_rest(q0, q1, t, (s0, s1, st), start + done, &mut rows[4 * done..]);
+        // Far extrapolation (|t| > 16) again by the scalar far form, which stays unit where
+        // the lanes' weights lose it (one comparison per row; none for a single t in range).
+        let far = T::from_f64(crate::quat::interpolation::FAR_T);
+        if st == 0 && !(t[0].abs() > far) {
+            return Ok(());
+        }
+        for (k, o) in rows.chunks_exact_mut(4).enumerate() {
+            let i = start + k;
+            if t[st * i].abs() > far {
+                Quat::load(&q0[4 * s0 * i..]).slerp(Quat::load(&q1[4 * s1 * i..]), t[st * i]).store(o);
+            }
+        }
         Ok(())
     })
 }

@@ -68,7 +68,11 @@ pub(crate) fn broadcast<const K: usize>(counts: [usize; K]) -> Result<(usize, [u
     let mut strides = [0usize; K];
     for (k, &c) in counts.iter().enumerate() {
         if c != n && c != 1 {
-            return Err(Error::Broadcast { left: counts[0], right: c });
+            // report the first two counts that conflict, in argument order (`counts[0]`
+            // against `c` reported 2 against 2 for counts [2, 3])
+            let left = counts.iter().copied().find(|&x| x != 1).unwrap_or(c);
+            let right = counts.iter().copied().find(|&x| x != 1 && x != left).unwrap_or(c);
+            return Err(Error::Broadcast { left, right });
         }
         strides[k] = usize::from(c != 1);
     }

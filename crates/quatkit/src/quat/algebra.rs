@@ -94,7 +94,8 @@ impl<T: Real> Quat<T> {
         self / self.length_squared().sqrt()
     }
 
-    /// `q/|q|`, or an error for zero, subnormal-underflowing or non-finite input.
+    /// `q/|q|`, unit to rounding for any finite non-zero input (subnormal or near the
+    /// overflow limit included), or an error for zero or non-finite input.
     pub fn try_normalize(self) -> Result<Self> {
         if !self.is_finite() {
             return Err(Error::NonFinite { what: "quaternion", index: 0 });
@@ -103,13 +104,17 @@ impl<T: Real> Quat<T> {
         if n2 > T::ZERO && n2.is_finite() && n2 >= T::EPSILON * T::EPSILON * T::EPSILON {
             return Ok(self / n2.sqrt());
         }
-        // Tiny or huge: divide by the overflow-safe norm (its reciprocal may overflow).
-        let n = self.length();
-        if n > T::ZERO {
-            Ok(self / n)
-        } else {
-            Err(Error::ZeroNorm { what: "quaternion", index: 0 })
+        // Tiny or huge: scale by a power of two (exact) so that the largest component is in
+        // [1, 2), then normalize. Dividing by a hypot norm instead rounded subnormal
+        // components to a few significant bits ([5e-324; 4] gave norm 2) and overflowed
+        // for [1e308; 4] (norm inf, result zero).
+        let m = self.x.abs().max(self.y.abs()).max(self.z.abs().max(self.w.abs()));
+        if !(m > T::ZERO) {
+            return Err(Error::ZeroNorm { what: "quaternion", index: 0 });
         }
+        let e = -crate::real::exponent_of(m);
+        let s = Self::from_array(self.to_array().map(|c| crate::real::mul_pow2(c, e)));
+        Ok(s / s.length_squared().sqrt())
     }
 
     /// Brings a quaternion that is unit up to rounding back to unit length cheaply.

@@ -194,6 +194,20 @@ impl<T: Real> Quat<T> {
         if !m.is_finite() {
             return Err(Error::NonFinite { what: "matrix", index: 0 });
         }
+        // `c·M` (c > 0) has the rotation of `M` (as scipy's orthogonalization gives): a matrix
+        // whose largest entry is far from 1 is first scaled by a power of two (exact) into
+        // [1, 2), so that 1e200·M neither overflows the determinant and the eigensolver nor
+        // 1e-200·M underflows to a zero determinant. Rotations (entries within [1/√3, 1] at
+        // the largest) are never scaled.
+        let big = m.m.iter().flatten().fold(T::ZERO, |a, &x| a.max(x.abs()));
+        let scaled;
+        let m = if big > T::ZERO && !(big >= T::from_f64(1.0 / 16.0) && big <= T::from_f64(16.0)) {
+            let e = -crate::real::exponent_of(big);
+            scaled = Mat3::from_rows(m.m.map(|row| row.map(|x| crate::real::mul_pow2(x, e))));
+            &scaled
+        } else {
+            m
+        };
         if !(m.determinant() > T::ZERO) {
             return Err(Error::NonPositiveDeterminant { index: 0 });
         }

@@ -21,6 +21,34 @@ pub(crate) fn slerp_weights<T: Real>(theta: T, t: T) -> (T, T) {
     (u * sinc(u * theta) / s, t * sinc(t * theta) / s)
 }
 
+/// Beyond this `|t|`, slerp takes [`far_phase`]: the weights' `sin((1 − t)θ)` and `sin(tθ)`
+/// each carry an absolute error of `|t|θ·eps`, independently, so the result left the sphere
+/// (norm 0.27 at t = 1e16); the far form `cos(tθ)·a + sin(tθ)·u` stays unit.
+pub(crate) const FAR_T: f64 = 16.0;
+
+/// `t·θ` reduced to `(−π, π]`, for the far form of slerp. The product is formed exactly
+/// (two-product by a fused multiply-add) and reduced by a three-part 2π (Cody–Waite), so the
+/// reduction adds nothing to the error that `θ`'s own rounding (`|t|θ·eps` absolute) already
+/// carries. Past `2^53` rad that error exceeds 2π and any phase is as good as another; the
+/// value is then still finite (the contract is a unit result, never NaN).
+pub(crate) fn far_phase(t: f64, theta: f64) -> f64 {
+    const C1: f64 = 6.283185307179586; // 2π = C1 + C2 + C3
+    const C2: f64 = 2.4492935982947064e-16;
+    const C3: f64 = -5.989539619436679e-33;
+    let p = t * theta;
+    if !p.is_finite() {
+        return ((t % C1) * theta) % C1;
+    }
+    let lo = t.mul_add(theta, -p);
+    if p.abs() >= 9.007199254740992e15 {
+        return p % C1;
+    }
+    let k = (p / C1).round();
+    let r = (-k).mul_add(C1, p);
+    let r = (-k).mul_add(C2, r);
+    (-k).mul_add(C3, r) + lo
+}
+
 /// The 4D angle between unit vectors, `2·atan2(|a − b|, |a + b|)`, from the two norms.
 #[inline]
 pub(crate) fn arc_angle<T: Real>(chord_minus: T, chord_plus: T) -> T {
@@ -34,7 +62,13 @@ impl<T: Real> Quat<T> {
     #[inline]
     #[must_use]
     pub fn lerp(self, end: Self, t: T) -> Self {
-        self * (T::ONE - t) + end * t
+        if t.abs() <= T::ONE {
+            self * (T::ONE - t) + end * t
+        } else {
+            // far out, q0 + (q1 − q0)·t: the two huge terms of the other form cancel (equal
+            // ends at t = −1e308 gave inf − inf = NaN instead of q0)
+            self + (end - self) * t
+        }
     }
 
     /// Normalized lerp along the shorter arc (`end` is negated if `self·end < 0`).
@@ -49,7 +83,13 @@ impl<T: Real> Quat<T> {
     #[must_use]
     pub fn nlerp(self, end: Self, t: T) -> Self {
         let e = if self.dot(end) < T::ZERO { -end } else { end };
-        self.lerp(e, t).normalize()
+        if t.abs() <= T::ONE {
+            return self.lerp(e, t).normalize();
+        }
+        // The direction of lerp scaled by 1/|t| (same direction, no overflow of its norm:
+        // t = 1e200 gave a zero quaternion): q0·(1/|t| − sgn t) + q1·sgn t.
+        let sgn = T::ONE.copysign(t);
+        (self * (T::ONE / t.abs() - sgn) + e * sgn).normalize()
     }
 
     /// Spherical linear interpolation along the shorter arc between unit quaternions.
@@ -123,6 +163,15 @@ impl<T: Real> Quat<T> {
             // equal inputs return q0 exactly while ends that coincide only in value
             // (derivative-carrying jets) still pass their derivatives on.
             return self + (end - self) * t;
+        }
+        if T::NAME != "jet" && t.abs() > T::from_f64(FAR_T) {
+            // a·cos(tθ) + u·sin(tθ), u the unit tangent from a toward b: d + (|d|²/2)·a
+            // with d = b − a is b − (a·b)·a without the cancellation of a·b ≈ 1.
+            let d = end - self;
+            let u = d + self * (T::HALF * d.length_squared());
+            let u = u / u.length();
+            let (s, c) = T::from_f64(far_phase(t.to_f64(), theta.to_f64())).sin_cos();
+            return self * c + u * s;
         }
         let (w0, w1) = slerp_weights(theta, t);
         self * w0 + end * w1

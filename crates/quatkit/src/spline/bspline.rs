@@ -19,15 +19,25 @@ use crate::real::Real;
 /// Clamped cubic knot vector for `n ≥ 4` control points over the key times: four copies of
 /// each end time and interior knots `(τ_j + τ_{j+1} + τ_{j+2})/3`, `j = 1..n−4` (de Boor's
 /// averaging, which satisfies the Schoenberg–Whitney condition for interpolation at `τ`).
-pub fn knot_vector<T: Real>(times: &[T]) -> Vec<T> {
+/// Fewer than four times is an error.
+///
+/// ```
+/// use quatkit::spline::bspline::knot_vector;
+/// assert_eq!(knot_vector(&[0.0, 1.0, 2.0, 3.0]).unwrap(), [0.0, 0.0, 0.0, 0.0, 3.0, 3.0, 3.0, 3.0]);
+/// assert!(knot_vector::<f64>(&[1.0]).is_err());
+/// ```
+pub fn knot_vector<T: Real>(times: &[T]) -> Result<Vec<T>> {
     let n = times.len();
+    if n < 4 {
+        return Err(Error::Domain { message: "too few keyframes for this method", index: n });
+    }
     let third = T::ONE / (T::TWO + T::ONE);
     let mut k = vec![times[0]; 4];
     for j in 1..n - 3 {
         k.push((times[j] + times[j + 1] + times[j + 2]) * third);
     }
     k.extend([times[n - 1]; 4]);
-    k
+    Ok(k)
 }
 
 /// The piecewise curve of control points `ctrl` on knot vector `knots` (`len = n + 4`).
@@ -50,7 +60,7 @@ fn assemble<T: Real>(knots: &[T], ctrl: &[Quat<T>]) -> Result<Piecewise<T>> {
 /// The approximating cumulative B-spline with the keys as control points (at least 4).
 pub fn build<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
     super::keys::validate_keys(times, keys, 4)?;
-    assemble(&knot_vector(times), keys)
+    assemble(&knot_vector(times)?, keys)
 }
 
 /// The interpolating cumulative B-spline: control points `c` such that `q(τ_k) = key_k`.
@@ -68,7 +78,7 @@ pub fn build_interpolating<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Pie
     if n > MAX_INTERPOLATING_KEYS {
         return Err(Error::Domain { message: "too many keys for the interpolating B-spline", index: n });
     }
-    let knots = knot_vector(times);
+    let knots = knot_vector(times)?;
     let spans: Vec<usize> = times.iter().map(|&t| basis_span(&knots, n, t)).collect();
     let mut ctrl = keys.to_vec();
     for _iteration in 0..50 {

@@ -325,7 +325,15 @@ pub fn build<T: Real>(
 ) -> Result<Piecewise<T>> {
     super::keys::validate_keys(times, keys, 2)?;
     let n = keys.len();
-    let dt: Vec<T> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    // Solved in a time unit of the order of the mean key spacing, a power of two `2^e` (the
+    // rescaled durations are exact): the equations' coefficients go as 1/Δ and 1/Δ², so at
+    // spacings of 1e150 or 1e-200 they under- or overflowed ("singular C2 system"), and the
+    // absolute convergence test (a few eps) stopped at the first guess for rates of 1e-20
+    // (3.5e-3 rad off at a time scale of 1e20). The curve is the same in any unit.
+    let mean = (times[n - 1] - times[0]) / T::from_f64((n - 1) as f64);
+    let e = crate::real::exponent_of(mean);
+    let unit = |x: T| crate::real::mul_pow2(x, -e);
+    let dt: Vec<T> = times.windows(2).map(|w| unit(w[1] - w[0])).collect();
     let r: Vec<Vec3<T>> = keys.windows(2).map(|w| (w[0].conjugate() * w[1]).to_scaled_axis()).collect();
     let a: Vec<Mat3<T>> = r.iter().map(|&ri| right_jacobian_inverse(ri)).collect();
     let ainv: Vec<Mat3<T>> = r.iter().map(|&ri| right_jacobian(ri)).collect();
@@ -345,7 +353,8 @@ pub fn build<T: Real>(
             if p.len() != n {
                 return Err(Error::Length { what: "angular velocities", expected: n, got: p.len() });
             }
-            p.to_vec()
+            // prescribed rates per time unit, to rates per internal unit (·2^e)
+            p.iter().map(|w| w.map(|w| Vec3::from_array(w.to_array().map(|c| crate::real::mul_pow2(c, e))))).collect()
         }
         (Boundary::Natural, None) => vec![None; n],
     };
@@ -359,14 +368,16 @@ pub fn build<T: Real>(
         let inputs = RateInputs { fixed: &fixed, dt: &dt, r: &r, a: &a, ainv: &ainv };
         solve_rates(&unknown, &inputs, &mut omega)?;
     }
+    // The cubic in the segment parameter u = τ/Δ ∈ [0, 1] (coefficients in radians, free of
+    // the time unit): p(u) = c1·u³ + c2·u² + c3·u.
     let controls = (0..n - 1)
         .map(|k| {
             let d = dt[k];
-            let rd = a[k] * omega[k + 1];
-            let c3 = (r[k] * (-T::TWO) + omega[k] * d + rd * d) / (d * d * d);
-            let c2 = (r[k] * (T::TWO + T::ONE) - omega[k] * (T::TWO * d) - rd * d) / (d * d);
+            let (wd, rd) = (omega[k] * d, a[k] * omega[k + 1] * d);
+            let c1 = r[k] * (-T::TWO) + wd + rd;
+            let c2 = r[k] * (T::TWO + T::ONE) - wd * T::TWO - rd;
             let pure = |v: Vec3<T>| Quat::from_vector_scalar(v, T::ZERO);
-            [keys[k], pure(c3), pure(c2), pure(omega[k])]
+            [keys[k], pure(c1), pure(c2), pure(wd)]
         })
         .collect();
     Piecewise::new(times.to_vec(), SegmentKind::RotvecCubic, controls, vec![])

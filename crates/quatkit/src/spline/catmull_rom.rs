@@ -10,7 +10,7 @@
 //! then leaves `q_i` with exactly the tangent `m_i` per unit of `s`.
 
 use super::piecewise::{Piecewise, SegmentKind};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::quat::Quat;
 use crate::real::Real;
 
@@ -34,25 +34,36 @@ pub fn segment_logs<T: Real>(keys: &[Quat<T>]) -> Vec<Quat<T>> {
 }
 
 /// Spacing of each segment for the parameterization (never zero: repeated keys get a tiny
-/// spacing, and their zero log makes the tangent contribution vanish).
-pub fn spacings<T: Real>(times: &[T], logs: &[Quat<T>], p: Parameterization) -> Vec<T> {
+/// spacing, and their zero log makes the tangent contribution vanish). `times` needs one
+/// more entry than `logs` (an error otherwise).
+pub fn spacings<T: Real>(times: &[T], logs: &[Quat<T>], p: Parameterization) -> Result<Vec<T>> {
+    if times.len() != logs.len() + 1 {
+        return Err(Error::Length { what: "times", expected: logs.len() + 1, got: times.len() });
+    }
     let tiny = T::EPSILON * T::EPSILON;
-    (0..logs.len())
+    Ok((0..logs.len())
         .map(|i| match p {
             Parameterization::Time => times[i + 1] - times[i],
             Parameterization::Uniform => T::ONE,
             Parameterization::Centripetal => (T::TWO * logs[i].vector().length()).sqrt().max(tiny),
             Parameterization::Chordal => (T::TWO * logs[i].vector().length()).max(tiny),
         })
-        .collect()
+        .collect())
 }
 
 /// Tangents (log-velocities per unit of spacing) at every key: the spacing-weighted average
 /// of the two neighbouring segments' velocities inside, the segment velocity at the ends.
-pub fn tangents<T: Real>(logs: &[Quat<T>], s: &[T]) -> Vec<Quat<T>> {
+/// Needs at least one segment and one spacing per segment (an error otherwise).
+pub fn tangents<T: Real>(logs: &[Quat<T>], s: &[T]) -> Result<Vec<Quat<T>>> {
+    if logs.is_empty() {
+        return Err(Error::Domain { message: "too few keyframes for this method", index: 1 });
+    }
+    if s.len() != logs.len() {
+        return Err(Error::Length { what: "spacings", expected: logs.len(), got: s.len() });
+    }
     let n = logs.len() + 1;
     let d: Vec<Quat<T>> = logs.iter().zip(s).map(|(l, &si)| *l / si).collect();
-    (0..n)
+    Ok((0..n)
         .map(|i| {
             if i == 0 {
                 d[0]
@@ -62,25 +73,35 @@ pub fn tangents<T: Real>(logs: &[Quat<T>], s: &[T]) -> Vec<Quat<T>> {
                 (d[i - 1] * s[i] + d[i] * s[i - 1]) / (s[i - 1] + s[i])
             }
         })
-        .collect()
+        .collect())
 }
 
-/// Bézier controls of every segment from keys, tangents per unit spacing and the spacings.
-pub fn bezier_controls<T: Real>(keys: &[Quat<T>], m: &[Quat<T>], s: &[T]) -> Vec<[Quat<T>; 4]> {
+/// Bézier controls of every segment from keys, tangents per unit spacing (one per key) and
+/// the spacings (one per segment); an error for mismatched lengths or fewer than two keys.
+pub fn bezier_controls<T: Real>(keys: &[Quat<T>], m: &[Quat<T>], s: &[T]) -> Result<Vec<[Quat<T>; 4]>> {
+    if keys.len() < 2 {
+        return Err(Error::Domain { message: "too few keyframes for this method", index: keys.len() });
+    }
+    if m.len() != keys.len() {
+        return Err(Error::Length { what: "tangents", expected: keys.len(), got: m.len() });
+    }
+    if s.len() + 1 != keys.len() {
+        return Err(Error::Length { what: "spacings", expected: keys.len() - 1, got: s.len() });
+    }
     let third = T::ONE / (T::TWO + T::ONE);
-    (0..keys.len() - 1)
+    Ok((0..keys.len() - 1)
         .map(|i| {
             let (a, b) = (keys[i], keys[i + 1]);
             [a, a * (m[i] * (s[i] * third)).exp(), b * (m[i + 1] * (-s[i] * third)).exp(), b]
         })
-        .collect()
+        .collect())
 }
 
 /// The Catmull-Rom spline through `keys` (normalized, hemisphere-aligned) at `times`.
 pub fn build<T: Real>(times: &[T], keys: &[Quat<T>], p: Parameterization) -> Result<Piecewise<T>> {
     super::keys::validate_keys(times, keys, 2)?;
     let logs = segment_logs(keys);
-    let s = spacings(times, &logs, p);
-    let m = tangents(&logs, &s);
-    Piecewise::new(times.to_vec(), SegmentKind::Bezier, bezier_controls(keys, &m, &s), vec![])
+    let s = spacings(times, &logs, p)?;
+    let m = tangents(&logs, &s)?;
+    Piecewise::new(times.to_vec(), SegmentKind::Bezier, bezier_controls(keys, &m, &s)?, vec![])
 }

@@ -31,5 +31,5 @@ pub fn build<T: Real>(times: &[T], keys: &[Quat<T>], omega: &[Vec3<T>], frame: F
         })
         .collect();
     let s: Vec<T> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    Piecewise::new(times.to_vec(), SegmentKind::Bezier, bezier_controls(keys, &m, &s), vec![])
+    Piecewise::new(times.to_vec(), SegmentKind::Bezier, bezier_controls(keys, &m, &s)?, vec![])
 }

@@ -31,8 +31,9 @@ pub enum SegmentKind {
     /// glTF CUBICSPLINE: component-wise Hermite on the stored quaternions `c0` (value),
     /// `c1` (out-tangent × Δt), `c2` (next in-tangent × Δt), `c3` (next value), normalized.
     GltfCubic,
-    /// `c0 · exp(p(τ))`, `p(τ) = c1·τ³ + c2·τ² + c3·τ` a cubic in the rotation vector
-    /// (vector parts of `c1..c3`), `τ = t − t_i` in time units (scipy's RotationSpline form).
+    /// `c0 · exp(p(u))`, `p(u) = c1·u³ + c2·u² + c3·u` a cubic in the rotation vector
+    /// (vector parts of `c1..c3`) and the segment parameter `u = (t − t_i)/Δ_i` (scipy's
+    /// RotationSpline form, with coefficients free of the time unit).
     RotvecCubic,
 }
 
@@ -133,8 +134,7 @@ fn segment<R: Real>(kind: SegmentKind, c: &[Quat<R>; 4], knots: &[R; 6], t0: R, 
             (c[0] * h00 + c[1] * h10 + c[3] * h01 + c[2] * h11).normalize()
         }
         SegmentKind::RotvecCubic => {
-            let tau = t - t0;
-            let p = c[1].vector() * (tau * tau * tau) + c[2].vector() * (tau * tau) + c[3].vector() * tau;
+            let p = ((c[1].vector() * u + c[2].vector()) * u + c[3].vector()) * u;
             c[0] * Quat::from_scaled_axis(p)
         }
     }

@@ -18,8 +18,8 @@ use crate::real::Real;
 pub fn build<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
     super::keys::validate_keys(times, keys, 2)?;
     let logs = segment_logs(keys);
-    let dt = spacings(times, &logs, Parameterization::Time);
-    let m = tangents(&logs, &dt);
+    let dt = spacings(times, &logs, Parameterization::Time)?;
+    let m = tangents(&logs, &dt)?;
     let controls = (0..keys.len() - 1)
         .map(|i| {
             let (a, b, l) = (keys[i], keys[i + 1], logs[i]);
