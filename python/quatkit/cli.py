@@ -15,9 +15,10 @@ from __future__ import annotations
 import argparse
 import re
 import sys
+import warnings
 from pathlib import Path
 
-from .tracks import method_names
+from .tracks import MAX_FRAMES, method_names
 
 REPRESENTATION_HELP = "quat (x,y,z,w), quat-wxyz, matrix (9 numbers, row-major), euler, rotvec"
 
@@ -66,14 +67,47 @@ def _rotation_args(p) -> None:
     )
 
 
+def _read_args(p, rotations: bool = True) -> None:
+    """--animation (glTF) and --lenient (BVH): every command that reads a keyframe file."""
+    note = " (this command needs rotation channels)" if rotations else ""
+    p.add_argument(
+        "--animation",
+        metavar="NAME|INDEX",
+        help="glTF animation to read, by name or index (default: the first with a rotation "
+        f"channel){note}",
+    )
+    p.add_argument(
+        "--lenient",
+        action="store_true",
+        help="BVH: read what is there when the Frames: count disagrees with the frame lines "
+        "or the last line is cut short, and report each fix on stderr (default: strict)",
+    )
+
+
+def _max_frames_arg(p) -> None:
+    p.add_argument(
+        "--max-frames",
+        type=int,
+        default=MAX_FRAMES,
+        help=f"largest number of output frames per track (default {MAX_FRAMES})",
+    )
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (status 2), like every other quatkit error."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="quatkit",
         description="Quaternion and rotation-interpolation tools for keyframe work.",
         epilog=EXAMPLES,
         formatter_class=_formatter,
     )
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
     demo = _add(
         sub,
@@ -109,6 +143,8 @@ def _parser() -> argparse.ArgumentParser:
         "-o", "--output", required=True, help="output file (.json, .csv, .gltf, .glb)"
     )
     _rotation_args(interp)
+    _read_args(interp)
+    _max_frames_arg(interp)
 
     conv = _add(
         sub,
@@ -128,6 +164,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     conv.add_argument("--degrees", action="store_true", help="angles in degrees (euler, rotvec)")
     conv.add_argument("-o", "--output", help="output file (needed when converting a file)")
+    _read_args(conv)
 
     res = _add(
         sub,
@@ -144,6 +181,19 @@ def _parser() -> argparse.ArgumentParser:
     res.add_argument(
         "-o", "--output", required=True, help="output (.gltf, .glb, .bvh, .json, .csv)"
     )
+    res.add_argument(
+        "--animation",
+        metavar="NAME|INDEX",
+        help="glTF to .json/.csv: the animation whose rotation tracks are written (default: "
+        "the first with a rotation channel); glTF to glTF resamples every animation",
+    )
+    res.add_argument(
+        "--lenient",
+        action="store_true",
+        help="BVH: read what is there when the Frames: count disagrees with the frame lines "
+        "or the last line is cut short, and report each fix on stderr (default: strict)",
+    )
+    _max_frames_arg(res)
 
     plot = _add(
         sub,
@@ -172,6 +222,7 @@ def _parser() -> argparse.ArgumentParser:
             help=f"comma-separated, from {', '.join(method_names())}",
         )
         p.add_argument("-o", "--output", required=True, help="output file")
+        _read_args(p)
     plot.add_argument(
         "--seq", default="ZYX", help="Euler sequence of the Euler panel (default ZYX)"
     )
@@ -202,15 +253,16 @@ def _check_method(method: str, allow_native: bool = False) -> None:
 
 
 def cmd_interpolate(args) -> None:
-    from .io import kind_of, read_tracks, write_tracks
+    from .io import kind_of, write_tracks
     from .tracks import resample
 
     _check_method(args.method)
     out_kind = kind_of(args.output)
-    tracks = read_tracks(args.keys)
     if out_kind == "bvh":
         raise ValueError("BVH output keeps a skeleton: use 'quatkit resample IN.bvh -o OUT.bvh'")
-    dense = [resample(tr, args.fps, args.method) for tr in tracks]
+    _check_max_frames(args.max_frames)
+    tracks = _read(args, args.keys)
+    dense = [resample(tr, args.fps, args.method, max_frames=args.max_frames) for tr in tracks]
     write_tracks(
         args.output, dense, rotation=args.rotation, sequence=args.seq, degrees=args.degrees
     )
@@ -236,7 +288,7 @@ def _numbers(words: list[str]) -> list[float]:
 def cmd_convert(args) -> None:
     import numpy as np
 
-    from .io import REPRESENTATIONS, kind_of, read_tracks, write_tracks
+    from .io import REPRESENTATIONS, kind_of, write_tracks
     from .io._common import WIDTH, from_rotation, to_rotation
 
     for rep in (args.source, args.to):
@@ -248,7 +300,7 @@ def cmd_convert(args) -> None:
         if not args.output:
             raise ValueError("converting a file needs -o OUTPUT")
         kind_of(args.output)
-        tracks = read_tracks(args.value[0])
+        tracks = _read(args, args.value[0])
         write_tracks(args.output, tracks, rotation=args.to, sequence=args.seq, degrees=args.degrees)
         print(f"{args.output}: {len(tracks)} track(s), rotations as {args.to}")
         return
@@ -285,27 +337,32 @@ def cmd_resample(args) -> None:
     if args.method.startswith("native for"):
         args.method = "native" if in_kind == "gltf" else "slerp"
     _check_method(args.method, allow_native=in_kind == "gltf")
+    _check_max_frames(args.max_frames)
     if in_kind == "gltf":
         from .io import gltf
+        from .tracks import frame_count
 
+        if out_kind not in ("gltf", "json", "csv"):
+            raise ValueError("glTF input resamples to .gltf, .glb, .json or .csv")
         doc = gltf.read(args.input)
         if not doc.animations:
             raise ValueError(f"{args.input}: the file has no animations")
+        for anim in doc.animations:  # the output bound, checked before any allocation
+            t0, t1 = anim.span
+            frame_count(t1 - t0, args.fps, args.max_frames)
         animations = gltf.resample(doc, args.fps, args.method)
         if out_kind == "gltf":
             gltf.write(args.output, doc, animations)
-        elif out_kind in ("json", "csv"):
-            dense = gltf.Document(doc.gltf, doc.path, animations).tracks()
-            write_tracks(args.output, dense)
         else:
-            raise ValueError("glTF input resamples to .gltf, .glb, .json or .csv")
+            resampled = gltf.Document(doc.gltf, doc.path, animations)
+            write_tracks(args.output, _gltf_tracks(resampled, args, "resample to .json/.csv"))
         frames = max(len(c.times) for a in animations for c in a.channels)
         print(f"{args.output}: {len(animations)} animation(s), {frames} frames at {args.fps:g} fps")
         return
     from .io import bvh
 
-    clip = bvh.read(args.input)
-    dense = clip.resample(args.fps, args.method)
+    clip = bvh.read(args.input, strict=not args.lenient)
+    dense = clip.resample(args.fps, args.method, max_frames=args.max_frames)
     if out_kind == "bvh":
         bvh.write(args.output, dense)
     elif out_kind == "gltf":
@@ -320,10 +377,47 @@ def cmd_resample(args) -> None:
     )
 
 
-def _one_track(args):
-    from .io import pick_track, read_tracks
+def _animation(text):
+    """``--animation``: an index when it is a whole number, else a name."""
+    if text is None:
+        return None
+    return int(text) if text.isascii() and text.isdigit() else text
 
-    return pick_track(read_tracks(args.keys), args.track, args.keys)
+
+def _check_max_frames(n: int) -> None:
+    if n < 1:
+        raise ValueError(f"--max-frames must be at least 1, got {n}")
+
+
+def _gltf_tracks(doc, args, needs: str):
+    """The rotation tracks of the chosen animation; a file without any says which command
+    needed them."""
+    from .io import FormatError
+
+    animation = _animation(args.animation)
+    try:
+        return doc.tracks() if animation is None else doc.tracks(animation)
+    except FormatError as exc:
+        if "rotation" in str(exc):
+            raise FormatError(f"{exc} ({needs} needs rotation keys)") from None
+        raise
+
+
+def _read(args, path):
+    """The tracks of ``path`` with this command's --animation and --lenient."""
+    from .io import kind_of, read_tracks
+
+    if kind_of(path) == "gltf":
+        from .io import gltf
+
+        return _gltf_tracks(gltf.read(path), args, f"quatkit {args.command}")
+    return read_tracks(path, strict=not args.lenient)
+
+
+def _one_track(args):
+    from .io import pick_track
+
+    return pick_track(_read(args, args.keys), args.track, args.keys)
 
 
 def cmd_plot(args) -> None:
@@ -377,6 +471,23 @@ COMMANDS = {
 }
 
 
+def _report_lenient_fixes(command: str) -> None:
+    """Each fix lenient reading makes becomes one ``warning:`` line on stderr; other warnings
+    keep Python's usual display."""
+    from .io.bvh import LenientWarning
+
+    shown = warnings.showwarning
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        if issubclass(category, LenientWarning):
+            print(f"quatkit {command}: warning: {message}", file=sys.stderr)
+        else:
+            shown(message, category, filename, lineno, file, line)
+
+    warnings.showwarning = show
+    warnings.simplefilter("always", LenientWarning)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point; returns the exit status."""
     parser = _parser()
@@ -385,10 +496,17 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 0
     try:
-        COMMANDS[args.command](args)
+        with warnings.catch_warnings():
+            _report_lenient_fixes(args.command)
+            COMMANDS[args.command](args)
     except (ValueError, TypeError, OSError, ImportError) as exc:
         message = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         print(f"quatkit {args.command}: error: {message}", file=sys.stderr)
+        return 2
+    except (RecursionError, OverflowError, MemoryError) as exc:
+        # The readers check sizes, depths and ranges first; this is the net under them.
+        message = str(exc).splitlines()[0] if str(exc) else "out of memory"
+        print(f"quatkit {args.command}: error: {type(exc).__name__}: {message}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"quatkit {args.command}: interrupted", file=sys.stderr)

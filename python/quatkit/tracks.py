@@ -166,7 +166,7 @@ def frame_count(span: float, fps: float, max_frames: int = MAX_FRAMES) -> tuple[
         raise TypeError(f"--fps must be a number, got {type(fps).__name__}")
     fps = float(fps)
     if not np.isfinite(fps) or fps <= 0:
-        raise ValueError(f"--fps must be a positive finite number, got {fps:g}")
+        raise ValueError(f"--fps must be a positive number, got {fps:g}")
     with np.errstate(over="ignore"):
         frames = float(span) * fps
     if not np.isfinite(frames) or frames + 1 > max_frames:

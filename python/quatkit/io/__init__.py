@@ -2,7 +2,7 @@
 capture. Formats are chosen by file suffix.
 
 - :func:`read_tracks` gives :class:`quatkit.tracks.Track` objects from any of the formats
-  (glTF: one per rotation channel of the first animation; BVH: one per joint).
+  (glTF: one per rotation channel of the chosen animation; BVH: one per joint).
 - :func:`write_tracks` writes tracks as JSON, CSV or a new glTF document.
 - :mod:`quatkit.io.gltf` and :mod:`quatkit.io.bvh` keep a whole file (node hierarchy,
   skeleton) for resampling and writing it back.
@@ -51,9 +51,15 @@ def kind_of(path: str | os.PathLike) -> str:
     return KINDS[suffix]
 
 
-def read_tracks(path: str | os.PathLike, animation: int = 0) -> list[Track]:
+def read_tracks(
+    path: str | os.PathLike, animation: Optional[int | str] = None, strict: bool = True
+) -> list[Track]:
     """Every track in the file at ``path`` (see the module docstring for what a track is in
-    each format)."""
+    each format).
+
+    ``animation`` picks a glTF animation by index or name (default: the first with a
+    rotation channel); ``strict=False`` reads a BVH file leniently (see
+    :func:`quatkit.io.bvh.loads`). Both are ignored for the other formats."""
     kind = kind_of(path)
     if kind == "json":
         from . import keyframes_json
@@ -66,10 +72,11 @@ def read_tracks(path: str | os.PathLike, animation: int = 0) -> list[Track]:
     if kind == "gltf":
         from . import gltf
 
-        return gltf.read(path).tracks(animation)
+        doc = gltf.read(path)
+        return doc.tracks() if animation is None else doc.tracks(animation)
     from . import bvh
 
-    return bvh.read(path).tracks()
+    return bvh.read(path, strict=strict).tracks()
 
 
 def pick_track(tracks: list[Track], name: Optional[str], source: str = "") -> Track:
