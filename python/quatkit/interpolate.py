@@ -124,6 +124,11 @@ def _velocities(value: Any, times: np.ndarray, free_rows: bool) -> np.ndarray:
     return contiguous(w)
 
 
+def _rebuild(cls: type, args: tuple, kwargs: dict) -> Any:
+    """Unpickling: build the curve again from its validated constructor inputs."""
+    return cls(*args, **kwargs)
+
+
 def _messages(times: np.ndarray) -> dict[str, str]:
     """Error wording for evaluating a curve on ``times`` (built once per curve)."""
     lo, hi = times[0], times[-1]
@@ -195,6 +200,20 @@ class Spline:
         tt = self._times(t)
         return self._run(self._core.eval_angular, tt, 3, order, frame, self._extrapolate)
 
+    def _keep(self, *args: Any, **kwargs: Any) -> None:
+        """Remember the validated constructor inputs. The compiled curve (``_core.Spline``)
+        cannot be pickled; pickling, ``copy`` and multiprocessing store these instead and
+        build the curve again (the build is deterministic: evaluations are bit-identical)."""
+        self._recipe = (args, kwargs)
+
+    def __reduce__(self):
+        recipe = getattr(self, "_recipe", None)
+        if recipe is None:
+            raise TypeError(
+                f"cannot pickle {type(self).__name__}: its constructor does not call _keep()"
+            )
+        return (_rebuild, (type(self), *recipe))
+
     def __repr__(self) -> str:
         span = f"[{self.times[0]}, {self.times[-1]}]"
         return f"{type(self).__name__}(<{len(self.times)} keys on {span}>)"
@@ -217,6 +236,7 @@ class PiecewiseSlerp(Spline):
     def __init__(self, times, rotations, *, extrapolate: str = "clamp", align: bool = True):
         t, q = _keyframes(times, rotations, 2, "PiecewiseSlerp")
         super().__init__(_core.Spline.slerp(t, q, align), t, q, extrapolate)
+        self._keep(t, q, extrapolate=extrapolate, align=align)
 
 
 class CatmullRom(Spline):
@@ -253,6 +273,7 @@ class CatmullRom(Spline):
         t, q = _keyframes(times, rotations, 2, "CatmullRom")
         core = _core.Spline.catmull_rom(t, q, align, parameterization)
         super().__init__(core, t, q, extrapolate)
+        self._keep(t, q, parameterization=parameterization, extrapolate=extrapolate, align=align)
 
 
 class Squad(Spline):
@@ -275,6 +296,7 @@ class Squad(Spline):
     def __init__(self, times, rotations, *, extrapolate: str = "clamp", align: bool = True):
         t, q = _keyframes(times, rotations, 2, "Squad")
         super().__init__(_core.Spline.squad(t, q, align), t, q, extrapolate)
+        self._keep(t, q, extrapolate=extrapolate, align=align)
 
 
 class KochanekBartels(Spline):
@@ -318,6 +340,8 @@ class KochanekBartels(Spline):
             params.append(contiguous(v))
         core = _core.Spline.kochanek_bartels(t, q, align, *params)
         super().__init__(core, t, q, extrapolate)
+        tcb = dict(zip(("tension", "continuity", "bias"), params))
+        self._keep(t, q, **tcb, extrapolate=extrapolate, align=align)
 
 
 class Hermite(Spline):
@@ -355,6 +379,7 @@ class Hermite(Spline):
             raise ValueError(f"`frame` must be 'body' or 'world', got {frame!r}")
         core = _core.Spline.hermite(t, q, align, contiguous(w), frame)
         super().__init__(core, t, q, extrapolate)
+        self._keep(t, q, w, frame=frame, extrapolate=extrapolate, align=align)
 
 
 class CumulativeBSpline(Spline):
@@ -387,6 +412,7 @@ class CumulativeBSpline(Spline):
         t, q = _keyframes(times, rotations, 4, "CumulativeBSpline")
         core = kernel(_core.Spline.bspline, t, q, align, bool(interpolating))
         super().__init__(core, t, q, extrapolate)
+        self._keep(t, q, interpolating=bool(interpolating), extrapolate=extrapolate, align=align)
 
 
 class MinimumAccelerationSpline(Spline):
@@ -433,6 +459,7 @@ class MinimumAccelerationSpline(Spline):
         )
         core = kernel(_core.Spline.c2, t, q, align, "natural", w)
         super().__init__(core, t, q, extrapolate)
+        self._keep(t, q, angular_velocities=w, extrapolate=extrapolate, align=align)
 
 
 class GltfSampler(Spline):
@@ -481,6 +508,7 @@ class GltfSampler(Spline):
         core = _core.Spline.gltf(tt, vals, interpolation, a, b)
         self.interpolation = interpolation
         super().__init__(core, tt, vals, extrapolate)
+        self._keep(t, v, interpolation, extrapolate=extrapolate)
 
 
 def bezier(control_points: Any, t: Any) -> Rotation:
@@ -591,6 +619,7 @@ class ArcLengthSpline(Spline):
         if not total > 0:
             raise ValueError("The curve does not move: arc length is zero.")
         self._speed = total / (edges[-1] - edges[0])
+        self._keep(spline, subdivisions=subdivisions)
 
     def _speed_of(self, tau: np.ndarray) -> np.ndarray:
         w = self.base._angular(tau.astype(self.dtype), 1, "body")

@@ -106,6 +106,7 @@ class Slerp(Spline):
         # scipy slerps each segment along its shortest arc: align keys pairwise
         super().__init__(_build(_core.Spline.slerp, t, q, "Slerp", True), t, q, extrapolate)
         self._rotations = rotations
+        self._keep(t, rotations, extrapolate=extrapolate)  # for pickling (Spline.__reduce__)
 
     @property
     def rotations(self) -> Rotation:
@@ -168,6 +169,7 @@ class RotationSpline(Spline):
         core = _build(_core.Spline.c2, t, q, "RotationSpline", False, "chord", None)
         super().__init__(core, t, q, extrapolate)
         self.rotations = rotations
+        self._keep(t, rotations, extrapolate=extrapolate)  # for pickling (Spline.__reduce__)
 
     def __call__(self, times: Any, order: int = 0):
         """Rotations (order 0), angular rates (1) or accelerations (2) at ``times``."""
