@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, contiguous, kernel
+from ._arrays import as_float_array, contiguous, kernel, position
 from .rotation import Rotation
 
 __all__ = [
@@ -179,7 +179,7 @@ def _affine_input(A: Any) -> tuple[np.ndarray, np.ndarray, tuple[int, ...]]:
     batch = a.shape[:-2]
     if not np.all(np.isfinite(a)):
         bad = np.argwhere(~np.all(np.isfinite(a.reshape(-1, a.shape[-2] * 4)), axis=1))[0, 0]
-        pos = np.unravel_index(bad, batch) if len(batch) > 1 else int(bad)
+        pos = position(bad, batch)
         raise ValueError(f"Found non-finite (NaN or inf) values in affine matrix {pos}.")
     if a.shape[-2] == 4:
         last = a[..., 3, :].reshape(-1, 4)
@@ -187,7 +187,7 @@ def _affine_input(A: Any) -> tuple[np.ndarray, np.ndarray, tuple[int, ...]]:
         tol = 64 * np.finfo(a.dtype).eps
         bad = np.flatnonzero(np.max(np.abs(last - expected), axis=1) > tol)
         if bad.size:
-            pos = np.unravel_index(bad[0], batch) if len(batch) > 1 else int(bad[0])
+            pos = position(bad[0], batch)
             raise ValueError(
                 f"Affine matrix {pos} has a perspective (non-affine) last row "
                 f"{last[bad[0]].tolist()}; expected [0, 0, 0, 1]."
