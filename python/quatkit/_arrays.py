@@ -25,6 +25,7 @@ __all__ = [
     "kernel",
     "kernel_error",
     "position",
+    "batch_index",
     "F32",
     "F64",
 ]
@@ -101,6 +102,30 @@ def position(index: int, batch_shape: tuple[int, ...]) -> Any:
     if len(batch_shape) <= 1:
         return int(index)
     return tuple(int(i) for i in np.unravel_index(index, batch_shape))
+
+
+def batch_index(indexer: Any, batch_shape: tuple[int, ...]) -> Any:
+    """``indexer`` extended to index the batch axes of a ``batch_shape + (4,)`` array, never
+    the component axis (for ``Rotation[...]`` and ``Quaternion[...]``).
+
+    The indexer is first applied to a zero-stride stand-in of the batch shape, so numpy
+    itself rejects one with more indices than batch axes (``r[:, 0]`` on shape (3,)) with
+    its ``IndexError``, and checks bounds and boolean-mask shapes against the batch axes.
+    """
+    try:
+        np.broadcast_to(_STAND_IN, batch_shape)[indexer]
+    except IndexError as exc:
+        raise IndexError(f"{exc} (indexing an array of shape {batch_shape})") from None
+    if isinstance(indexer, tuple):
+        if any(i is Ellipsis for i in indexer):
+            return indexer + (slice(None),)
+        return indexer + (Ellipsis,)
+    if indexer is Ellipsis:
+        return (Ellipsis, slice(None))
+    return (indexer, Ellipsis)
+
+
+_STAND_IN = np.zeros((), dtype=bool)
 
 
 def kernel(

@@ -46,7 +46,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, contiguous, kernel, result_dtype
+from ._arrays import as_float_array, contiguous, kernel, position, result_dtype
 from .rotation import Rotation
 
 __all__ = [
@@ -501,6 +501,11 @@ class GltfSampler(Spline):
         else:
             a = vals = b = v
         tt, vals = _keyframes(t, vals, 2, "GltfSampler")
+        if interpolation != "CUBICSPLINE":
+            # STEP and LINEAR return the stored keys and slerps between them, which the
+            # specification defines on unit quaternions: unit keys make the result a
+            # rotation (CUBICSPLINE normalizes its output, its tangents scale with the keys)
+            vals = _core.normalize(vals)
         dtype = tt.dtype
         a, b = (contiguous(x.astype(dtype, copy=False)) for x in (a, b))
         if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
@@ -656,12 +661,28 @@ class ArcLengthSpline(Spline):
                 break
         return tau
 
-    def __call__(self, t: Any) -> Rotation:
+    def _checked_times(self, t: Any) -> np.ndarray:
+        """``t`` as an array, with the errors of the base curve: the warp clamps to the time
+        range, so non-finite times and, with ``extrapolate="error"``, times outside it are
+        refused here rather than answered with the end rotation."""
         tt = self._times(t)
+        bad = ~np.isfinite(tt)
+        kind = "nonfinite"
+        if not bad.any() and self._extrapolate == "error":
+            bad = (tt < self._edges[0]) | (tt > self._edges[-1])
+            kind = "domain"
+        if bad.any():
+            first = int(np.flatnonzero(bad.reshape(-1))[0])
+            where = f" First at index {position(first, tt.shape)}." if tt.ndim else ""
+            raise ValueError(self._messages[kind] + where)
+        return tt
+
+    def __call__(self, t: Any) -> Rotation:
+        tt = self._checked_times(t)
         return self.base(self.warp(tt).astype(self.dtype))
 
     def _angular(self, t: Any, order: int, frame: str) -> np.ndarray:
-        tt = self._times(t)
+        tt = self._checked_times(t)
         tau = self.warp(tt).astype(self.dtype)
         w = self.base._angular(tau, 1, frame).astype(np.float64)
         speed = np.linalg.norm(w, axis=-1, keepdims=True)

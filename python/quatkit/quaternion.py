@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, contiguous, kernel, result_dtype
+from ._arrays import as_float_array, batch_index, contiguous, kernel, result_dtype
 
 __all__ = ["Quaternion"]
 
@@ -26,6 +26,11 @@ def _pair(a: np.ndarray, b: np.ndarray, wb: int = 4):
     if b.shape[: b.ndim - len(trailing_b)] != shape and nb != 1:
         b = np.broadcast_to(b, shape + trailing_b)
     return contiguous(a).reshape(-1, 4), contiguous(b).reshape((-1,) + trailing_b), shape
+
+
+def _weak(value: Any) -> bool:
+    """A Python number (not bool), which takes the quaternions' dtype."""
+    return type(value) is float or type(value) is int
 
 
 class Quaternion:
@@ -118,9 +123,12 @@ class Quaternion:
         return np.roll(self._q, 1, axis=-1) if scalar_first else self._q.copy()
 
     def __array__(self, dtype=None, copy=None):
-        if copy is False and dtype is not None and np.dtype(dtype) != self._q.dtype:
+        same = dtype is None or np.dtype(dtype) == self._q.dtype
+        if copy is False and not same:
             raise ValueError("a copy is needed to change the dtype")
-        return self._q if dtype is None else self._q.astype(dtype)
+        if copy:  # np.array(q, copy=True): the caller's array, never the Quaternion's own
+            return self._q.astype(dtype or self._q.dtype, copy=True)
+        return self._q if same else self._q.astype(dtype)
 
     def __len__(self) -> int:
         if self._q.ndim == 1:
@@ -130,15 +138,9 @@ class Quaternion:
     def __getitem__(self, index: Any) -> Quaternion:
         if self._q.ndim == 1:
             raise TypeError("A single quaternion is not subscriptable.")
-        idx = index if isinstance(index, tuple) else (index,)
-        return Quaternion._wrap(
-            np.array(
-                self._q[idx + (Ellipsis,)]
-                if Ellipsis not in idx
-                else self._q[idx + (slice(None),)],
-                order="C",
-            )
-        )
+        # batch axes only (integer arrays and boolean masks too), never the component axis
+        q = self._q[batch_index(index, self._q.shape[:-1])]
+        return Quaternion._wrap(np.array(q, order="C", copy=True))
 
     def __iter__(self):
         for i in range(len(self)):
@@ -158,12 +160,19 @@ class Quaternion:
 
     def _scalar_operand(self, s: Any) -> np.ndarray:
         arr = as_float_array(s, "operand")
-        return arr.astype(result_dtype(self._q, arr), copy=False)[..., None]
+        # A Python number is "weak" (numpy's NEP 50): float32 quaternions stay float32.
+        dtype = self._q.dtype if _weak(s) else result_dtype(self._q, arr)
+        return arr.astype(dtype, copy=False)[..., None]
 
     def __add__(self, other: Any) -> Quaternion:
         if isinstance(other, Quaternion):
             return Quaternion._wrap(self._q + other._q)
-        out = self._q.astype(result_dtype(self._q, as_float_array(other, "operand")), copy=True)
+        dtype = (
+            self._q.dtype
+            if _weak(other)
+            else result_dtype(self._q, as_float_array(other, "operand"))
+        )
+        out = self._q.astype(dtype, copy=True)
         out = np.broadcast_to(out, np.broadcast_shapes(out.shape, np.shape(other) + (4,))).copy()
         out[..., 3] += np.asarray(other)
         return Quaternion._wrap(out)

@@ -33,7 +33,17 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import F32, F64, as_float_array, contiguous, kernel, kernel_error, result_dtype
+from ._arrays import (
+    F32,
+    F64,
+    as_float_array,
+    batch_index,
+    contiguous,
+    kernel,
+    kernel_error,
+    position,
+    result_dtype,
+)
 
 __all__ = ["Rotation"]
 
@@ -402,7 +412,7 @@ class Rotation:
                 raise
             det = np.linalg.det(m2.reshape(-1, 3, 3).astype(np.float64))
             ind = int(np.flatnonzero(~(det > 0))[0])
-            pos = np.unravel_index(ind, batch) if len(batch) > 1 else ind
+            pos = position(ind, batch)
             raise ValueError(
                 "Non-positive determinant (left-handed or null coordinate frame) in "
                 f"rotation matrix {pos}: {m2[ind].reshape(3, 3)}."
@@ -1233,7 +1243,7 @@ class Rotation:
             raise TypeError("Single rotation is not subscriptable.")
         if isinstance(indexer, Rotation):
             raise TypeError("Rotations cannot be indexed by rotations.")
-        q = self._quat[_index(indexer)]
+        q = self._quat[batch_index(indexer, self._quat.shape[:-1])]
         return Rotation._from_raw(np.array(q, order="C", copy=True))
 
     def __setitem__(self, indexer: Any, value: Rotation) -> None:
@@ -1241,7 +1251,7 @@ class Rotation:
             raise TypeError("Single rotation is not subscriptable.")
         if not isinstance(value, Rotation):
             raise TypeError("value must be a Rotation object")
-        self._quat[_index(indexer)] = value._quat
+        self._quat[batch_index(indexer, self._quat.shape[:-1])] = value._quat
 
     def __iter__(self) -> Iterator[Rotation]:
         if self._single:
@@ -1275,14 +1285,3 @@ Rotation.random.__signature__ = inspect.Signature(
         _P("random_state", _P.KEYWORD_ONLY, default=None),
     ]
 )
-
-
-def _index(indexer: Any) -> Any:
-    """Index the batch axes of a ``(..., 4)`` array, never the component axis."""
-    if isinstance(indexer, tuple):
-        if any(i is Ellipsis for i in indexer):
-            return indexer + (slice(None),)
-        return indexer + (Ellipsis,)
-    if indexer is Ellipsis:
-        return (Ellipsis, slice(None))
-    return (indexer, Ellipsis)

@@ -84,7 +84,9 @@ def _run(fn, q0, q1, t, width, out):
     a = q0._quat if isinstance(q0, Rotation) else as_float_array(q0, "q0")
     b = q1._quat if isinstance(q1, Rotation) else as_float_array(q1, "q1")
     tt = as_float_array(t, "t")
-    dtype = result_dtype(a, b) if rotations else result_dtype(a, b, tt)
+    # A Python number `t` is "weak" (as in numpy's NEP 50): float32 ends stay float32.
+    weak = type(t) is float or type(t) is int
+    dtype = result_dtype(a, b) if rotations or weak else result_dtype(a, b, tt)
     if a.dtype != dtype:
         a = a.astype(dtype)
     if b.dtype != dtype:
@@ -105,7 +107,7 @@ def _run(fn, q0, q1, t, width, out):
             q = fn(contiguous(a), contiguous(b), contiguous(tt))
         except _core.KernelError as exc:
             raise kernel_error(exc, _MESSAGES["quaternions"], sa) from None
-        return Rotation._from_raw(q) if rotations else q
+        return Rotation._from_raw(q) if rotations and fn is not _core.lerp else q
     if sa == sb and (tt.ndim == 0 or tt.shape == sa):
         shape = sa
     else:
@@ -119,6 +121,7 @@ def _run(fn, q0, q1, t, width, out):
         a2, b2, t2 = contiguous(a), contiguous(b), contiguous(tt)
     else:
         a2, b2, t2 = _flatten((a, b, tt), ((w,), (w,), ()), shape)
+    out_is_ours = out is None
     if out is None:
         out = np.empty(shape + (w,), dtype)
     elif out.shape != shape + (w,) or out.dtype != dtype or not out.flags.c_contiguous:
@@ -129,8 +132,9 @@ def _run(fn, q0, q1, t, width, out):
     extra = () if width else (w,)
     messages = _MESSAGES["quaternions" if width else "vectors"]
     kernel(fn, a2, b2, t2, *extra, out, batch_shape=shape, messages=messages)
-    if rotations:
-        return Rotation._from_raw(out)
+    if rotations and fn is not _core.lerp:
+        # a Rotation owns its quaternions: not the caller's `out`, which stays theirs
+        return Rotation._from_raw(out if out_is_ours else out.copy())
     return out
 
 
@@ -195,6 +199,9 @@ def nlerp(q0: Any, q1: Any, t: Any, *, out: Any = None):
 
 def lerp(q0: Any, q1: Any, t: Any, *, out: Any = None):
     """Component-wise ``(1 - t) q0 + t q1`` (not normalized, no hemisphere flip).
+
+    The result leaves the unit sphere, so it is always the quaternion array, also for two
+    ``Rotation`` ends (a ``Rotation`` holds unit quaternions only).
 
     Examples
     --------
