@@ -250,11 +250,11 @@ pub(crate) fn mul_pow2<T: Real>(x: T, e: i32) -> T {
     let pow2 = |k: i32| T::from_f64(f64::from_bits(((k + 1023) as u64) << 52));
     let (mut x, mut e) = (x, e);
     while e > lim {
-        x = x * pow2(lim);
+        x *= pow2(lim);
         e -= lim;
     }
     while e < -lim {
-        x = x * pow2(-lim);
+        x *= pow2(-lim);
         e += lim;
     }
     x * pow2(e)

@@ -198,7 +198,56 @@ pub fn align_vectors<T: Real>(a: &[T], b: &[T], weights: Option<&[T]>) -> Result
     if w.len() != n {
         return Err(Error::Length { what: "weights", expected: n, got: w.len() });
     }
-    let infinite: Vec<usize> = (0..n).filter(|&i| w[i] == T::INFINITY).collect();
+    if n == 0 {
+        return Err(Error::Domain { message: "at least one pair of vectors is needed", index: 0 });
+    }
+    // Weights: non-negative, not NaN, at most one infinite (these returned Ok(NaN) before).
+    let mut infinite: Vec<usize> = vec![];
+    for (i, &wi) in w.iter().enumerate() {
+        if wi.is_nan() {
+            return Err(Error::NonFinite { what: "weights", index: i });
+        }
+        if wi < T::ZERO {
+            return Err(Error::Domain { message: "weights must be non-negative", index: i });
+        }
+        if wi == T::INFINITY {
+            if !infinite.is_empty() {
+                return Err(Error::Domain { message: "at most one weight may be infinite", index: i });
+            }
+            infinite.push(i);
+        }
+    }
+    // Solved on copies scaled by powers of two (exact): each of a, b and the finite weights
+    // to a largest entry in [1, 2), which leaves the rotation unchanged, so that vectors of
+    // 1e154 or more no longer overflow B and the residual (rssd was inf). The residual and
+    // the sensitivity are scaled back at the end.
+    let top_exp = |s: &[T], finite_only: bool| {
+        let m = s.iter().filter(|v| !finite_only || v.is_finite()).fold(T::ZERO, |m, &v| m.max(v.abs()));
+        if m > T::ZERO {
+            crate::real::exponent_of(m)
+        } else {
+            0
+        }
+    };
+    let (ea, eb) = (top_exp(a, false), top_exp(b, false));
+    let ew = top_exp(w, true) & !1; // even, so that its square root is a power of two
+    let scale = |s: &[T], e: i32| -> Vec<T> { s.iter().map(|&v| crate::real::mul_pow2(v, -e)).collect() };
+    let (a_s, b_s, w_s) = (scale(a, ea), scale(b, eb), scale(w, ew));
+    let mut found = align_scaled(&a_s, &b_s, &w_s, &infinite)?;
+    // the residual of the original vectors, in one common scale
+    let ec = ea.max(eb);
+    let (a_c, b_c) = (scale(a, ec), scale(b, ec));
+    let skip = if n > 1 { infinite.first().copied() } else { None };
+    let skip = skip.or(if n == 1 && w[0] == T::INFINITY { Some(0) } else { None });
+    found.rssd = crate::real::mul_pow2(weighted_residual(&a_c, &b_c, &w_s, found.rotation, skip), ec + ew / 2);
+    found.sensitivity = found.sensitivity.map(|v| crate::real::mul_pow2(v, -(ea + eb)));
+    Ok(found)
+}
+
+/// [`align_vectors`] on validated, scaled inputs (`infinite`: the index of the one
+/// infinite weight, if any).
+fn align_scaled<T: Real>(a: &[T], b: &[T], w: &[T], infinite: &[usize]) -> Result<Alignment<T>> {
+    let n = w.len();
     if n == 1 || infinite.len() == 1 {
         return align_primary(a, b, w, if n == 1 { 0 } else { infinite[0] });
     }

@@ -32,7 +32,7 @@ pub(crate) const FAR_T: f64 = 16.0;
 /// carries. Past `2^53` rad that error exceeds 2π and any phase is as good as another; the
 /// value is then still finite (the contract is a unit result, never NaN).
 pub(crate) fn far_phase(t: f64, theta: f64) -> f64 {
-    const C1: f64 = 6.283185307179586; // 2π = C1 + C2 + C3
+    const C1: f64 = core::f64::consts::TAU; // 2π = C1 + C2 + C3
     const C2: f64 = 2.4492935982947064e-16;
     const C3: f64 = -5.989539619436679e-33;
     let p = t * theta;
