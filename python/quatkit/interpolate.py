@@ -46,7 +46,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, contiguous, kernel, position, result_dtype
+from ._arrays import as_float_array, contiguous, kernel, position
 from .rotation import Rotation
 
 __all__ = [
@@ -105,8 +105,18 @@ def _keyframes(times: Any, rotations: Any, minimum: int, name: str):
     bad = np.flatnonzero(np.linalg.norm(q, axis=1) == 0)
     if bad.size:
         raise ValueError(f"Found zero norm quaternion in keyframe rotation {bad[0]}.")
-    dtype = result_dtype(t, q)
-    return contiguous(t.astype(dtype, copy=False)), contiguous(q.astype(dtype, copy=False))
+    # The keys decide the dtype (float32 keys make a float32 curve, whatever the times'
+    # dtype, as the README promises); times must stay strictly increasing in it.
+    dtype = q.dtype
+    tc = t.astype(dtype, copy=False)
+    bad = np.flatnonzero(np.diff(tc) <= 0)
+    if bad.size:
+        i = bad[0] + 1
+        raise ValueError(
+            f"times[{i}] = {t[i]} and times[{i - 1}] = {t[i - 1]} are equal in {dtype}, the "
+            "dtype of the keys: pass float64 keys (or times relative to the first key)."
+        )
+    return contiguous(tc), contiguous(q)
 
 
 def _velocities(value: Any, times: np.ndarray, free_rows: bool) -> np.ndarray:
