@@ -192,11 +192,11 @@ BROKEN = [
     ),
     (
         lambda d: d["animations"][0]["samplers"][0].update(interpolation="CUBIC"),
-        "interpolation 'CUBIC' not allowed",
+        "unknown interpolation 'CUBIC'",
         "unknown interpolation 'CUBIC'",
     ),
     (lambda d: d["nodes"][1].update(children=[0]), "the hierarchy has a cycle", None),
-    (lambda d: d["asset"].update(version="1.0"), "asset.version", "version 1.0 is not 2.x"),
+    (lambda d: d["asset"].update(version="1.0"), "asset.version 1.0", "version 1.0 is not 2.x"),
 ]
 
 

@@ -1,31 +1,71 @@
-"""glTF 2.0 animations (``.gltf`` and ``.glb``) through pygltflib (extra ``gltf``).
+"""glTF 2.0 animations (``.gltf`` and ``.glb``), read and written defensively.
 
-Reading gives a :class:`Document`: the pygltflib object plus every animation's channels as
-arrays (:class:`Channel`: the target node and path, the sampler's times, values and
-interpolation). :meth:`Channel.evaluate` samples a channel exactly as the specification
-says (STEP holds, LINEAR slerps rotations and lerps the rest, CUBICSPLINE evaluates the
-Hermite form with tangents scaled by the key interval and normalizes rotations).
+Reading gives a :class:`Document`: the parsed JSON (and a pygltflib object of it, extra
+``gltf``), plus every animation's channels as arrays (:class:`Channel`: the target node and
+path, the sampler's times, values and interpolation). :meth:`Channel.evaluate` samples a
+channel exactly as the specification says (STEP holds, LINEAR slerps rotations and lerps the
+rest, CUBICSPLINE evaluates the Hermite form with tangents scaled by the key interval and
+normalizes rotations).
 
-:func:`resample` rebuilds every animation at a new frame rate — with the file's own
-samplers (``method="native"``) or by re-splining the keys with a :data:`quatkit.tracks.METHODS`
-method — and :func:`write` stores the document with the new animations, keeping the
-nodes, meshes and everything else (buffers are merged into one). :func:`from_tracks` makes
-a new document, one node per track. Written files pass :func:`quatkit.io.gltf_checks.validate`.
+The reader trusts nothing in the file: the JSON is parsed here (nesting depth bounded, GLB
+chunk lengths checked against the file size), every buffer, buffer view and accessor is
+checked (types, offsets, counts, strides of 4 to 252 in multiples of 4, component types,
+bounds against the bytes really present) before any byte is decoded, and a buffer ``uri`` is
+either a ``data:`` URI or a relative path to a regular file inside the input's folder whose
+size matches ``byteLength``. Buffers no buffer view uses are never opened. A bad file raises
+:class:`~quatkit.io.FormatError` naming the file and the object at fault.
+
+:func:`resample` rebuilds animations at a new frame rate — with the file's own samplers
+(``method="native"``) or by re-splining the keys with a :data:`quatkit.tracks.METHODS`
+method — at times that are strictly increasing once stored as float32. :func:`write` stores
+the document with new animations, keeping nodes, meshes, skins and everything else: the
+replaced animation data is dropped (accessors, buffer views and bytes, references
+renumbered), the remaining bytes go into one buffer (a ``data:`` URI in ``.gltf``, the binary
+chunk in ``.glb``), and image URIs are rewritten relative to the output (or embedded).
+Rotation tracks are written sign-continuous (see :func:`quatkit.sign_continuous`).
+:func:`from_tracks` / :func:`write_tracks` make a new document, one node per track, with
+STEP, LINEAR or CUBICSPLINE samplers (CUBICSPLINE tangents from a spline's derivatives).
+Written files pass :func:`quatkit.io.gltf_checks.validate`.
+
+Examples
+--------
+>>> import tempfile, pathlib
+>>> import numpy as np
+>>> from quatkit import Rotation
+>>> from quatkit.io import gltf
+>>> from quatkit.tracks import Track
+>>> track = Track("lid", [0, 1, 2], Rotation.from_euler("z", [[0], [90], [180]], degrees=True))
+>>> path = pathlib.Path(tempfile.mkdtemp()) / "lid.glb"
+>>> gltf.write_tracks(path, [track], interpolation="CUBICSPLINE", method="catmull-rom")
+>>> doc = gltf.read(path)
+>>> ch = doc.animations[0].channels[0]
+>>> ch.interpolation, ch.values.shape
+('CUBICSPLINE', (3, 3, 4))
+>>> angle = Rotation.from_quat(ch.evaluate([0.5])).magnitude()
+>>> bool(abs(np.rad2deg(angle[0]) - 45) < 0.5)
+True
 """
 
 from __future__ import annotations
 
 import base64
 import copy
+import json
+import mimetypes
 import os
+import re
+import stat
+import struct
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Optional
+from typing import Any, Optional, Union
+from urllib.parse import quote, unquote
 
 import numpy as np
 
 from .._progress import progress
+from ..continuity import sign_continuous
 from ..interpolate import GltfSampler
 from ..rotation import Rotation
 from ..tracks import Track, _vector_curve, check_method, curve, sample_times
@@ -37,10 +77,30 @@ COMPONENTS = {
     5121: (np.uint8, 255.0),
     5122: (np.int16, 32767.0),
     5123: (np.uint16, 65535.0),
+    5125: (np.uint32, None),
     5126: (np.float32, None),
 }
 WIDTHS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
 PATH_WIDTH = {"rotation": 4, "translation": 3, "scale": 3}
+#: componentTypes the specification allows for each animated path's sampler output
+#: (integers only in normalized form).
+PATH_COMPONENTS = {
+    "rotation": (5126, 5120, 5121, 5122, 5123),
+    "translation": (5126,),
+    "scale": (5126,),
+    "weights": (5126, 5120, 5121, 5122, 5123),
+}
+INTERPOLATIONS = ("STEP", "LINEAR", "CUBICSPLINE")
+
+#: JSON nesting deeper than this is refused (glTF itself needs about 8 levels; the bound
+#: keeps parsing, copying and writing away from the interpreter's recursion limit).
+MAX_JSON_DEPTH = 100
+#: Bytes an accessor without a buffer view (zeros by the specification) may stand for.
+MAX_ZERO_ACCESSOR_BYTES = 1 << 26
+
+_GLB_MAGIC, _JSON_CHUNK, _BIN_CHUNK = 0x46546C67, 0x4E4F534A, 0x004E4942
+_SCHEME = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*:")
+_STRING = re.compile(rb'"(?:[^"\\]|\\.)*"', re.DOTALL)
 
 
 def _pygltflib():
@@ -49,6 +109,10 @@ def _pygltflib():
     except ImportError as exc:  # pragma: no cover - exercised without the extra
         raise ImportError("glTF support needs pygltflib: pip install 'quatkit[gltf]'") from exc
     return pygltflib
+
+
+# --------------------------------------------------------------------------------------
+# Channels, animations, documents
 
 
 @dataclass
@@ -70,7 +134,7 @@ class Channel:
         """The values at the keys (the middle element of CUBICSPLINE triples)."""
         return self.values[:, 1] if self.interpolation == "CUBICSPLINE" else self.values
 
-    def evaluate(self, t: np.ndarray) -> np.ndarray:
+    def evaluate(self, t: Any) -> np.ndarray:
         """Values at times ``t`` (clamped to the key range) by the specification's rules."""
         t = np.clip(np.asarray(t, dtype=np.float64), self.times[0], self.times[-1])
         if len(self.times) == 1:
@@ -93,9 +157,10 @@ class Channel:
             + (u3 - u2) * h * v[k + 1, 0]
         )
 
-    def resample(self, t: np.ndarray, method: str = "native") -> Channel:
+    def resample(self, t: Any, method: str = "native") -> Channel:
         """This channel sampled at times ``t``: by its own sampler (``"native"``) or by
         re-interpolating its keys with ``method``; the result is LINEAR (STEP for ``step``)."""
+        t = np.asarray(t, dtype=np.float64)
         if method == "native":
             values = self.evaluate(t)
         elif self.path == "rotation" and len(self.times) > 1:
@@ -105,9 +170,10 @@ class Channel:
             check_method(method)
             values = _vector_curve(self.times, self.key_values, method, t)
         else:
+            check_method(method)
             values = np.repeat(self.key_values, len(t), axis=0)
         interpolation = "STEP" if method == "step" else "LINEAR"
-        return Channel(self.node, self.path, np.asarray(t, dtype=np.float64), values, interpolation)
+        return Channel(self.node, self.path, t, values, interpolation)
 
 
 @dataclass
@@ -119,10 +185,30 @@ class Animation:
 
     @property
     def span(self) -> tuple[float, float]:
+        """First and last key time over all channels."""
+        if not self.channels:
+            raise ValueError(f"animation {self.name!r} has no channels")
         return (
             min(float(c.times[0]) for c in self.channels),
             max(float(c.times[-1]) for c in self.channels),
         )
+
+    @property
+    def paths(self) -> list[str]:
+        """The animated paths, each once, in channel order."""
+        return list(dict.fromkeys(c.path for c in self.channels))
+
+
+@dataclass
+class _Source:
+    """What a document was read from: its JSON, its folder and its buffers."""
+
+    json: dict
+    folder: Optional[Path]
+    buffers: _Buffers
+
+
+AnimationKey = Union[int, str, None]
 
 
 @dataclass
@@ -132,19 +218,52 @@ class Document:
     gltf: object
     path: str
     animations: list[Animation]
+    source: Optional[_Source] = field(default=None, repr=False)
 
     def node_name(self, index: int) -> str:
         name = self.gltf.nodes[index].name
         return name if name else f"node{index}"
 
-    def tracks(self, animation: int = 0) -> list[Track]:
-        """One :class:`Track` per rotation channel of ``animation``: the key rotations, plus
-        the node's translation and scale channels when they share the rotation's times."""
+    def animation_index(self, animation: AnimationKey = None, need: str = "rotation") -> int:
+        """The index of ``animation``: an index, a name, or None for the first animation
+        with a ``need`` channel (None: the first animation)."""
+        where = self.path
         if not self.animations:
-            raise FormatError(f"{self.path}: the file has no animations")
+            raise FormatError(f"{where}: the file has no animations")
+        names = ", ".join(
+            f"{a} {anim.name!r} ({'/'.join(anim.paths) or 'no channels'})"
+            for a, anim in enumerate(self.animations[:12])
+        )
+        if animation is None:
+            for a, anim in enumerate(self.animations):
+                if need is None or need in anim.paths:
+                    return a
+            raise FormatError(f"{where}: no animation has a {need} channel; the file has {names}")
+        if isinstance(animation, str):
+            for a, anim in enumerate(self.animations):
+                if anim.name == animation:
+                    return a
+            if not animation.strip().isdigit():
+                raise FormatError(
+                    f"{where}: no animation named {animation!r}; the file has {names}"
+                )
+            animation = int(animation)
+        if isinstance(animation, bool) or not isinstance(animation, (int, np.integer)):
+            raise TypeError(
+                f"animation must be None, an index or a name, not {type(animation).__name__}"
+            )
         if not 0 <= animation < len(self.animations):
-            raise FormatError(f"{self.path}: no animation {animation}")
-        anim = self.animations[animation]
+            raise FormatError(
+                f"{where}: no animation {animation}; the file has {len(self.animations)}: {names}"
+            )
+        return int(animation)
+
+    def tracks(self, animation: AnimationKey = None) -> list[Track]:
+        """One :class:`Track` per rotation channel of ``animation`` (an index, a name, or None
+        for the first animation that has a rotation channel): the key rotations, plus the
+        node's translation and scale channels when they share the rotation's times."""
+        a = self.animation_index(animation)
+        anim = self.animations[a]
         out = []
         for ch in anim.channels:
             if ch.path != "rotation":
@@ -154,273 +273,1005 @@ class Document:
                 if other.node == ch.node and other.path in ("translation", "scale"):
                     if other.times.shape == ch.times.shape and np.allclose(other.times, ch.times):
                         extra[other.path + "s"] = other.key_values
-            meta = {"node": ch.node, "interpolation": ch.interpolation}
+            meta = {"node": ch.node, "interpolation": ch.interpolation, "animation": anim.name}
             rot = Rotation.from_quat(ch.key_values)
             out.append(Track(self.node_name(ch.node), ch.times, rot, meta=meta, **extra))
         if not out:
-            raise FormatError(f"{self.path}: animation {animation} has no rotation channel")
+            raise FormatError(
+                f"{self.path}: animation {a} ({anim.name!r}) animates "
+                f"{'/'.join(anim.paths) or 'nothing'}, not rotations; this needs a rotation "
+                "channel (choose another animation)"
+            )
         return out
 
 
-def _buffers(gltf, path: Path) -> list[bytes]:
-    """The bytes of every buffer: the GLB chunk, a data URI or a file beside ``path``."""
-    out = []
-    for i, buf in enumerate(gltf.buffers):
-        where = f"{path}: buffers[{i}]"
-        if buf.uri is None:
-            blob = gltf.binary_blob()
-            if blob is None:
-                raise FormatError(f"{where} has no uri and the file has no binary chunk")
-            data = bytes(blob)
-        elif buf.uri.startswith("data:"):
-            try:
-                data = base64.b64decode(buf.uri.split(",", 1)[1], validate=True)
-            except (IndexError, ValueError):
-                raise FormatError(f"{where}: malformed data URI") from None
+# --------------------------------------------------------------------------------------
+# Parsing: JSON and GLB container
+
+
+def _json_depth_ok(text: bytes) -> bool:
+    """Whether the JSON's bracket nesting stays within MAX_JSON_DEPTH (linear scan; strings
+    are removed first so brackets inside them do not count)."""
+    stripped = _STRING.sub(b'""', text)
+    codes = np.frombuffer(stripped, dtype=np.uint8)
+    step = np.zeros(codes.shape, dtype=np.int64)
+    step[(codes == ord("[")) | (codes == ord("{"))] = 1
+    step[(codes == ord("]")) | (codes == ord("}"))] = -1
+    return bool(codes.size == 0 or np.cumsum(step).max() <= MAX_JSON_DEPTH)
+
+
+def _reject_constant(name: str):
+    raise ValueError(f"{name} is not a JSON number")
+
+
+def _parse_json(text: bytes, source: str) -> dict:
+    if text.startswith(b"\xef\xbb\xbf"):
+        text = text[3:]  # a byte order mark is tolerated (the validator only warns)
+    try:
+        decoded = text.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise FormatError(f"{source}: the JSON is not UTF-8 (byte {exc.start})") from None
+    if not _json_depth_ok(text):
+        raise FormatError(f"{source}: the JSON nests deeper than {MAX_JSON_DEPTH} levels")
+    try:
+        doc = json.loads(decoded, parse_constant=_reject_constant)
+    except json.JSONDecodeError as exc:
+        raise FormatError(
+            f"{source}: not a readable glTF file (JSON error at line {exc.lineno}, column "
+            f"{exc.colno}: {exc.msg})"
+        ) from None
+    except (ValueError, RecursionError) as exc:  # NaN/Infinity, integers beyond the limit
+        raise FormatError(f"{source}: not a readable glTF file ({exc})") from None
+    if not isinstance(doc, dict):
+        raise FormatError(f"{source}: the JSON is a {type(doc).__name__}, not an object")
+    return doc
+
+
+def _parse_glb(data: bytes, source: str) -> tuple[bytes, Optional[bytes]]:
+    """The JSON chunk and the binary chunk (or None) of a GLB file, every length checked
+    against the file's size."""
+    if len(data) < 20:
+        raise FormatError(f"{source}: GLB file of {len(data)} bytes is shorter than its header")
+    magic, version, length = struct.unpack_from("<III", data, 0)
+    if version != 2:
+        raise FormatError(f"{source}: GLB version {version}, only 2 is supported")
+    if length != len(data):
+        raise FormatError(f"{source}: GLB header says {length} bytes, the file has {len(data)}")
+    chunks, offset = [], 12
+    while offset < length:
+        if offset + 8 > length:
+            raise FormatError(f"{source}: GLB chunk header at byte {offset} is cut off")
+        size, kind = struct.unpack_from("<II", data, offset)
+        if offset + 8 + size > length:
+            raise FormatError(
+                f"{source}: GLB chunk {len(chunks)} at byte {offset} declares {size} bytes, "
+                f"only {length - offset - 8} follow"
+            )
+        chunks.append((kind, data[offset + 8 : offset + 8 + size]))
+        offset += 8 + size
+    if not chunks or chunks[0][0] != _JSON_CHUNK:
+        raise FormatError(f"{source}: the first GLB chunk is not JSON")
+    bins = [c for c in chunks[1:] if c[0] == _BIN_CHUNK]
+    if len(bins) > 1:
+        raise FormatError(f"{source}: the GLB file has {len(bins)} binary chunks, at most 1")
+    if bins and chunks[1][0] != _BIN_CHUNK:
+        raise FormatError(f"{source}: the GLB binary chunk must follow the JSON chunk")
+    return chunks[0][1], (bins[0][1] if bins else None)
+
+
+# --------------------------------------------------------------------------------------
+# Structure: types and bounds of every buffer, view and accessor, checked before decoding
+
+
+def _show(value) -> str:
+    """A JSON value for a message: strings as Python reprs, everything short."""
+    text = repr(value) if isinstance(value, str) else json.dumps(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def _is_int(value) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+class _Checker:
+    """Collects problems in the JSON, each naming its object (``accessors[3]: ...``)."""
+
+    def __init__(self, doc: dict):
+        self.doc = doc
+        self.problems: list[str] = []
+
+    def fail(self, message: str) -> None:
+        self.problems.append(message)
+
+    def array(self, key: str) -> list:
+        value = self.doc.get(key, [])
+        if not isinstance(value, list):
+            self.fail(f"{key} must be an array, not {type(value).__name__}")
+            return []
+        return value
+
+    def objects(self, key: str) -> list[dict]:
+        items = self.array(key)
+        for i, item in enumerate(items):
+            if not isinstance(item, dict):
+                self.fail(f"{key}[{i}] must be an object, not {type(item).__name__}")
+                return []
+        return items
+
+    def integer(
+        self, obj: dict, key: str, where: str, lo: int = 0, hi=None, default=None, label=None
+    ):
+        """``obj[key]`` as an integer in ``[lo, hi)`` (``default`` when absent); None and a
+        recorded problem otherwise. ``label`` names an index reference (``target node``),
+        whose out-of-range values "do not exist"."""
+        if key not in obj:
+            if default is None:
+                self.fail(f"{where}: {key} is missing")
+            return default
+        value = obj[key]
+        if not _is_int(value):
+            self.fail(f"{where}: {key} must be an integer, not {_show(value)}")
+            return None
+        if label and (value < lo or value >= hi):
+            self.fail(f"{where}: {label} {value} does not exist ({hi} in the file)")
+            return None
+        if value < lo or (hi is not None and value >= hi):
+            limit = f"{lo}..{hi - 1}" if hi is not None else f">= {lo}"
+            self.fail(f"{where}: {key} {value} is out of range ({limit})")
+            return None
+        return value
+
+    def string(self, obj: dict, key: str, where: str, required: bool = False):
+        if key not in obj:
+            if required:
+                self.fail(f"{where}: {key} is missing")
+            return None
+        value = obj[key]
+        if not isinstance(value, str):
+            self.fail(f"{where}: {key} must be a string, not {_show(value)}")
+            return None
+        return value
+
+
+def _element_size(acc: dict) -> tuple[int, int]:
+    """(component size, element size in bytes) of a checked accessor."""
+    item = np.dtype(COMPONENTS[acc["componentType"]][0]).itemsize
+    return item, item * WIDTHS[acc["type"]]
+
+
+def check_structure(doc: dict, glb_bin: Optional[int] = None) -> list[str]:
+    """Problems with the types, indices and byte ranges of ``doc``'s buffers, buffer views,
+    accessors, nodes, scenes and animations (an empty list: every byte range an accessor
+    names lies inside its buffer view and buffer). ``glb_bin`` is the length of a GLB
+    binary chunk."""
+    c = _Checker(doc)
+    asset = doc.get("asset")
+    if not isinstance(asset, dict) or not isinstance(asset.get("version"), str):
+        c.fail("asset.version is missing")
+    elif not asset["version"].startswith("2."):
+        c.fail(f"asset.version {asset['version']}: glTF version {asset['version']} is not 2.x")
+    buffers, views = c.objects("buffers"), c.objects("bufferViews")
+    accessors, nodes = c.objects("accessors"), c.objects("nodes")
+    lengths = []
+    for b, buf in enumerate(buffers):
+        where = f"buffers[{b}]"
+        lengths.append(c.integer(buf, "byteLength", where, lo=1))
+        uri = c.string(buf, "uri", where)
+        if "uri" not in buf:
+            if b != 0 or glb_bin is None:
+                c.fail(f"{where}: no uri, and only the first buffer of a .glb may use its chunk")
+            elif lengths[-1] is not None and not lengths[-1] <= glb_bin <= lengths[-1] + 3:
+                c.fail(f"{where}: byteLength {lengths[-1]}, the GLB binary chunk has {glb_bin}")
+        elif uri is not None:
+            problem = _uri_problem(uri)
+            if problem:
+                c.fail(f"{where}: uri {uri[:60]!r} {problem}")
+    if c.problems:
+        return c.problems
+    for v, view in enumerate(views):
+        where = f"bufferViews[{v}]"
+        b = c.integer(view, "buffer", where, hi=len(buffers), label="buffer")
+        offset = c.integer(view, "byteOffset", where, default=0)
+        length = c.integer(view, "byteLength", where, lo=1)
+        if "byteStride" in view:
+            stride = c.integer(view, "byteStride", where, lo=4, hi=253)
+            if stride is not None and stride % 4:
+                c.fail(f"{where}: byteStride {stride} is not a multiple of 4")
+        if None not in (b, offset, length) and lengths[b] is not None:
+            if offset + length > lengths[b]:
+                c.fail(
+                    f"{where}: bytes {offset}..{offset + length} run past the end of "
+                    f"buffers[{b}] ({lengths[b]} bytes)"
+                )
+    if c.problems:
+        return c.problems
+    for i, acc in enumerate(accessors):
+        _check_accessor(c, acc, f"accessors[{i}]", views)
+    n_nodes = len(nodes)
+    for i, node in enumerate(nodes):
+        c.string(node, "name", f"nodes[{i}]")
+        children = node.get("children", [])
+        if not isinstance(children, list):
+            c.fail(f"nodes[{i}]: children must be an array")
+            continue
+        for child in children:
+            if not _is_int(child) or not 0 <= child < n_nodes:
+                c.fail(f"nodes[{i}]: child {_show(child)} does not exist")
+    for s, scene in enumerate(c.objects("scenes")):
+        members = scene.get("nodes", [])
+        if not isinstance(members, list) or not all(
+            _is_int(m) and 0 <= m < n_nodes for m in members
+        ):
+            c.fail(f"scenes[{s}]: nodes must be indices of existing nodes")
+    for a, anim in enumerate(c.objects("animations")):
+        _check_animation_structure(c, anim, f"animations[{a}]", len(accessors), n_nodes)
+    return c.problems
+
+
+def _check_accessor(c: _Checker, acc: dict, where: str, views: list[dict]) -> None:
+    kind = acc.get("componentType")
+    if not _is_int(kind) or kind not in COMPONENTS:
+        c.fail(f"{where}: componentType {_show(kind)} is not a glTF component type")
+        return
+    if not isinstance(acc.get("type"), str) or acc["type"] not in WIDTHS:
+        c.fail(f"{where}: type {_show(acc.get('type'))} is not a glTF accessor type")
+        return
+    count = c.integer(acc, "count", where, lo=1)
+    normalized = acc.get("normalized", False)
+    if not isinstance(normalized, bool):
+        c.fail(f"{where}: normalized must be true or false")
+    elif normalized and kind in (5125, 5126):
+        c.fail(f"{where}: normalized is not allowed for componentType {kind}")
+    for bound in ("min", "max"):
+        if bound in acc and not (
+            isinstance(acc[bound], list)
+            and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in acc[bound])
+        ):
+            c.fail(f"{where}: {bound} must be an array of numbers")
+    if count is None:
+        return
+    item, element = _element_size(acc)
+    if "bufferView" not in acc:
+        if "byteOffset" in acc:
+            c.fail(f"{where}: byteOffset without a bufferView")
+        if count * element > MAX_ZERO_ACCESSOR_BYTES:
+            c.fail(
+                f"{where}: {count} elements without a bufferView would be "
+                f"{count * element} bytes of zeros (limit {MAX_ZERO_ACCESSOR_BYTES})"
+            )
+    else:
+        v = c.integer(acc, "bufferView", where, hi=len(views), label="bufferView")
+        offset = c.integer(acc, "byteOffset", where, default=0)
+        if v is None or offset is None:
+            return
+        view = views[v]
+        stride = view.get("byteStride", element)
+        start = view.get("byteOffset", 0) + offset
+        if start % item:
+            c.fail(f"{where}: byte {start} is not a multiple of the component size {item}")
+        if stride < element:
+            c.fail(f"{where}: bufferViews[{v}].byteStride {stride} is less than one element")
+        end = offset + stride * (count - 1) + element
+        if end > view["byteLength"]:
+            c.fail(
+                f"{where}: {count} x {acc['type']} from byte {offset} (stride {stride}) needs "
+                f"{end} bytes: does not fit bufferViews[{v}] ({view['byteLength']} bytes)"
+            )
+    if "sparse" in acc:
+        sparse = acc["sparse"]
+        if not isinstance(sparse, dict):
+            c.fail(f"{where}: sparse must be an object")
+            return
+        n = c.integer(sparse, "count", f"{where}.sparse", lo=1, hi=count + 1)
+        for part, size in (("indices", None), ("values", element)):
+            obj = sparse.get(part)
+            pw = f"{where}.sparse.{part}"
+            if not isinstance(obj, dict):
+                c.fail(f"{pw} must be an object")
+                continue
+            v = c.integer(obj, "bufferView", pw, hi=len(views))
+            off = c.integer(obj, "byteOffset", pw, default=0)
+            if size is None:
+                kind = obj.get("componentType")
+                if kind not in (5121, 5123, 5125):
+                    c.fail(f"{pw}: componentType {_show(kind)} not allowed")
+                    continue
+                size = np.dtype(COMPONENTS[kind][0]).itemsize
+            if None not in (n, v, off) and off + n * size > views[v]["byteLength"]:
+                c.fail(f"{pw}: {n} entries do not fit bufferViews[{v}]")
+
+
+def _check_animation_structure(c: _Checker, anim, where: str, n_acc: int, n_nodes: int):
+    c.string(anim, "name", where)
+    samplers = anim.get("samplers", [])
+    channels = anim.get("channels", [])
+    if not isinstance(samplers, list) or not all(isinstance(s, dict) for s in samplers):
+        c.fail(f"{where}: samplers must be an array of objects")
+        return
+    if not isinstance(channels, list) or not all(isinstance(s, dict) for s in channels):
+        c.fail(f"{where}: channels must be an array of objects")
+        return
+    for s, sampler in enumerate(samplers):
+        sw = f"{where}.samplers[{s}]"
+        c.integer(sampler, "input", sw, hi=n_acc, label="input accessor")
+        c.integer(sampler, "output", sw, hi=n_acc, label="output accessor")
+        interp = sampler.get("interpolation", "LINEAR")
+        if interp not in INTERPOLATIONS:
+            c.fail(f"{sw}: unknown interpolation {_show(interp)}; use STEP, LINEAR or CUBICSPLINE")
+    for k, channel in enumerate(channels):
+        cw = f"{where}.channels[{k}]"
+        c.integer(channel, "sampler", cw, hi=len(samplers), label="sampler")
+        target = channel.get("target")
+        if not isinstance(target, dict):
+            c.fail(f"{cw}: target must be an object")
+            continue
+        if "node" in target:
+            c.integer(target, "node", cw, hi=n_nodes, label="target node")
+        path = target.get("path")
+        if not isinstance(path, str):
+            c.fail(f"{cw}: target path must be a string")
+
+
+# --------------------------------------------------------------------------------------
+# Buffers and URIs
+
+
+def _uri_problem(uri: str) -> Optional[str]:
+    """Why a buffer or image ``uri`` is refused (None: a data URI or a plain relative path;
+    whether the path stays inside the folder is checked when it is resolved)."""
+    if uri.startswith("data:"):
+        return None
+    if _SCHEME.match(uri) or uri.startswith("//"):
+        return "names a URL scheme; only data: URIs and relative paths are read"
+    path = unquote(uri)
+    if "\0" in path or "\\" in path:
+        return "is not a relative path (NUL or backslash)"
+    if path.startswith("/") or re.match(r"^[A-Za-z]:", path):
+        return "is an absolute path; only paths relative to the file are read"
+    return None
+
+
+def _data_uri(uri: str, where: str, limit: int) -> bytes:
+    head, sep, payload = uri.partition(",")
+    if not sep or not head.endswith(";base64"):
+        raise FormatError(f"{where}: data URI is not base64 (data:...;base64,...)")
+    if len(payload) > 4 * (limit // 3 + 2):
+        raise FormatError(f"{where}: data URI holds more than its byteLength {limit}")
+    try:
+        return base64.b64decode(payload, validate=True)
+    except ValueError:
+        raise FormatError(f"{where}: malformed base64 in the data URI") from None
+
+
+def _local_file(uri: str, folder: Optional[Path], where: str) -> Path:
+    """The resolved file a relative ``uri`` names, which must lie inside ``folder``."""
+    problem = _uri_problem(uri)
+    if problem:
+        raise FormatError(f"{where}: uri {uri[:60]!r} {problem}")
+    if folder is None:
+        raise FormatError(f"{where}: uri {uri[:60]!r} is relative, but there is no input folder")
+    base = folder.resolve()
+    target = (base / unquote(uri)).resolve()
+    try:
+        target.relative_to(base)
+    except ValueError:
+        raise FormatError(
+            f"{where}: uri {uri[:60]!r} leads outside the input's folder {base}"
+        ) from None
+    return target
+
+
+def _read_local(target: Path, where: str, length: int, exact: bool) -> bytes:
+    """Bytes of a regular file inside the folder, its size checked before reading."""
+    try:
+        info = os.stat(target)
+    except OSError as exc:
+        raise FormatError(f"{where}: cannot read {target.name} ({exc.strerror})") from None
+    if not stat.S_ISREG(info.st_mode):
+        raise FormatError(f"{where}: {target.name} is not a regular file")
+    if info.st_size < length or (exact and info.st_size > length + 3):
+        raise FormatError(f"{where}: {target.name} has {info.st_size} bytes, expected {length}")
+    flags = os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0)
+    try:
+        fd = os.open(target, flags)
+    except OSError as exc:
+        raise FormatError(f"{where}: cannot read {target.name} ({exc.strerror})") from None
+    with os.fdopen(fd, "rb") as handle:
+        data = handle.read(length)
+    if len(data) != length:
+        raise FormatError(f"{where}: {target.name} ended after {len(data)} bytes")
+    return data
+
+
+class _Buffers:
+    """The buffers of a checked document, each loaded on first use (unused ones never)."""
+
+    def __init__(self, doc: dict, folder: Optional[Path], source: str, blob: Optional[bytes]):
+        self.specs = doc.get("buffers", [])
+        self.folder, self.source, self.blob = folder, source, blob
+        self.cache: dict[int, bytes] = {}
+
+    def __len__(self) -> int:
+        return len(self.specs)
+
+    def __getitem__(self, index: int) -> bytes:
+        if index not in self.cache:
+            self.cache[index] = self._load(index)
+        return self.cache[index]
+
+    def _load(self, index: int) -> bytes:
+        spec = self.specs[index]
+        where = f"{self.source}: buffers[{index}]"
+        length = spec["byteLength"]
+        uri = spec.get("uri")
+        if uri is None:
+            data = self.blob or b""
+        elif uri.startswith("data:"):
+            data = _data_uri(uri, where, length)
         else:
-            file = path.parent / buf.uri
-            try:
-                data = file.read_bytes()
-            except OSError:
-                raise FormatError(f"{where}: cannot read {file}") from None
-        if buf.byteLength is None or len(data) < buf.byteLength:
-            raise FormatError(f"{where}: holds {len(data)} bytes, byteLength says {buf.byteLength}")
-        out.append(data)
-    return out
+            data = _read_local(_local_file(uri, self.folder, where), where, length, exact=True)
+        if not length <= len(data) <= length + 3:
+            raise FormatError(f"{where}: holds {len(data)} bytes, byteLength says {length}")
+        return data[:length]
 
 
-def accessor_array(gltf, buffers: list[bytes], index: int, source: str) -> np.ndarray:
-    """Accessor ``index`` as a float64 array ``(count, width)``, bounds-checked; normalized
-    integers are mapped to [-1, 1] / [0, 1] as the specification says."""
+# --------------------------------------------------------------------------------------
+# Decoding accessors
+
+
+def decode_accessor(doc: dict, buffers: _Buffers, index: int, source: str) -> np.ndarray:
+    """Accessor ``index`` of a structurally checked ``doc`` as a float64 array
+    ``(count, width)``; normalized integers are mapped to [-1, 1] / [0, 1] as the
+    specification says. Bounds are checked once more against the bytes really loaded."""
     where = f"{source}: accessors[{index}]"
-    if not isinstance(index, int) or not 0 <= index < len(gltf.accessors):
+    accessors = doc.get("accessors", [])
+    if not _is_int(index) or not 0 <= index < len(accessors):
         raise FormatError(f"{source}: accessor {index} does not exist")
-    acc = gltf.accessors[index]
-    if acc.componentType not in COMPONENTS:
-        raise FormatError(f"{where}: componentType {acc.componentType} is not allowed here")
-    if acc.type not in WIDTHS:
-        raise FormatError(f"{where}: unknown type {acc.type!r}")
-    if acc.sparse is not None:
+    acc = accessors[index]
+    if "sparse" in acc:
         raise FormatError(f"{where}: sparse accessors are not supported in animations")
-    dtype, divisor = COMPONENTS[acc.componentType]
-    width, count = WIDTHS[acc.type], acc.count
-    if not isinstance(count, int) or count < 1:
-        raise FormatError(f"{where}: count must be a positive integer, got {count}")
-    if acc.bufferView is None:
+    dtype, divisor = COMPONENTS[acc["componentType"]]
+    width, count = WIDTHS[acc["type"]], acc["count"]
+    item, element = _element_size(acc)
+    if "bufferView" not in acc:
         return np.zeros((count, width))
-    if not 0 <= acc.bufferView < len(gltf.bufferViews):
-        raise FormatError(f"{where}: bufferView {acc.bufferView} does not exist")
-    view = gltf.bufferViews[acc.bufferView]
-    if not 0 <= (view.buffer or 0) < len(buffers):
-        raise FormatError(
-            f"{where}: bufferViews[{acc.bufferView}] names missing buffer {view.buffer}"
-        )
-    data = buffers[view.buffer or 0]
-    item = np.dtype(dtype).itemsize
-    element = item * width
-    stride = view.byteStride or element
-    start = (view.byteOffset or 0) + (acc.byteOffset or 0)
+    view = doc["bufferViews"][acc["bufferView"]]
+    data = buffers[view["buffer"]]
+    stride = view.get("byteStride", element)
+    start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
     end = start + stride * (count - 1) + element
-    view_end = (view.byteOffset or 0) + (view.byteLength or 0)
-    if end > view_end or view_end > len(data) or start % item:
-        raise FormatError(
-            f"{where}: {count} x {acc.type} at byte {start} (stride {stride}) does not fit "
-            f"bufferViews[{acc.bufferView}] (bytes {view.byteOffset or 0}..{view_end})"
-        )
-    raw = np.frombuffer(data, dtype=np.uint8, count=end - start, offset=start)
-    rows = np.lib.stride_tricks.as_strided(raw, shape=(count, element), strides=(stride, 1))
-    values = (
-        np.ascontiguousarray(rows).view(np.dtype(dtype).newbyteorder("<")).reshape(count, width)
+    view_end = view.get("byteOffset", 0) + view["byteLength"]
+    if start < 0 or stride < element or end > view_end or view_end > len(data):
+        raise FormatError(f"{where}: {count} x {acc['type']} does not fit its buffer")
+    # np.ndarray checks the strided extent against the buffer itself as well.
+    values = np.ndarray(
+        shape=(count, width),
+        dtype=np.dtype(dtype).newbyteorder("<"),
+        buffer=data,
+        offset=start,
+        strides=(stride, item),
     )
     out = values.astype(np.float64)
-    if divisor is not None:
-        if not acc.normalized:
-            raise FormatError(f"{where}: integer animation data must be normalized")
+    if divisor is not None and acc.get("normalized", False):
         out = np.maximum(out / divisor, -1.0)
     if not np.all(np.isfinite(out)):
         raise FormatError(f"{where}: holds non-finite values")
     return out
 
 
-def _channels(gltf, buffers, anim, a: int, source: str) -> list[Channel]:
+def _channels(doc: dict, buffers: _Buffers, a: int, source: str) -> list[Channel]:
+    anim = doc["animations"][a]
+    accessors = doc.get("accessors", [])
+    pointer_ok = "KHR_animation_pointer" in (doc.get("extensionsUsed") or [])
     out = []
-    for c, ch in enumerate(anim.channels):
+    for c, ch in enumerate(anim.get("channels", [])):
         where = f"{source}: animations[{a}].channels[{c}]"
-        target = ch.target
-        if target is None or target.path not in ("rotation", "translation", "scale", "weights"):
+        target = ch["target"]
+        path = target["path"]
+        if path == "pointer" and pointer_ok:
+            continue  # KHR_animation_pointer targets are not node transforms
+        if path not in PATH_COMPONENTS:
             raise FormatError(
-                f"{where}: target path must be rotation, translation, scale or weights"
+                f"{where}: target path {path[:30]!r} is not rotation, translation, scale or weights"
             )
-        if target.node is None or not 0 <= target.node < len(gltf.nodes):
-            raise FormatError(f"{where}: target node {target.node} does not exist")
-        if not isinstance(ch.sampler, int) or not 0 <= ch.sampler < len(anim.samplers):
-            raise FormatError(f"{where}: sampler {ch.sampler} does not exist")
-        sampler = anim.samplers[ch.sampler]
-        interp = sampler.interpolation or "LINEAR"
-        if interp not in ("STEP", "LINEAR", "CUBICSPLINE"):
-            raise FormatError(f"{where}: unknown interpolation {interp!r}")
-        times = accessor_array(gltf, buffers, sampler.input, source)
-        if gltf.accessors[sampler.input].componentType != 5126:
-            raise FormatError(f"{source}: accessors[{sampler.input}] (sampler input) must be float")
-        if times.shape[1] != 1:
+        if "node" not in target:
+            continue  # the specification: a channel without a node is ignored
+        sampler = anim["samplers"][ch["sampler"]]
+        sw = f"animations[{a}].samplers[{ch['sampler']}]"
+        interp = sampler.get("interpolation", "LINEAR")
+        inp, outp = accessors[sampler["input"]], accessors[sampler["output"]]
+        if inp["componentType"] != 5126 or inp["type"] != "SCALAR":
             raise FormatError(
-                f"{source}: accessors[{sampler.input}] (sampler input) must be SCALAR"
+                f"{source}: accessors[{sampler['input']}] (input of {sw}) must be float SCALAR"
             )
-        times = times[:, 0]
+        kind = outp["componentType"]
+        if kind not in PATH_COMPONENTS[path] or (kind != 5126 and not outp.get("normalized")):
+            note = " (not normalized)" if kind in PATH_COMPONENTS[path] else ""
+            raise FormatError(
+                f"{source}: accessors[{sampler['output']}] (output of {sw}): componentType "
+                f"{kind}{note} is not allowed for {path}"
+            )
+        times = decode_accessor(doc, buffers, sampler["input"], source)[:, 0]
         bad = np.flatnonzero(np.diff(times) <= 0)
         if bad.size:
             raise FormatError(
-                f"{source}: accessors[{sampler.input}] (sampler input of {where}): time "
+                f"{source}: accessors[{sampler['input']}] (input of {sw}): time "
                 f"{bad[0] + 1} ({times[bad[0] + 1]}) does not increase"
             )
-        values = accessor_array(gltf, buffers, sampler.output, source)
         n, per_key = len(times), 3 if interp == "CUBICSPLINE" else 1
-        if target.path == "weights":
-            if len(values) % (n * per_key):
-                raise FormatError(
-                    f"{source}: accessors[{sampler.output}] holds {len(values)} weights, not a "
-                    f"multiple of {n * per_key} ({n} keys)"
-                )
-            values = values.reshape(n * per_key, -1)
-        elif values.shape != (n * per_key, PATH_WIDTH[target.path]):
+        if path != "weights" and outp["type"] != {3: "VEC3", 4: "VEC4"}[PATH_WIDTH[path]]:
             raise FormatError(
-                f"{source}: accessors[{sampler.output}] (output of {where}) has "
-                f"{values.shape[0]} x {values.shape[1]} values, {target.path} with {interp} "
-                f"needs {n * per_key} x {PATH_WIDTH[target.path]}"
+                f"{source}: accessors[{sampler['output']}] (output of {sw}) is "
+                f"{outp['type']}, {path} needs {'VEC4' if path == 'rotation' else 'VEC3'}"
             )
+        expected = n * per_key
+        total = outp["count"] * WIDTHS[outp["type"]]
+        if (path != "weights" and outp["count"] != expected) or (
+            path == "weights" and (outp["type"] != "SCALAR" or outp["count"] % expected)
+        ):
+            raise FormatError(
+                f"{source}: accessors[{sampler['output']}] (output of {sw}) has "
+                f"{outp['count']} x {outp['type']}, {path} with {interp} over {n} keys needs "
+                f"{expected} x {PATH_WIDTH.get(path, 'SCALAR')}"
+                + (" (times the morph targets)" if path == "weights" else "")
+            )
+        values = decode_accessor(doc, buffers, sampler["output"], source)
+        values = values.reshape(expected, total // expected)
         if per_key == 3:
             values = values.reshape(n, 3, -1)
-        if target.path == "rotation":
+        if path == "rotation":
             norms = np.linalg.norm(values if per_key == 1 else values[:, 1], axis=-1)
             bad = np.flatnonzero(norms == 0)
             if bad.size:
                 raise FormatError(f"{where}: rotation key {bad[0]} is a zero quaternion")
-        out.append(Channel(target.node, target.path, times, values, interp))
+        out.append(Channel(target["node"], path, times, values, interp))
     return out
 
 
-def read(path: str | os.PathLike) -> Document:
-    """A :class:`Document` from a ``.gltf`` or ``.glb`` file; malformed files raise
-    :class:`FormatError` naming the file and the accessor or channel."""
-    pygltflib = _pygltflib()
+def _load_document(path: Union[str, os.PathLike]) -> tuple[dict, Optional[bytes]]:
+    """The JSON object and GLB binary chunk of a file, container and nesting checked."""
     p = Path(path)
-    if not p.is_file():
-        raise FormatError(f"{path}: no such file")
+    try:
+        info = os.stat(p)
+    except OSError:
+        raise FormatError(f"{path}: no such file") from None
+    if not stat.S_ISREG(info.st_mode):
+        raise FormatError(f"{path}: not a regular file")
+    try:
+        with open(p, "rb") as handle:
+            data = handle.read()
+    except OSError as exc:
+        raise FormatError(f"{path}: cannot read ({exc.strerror})") from None
+    if data[:4] == struct.pack("<I", _GLB_MAGIC):
+        try:
+            text, blob = _parse_glb(data, "")
+        except FormatError as exc:
+            raise FormatError(f"{path}: not a readable glTF file ({str(exc)[2:]})") from None
+    elif p.suffix.lower() == ".glb":
+        raise FormatError(f"{path}: not a readable glTF file (no GLB header)")
+    else:
+        text, blob = data, None
+    return _parse_json(text, str(path)), blob
+
+
+def _pygltf_object(doc: dict, blob: Optional[bytes], source: str):
+    pygltflib = _pygltflib()
     try:
         with warnings.catch_warnings():
-            # pygltflib warns (instead of failing) on unknown GLB chunks; the checks below
-            # decide what is readable.
+            # dataclasses_json warns on absent optional fields; the checks here decide.
             warnings.simplefilter("ignore")
-            gltf = pygltflib.GLTF2().load(str(p))
-    except Exception as exc:  # pygltflib raises bare exceptions of many kinds on bad files
+            gltf = pygltflib.GLTF2.from_dict(doc)
+    except Exception as exc:  # pygltflib raises bare exceptions of many kinds on bad input
         raise FormatError(
-            f"{path}: not a readable glTF file ({type(exc).__name__}: {exc})"
+            f"{source}: not a readable glTF file ({type(exc).__name__}: {exc})"
         ) from None
-    if gltf is None:
-        raise FormatError(f"{path}: not a readable glTF file")
-    version = getattr(gltf.asset, "version", None)
-    if version is not None and not str(version).startswith("2."):
-        raise FormatError(f"{path}: glTF version {version} is not 2.x")
-    buffers = _buffers(gltf, p)
+    if blob is not None:
+        gltf.set_binary_blob(blob)
+    return gltf
+
+
+def read(path: Union[str, os.PathLike]) -> Document:
+    """A :class:`Document` from a ``.gltf`` or ``.glb`` file.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The file. Its buffers are read from the GLB chunk, ``data:`` URIs, or regular
+        files inside the file's folder.
+
+    Returns
+    -------
+    Document
+
+    Raises
+    ------
+    FormatError
+        A malformed, inconsistent or unsafe file; the message names the file and the
+        accessor, buffer view, buffer or channel at fault.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from quatkit import Rotation
+    >>> from quatkit.io import gltf
+    >>> from quatkit.tracks import Track
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "a.gltf"
+    >>> gltf.write_tracks(path, [Track("a", [0, 1], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1]]))])
+    >>> doc = gltf.read(path)
+    >>> [(c.path, c.interpolation, len(c.times)) for c in doc.animations[0].channels]
+    [('rotation', 'LINEAR', 2)]
+    """
+    source = str(path)
+    doc, blob = _load_document(path)
+    problems = check_structure(doc, None if blob is None else len(blob))
+    if problems:
+        raise FormatError(f"{source}: {problems[0]}")
+    gltf = _pygltf_object(doc, blob, source)
+    buffers = _Buffers(doc, Path(path).parent, source, blob)
     animations = [
-        Animation(anim.name or f"animation{a}", _channels(gltf, buffers, anim, a, str(path)))
-        for a, anim in enumerate(gltf.animations)
+        Animation(anim.get("name") or f"animation{a}", _channels(doc, buffers, a, source))
+        for a, anim in enumerate(doc.get("animations", []))
     ]
-    return Document(gltf, str(path), animations)
+    return Document(gltf, source, animations, _Source(doc, Path(path).parent, buffers))
+
+
+# --------------------------------------------------------------------------------------
+# Writing
+
+
+def _stored_times(times: np.ndarray, where: str) -> np.ndarray:
+    """Times as float32, which must stay finite and strictly increasing."""
+    t = np.asarray(times, dtype=np.float64)
+    if t.ndim != 1 or t.size == 0 or not np.all(np.isfinite(t)):
+        raise ValueError(f"{where}: times must be a non-empty 1-D array of finite numbers")
+    t32 = t.astype(np.float32)
+    bad = np.flatnonzero(np.diff(t32) <= 0)
+    if bad.size:
+        raise ValueError(
+            f"{where}: times {t[bad[0]]!r} and {t[bad[0] + 1]!r} are not strictly increasing "
+            "once stored as float32"
+        )
+    return t32
+
+
+def storable_times(times: np.ndarray) -> np.ndarray:
+    """``times`` rounded to float32 with coincident values merged (keeping the last), so
+    they can be stored as glTF sampler input; float64 of the float32 values.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit.io.gltf import storable_times
+    >>> storable_times(np.array([0.0, 35.0 - 1e-7, 35.0])).tolist()
+    [0.0, 35.0]
+    """
+    t32 = np.asarray(times, dtype=np.float64).astype(np.float32)
+    keep = np.append(t32[1:] != t32[:-1], True)
+    return t32[keep].astype(np.float64)
 
 
 class _Packer:
-    """Appends arrays to one binary buffer with bufferViews and accessors."""
+    """Appends float32 arrays to one binary blob as buffer views and accessors."""
 
-    def __init__(self, gltf, blob: bytearray):
-        self.gltf, self.blob = gltf, blob
-        self.pygltflib = _pygltflib()
+    def __init__(self, doc: dict, blob: bytearray):
+        self.doc, self.blob = doc, blob
+        self.inputs: dict[bytes, int] = {}
 
-    def add(self, values: np.ndarray, type_: str, with_bounds: bool = False) -> int:
-        g = self.pygltflib
+    def add(self, values: np.ndarray, type_: str, bounds: bool = False) -> int:
         data = np.ascontiguousarray(values, dtype="<f4")
         self.blob.extend(b"\0" * (-len(self.blob) % 4))
         offset = len(self.blob)
         self.blob.extend(data.tobytes())
-        self.gltf.bufferViews.append(
-            g.BufferView(buffer=0, byteOffset=offset, byteLength=data.nbytes)
-        )
+        views = self.doc.setdefault("bufferViews", [])
+        views.append({"buffer": 0, "byteOffset": offset, "byteLength": data.nbytes})
         count = data.shape[0]
-        acc = g.Accessor(
-            bufferView=len(self.gltf.bufferViews) - 1,
-            componentType=5126,
-            count=count,
-            type=type_,
-        )
-        if with_bounds:
+        acc = {"bufferView": len(views) - 1, "componentType": 5126, "count": count, "type": type_}
+        if bounds:
             flat = data.reshape(count, -1).astype(np.float64)
-            acc.min = flat.min(axis=0).tolist()
-            acc.max = flat.max(axis=0).tolist()
-        self.gltf.accessors.append(acc)
-        return len(self.gltf.accessors) - 1
+            acc["min"] = flat.min(axis=0).tolist()
+            acc["max"] = flat.max(axis=0).tolist()
+        accessors = self.doc.setdefault("accessors", [])
+        accessors.append(acc)
+        return len(accessors) - 1
+
+    def add_times(self, t32: np.ndarray) -> int:
+        """One input accessor per distinct time array (channels sharing times share it)."""
+        key = t32.tobytes()
+        if key not in self.inputs:
+            self.inputs[key] = self.add(t32[:, None], "SCALAR", bounds=True)
+        return self.inputs[key]
 
 
-def _pack(gltf, packer: _Packer, animations: list[Animation]) -> None:
-    g = packer.pygltflib
-    gltf.animations = []
-    for anim in animations:
-        out = g.Animation(name=anim.name)
-        for ch in anim.channels:
-            values = np.asarray(ch.values, dtype=np.float64)
-            if ch.path == "rotation":
-                values = values / np.linalg.norm(values, axis=-1, keepdims=True)
-            width = values.shape[-1]
-            type_ = {1: "SCALAR", 3: "VEC3", 4: "VEC4"}[width] if ch.path != "weights" else "SCALAR"
-            flat = values.reshape(-1, width) if ch.path != "weights" else values.reshape(-1, 1)
-            inp = packer.add(np.asarray(ch.times)[:, None], "SCALAR", with_bounds=True)
-            outp = packer.add(flat, type_)
-            out.samplers.append(
-                g.AnimationSampler(input=inp, output=outp, interpolation=ch.interpolation)
-            )
-            target = g.AnimationChannelTarget(node=ch.node, path=ch.path)
-            out.channels.append(g.AnimationChannel(sampler=len(out.samplers) - 1, target=target))
-        gltf.animations.append(out)
+def _output_values(ch: Channel, where: str) -> np.ndarray:
+    """The channel's values as written: finite, the shape its interpolation needs, rotation
+    values unit and (for STEP/LINEAR) sign-continuous; CUBICSPLINE tangents untouched."""
+    if ch.interpolation not in INTERPOLATIONS:
+        raise ValueError(
+            f"{where}: interpolation {ch.interpolation!r} is not one of {', '.join(INTERPOLATIONS)}"
+        )
+    if ch.path not in PATH_COMPONENTS:
+        raise ValueError(
+            f"{where}: path {ch.path!r} is not rotation, translation, scale or weights"
+        )
+    values = np.array(ch.values, dtype=np.float64)
+    n, cubic = len(ch.times), ch.interpolation == "CUBICSPLINE"
+    width = PATH_WIDTH.get(ch.path, values.shape[-1] if values.ndim else 1)
+    shape = (n, 3, width) if cubic else (n, width)
+    if values.shape != shape:
+        raise ValueError(
+            f"{where}: values have shape {values.shape}, {ch.interpolation} "
+            f"{ch.path} over {n} keys needs {shape}"
+        )
+    if not np.all(np.isfinite(values)):
+        raise ValueError(f"{where}: values must be finite")
+    if ch.path == "rotation":
+        keys = values[:, 1] if cubic else values
+        norms = np.linalg.norm(keys, axis=-1, keepdims=True)
+        if np.any(norms == 0):
+            raise ValueError(f"{where}: rotation key {int(np.argmin(norms))} is a zero quaternion")
+        keys = keys / norms
+        if cubic:
+            # Only the values are unit quaternions; tangents are stored as they are, and
+            # no signs are flipped (component-wise Hermite changes if one key flips).
+            values[:, 1] = keys
+        else:
+            values = sign_continuous(keys)
+    return values
 
 
-def _merged(doc: Document) -> tuple[object, bytearray]:
-    """A deep copy of the document's glTF with all buffers merged into one blob."""
-    gltf = copy.deepcopy(doc.gltf)
-    buffers = _buffers(doc.gltf, Path(doc.path))
-    blob, starts = bytearray(), []
-    for data in buffers:
-        blob.extend(b"\0" * (-len(blob) % 8))
-        starts.append(len(blob))
+def _pack_animations(doc: dict, packer: _Packer, animations: list[Animation]) -> None:
+    doc["animations"] = []
+    for a, anim in enumerate(animations):
+        out: dict = {"name": anim.name, "samplers": [], "channels": []}
+        for c, ch in enumerate(anim.channels):
+            where = f"animation {a} ({anim.name!r}) channel {c} ({ch.path})"
+            t32 = _stored_times(ch.times, where)
+            values = _output_values(ch, where)
+            type_ = "SCALAR" if ch.path == "weights" else {3: "VEC3", 4: "VEC4"}[values.shape[-1]]
+            flat = values.reshape(-1, 1 if ch.path == "weights" else values.shape[-1])
+            sampler = {
+                "input": packer.add_times(t32),
+                "output": packer.add(flat, type_),
+                "interpolation": ch.interpolation,
+            }
+            out["samplers"].append(sampler)
+            target = {"node": int(ch.node), "path": ch.path}
+            out["channels"].append({"sampler": len(out["samplers"]) - 1, "target": target})
+        if out["channels"]:
+            doc["animations"].append(out)
+    if not doc["animations"]:
+        del doc["animations"]
+
+
+def _extension_refs(obj, word: str, found: list, inside: bool = False) -> None:
+    """Append (container, key) for every integer inside an ``extensions`` object whose key
+    names ``word`` (``accessor`` or ``bufferView``): indices extensions hold, which
+    compaction must renumber too."""
+    if isinstance(obj, dict):
+        for key, value in obj.items():
+            if inside and word.lower() in key.lower() and _is_int(value):
+                found.append((obj, key))
+            else:
+                _extension_refs(value, word, found, inside or key == "extensions")
+    elif isinstance(obj, list):
+        for value in obj:
+            _extension_refs(value, word, found, inside)
+
+
+def _objects(obj, key: str) -> list[dict]:
+    """``obj[key]`` when it is a list of objects (glTF arrays outside the checked core)."""
+    items = obj.get(key, []) if isinstance(obj, dict) else []
+    return [x for x in items if isinstance(x, dict)] if isinstance(items, list) else []
+
+
+def _accessor_refs(doc: dict) -> list[tuple[Any, Any]]:
+    """(container, key) of every accessor index outside the animations."""
+    refs = []
+    for mesh in _objects(doc, "meshes"):
+        for prim in _objects(mesh, "primitives"):
+            attributes = prim.get("attributes", {})
+            if isinstance(attributes, dict):
+                refs.extend((attributes, k) for k in attributes)
+            if "indices" in prim:
+                refs.append((prim, "indices"))
+            for target in _objects(prim, "targets"):
+                refs.extend((target, k) for k in target)
+    for skin in _objects(doc, "skins"):
+        if "inverseBindMatrices" in skin:
+            refs.append((skin, "inverseBindMatrices"))
+    rest = {k: v for k, v in doc.items() if k not in ("accessors", "bufferViews", "buffers")}
+    _extension_refs(rest, "accessor", refs)
+    return refs
+
+
+def _renumber(refs: list, count: int, kind: str, source: str) -> dict[int, int]:
+    """Map the indices ``refs`` hold (which must exist) onto 0.. in their old order."""
+    for container, key in refs:
+        value = container[key]
+        if not _is_int(value) or not 0 <= value < count:
+            raise FormatError(f"{source}: a reference to {kind} {_show(value)} that does not exist")
+    keep = sorted({c[k] for c, k in refs})
+    mapping = {old: new for new, old in enumerate(keep)}
+    for container, key in refs:
+        container[key] = mapping[container[key]]
+    return mapping
+
+
+def _compact(doc: dict, buffers: _Buffers, source: str) -> bytearray:
+    """Drop the animations and every accessor and buffer view only they used; copy the bytes
+    of the views still referenced into one blob (buffer 0) and renumber all references.
+    Unreferenced buffers are never read, and none of their bytes reach the output."""
+    doc.pop("animations", None)
+    used = doc.get("extensionsUsed") or []
+    if any(name in used for name in ("EXT_meshopt_compression", "KHR_meshopt_compression")):
+        raise FormatError(f"{source}: meshopt-compressed buffers cannot be rewritten")
+    accessors, views = doc.get("accessors", []), doc.get("bufferViews", [])
+    acc_map = _renumber(_accessor_refs(doc), len(accessors), "accessor", source)
+    doc["accessors"] = [accessors[old] for old in sorted(acc_map)]
+    view_refs = []
+    for acc in doc["accessors"]:
+        if "bufferView" in acc:
+            view_refs.append((acc, "bufferView"))
+        sparse = acc.get("sparse")
+        if sparse:
+            view_refs += [(sparse["indices"], "bufferView"), (sparse["values"], "bufferView")]
+    for image in _objects(doc, "images"):
+        if "bufferView" in image:
+            view_refs.append((image, "bufferView"))
+    rest = {k: v for k, v in doc.items() if k not in ("bufferViews", "buffers")}
+    _extension_refs(rest, "bufferView", view_refs)
+    view_map = _renumber(view_refs, len(views), "buffer view", source)
+    blob, kept = bytearray(), []
+    for old in sorted(view_map):
+        view = dict(views[old])
+        start = view.get("byteOffset", 0)
+        data = buffers[view["buffer"]][start : start + view["byteLength"]]
+        # The old offset's remainder mod 4 is kept, so every accessor stays aligned.
+        blob.extend(b"\0" * ((start - len(blob)) % 4))
+        view["buffer"], view["byteOffset"] = 0, len(blob)
         blob.extend(data)
-    for view in gltf.bufferViews:
-        view.byteOffset = (view.byteOffset or 0) + starts[view.buffer or 0]
-        view.buffer = 0
-    return gltf, blob
+        kept.append(view)
+    doc["bufferViews"] = kept
+    return blob
 
 
-def _save(gltf, blob: bytearray, path: str | os.PathLike) -> None:
-    g = _pygltflib()
+def _image_uris(doc: dict, folder: Optional[Path], out_dir: Path, embed: bool, source: str):
+    """Image URIs that still open from the output's folder: relative paths rewritten relative
+    to it (or the image embedded as a data URI); data URIs and http(s) URLs kept."""
+    for i, image in enumerate(doc.get("images", [])):
+        uri = image.get("uri")
+        if not isinstance(uri, str) or uri.startswith("data:"):
+            continue
+        if re.match(r"^https?://", uri):
+            continue  # a remote reference: nothing local is read or disclosed
+        where = f"{source}: images[{i}]"
+        target = _local_file(uri, folder, where)
+        if embed:
+            size = os.stat(target).st_size if target.is_file() else 0
+            data = _read_local(target, where, size, exact=False)
+            mime = image.get("mimeType") or mimetypes.guess_type(target.name)[0]
+            mime = mime or "application/octet-stream"
+            image["uri"] = f"data:{mime};base64," + base64.b64encode(data).decode()
+        else:
+            rel = os.path.relpath(target, out_dir.resolve())
+            image["uri"] = quote(Path(rel).as_posix())
+
+
+def _serialize(doc: dict, blob: bytearray, path: Path) -> bytes:
     blob.extend(b"\0" * (-len(blob) % 4))
-    gltf.asset = g.Asset(version="2.0", generator="quatkit")
-    is_glb = Path(path).suffix.lower() == ".glb"
-    if is_glb:
-        gltf.buffers = [g.Buffer(byteLength=len(blob))]
-        gltf.set_binary_blob(bytes(blob))
-        payload = b"".join(gltf.save_to_bytes())
-    else:
-        uri = "data:application/octet-stream;base64," + base64.b64encode(bytes(blob)).decode()
-        gltf.buffers = [g.Buffer(uri=uri, byteLength=len(blob))]
-        payload = gltf.gltf_to_json().encode("utf-8")
-    with atomic_output(path, "wb") as handle:
+    asset = doc.get("asset") if isinstance(doc.get("asset"), dict) else {}
+    doc["asset"] = {**asset, "version": "2.0", "generator": "quatkit"}
+    doc.pop("buffers", None)
+    for key in ("accessors", "bufferViews"):
+        if key in doc and not doc[key]:
+            del doc[key]
+    is_glb = path.suffix.lower() == ".glb"
+    if blob:
+        buffer = {"byteLength": len(blob)}
+        if not is_glb:
+            buffer["uri"] = "data:application/octet-stream;base64," + base64.b64encode(
+                bytes(blob)
+            ).decode("ascii")
+        doc["buffers"] = [buffer]
+    try:
+        text = json.dumps(doc, allow_nan=False, separators=(",", ":")).encode("utf-8")
+    except ValueError as exc:
+        raise ValueError(f"{path}: the document holds a non-finite number ({exc})") from None
+    if not is_glb:
+        return text
+    text += b" " * (-len(text) % 4)
+    chunks = struct.pack("<II", len(text), _JSON_CHUNK) + text
+    if blob:
+        chunks += struct.pack("<II", len(blob), _BIN_CHUNK) + bytes(blob)
+    return struct.pack("<III", _GLB_MAGIC, 2, 12 + len(chunks)) + chunks
+
+
+def _document_json(doc: Document) -> tuple[dict, _Buffers, Optional[Path]]:
+    if doc.source is not None:
+        return copy.deepcopy(doc.source.json), doc.source.buffers, doc.source.folder
+    data = json.loads(doc.gltf.gltf_to_json())
+    blob = doc.gltf.binary_blob()
+    folder = Path(doc.path).parent if Path(doc.path).is_file() else None
+    return data, _Buffers(data, folder, doc.path, None if blob is None else bytes(blob)), folder
+
+
+def write(
+    path: Union[str, os.PathLike],
+    doc: Document,
+    animations: Optional[list[Animation]] = None,
+    embed_images: bool = False,
+) -> None:
+    """Write ``doc`` with ``animations`` (default: its own) to ``.glb`` or ``.gltf``.
+
+    The old animations' accessors, buffer views and bytes are dropped (those meshes or skins
+    share are kept), everything else is kept and renumbered, and the remaining bytes go
+    into one buffer: the binary chunk of a ``.glb``, a ``data:`` URI in a ``.gltf``. Image
+    files the document names are referenced relative to the output's folder, or embedded
+    as ``data:`` URIs with ``embed_images=True``. Sampler times are stored as float32 and
+    must stay strictly increasing; rotations are stored as unit quaternions,
+    sign-continuous for STEP/LINEAR (CUBICSPLINE tangents as they are). The output is
+    written to a temporary file and renamed.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from quatkit import Rotation
+    >>> from quatkit.io import gltf
+    >>> from quatkit.tracks import Track
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> keys = Rotation.from_euler("x", [[0], [30], [60], [90]], degrees=True)
+    >>> gltf.write_tracks(folder / "in.glb", [Track("arm", [0, 1, 2, 3], keys)])
+    >>> doc = gltf.read(folder / "in.glb")
+    >>> gltf.write(folder / "out.glb", doc, gltf.resample(doc, 2))
+    >>> len(gltf.read(folder / "out.glb").animations[0].channels[0].times)
+    7
+    """
+    out = Path(path)
+    data, buffers, folder = _document_json(doc)
+    blob = _compact(data, buffers, doc.path)
+    _pack_animations(
+        data, _Packer(data, blob), doc.animations if animations is None else animations
+    )
+    _image_uris(data, folder, out.parent if str(out.parent) else Path("."), embed_images, doc.path)
+    payload = _serialize(data, blob, out)
+    with atomic_output(out, "wb") as handle:
         handle.write(payload)
 
 
 def resample(
-    doc: Document, fps: float, method: str = "native", progress_bar=None
+    doc: Document,
+    fps: float,
+    method: str = "native",
+    progress_bar=None,
+    animation: AnimationKey = None,
 ) -> list[Animation]:
-    """Every animation of ``doc`` at ``fps`` frames per second over its own time span."""
+    """The animations of ``doc`` at ``fps`` frames per second over each one's own span.
+
+    With ``animation`` (an index or a name) only that animation is resampled and the others
+    are returned unchanged, so indices and names stay those of the file. Frame times are
+    rounded to float32 (as they will be stored; coincident frames merged, the last key time
+    kept) and the values evaluated at those stored times.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from quatkit import Rotation
+    >>> from quatkit.io import gltf
+    >>> from quatkit.tracks import Track
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "a.glb"
+    >>> keys = Rotation.from_euler("z", [[0], [90]], degrees=True)
+    >>> gltf.write_tracks(path, [Track("a", [0, 1], keys)])
+    >>> (anim,) = gltf.resample(gltf.read(path), 4)
+    >>> anim.channels[0].times.tolist()
+    [0.0, 0.25, 0.5, 0.75, 1.0]
+    """
+    chosen = None if animation is None else doc.animation_index(animation, need=None)
     out = []
-    for anim in doc.animations:
-        t = sample_times(*anim.span, fps)
+    for a, anim in enumerate(doc.animations):
+        if (chosen is not None and a != chosen) or not anim.channels:
+            out.append(anim)
+            continue
+        t = storable_times(sample_times(*anim.span, fps))
         channels = list(
             progress(
                 (ch.resample(t, method) for ch in anim.channels),
@@ -434,12 +1285,48 @@ def resample(
     return out
 
 
-def write(path: str | os.PathLike, doc: Document, animations: Optional[list[Animation]] = None):
-    """Write ``doc`` with ``animations`` (default: its own) to ``.glb`` or ``.gltf`` (buffer
-    embedded as a data URI), atomically. Old animation data stays in the buffer unreferenced."""
-    gltf, blob = _merged(doc)
-    _pack(gltf, _Packer(gltf, blob), doc.animations if animations is None else animations)
-    _save(gltf, blob, path)
+# --------------------------------------------------------------------------------------
+# New documents from tracks
+
+
+def _quat_tangents(times: np.ndarray, quats: np.ndarray, method: str) -> tuple:
+    """In- and out-tangents dq/dt at the keys of the ``method`` curve through ``quats``:
+    dq/dt = ½ (ω, 0) ⊗ q with ω the world-frame angular velocity. ``slerp`` is C0, so its
+    one-sided rates (the rotation vector of each segment over its duration) are used."""
+    n = len(times)
+    if n == 1:
+        zero = np.zeros_like(quats)
+        return zero, zero
+    rot = Rotation.from_quat(quats)
+    if method == "slerp":
+        seg = (rot[1:] * rot[:-1].inv()).as_rotvec() / np.diff(times)[:, None]
+        w_in = np.concatenate([seg[:1], seg])
+        w_out = np.concatenate([seg, seg[-1:]])
+    else:
+        w_in = w_out = curve(times, rot, method).angular_velocity(times, frame="world")
+
+    def dq(w):
+        v, s = quats[:, :3], quats[:, 3:]
+        return 0.5 * np.concatenate([s * w + np.cross(w, v), -np.sum(w * v, axis=1)[:, None]], 1)
+
+    return dq(w_in), dq(w_out)
+
+
+def _vector_tangents(times: np.ndarray, values: np.ndarray, method: str) -> tuple:
+    """In- and out-tangents of the vector curve :func:`quatkit.tracks._vector_curve` uses:
+    the segment slopes for ``slerp`` (linear), the non-uniform Catmull-Rom tangents
+    otherwise."""
+    if len(times) == 1:
+        zero = np.zeros_like(values)
+        return zero, zero
+    h = np.diff(times)[:, None]
+    slope = np.diff(values, axis=0) / h
+    if method == "slerp":
+        return np.concatenate([slope[:1], slope]), np.concatenate([slope, slope[-1:]])
+    m = np.empty_like(values)
+    m[0], m[-1] = slope[0], slope[-1]
+    m[1:-1] = (slope[:-1] * h[1:] + slope[1:] * h[:-1]) / (h[:-1] + h[1:])
+    return m, m
 
 
 def from_tracks(
@@ -447,38 +1334,102 @@ def from_tracks(
     name: str = "quatkit",
     interpolation: str = "LINEAR",
     parents: Optional[list[int]] = None,
+    method: str = "catmull-rom",
 ) -> Document:
     """A new document: one node per track (named after it) in one scene, and one animation
     with each track's rotation (and translation and scale, where present) channels.
 
-    ``parents`` (index of each track's parent, -1 for a root; parents before children)
-    makes a node hierarchy, as a BVH skeleton has; by default every node is a root."""
+    ``interpolation`` is ``"STEP"``, ``"LINEAR"`` or ``"CUBICSPLINE"``; CUBICSPLINE stores
+    in/out tangents from the derivatives of the ``method`` curve through the keys (any
+    :data:`quatkit.tracks.METHODS` name but ``step``), so the file reproduces that curve's
+    values and rates at every key. ``parents`` (index of each track's parent, -1 for a
+    root; parents before children) makes a node hierarchy, as a BVH skeleton has; by
+    default every node is a root.
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.io import gltf
+    >>> from quatkit.tracks import Track
+    >>> tr = Track("a", [0, 1], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1]]))
+    >>> doc = gltf.from_tracks([tr], interpolation="CUBICSPLINE", method="slerp")
+    >>> doc.animations[0].channels[0].values.shape
+    (2, 3, 4)
+    >>> gltf.from_tracks([tr], interpolation="cubic")
+    Traceback (most recent call last):
+    ...
+    ValueError: interpolation 'cubic' is not one of STEP, LINEAR, CUBICSPLINE
+    """
+    if not isinstance(interpolation, str) or interpolation.upper() not in INTERPOLATIONS:
+        raise ValueError(
+            f"interpolation {interpolation!r} is not one of {', '.join(INTERPOLATIONS)}"
+        )
+    interpolation = interpolation.upper()
+    cubic = interpolation == "CUBICSPLINE"
+    if cubic:
+        check_method(method)
+        if method == "step":
+            raise ValueError("CUBICSPLINE cannot represent the step method; use STEP")
+    if not tracks:
+        raise ValueError("nothing to write: no tracks")
     g = _pygltflib()
     gltf = g.GLTF2(asset=g.Asset(version="2.0", generator="quatkit"))
     gltf.nodes = [g.Node(name=tr.name) for tr in tracks]
     parents = [-1] * len(tracks) if parents is None else list(parents)
+    if len(parents) != len(tracks):
+        raise ValueError(f"parents has {len(parents)} entries for {len(tracks)} tracks")
     for i, p in enumerate(parents):
+        if not _is_int(p) or not -1 <= p < i:
+            raise ValueError(f"parents[{i}] = {p!r}: must be -1 or the index of an earlier track")
         if p >= 0:
             gltf.nodes[p].children.append(i)
     gltf.scenes = [g.Scene(nodes=[i for i, p in enumerate(parents) if p < 0])]
     gltf.scene = 0
     channels = []
     for i, tr in enumerate(tracks):
-        channels.append(Channel(i, "rotation", tr.times, tr.rotations.as_quat(), interpolation))
+        times = np.asarray(tr.times, dtype=np.float64)
+        quats = sign_continuous(tr.rotations.as_quat().reshape(-1, 4))
+        items = [("rotation", quats)]
         if tr.translations is not None:
-            channels.append(Channel(i, "translation", tr.times, tr.translations, interpolation))
+            items.append(("translation", np.asarray(tr.translations, dtype=np.float64)))
         if tr.scales is not None:
-            channels.append(Channel(i, "scale", tr.times, tr.scales, interpolation))
+            items.append(("scale", np.asarray(tr.scales, dtype=np.float64)))
+        for path, values in items:
+            if cubic:
+                tangents = (_quat_tangents if path == "rotation" else _vector_tangents)(
+                    times, values, method
+                )
+                values = np.stack([tangents[0], values, tangents[1]], axis=1)
+            channels.append(Channel(i, path, times, values, interpolation))
     return Document(gltf, "<new>", [Animation(name, channels)])
 
 
 def write_tracks(
-    path: str | os.PathLike, tracks: list[Track], interpolation="LINEAR", parents=None
+    path: Union[str, os.PathLike],
+    tracks: list[Track],
+    interpolation: str = "LINEAR",
+    parents: Optional[list[int]] = None,
+    method: str = "catmull-rom",
 ) -> None:
-    """Write ``tracks`` as a new glTF document (see :func:`from_tracks`)."""
-    doc = from_tracks(tracks, interpolation=interpolation, parents=parents)
+    """Write ``tracks`` as a new glTF document (see :func:`from_tracks` for the arguments).
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from quatkit import Rotation
+    >>> from quatkit.io import gltf
+    >>> from quatkit.io.gltf_checks import validate
+    >>> from quatkit.tracks import Track
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "t.gltf"
+    >>> keys = Rotation.from_euler("y", [[0], [40], [80], [120]], degrees=True)
+    >>> gltf.write_tracks(path, [Track("t", [0, 1, 2, 3], keys)], interpolation="CUBICSPLINE")
+    >>> validate(path)
+    []
+    """
+    doc = from_tracks(tracks, interpolation=interpolation, parents=parents, method=method)
+    data = json.loads(doc.gltf.gltf_to_json())
     blob = bytearray()
-    _pack(doc.gltf, _Packer(doc.gltf, blob), doc.animations)
-    if not blob:
-        raise ValueError("nothing to write: no tracks")
-    _save(doc.gltf, blob, path)
+    _pack_animations(data, _Packer(data, blob), doc.animations)
+    payload = _serialize(data, blob, Path(path))
+    with atomic_output(path, "wb") as handle:
+        handle.write(payload)

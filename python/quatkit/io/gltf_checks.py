@@ -1,73 +1,101 @@
-"""Structural validation of glTF 2.0 files: the specification's rules on buffers, buffer
-views, accessors, nodes and animations that a writer can get wrong.
+"""Structural validation of glTF 2.0 files: what the official glTF validator reports as
+errors for buffers, accessors, nodes and animations, and what a writer can get wrong.
 
-Checked: asset version; buffer byte lengths against their data; buffer views inside their
-buffer; accessors inside their buffer view with a valid componentType, type, count and
-component alignment, and min/max of the right length; node children that exist, with one
-parent each and no cycles; scenes naming existing nodes; animation channels with existing
-samplers and nodes, a known path, one channel per node and path; sampler inputs that are
-float SCALAR accessors with min and max matching the data and strictly increasing times;
-outputs with the count the interpolation needs (×3 for CUBICSPLINE) and the type the path
-needs; unit rotation quaternions (to 5e-4, as a float32 writer achieves easily).
+Checked (the container and structure by :func:`quatkit.io.gltf.check_structure`, the rest
+here): asset version; GLB header and chunk lengths; buffer byte lengths against their data
+and safe buffer URIs; buffer views inside their buffer with a legal ``byteStride`` (4 to
+252, a multiple of 4); accessors with a valid componentType, type, count, normalized flag,
+component alignment and every element inside their buffer view, min/max of the right
+length and, where present, equal to the data (exactly, as float32); node children that
+exist, with one parent each and no cycles; scenes naming existing root nodes. Animations:
+channels with existing samplers and nodes, a known path, one channel per node and path;
+sampler inputs that are float SCALAR accessors, not normalized, with min and max present
+and matching the times, non-negative and strictly increasing; outputs with the count the
+interpolation needs (×3 for CUBICSPLINE, which needs two keys or more), the type the path
+needs and a componentType the path allows (translation and scale float only; rotation and
+weights float or normalized integers); weights counts that are a multiple of the morph
+targets of the node's mesh; unit rotation quaternions (to 5e-4) at the keys.
 
 Returns a list of problems (empty: valid), each naming the object, e.g.
 ``"animations[0].samplers[1]: input times not strictly increasing at key 4"``.
+
+Examples
+--------
+>>> import tempfile, pathlib
+>>> from quatkit import Rotation
+>>> from quatkit.io import gltf
+>>> from quatkit.io.gltf_checks import validate
+>>> from quatkit.tracks import Track
+>>> path = pathlib.Path(tempfile.mkdtemp()) / "ok.glb"
+>>> gltf.write_tracks(path, [Track("a", [0, 1], Rotation.from_rotvec([[0, 0, 0], [1, 0, 0]]))])
+>>> validate(path)
+[]
+>>> _ = path.write_bytes(path.read_bytes()[:-8])
+>>> validate(path)[0].split(",")[0]
+'not a readable glTF file (GLB header says 632 bytes'
 """
 
 from __future__ import annotations
 
 import os
-import warnings
 from pathlib import Path
 
 import numpy as np
 
 from ._common import FormatError
-from .gltf import COMPONENTS, PATH_WIDTH, WIDTHS, _buffers, _pygltflib, accessor_array
+from .gltf import (
+    PATH_COMPONENTS,
+    PATH_WIDTH,
+    WIDTHS,
+    _Buffers,
+    _load_document,
+    check_structure,
+    decode_accessor,
+)
 
 UNIT_TOLERANCE = 5e-4
 
 
-def _check_accessor(gltf, buffers, i: int, problems: list[str]) -> None:
-    acc = gltf.accessors[i]
+def _check_bounds(doc: dict, buffers: _Buffers, i: int, problems: list[str]) -> None:
+    """min/max of the right length and, where given, equal to the data as float32."""
+    acc = doc["accessors"][i]
     where = f"accessors[{i}]"
-    if acc.componentType not in (*COMPONENTS, 5125):
-        problems.append(f"{where}: componentType {acc.componentType} not allowed")
-        return
-    if acc.type not in WIDTHS:
-        problems.append(f"{where}: type {acc.type!r} not allowed")
-        return
-    if not isinstance(acc.count, int) or acc.count < 1:
-        problems.append(f"{where}: count must be >= 1")
-    width = WIDTHS[acc.type]
+    width = WIDTHS[acc["type"]]
     for bound in ("min", "max"):
-        value = getattr(acc, bound)
-        if value and len(value) != width:
-            problems.append(f"{where}: {bound} has {len(value)} entries, {acc.type} needs {width}")
-    if acc.bufferView is not None:
-        if not 0 <= acc.bufferView < len(gltf.bufferViews):
-            problems.append(f"{where}: bufferView {acc.bufferView} does not exist")
+        value = acc.get(bound)
+        if value is not None and len(value) != width:
+            problems.append(
+                f"{where}: {bound} has {len(value)} entries, {acc['type']} needs {width}"
+            )
             return
-        try:
-            accessor_array(gltf, buffers, i, "file")
-        except FormatError as exc:
-            message = str(exc).split(": ", 2)[-1]
-            if "must be normalized" not in message:
-                problems.append(f"{where}: {message}")
+    if acc.get("min") is None or acc.get("max") is None or "sparse" in acc:
+        return
+    try:
+        data = decode_accessor(doc, buffers, i, "file")
+    except FormatError as exc:
+        problems.append(f"{where}: {str(exc).split(': ', 2)[-1]}")
+        return
+    if acc["componentType"] == 5126:
+        # The validator compares the stored float32 values with the declared bounds.
+        lo = np.float32(acc["min"]).astype(np.float64)
+        hi = np.float32(acc["max"]).astype(np.float64)
+        if not np.array_equal(lo, data.min(axis=0)) or not np.array_equal(hi, data.max(axis=0)):
+            problems.append(
+                f"{where}: min/max {acc['min']}/{acc['max']} do not match the data "
+                f"({data.min(axis=0).tolist()}/{data.max(axis=0).tolist()})"
+            )
 
 
-def _check_nodes(gltf, problems: list[str]) -> None:
+def _check_nodes(doc: dict, problems: list[str]) -> None:
+    nodes = doc.get("nodes", [])
     parent: dict[int, int] = {}
-    n = len(gltf.nodes)
-    for i, node in enumerate(gltf.nodes):
-        for c in node.children or []:
-            if not 0 <= c < n:
-                problems.append(f"nodes[{i}]: child {c} does not exist")
-            elif c in parent:
+    for i, node in enumerate(nodes):
+        for c in node.get("children", []):
+            if c in parent:
                 problems.append(f"nodes[{c}]: has two parents ({parent[c]} and {i})")
             else:
                 parent[c] = i
-    for i in range(n):
+    for i in range(len(nodes)):
         seen, j = set(), i
         while j in parent:
             if j in seen:
@@ -75,80 +103,88 @@ def _check_nodes(gltf, problems: list[str]) -> None:
                 break
             seen.add(j)
             j = parent[j]
-    for s, scene in enumerate(gltf.scenes):
-        for node in scene.nodes or []:
-            if not 0 <= node < n:
-                problems.append(f"scenes[{s}]: node {node} does not exist")
-            elif node in parent:
+    for s, scene in enumerate(doc.get("scenes", [])):
+        for node in scene.get("nodes", []):
+            if node in parent:
                 problems.append(f"scenes[{s}]: node {node} is not a root")
 
 
-def _check_animation(gltf, buffers, a: int, problems: list[str]) -> None:
-    anim = gltf.animations[a]
+def _morph_targets(doc: dict, node: int) -> int:
+    """Morph targets of the node's mesh (0: none or no mesh)."""
+    mesh = doc["nodes"][node].get("mesh")
+    meshes = doc.get("meshes", [])
+    if not isinstance(mesh, int) or not 0 <= mesh < len(meshes):
+        return 0
+    prims = meshes[mesh].get("primitives") or [{}]
+    return len(prims[0].get("targets") or [])
+
+
+def _check_animation(doc: dict, buffers: _Buffers, a: int, problems: list[str]) -> None:
+    anim = doc["animations"][a]
+    accessors = doc.get("accessors", [])
     where = f"animations[{a}]"
-    if not anim.channels:
+    if not anim.get("channels"):
         problems.append(f"{where}: no channels")
+    pointer_ok = "KHR_animation_pointer" in (doc.get("extensionsUsed") or [])
     targets = set()
-    for c, ch in enumerate(anim.channels):
+    for c, ch in enumerate(anim.get("channels", [])):
         cw = f"{where}.channels[{c}]"
-        if not isinstance(ch.sampler, int) or not 0 <= ch.sampler < len(anim.samplers):
-            problems.append(f"{cw}: sampler {ch.sampler} does not exist")
+        path, node = ch["target"]["path"], ch["target"].get("node")
+        if path == "pointer" and pointer_ok:
             continue
-        path = ch.target.path if ch.target else None
-        node = ch.target.node if ch.target else None
-        if path not in (*PATH_WIDTH, "weights"):
+        if path not in PATH_COMPONENTS:
             problems.append(f"{cw}: target path {path!r} not allowed")
             continue
-        if node is None or not 0 <= node < len(gltf.nodes):
-            problems.append(f"{cw}: target node {node} does not exist")
+        if node is None:
             continue
         if (node, path) in targets:
             problems.append(f"{cw}: a second channel for node {node} {path}")
         targets.add((node, path))
-        s = anim.samplers[ch.sampler]
-        sw = f"{where}.samplers[{ch.sampler}]"
-        interp = s.interpolation or "LINEAR"
-        if interp not in ("STEP", "LINEAR", "CUBICSPLINE"):
-            problems.append(f"{sw}: interpolation {interp!r} not allowed")
+        s = anim["samplers"][ch["sampler"]]
+        sw = f"{where}.samplers[{ch['sampler']}]"
+        interp = s.get("interpolation", "LINEAR")
+        inp, out = accessors[s["input"]], accessors[s["output"]]
+        if inp["componentType"] != 5126 or inp["type"] != "SCALAR" or inp.get("normalized"):
+            problems.append(f"{sw}: input must be a float SCALAR accessor (not normalized)")
             continue
-        n_acc = len(gltf.accessors)
-        if not (0 <= s.input < n_acc and 0 <= s.output < n_acc):
-            problems.append(f"{sw}: input or output accessor does not exist")
+        if inp.get("min") is None or inp.get("max") is None:
+            problems.append(f"{sw}: input accessor {s['input']} lacks min and max")
+        kind = out["componentType"]
+        if kind not in PATH_COMPONENTS[path] or (kind != 5126 and not out.get("normalized")):
+            problems.append(f"{sw}: output componentType {kind} not allowed for path {path!r}")
             continue
-        inp = gltf.accessors[s.input]
-        if inp.componentType != 5126 or inp.type != "SCALAR":
-            problems.append(f"{sw}: input must be a float SCALAR accessor")
-            continue
-        if not inp.min or not inp.max:
-            problems.append(f"{sw}: input accessor {s.input} lacks min and max")
         try:
-            t = accessor_array(gltf, buffers, s.input, "file")[:, 0]
-            v = accessor_array(gltf, buffers, s.output, "file")
+            t = decode_accessor(doc, buffers, s["input"], "file")[:, 0]
+            v = decode_accessor(doc, buffers, s["output"], "file")
         except FormatError as exc:
             problems.append(f"{sw}: {str(exc).split(': ', 2)[-1]}")
             continue
-        if (
-            inp.min
-            and inp.max
-            and (
-                not np.isclose(inp.min[0], t.min(), rtol=1e-6, atol=0)
-                or not np.isclose(inp.max[0], t.max(), rtol=1e-6, atol=0)
-            )
-        ):
-            problems.append(f"{sw}: input min/max {inp.min}/{inp.max} do not match the times")
+        if inp.get("min") is not None and inp.get("max") is not None:
+            lo, hi = np.float32(inp["min"][0]), np.float32(inp["max"][0])
+            if lo != np.float32(t.min()) or hi != np.float32(t.max()):
+                problems.append(
+                    f"{sw}: input min/max {inp['min']}/{inp['max']} do not match the times"
+                )
         bad = np.flatnonzero(np.diff(t) <= 0)
         if bad.size:
             problems.append(f"{sw}: input times not strictly increasing at key {bad[0] + 1}")
-        if t.size and t.min() < 0:
+        if t.min() < 0:
             problems.append(f"{sw}: negative input time {t.min()}")
         per_key = 3 if interp == "CUBICSPLINE" else 1
+        if per_key == 3 and len(t) < 2:
+            problems.append(f"{sw}: CUBICSPLINE needs at least 2 keys, has {len(t)}")
         if path == "weights":
-            if v.shape[0] % (len(t) * per_key):
+            targets_n = _morph_targets(doc, node)
+            if out["type"] != "SCALAR" or v.shape[0] % (len(t) * per_key):
                 problems.append(f"{sw}: {v.shape[0]} weights do not fit {len(t)} keys")
+            elif targets_n and v.shape[0] != len(t) * per_key * targets_n:
+                problems.append(
+                    f"{sw}: {v.shape[0]} weights, {len(t)} keys x {per_key} x {targets_n} "
+                    "morph targets needed"
+                )
             continue
-        out_acc = gltf.accessors[s.output]
-        if WIDTHS[out_acc.type] != PATH_WIDTH[path]:
-            problems.append(f"{sw}: output type {out_acc.type} does not fit path {path!r}")
+        if WIDTHS[out["type"]] != PATH_WIDTH[path]:
+            problems.append(f"{sw}: output type {out['type']} does not fit path {path!r}")
             continue
         if v.shape[0] != len(t) * per_key:
             problems.append(
@@ -168,34 +204,39 @@ def _check_animation(gltf, buffers, a: int, problems: list[str]) -> None:
 
 
 def validate(path: str | os.PathLike) -> list[str]:
-    """Problems found in the glTF file at ``path`` (an empty list when it is valid)."""
-    pygltflib = _pygltflib()
+    """Problems found in the glTF file at ``path`` (an empty list when it is valid).
+
+    Parameters
+    ----------
+    path : str or path-like
+        A ``.gltf`` or ``.glb`` file.
+
+    Returns
+    -------
+    list of str
+        One line per problem, naming the object (``accessors[3]``,
+        ``animations[0].samplers[1]``...); empty when the file is valid.
+    """
     try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            gltf = pygltflib.GLTF2().load(str(path))
-    except Exception as exc:  # a file pygltflib cannot parse
-        return [f"cannot be parsed ({type(exc).__name__}: {exc})"]
-    problems: list[str] = []
-    if str(getattr(gltf.asset, "version", "")) != "2.0":
-        problems.append(f"asset.version is {gltf.asset.version!r}, not '2.0'")
-    try:
-        buffers = _buffers(gltf, Path(path))
+        doc, blob = _load_document(path)
     except FormatError as exc:
-        return problems + [str(exc).split(": ", 1)[-1]]
-    for v, view in enumerate(gltf.bufferViews):
-        b = view.buffer or 0
-        if not 0 <= b < len(gltf.buffers):
-            problems.append(f"bufferViews[{v}]: buffer {b} does not exist")
-        elif (view.byteOffset or 0) + (view.byteLength or 0) > (gltf.buffers[b].byteLength or 0):
-            problems.append(f"bufferViews[{v}]: runs past the end of buffers[{b}]")
-        if view.byteStride is not None and not (
-            4 <= view.byteStride <= 252 and view.byteStride % 4 == 0
-        ):
-            problems.append(f"bufferViews[{v}]: byteStride {view.byteStride} not allowed")
-    for i in range(len(gltf.accessors)):
-        _check_accessor(gltf, buffers, i, problems)
-    _check_nodes(gltf, problems)
-    for a in range(len(gltf.animations)):
-        _check_animation(gltf, buffers, a, problems)
+        return [str(exc).split(": ", 1)[-1]]
+    problems = check_structure(doc, None if blob is None else len(blob))
+    if problems:
+        return problems
+    if doc["asset"]["version"] != "2.0":
+        problems.append(f"asset.version is {doc['asset']['version']!r}, not '2.0'")
+    buffers = _Buffers(doc, Path(path).parent, str(path), blob)
+    for b in range(len(buffers)):
+        try:
+            buffers[b]
+        except FormatError as exc:
+            problems.append(str(exc).split(": ", 1)[-1])
+    if problems:
+        return problems
+    for i in range(len(doc.get("accessors", []))):
+        _check_bounds(doc, buffers, i, problems)
+    _check_nodes(doc, problems)
+    for a in range(len(doc.get("animations", []))):
+        _check_animation(doc, buffers, a, problems)
     return problems
