@@ -146,6 +146,13 @@ def kernel(
         raise kernel_error(exc, messages, batch_shape) from None
 
 
+# Sentences for error kinds whose Rust message names the kernel's own slices rather than
+# the caller's argument; calls that know the argument pass their own ``messages``.
+_GENERIC = {
+    "overflow": "the result leaves the floating-point range, although the inputs are finite",
+}
+
+
 def kernel_error(
     exc: Exception, messages: Mapping[str, str] | None = None, batch_shape: tuple[int, ...] = ()
 ) -> ValueError:
@@ -154,6 +161,8 @@ def kernel_error(
     message, kind, index = exc.args
     # The Rust message names the flat index; the N-D position is appended below instead.
     default = message.split(" at index ")[0]
+    if kind in _GENERIC:  # the Rust wording names kernel internals (`kernel`, `input`)
+        default = _GENERIC[kind]
     text = (messages or {}).get(kind, default[0].upper() + default[1:] + ".")
     if index is not None and batch_shape:
         text = f"{text} First at index {position(index, batch_shape)}."

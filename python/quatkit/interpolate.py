@@ -46,7 +46,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, contiguous, kernel, position
+from ._arrays import as_float_array, contiguous, kernel, kernel_error, position
 from .rotation import Rotation
 
 __all__ = [
@@ -117,6 +117,28 @@ def _keyframes(times: Any, rotations: Any, minimum: int, name: str):
             "dtype of the keys: pass float64 keys (or times relative to the first key)."
         )
     return contiguous(tc), contiguous(q)
+
+
+def _build(builder: Any, t: np.ndarray, *args: Any) -> Any:
+    """``builder(t, *args)`` (a ``_core.Spline`` constructor), its errors in the user's terms:
+    the keys and times they gave, not the curve's internal control points."""
+    try:
+        return builder(t, *args)
+    except _core.KernelError as exc:
+        message, kind, index = exc.args
+        if kind == "nonfinite" and "controls" in message and index is not None:
+            i = min(int(index), len(t) - 2)
+            raise ValueError(
+                f"The curve overflows between keys {i} and {i + 1} (times[{i}] = {t[i]}, "
+                f"times[{i + 1}] = {t[i + 1]}): keys this close in time need rotations closer "
+                "together, or `times` in a larger unit."
+            ) from None
+        if kind == "domain" and "span" in message:
+            raise ValueError(
+                f"`times` span more than the float range ({t[0]} to {t[-1]}): shift or "
+                "rescale them."
+            ) from None
+        raise kernel_error(exc) from None
 
 
 def _velocities(value: Any, times: np.ndarray, free_rows: bool) -> np.ndarray:
@@ -245,7 +267,7 @@ class PiecewiseSlerp(Spline):
 
     def __init__(self, times, rotations, *, extrapolate: str = "clamp", align: bool = True):
         t, q = _keyframes(times, rotations, 2, "PiecewiseSlerp")
-        super().__init__(_core.Spline.slerp(t, q, align), t, q, extrapolate)
+        super().__init__(_build(_core.Spline.slerp, t, q, align), t, q, extrapolate)
         self._keep(t, q, extrapolate=extrapolate, align=align)
 
 
@@ -281,7 +303,7 @@ class CatmullRom(Spline):
         align: bool = True,
     ):
         t, q = _keyframes(times, rotations, 2, "CatmullRom")
-        core = _core.Spline.catmull_rom(t, q, align, parameterization)
+        core = _build(_core.Spline.catmull_rom, t, q, align, parameterization)
         super().__init__(core, t, q, extrapolate)
         self._keep(t, q, parameterization=parameterization, extrapolate=extrapolate, align=align)
 
@@ -305,7 +327,7 @@ class Squad(Spline):
 
     def __init__(self, times, rotations, *, extrapolate: str = "clamp", align: bool = True):
         t, q = _keyframes(times, rotations, 2, "Squad")
-        super().__init__(_core.Spline.squad(t, q, align), t, q, extrapolate)
+        super().__init__(_build(_core.Spline.squad, t, q, align), t, q, extrapolate)
         self._keep(t, q, extrapolate=extrapolate, align=align)
 
 
@@ -348,7 +370,7 @@ class KochanekBartels(Spline):
             if not np.all(np.isfinite(v)):
                 raise ValueError(f"`{name}` must be finite")
             params.append(contiguous(v))
-        core = _core.Spline.kochanek_bartels(t, q, align, *params)
+        core = _build(_core.Spline.kochanek_bartels, t, q, align, *params)
         super().__init__(core, t, q, extrapolate)
         tcb = dict(zip(("tension", "continuity", "bias"), params))
         self._keep(t, q, **tcb, extrapolate=extrapolate, align=align)
@@ -387,7 +409,7 @@ class Hermite(Spline):
         w = _velocities(angular_velocities, t, free_rows=False)
         if frame not in _FRAMES:
             raise ValueError(f"`frame` must be 'body' or 'world', got {frame!r}")
-        core = _core.Spline.hermite(t, q, align, contiguous(w), frame)
+        core = _build(_core.Spline.hermite, t, q, align, contiguous(w), frame)
         super().__init__(core, t, q, extrapolate)
         self._keep(t, q, w, frame=frame, extrapolate=extrapolate, align=align)
 
@@ -420,7 +442,7 @@ class CumulativeBSpline(Spline):
         align: bool = True,
     ):
         t, q = _keyframes(times, rotations, 4, "CumulativeBSpline")
-        core = kernel(_core.Spline.bspline, t, q, align, bool(interpolating))
+        core = _build(_core.Spline.bspline, t, q, align, bool(interpolating))
         super().__init__(core, t, q, extrapolate)
         self._keep(t, q, interpolating=bool(interpolating), extrapolate=extrapolate, align=align)
 
@@ -467,7 +489,7 @@ class MinimumAccelerationSpline(Spline):
             if angular_velocities is None
             else _velocities(angular_velocities, t, free_rows=True)
         )
-        core = kernel(_core.Spline.c2, t, q, align, "natural", w)
+        core = _build(_core.Spline.c2, t, q, align, "natural", w)
         super().__init__(core, t, q, extrapolate)
         self._keep(t, q, angular_velocities=w, extrapolate=extrapolate, align=align)
 
@@ -520,7 +542,7 @@ class GltfSampler(Spline):
         a, b = (contiguous(x.astype(dtype, copy=False)) for x in (a, b))
         if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b))):
             raise ValueError("Found non-finite values in the CUBICSPLINE tangents.")
-        core = _core.Spline.gltf(tt, vals, interpolation, a, b)
+        core = _build(_core.Spline.gltf, tt, vals, interpolation, a, b)
         self.interpolation = interpolation
         super().__init__(core, tt, vals, extrapolate)
         self._keep(t, v, interpolation, extrapolate=extrapolate)

@@ -28,6 +28,22 @@ def _pair(a: np.ndarray, b: np.ndarray, wb: int = 4):
     return contiguous(a).reshape(-1, 4), contiguous(b).reshape((-1,) + trailing_b), shape
 
 
+_F32_MAX = float(np.finfo(np.float32).max)
+
+
+def _finite(q: np.ndarray, what: str) -> Quaternion:
+    """``q`` wrapped, after checking that element-wise arithmetic did not overflow."""
+    if not np.all(np.isfinite(q)):
+        where = np.argwhere(~np.all(np.isfinite(q), axis=-1))[0] if q.ndim > 1 else ()
+        at = (
+            f" First at index {tuple(int(i) for i in where)}."
+            if len(where) > 1
+            else (f" First at index {int(where[0])}." if len(where) == 1 else "")
+        )
+        raise ValueError(f"The {what} overflows the {q.dtype} range.{at}")
+    return Quaternion._wrap(q)
+
+
 def _weak(value: Any) -> bool:
     """A Python number (not bool), which takes the quaternions' dtype."""
     return type(value) is float or type(value) is int
@@ -158,24 +174,29 @@ class Quaternion:
 
     # -- arithmetic ----------------------------------------------------------------------
 
-    def _scalar_operand(self, s: Any) -> np.ndarray:
-        arr = as_float_array(s, "operand")
+    def _scalar_operand(self, s: Any, name: str = "operand") -> np.ndarray:
+        arr = as_float_array(s, name)
         # A Python number is "weak" (numpy's NEP 50): float32 quaternions stay float32.
         dtype = self._q.dtype if _weak(s) else result_dtype(self._q, arr)
+        ok = np.isfinite(arr) & (np.abs(arr) <= (_F32_MAX if dtype == np.float32 else np.inf))
+        if not np.all(ok):
+            bad = arr[()] if arr.ndim == 0 else arr.reshape(-1)[np.argmin(ok.reshape(-1))]
+            where = "" if np.isfinite(bad) else " must be finite"
+            if not where:
+                where = f" is outside {dtype}, the dtype of these quaternions (convert to float64)"
+            raise ValueError(f"The {name} {bad}{where}.")
         return arr.astype(dtype, copy=False)[..., None]
 
     def __add__(self, other: Any) -> Quaternion:
         if isinstance(other, Quaternion):
-            return Quaternion._wrap(self._q + other._q)
-        dtype = (
-            self._q.dtype
-            if _weak(other)
-            else result_dtype(self._q, as_float_array(other, "operand"))
-        )
-        out = self._q.astype(dtype, copy=True)
-        out = np.broadcast_to(out, np.broadcast_shapes(out.shape, np.shape(other) + (4,))).copy()
-        out[..., 3] += np.asarray(other)
-        return Quaternion._wrap(out)
+            with np.errstate(over="ignore", invalid="ignore"):
+                return _finite(self._q + other._q, "sum")
+        s = self._scalar_operand(other)[..., 0]
+        out = self._q.astype(s.dtype, copy=True)
+        out = np.broadcast_to(out, np.broadcast_shapes(out.shape, s.shape + (4,))).copy()
+        with np.errstate(over="ignore", invalid="ignore"):
+            out[..., 3] += s
+        return _finite(out, "sum")
 
     __radd__ = __add__
 
@@ -195,24 +216,37 @@ class Quaternion:
                 self._q.astype(dtype, copy=False), other._q.astype(dtype, copy=False)
             )
             out = np.empty(shape + (4,), dtype)
-            _core.compose(a, b, out.reshape(-1, 4))
+            kernel(
+                _core.compose,
+                a,
+                b,
+                out.reshape(-1, 4),
+                batch_shape=shape,
+                messages={"overflow": f"The product overflows the {dtype} range."},
+            )
             return Quaternion._wrap(out)
-        return Quaternion._wrap(self._q * self._scalar_operand(other))
+        with np.errstate(over="ignore", invalid="ignore"):
+            return _finite(self._q * self._scalar_operand(other), "product")
 
     def __rmul__(self, other: Any) -> Quaternion:
         # A real scalar commutes with every quaternion.
-        return Quaternion._wrap(self._scalar_operand(other) * self._q)
+        with np.errstate(over="ignore", invalid="ignore"):
+            return _finite(self._scalar_operand(other) * self._q, "product")
 
     def __truediv__(self, other: Any) -> Quaternion:
         if isinstance(other, Quaternion):
             return self * other.inverse()
-        return Quaternion._wrap(self._q / self._scalar_operand(other))
+        s = self._scalar_operand(other, "divisor")
+        if np.any(s == 0):
+            raise ValueError("Division of quaternions by zero.")
+        with np.errstate(over="ignore", invalid="ignore"):
+            return _finite(self._q / s, "quotient")
 
     def __rtruediv__(self, other: Any) -> Quaternion:
         return self.inverse() * other
 
     def __pow__(self, t: Any) -> Quaternion:
-        tt = self._scalar_operand(t)[..., 0]
+        tt = self._scalar_operand(t, "exponent")[..., 0]
         a, b, shape = _pair(self._q.astype(tt.dtype, copy=False), tt, wb=0)
         out = np.empty(shape + (4,), tt.dtype)
         kernel(
@@ -224,6 +258,7 @@ class Quaternion:
             messages={
                 "zeronorm": "Zero quaternion raised to a non-positive power.",
                 "nonfinite": "Found non-finite (NaN or inf) values in the quaternion or exponent.",
+                "overflow": "The power overflows the floating-point range.",
             },
         )
         return Quaternion._wrap(out)

@@ -237,6 +237,8 @@ def _random_args(args: tuple, kwargs: dict) -> tuple[Any, Any, Any]:
     return num, gen, kwargs.get("shape")
 
 
+_F32_MAX = float(np.finfo(np.float32).max)
+
 _QUAT_MESSAGES = {
     "zeronorm": "Found zero norm quaternions in `quat`.",
     "nonfinite": "Found non-finite (NaN or inf) values in `quat`.",
@@ -1005,7 +1007,24 @@ class Rotation:
         value = float(arr)
         if not np.isfinite(value):
             raise ValueError(f"Exponent must be finite, got {value}")
-        return Rotation._from_raw(self._map(_core.rotation_pow, 4, value))
+        if self._quat.dtype == F32 and abs(value) > _F32_MAX:
+            # the kernel takes the exponent in the quaternions' dtype, where a finite
+            # exponent beyond float32's range would become inf: raise in float64 instead
+            q64 = Rotation(self._quat.astype(F64))  # renormalized in float64
+            return Rotation._from_raw((q64**value)._quat.astype(F32))
+        out = np.empty(self._quat.shape, self._quat.dtype)
+        kernel(
+            _core.rotation_pow,
+            self._quat,
+            value,
+            out,
+            batch_shape=self.shape,
+            messages={
+                "nonfinite": f"The power {value} of these rotations is not finite.",
+                "overflow": f"Raising these rotations to the power {value} overflows.",
+            },
+        )
+        return Rotation._from_raw(out)
 
     def inv(self) -> Rotation:
         """The inverse rotations.

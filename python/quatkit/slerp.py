@@ -16,10 +16,12 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import F64, as_float_array, contiguous, kernel, kernel_error, result_dtype
+from ._arrays import F32, F64, as_float_array, contiguous, kernel, kernel_error, result_dtype
 from .rotation import Rotation
 
 __all__ = ["slerp", "nlerp", "lerp", "slerp_nd"]
+
+_F32_MAX = float(np.finfo(np.float32).max)
 
 
 def _flatten(arrays, trailing, shape):
@@ -87,6 +89,21 @@ def _run(fn, q0, q1, t, width, out):
     # A Python number `t` is "weak" (as in numpy's NEP 50): float32 ends stay float32.
     weak = type(t) is float or type(t) is int
     dtype = result_dtype(a, b) if rotations or weak else result_dtype(a, b, tt)
+    if dtype == F32 and weak and not abs(t) <= _F32_MAX and np.isfinite(t):
+        # a finite t beyond float32's range would become inf: interpolate in float64 and
+        # return the ends' float32
+        a64 = Rotation._from_raw(a.astype(F64)) if rotations else a.astype(F64)
+        b64 = Rotation._from_raw(b.astype(F64)) if rotations else b.astype(F64)
+        res = _run(fn, a64, b64, float(t), width, None)
+        if isinstance(res, Rotation):
+            res = Rotation._from_raw(res._quat.astype(F32))
+        else:
+            if not np.all(np.abs(res) <= _F32_MAX):  # lerp: the line leaves float32's range
+                raise ValueError(f"The result at `t` = {t} overflows float32 (the ends' dtype).")
+            res = res.astype(F32)
+        if out is not None:
+            np.copyto(out, res._quat if isinstance(res, Rotation) else res)
+        return res
     if a.dtype != dtype:
         a = a.astype(dtype)
     if b.dtype != dtype:
