@@ -241,3 +241,238 @@ def test_unreadable_files(tmp_path):
     (tmp_path / "junk.gltf").write_text("{not json")
     with pytest.raises(FormatError, match="junk.gltf: not a readable glTF file"):
         gltf.read(tmp_path / "junk.gltf")
+
+
+# --- issue 12 ----------------------------------------------------------------------------
+
+
+def _spec_linear_rotation(times, quats, t):
+    """The specification's LINEAR rotation sampler, written out: shortest-arc slerp."""
+    k = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
+    u = np.clip((t - times[k]) / (times[k + 1] - times[k]), 0, 1)[:, None]
+    quats = quats / np.linalg.norm(quats, axis=1, keepdims=True)  # unit only to float32
+    a, b = quats[k], quats[k + 1]
+    b = b * np.where(np.sum(a * b, axis=1) < 0, -1.0, 1.0)[:, None]
+    theta = 2 * np.arctan2(np.linalg.norm(a - b, axis=1), np.linalg.norm(a + b, axis=1))[:, None]
+    s = np.sin(theta)
+    safe = np.where(s == 0, 1.0, s)
+    w0 = np.where(s == 0, 1 - u, np.sin((1 - u) * theta) / safe)
+    w1 = np.where(s == 0, u, np.sin(u * theta) / safe)
+    return w0 * a + w1 * b
+
+
+def _angle(a, b):
+    """Rotation angle between quaternion rows (rad), stable: 4 atan2(|a - b|, |a + b|)."""
+    a = a / np.linalg.norm(a, axis=-1, keepdims=True)
+    b = b / np.linalg.norm(b, axis=-1, keepdims=True)
+    b = b * np.where(np.sum(a * b, axis=-1) < 0, -1.0, 1.0)[..., None]
+    return 4 * np.arctan2(np.linalg.norm(a - b, axis=-1), np.linalg.norm(a + b, axis=-1))
+
+
+def _z_track(name, times, degrees):
+    from quatkit import Rotation
+    from quatkit.tracks import Track
+
+    return Track(name, times, Rotation.from_euler("z", np.asarray(degrees)[:, None], degrees=True))
+
+
+def test_resample_times_are_strictly_increasing_float32_and_values_at_stored_times(tmp_path):
+    # A 35 s clip whose last key (float32) is not on the 24 fps grid's float32 rounding, and
+    # InterpolationTest's span 1.7083333730697632 s: the float64 grid's last two frames
+    # collapse to one float32 value there.
+    for end in (35.0 + 1 / 48, float(np.float32(1.7083333730697632))):
+        src = tmp_path / "src.glb"
+        times = np.linspace(0, end, 6).astype(np.float32).astype(np.float64)
+        gltf.write_tracks(src, [_z_track("a", times, [0, 50, 100, 150, 200, 250])], "STEP")
+        doc = gltf.read(src)
+        out = tmp_path / "out.glb"
+        gltf.write(out, doc, gltf.resample(doc, 24))
+        assert validate(out) == []
+        ch = gltf.read(out).animations[0].channels[0]
+        assert np.all(np.diff(ch.times.astype(np.float32)) > 0)
+        assert ch.times[0] == times[0] and ch.times[-1] == times[-1]
+        # STEP, by the specification, at the stored times: the last key from the last time on
+        src_ch = doc.animations[0].channels[0]
+        k = np.searchsorted(src_ch.times, ch.times, side="right") - 1
+        assert np.max(_angle(ch.values, src_ch.values[k])) < 3e-7
+    # LINEAR on a long clip: stored pairs agree with the spec at the stored times.
+    times = np.array([0.0, 11.3, 23.9, 35.0])
+    gltf.write_tracks(src, [_z_track("a", times, [0, 170, 10, 300])])
+    doc = gltf.read(src)
+    (anim,) = gltf.resample(doc, 30)
+    keys = doc.animations[0].channels[0]
+    t32 = anim.channels[0].times.astype(np.float32).astype(np.float64)
+    np.testing.assert_array_equal(anim.channels[0].times, t32)
+    spec = _spec_linear_rotation(keys.times, keys.values, t32)
+    assert np.max(_angle(anim.channels[0].values, spec)) < 1e-12
+
+
+def test_cubicspline_rotation_tangents_are_written_as_given(tmp_path):
+    from quatkit.io.gltf import Animation, Channel
+
+    path = tmp_path / "cubic.gltf"
+    gltf_clip(path, "CUBICSPLINE")
+    doc = gltf.read(path)
+    rot = doc.animations[0].channels[0]
+    values = rot.values.copy()
+    values[0, :] = values[0, :] * [[0], [1], [0]]  # zero tangents at the first key
+    values[4, [0, 2]] *= 0.5  # half-length tangents in the middle
+    edited = Channel(rot.node, "rotation", rot.times, values, "CUBICSPLINE")
+    before = values.copy()
+    out = tmp_path / "out.glb"
+    gltf.write(out, doc, [Animation("open", [edited] + doc.animations[0].channels[1:])])
+    np.testing.assert_array_equal(values, before)  # the input is not modified
+    assert validate(out) == []
+    back = gltf.read(out).animations[0].channels[0]
+    assert np.all(np.isfinite(back.values))
+    np.testing.assert_allclose(back.values[:, [0, 2]], values[:, [0, 2]], rtol=1e-7, atol=0)
+    # the curve is the spec's with those tangents (the halved ones bend it by ~0.04 rad)
+    t = np.linspace(0, 1, 33)
+    assert np.max(_angle(back.evaluate(t), edited.evaluate(t))) < 1e-6
+
+
+@pytest.mark.parametrize("method", ["catmull-rom", "slerp", "squad", "min-accel"])
+def test_write_tracks_cubicspline_has_the_splines_tangents(tmp_path, method):
+    from quatkit import Rotation
+    from quatkit.tracks import Track, curve
+
+    rng = np.random.default_rng(5)
+    times = np.cumsum(rng.uniform(0.2, 0.6, 7)) - 0.2
+    keys = Rotation.from_rotvec(np.cumsum(rng.normal(scale=0.6, size=(7, 3)), axis=0))
+    trans = rng.normal(size=(7, 3))
+    path = tmp_path / "c.gltf"
+    gltf.write_tracks(
+        path, [Track("a", times, keys, translations=trans)], "CUBICSPLINE", method=method
+    )
+    assert validate(path) == []
+    rot, tr = gltf.read(path).animations[0].channels
+    assert rot.values.shape == (7, 3, 4) and tr.values.shape == (7, 3, 3)
+    # Through the keys, and with the spline's angular velocity just inside each segment.
+    assert np.max(_angle(rot.evaluate(rot.times), keys.as_quat())) < 3e-7
+    spline = curve(times, keys, method)
+    h = 1e-5
+    inside = np.concatenate([times[:-1] + 2 * h, times[1:] - 2 * h])
+    q0, q1 = rot.evaluate(inside - h), rot.evaluate(inside + h)
+    # world angular velocity from the file's curve by central differences: 2 (dq/dt) q*
+    dq = (q1 - q0) / (2 * h)
+    q = (q0 + q1) / 2
+    w = 2 * (q[:, 3:] * dq[:, :3] - dq[:, 3:] * q[:, :3] + np.cross(q[:, :3], dq[:, :3]))
+    expect = spline.angular_velocity(inside, frame="world")
+    assert np.max(np.linalg.norm(w - expect, axis=1)) < 1e-3  # measured 1.4e-6 .. 4.8e-5
+    np.testing.assert_allclose(tr.evaluate(times), trans, atol=1e-6)
+
+
+def test_write_tracks_rejects_unknown_interpolation_and_step_cubic(tmp_path):
+    tr = _z_track("a", [0, 1], [0, 10])
+    for bad in ("CUBIC", "linear-ish", 3):
+        with pytest.raises(ValueError, match="is not one of STEP, LINEAR, CUBICSPLINE"):
+            gltf.write_tracks(tmp_path / "x.gltf", [tr], interpolation=bad)
+    with pytest.raises(ValueError, match="CUBICSPLINE cannot represent the step method"):
+        gltf.write_tracks(tmp_path / "x.gltf", [tr], interpolation="CUBICSPLINE", method="step")
+    with pytest.raises(ValueError, match="unknown method 'nope'"):
+        gltf.write_tracks(tmp_path / "x.gltf", [tr], interpolation="CUBICSPLINE", method="nope")
+    assert not list(tmp_path.iterdir())
+
+
+def test_written_rotation_tracks_are_sign_continuous(tmp_path):
+    from quatkit import Rotation
+    from quatkit.tracks import Track
+
+    q = Rotation.from_euler("z", [[0], [40], [80], [120]], degrees=True).as_quat()
+    q[1::2] *= -1  # the same rotations, alternate signs
+    path = tmp_path / "s.glb"
+    gltf.write_tracks(path, [Track("a", [0, 1, 2, 3], Rotation.from_quat(q))])
+    stored = gltf.read(path).animations[0].channels[0].values
+    assert np.all(np.sum(stored[1:] * stored[:-1], axis=1) > 0)
+    # and a resample of a file stored with flips comes out continuous too
+    doc = gltf.read(path)
+    doc.animations[0].channels[0].values[1::2] *= -1
+    out = tmp_path / "r.glb"
+    gltf.write(out, doc, gltf.resample(doc, 7))
+    stored = gltf.read(out).animations[0].channels[0].values
+    assert np.all(np.sum(stored[1:] * stored[:-1], axis=1) > 0)
+
+
+def test_animation_choice_by_default_index_and_name(tmp_path):
+    """The first animation has no rotation channel (as in InterpolationTest)."""
+    src = tmp_path / "two.gltf"
+    gltf_clip(src)
+    doc = json.loads(src.read_text())
+    anim = doc["animations"][0]
+    scale_only = {"name": "grow", "samplers": [anim["samplers"][2]],
+                  "channels": [dict(anim["channels"][2], sampler=0)]}  # fmt: skip
+    doc["animations"].insert(0, scale_only)
+    src.write_text(json.dumps(doc))
+    d = gltf.read(src)
+    assert [t.name for t in d.tracks()] == ["lid"]
+    assert d.tracks()[0].meta["animation"] == "open" and d.tracks("open")[0].name == "lid"
+    assert d.tracks(1)[0].name == d.tracks("1")[0].name == "lid"
+    with pytest.raises(FormatError, match=r"animation 0 \('grow'\) animates scale, not rotations"):
+        d.tracks(0)
+    with pytest.raises(
+        FormatError, match="no animation named 'x'; the file has 0 'grow' .scale., 1 'open'"
+    ):
+        d.tracks("x")
+    with pytest.raises(FormatError, match="no animation 5"):
+        d.tracks(5)
+    with pytest.raises(TypeError, match="animation must be None, an index or a name"):
+        d.tracks(1.5)
+    # scale-only animations resample; animation= resamples just that one
+    dense = gltf.resample(d, 24, animation="grow")
+    assert len(dense[0].channels[0].times) == 25 and dense[1] is d.animations[1]
+    out = tmp_path / "out.glb"
+    gltf.write(out, d, gltf.resample(d, 24))
+    assert validate(out) == [] and len(gltf.read(out).animations) == 2
+
+
+def test_rewriting_drops_replaced_animation_data(tmp_path):
+    src = tmp_path / "clip.glb"
+    gltf_clip(src, keys=200)
+    doc = gltf.read(src)
+    size = src.stat().st_size
+    out = tmp_path / "same.glb"
+    gltf.write(out, doc)
+    assert out.stat().st_size <= size + 200  # JSON differences only, not a second copy
+    few = tmp_path / "few.glb"
+    gltf.write(few, doc, gltf.resample(doc, 2))
+    # exactly the new data: one shared input (times) and three outputs, 4 bytes a number
+    (ch,) = {len(c.times) for c in gltf.read(few).animations[0].channels}
+    assert _glb_json(few)["buffers"][0]["byteLength"] == ch * (1 + 4 + 3 + 3) * 4
+    again = tmp_path / "again.glb"
+    gltf.write(again, gltf.read(out))
+    assert again.stat().st_size == out.stat().st_size
+    assert validate(few) == [] and validate(again) == []
+
+
+def _glb_json(path):
+    raw = path.read_bytes()
+    return json.loads(raw[20 : 20 + int.from_bytes(raw[12:16], "little")])
+
+
+def test_image_uris_follow_the_output_or_are_embedded(tmp_path):
+    src_dir = tmp_path / "in"
+    (src_dir / "tex").mkdir(parents=True)
+    png = b"\x89PNG\r\n\x1a\n" + bytes(range(40))
+    (src_dir / "tex" / "a b.png").write_bytes(png)
+    src = src_dir / "clip.gltf"
+    gltf_clip(src)
+    _edit(
+        src,
+        lambda d: d.update(images=[{"uri": "tex/a%20b.png"}, {"uri": "https://x.invalid/b.png"}]),
+    )
+    doc = gltf.read(src)
+    out_dir = tmp_path / "out" / "deep"
+    out_dir.mkdir(parents=True)
+    gltf.write(out_dir / "o.gltf", doc)
+    images = json.loads((out_dir / "o.gltf").read_text())["images"]
+    assert images[0]["uri"] == "../../in/tex/a%20b.png" and images[1]["uri"].startswith("https:")
+    assert (out_dir / "../../in/tex/a b.png").read_bytes() == png
+    gltf.write(out_dir / "e.glb", doc, embed_images=True)
+    assert validate(out_dir / "e.glb") == []
+    # the GLB's JSON chunk holds the image as a data URI
+    meta = _glb_json(out_dir / "e.glb")
+    assert meta["images"][0]["uri"] == "data:image/png;base64," + base64.b64encode(png).decode()
+    _edit(src, lambda d: d.update(images=[{"uri": "../outside.png"}]))
+    with pytest.raises(FormatError, match=r"images\[0\]: uri '../outside.png' leads outside"):
+        gltf.write(tmp_path / "x.gltf", gltf.read(src))
+    assert not (tmp_path / "x.gltf").exists()
