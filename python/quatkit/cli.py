@@ -16,6 +16,7 @@ import argparse
 import re
 import sys
 import warnings
+from contextlib import contextmanager
 from pathlib import Path
 
 from .tracks import MAX_FRAMES, method_names
@@ -262,7 +263,8 @@ def cmd_interpolate(args) -> None:
         raise ValueError("BVH output keeps a skeleton: use 'quatkit resample IN.bvh -o OUT.bvh'")
     _check_max_frames(args.max_frames)
     tracks = _read(args, args.keys)
-    dense = [resample(tr, args.fps, args.method, max_frames=args.max_frames) for tr in tracks]
+    with _naming(args.keys):
+        dense = [resample(tr, args.fps, args.method, max_frames=args.max_frames) for tr in tracks]
     write_tracks(
         args.output, dense, rotation=args.rotation, sequence=args.seq, degrees=args.degrees
     )
@@ -307,7 +309,7 @@ def cmd_convert(args) -> None:
     values = _numbers(args.value)
     width = WIDTH[args.source]
     if len(values) != width:
-        raise ValueError(f"{args.source} takes {width} numbers, got {len(values)}")
+        raise ValueError(f"--from {args.source} takes {width} numbers, got {len(values)}")
     rot = to_rotation(np.array([values]), args.source, args.seq, args.degrees)
     out = from_rotation(rot, args.to, args.seq, args.degrees)[0]
     text = " ".join(f"{x:.17g}" for x in out)
@@ -332,7 +334,8 @@ def cmd_resample(args) -> None:
     in_kind, out_kind = kind_of(args.input), kind_of(args.output)
     if in_kind not in ("gltf", "bvh"):
         raise ValueError(
-            f"{args.input}: resample reads .gltf, .glb or .bvh; use 'interpolate' for keys"
+            f"{args.input}: resample reads .gltf, .glb or .bvh files, not the "
+            f"{in_kind.upper()} file type; use 'interpolate' for keyframe files"
         )
     if args.method.startswith("native for"):
         args.method = "native" if in_kind == "gltf" else "slerp"
@@ -347,9 +350,10 @@ def cmd_resample(args) -> None:
         doc = gltf.read(args.input)
         if not doc.animations:
             raise ValueError(f"{args.input}: the file has no animations")
-        for anim in doc.animations:  # the output bound, checked before any allocation
-            t0, t1 = anim.span
-            frame_count(t1 - t0, args.fps, args.max_frames)
+        with _naming(args.input):  # the output bound, checked before any allocation
+            for anim in doc.animations:
+                t0, t1 = anim.span
+                frame_count(t1 - t0, args.fps, args.max_frames)
         animations = gltf.resample(doc, args.fps, args.method)
         if out_kind == "gltf":
             gltf.write(args.output, doc, animations)
@@ -362,7 +366,8 @@ def cmd_resample(args) -> None:
     from .io import bvh
 
     clip = bvh.read(args.input, strict=not args.lenient)
-    dense = clip.resample(args.fps, args.method, max_frames=args.max_frames)
+    with _naming(args.input):
+        dense = clip.resample(args.fps, args.method, max_frames=args.max_frames)
     if out_kind == "bvh":
         bvh.write(args.output, dense)
     elif out_kind == "gltf":
@@ -375,6 +380,17 @@ def cmd_resample(args) -> None:
     print(
         f"{args.output}: {len(dense.joints)} joints, {dense.frame_count} frames at {args.fps:g} fps"
     )
+
+
+@contextmanager
+def _naming(path):
+    """Errors about the run's settings (--fps, --max-frames) name the file they applied to."""
+    try:
+        yield
+    except ValueError as exc:
+        if str(exc).startswith(str(path)):
+            raise
+        raise ValueError(f"{path}: {exc}") from None
 
 
 def _animation(text):

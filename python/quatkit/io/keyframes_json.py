@@ -145,6 +145,9 @@ def _track(entry: Any, where: str) -> Track:
     }
     try:
         rotations = to_rotation(values, kind, sequence, degrees)
+    except ValueError as exc:
+        raise FormatError(f"{where}.rotation: {exc}") from None
+    try:
         return Track(name, np.array(times, dtype=np.float64), rotations, **extra)
     except ValueError as exc:
         raise FormatError(f"{where}: {exc}") from None
@@ -194,8 +197,8 @@ def loads(text: str, source: str = "<string>") -> list[Track]:
     ...       '"degrees": "false", "values": [[0, 0, 0]]}}', "k.json")
     Traceback (most recent call last):
     ...
-    quatkit.io._common.FormatError: k.json.rotation.degrees: expected true or false, got \
-the string "false"
+    quatkit.io._common.FormatError: k.json: track.rotation.degrees: expected true or false, \
+got the string "false"
     """
     if not isinstance(text, str):
         raise TypeError(f"{source}: JSON text must be a str, got {type(text).__name__}")
@@ -217,7 +220,7 @@ the string "false"
         if not isinstance(entries, list) or not entries:
             raise FormatError(f"{source}: 'tracks' must be a non-empty list")
         return [_track(e, f"{source}: tracks[{i}]") for i, e in enumerate(entries)]
-    return [_track(doc, source)]
+    return [_track(doc, f"{source}: track")]
 
 
 def read(path: str | os.PathLike) -> list[Track]:
