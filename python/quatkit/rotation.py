@@ -1013,18 +1013,18 @@ class Rotation:
             q64 = Rotation(self._quat.astype(F64))  # renormalized in float64
             return Rotation._from_raw((q64**value)._quat.astype(F32))
         out = np.empty(self._quat.shape, self._quat.dtype)
-        kernel(
-            _core.rotation_pow,
-            self._quat,
-            value,
-            out,
-            batch_shape=self.shape,
-            messages={
-                "nonfinite": f"The power {value} of these rotations is not finite.",
-                "overflow": f"Raising these rotations to the power {value} overflows.",
-            },
+        lost = ValueError(
+            f"Raising these rotations to the power {value} loses all precision (|n| times "
+            "the rounding of the stored quaternions' norm leaves the floating-point range)."
         )
-        return Rotation._from_raw(out)
+        try:
+            _core.rotation_pow(self._quat, value, out)
+            # The kernel scales by |q|^n, and stored unit quaternions are unit to rounding:
+            # |q|^n drifts by n*eps (2e-7 at n = 1e9) and underflows/overflows for huge n.
+            # The direction is right, so renormalize; beyond that the power is refused.
+            return Rotation._from_raw(_core.normalize(out))
+        except _core.KernelError:
+            raise lost from None
 
     def inv(self) -> Rotation:
         """The inverse rotations.
