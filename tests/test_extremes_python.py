@@ -418,3 +418,54 @@ def test_from_quat_of_extreme_components(x):
 
 def test_version_is_a_string():  # the package imports cleanly with every change above
     assert isinstance(quatkit.__version__, str)
+
+
+# -- every raising cell of the bad-input audit, read for its wording ---------------------------
+
+
+def _audit():
+    import test_bad_input_audit as audit
+
+    return audit
+
+
+@pytest.mark.parametrize(
+    "name,column",
+    [c for c in _audit().CELLS if _audit()._expected(*c) in ("ValueError", "TypeError")],
+    ids=lambda v: str(v),
+)
+def test_audit_messages_are_clean(name, column):
+    audit = _audit()
+    call, valid, width, _ = audit.ENTRY_POINTS[name]
+    with pytest.raises((ValueError, TypeError)) as info:
+        call(audit._bad(column, valid, width))
+    assert_clean(info.value)
+
+
+@pytest.mark.parametrize("name", sorted(_audit().ENTRY_POINTS))
+def test_audit_nd_positions_are_plain_numbers(name):
+    """N-d batches with one NaN at (1, 2): a position in the message is written (1, 2)."""
+    audit = _audit()
+    call, valid, width, _ = audit.ENTRY_POINTS[name]
+    x = np.array(valid, dtype=np.float64)
+    if width is None or x.ndim != 2:
+        pytest.skip("1-d input (times)")
+    nd = np.stack([x, x])
+    nd[1, 2, 0] = np.nan
+    try:
+        call(nd)
+    except (ValueError, TypeError) as exc:
+        assert_clean(exc)
+        text = str(exc)
+        if "index" in text:
+            assert re.search(r"index \(1, 2\)|index 8\b", text), text
+
+
+def test_slerp_nd_messages_name_a_and_b():
+    for call, pattern in (
+        (lambda: quatkit.slerp_nd([1.0, np.nan], [0, 1.0], 0.5), "`a`, `b` or `t`"),
+        (lambda: quatkit.slerp_nd([2.0, 0], [0, 1.0], 0.5), "`a` and `b` must hold unit"),
+        (lambda: quatkit.slerp_nd([[1.0, 0]], [[0, 1.0, 0]], 0.5), "`b` to have shape"),
+    ):
+        with pytest.raises(ValueError, match=pattern):
+            call()

@@ -37,12 +37,12 @@ def _flatten(arrays, trailing, shape):
 
 _MESSAGES = {
     what: {
-        "nonfinite": "Found non-finite (NaN or inf) values in `q0`, `q1` or `t`.",
+        "nonfinite": f"Found non-finite (NaN or inf) values in `{a}`, `{b}` or `t`.",
         "antiparallel": "Antiparallel vectors: the arc between them is not unique.",
-        "domain": f"`q0` and `q1` must hold unit {what} (| |q|^2 - 1 | <= 2e-6); "
+        "domain": f"`{a}` and `{b}` must hold unit {what} (| |q|^2 - 1 | <= 2e-6); "
         "normalize them first.",
     }
-    for what in ("quaternions", "vectors")
+    for what, a, b in (("quaternions", "q0", "q1"), ("vectors", "a", "b"))
 }
 
 
@@ -83,8 +83,9 @@ def _run(fn, q0, q1, t, width, out):
         if fast is not None:
             return fast
     rotations = isinstance(q0, Rotation) and isinstance(q1, Rotation)
-    a = q0._quat if isinstance(q0, Rotation) else as_float_array(q0, "q0")
-    b = q1._quat if isinstance(q1, Rotation) else as_float_array(q1, "q1")
+    n0, n1 = ("q0", "q1") if width else ("a", "b")  # the caller's argument names
+    a = q0._quat if isinstance(q0, Rotation) else as_float_array(q0, n0)
+    b = q1._quat if isinstance(q1, Rotation) else as_float_array(q1, n1)
     tt = as_float_array(t, "t")
     # A Python number `t` is "weak" (as in numpy's NEP 50): float32 ends stay float32.
     weak = type(t) is float or type(t) is int
@@ -112,10 +113,10 @@ def _run(fn, q0, q1, t, width, out):
         tt = tt.astype(dtype)
     w = a.shape[-1] if a.ndim else 0
     if width is not None and w != width:
-        raise ValueError(f"Expected `q0` to have shape (..., {width}), got {a.shape}.")
+        raise ValueError(f"Expected `{n0}` to have shape (..., {width}), got {a.shape}.")
     if b.ndim == 0 or b.shape[-1] != w or w == 0:
         raise ValueError(
-            f"Expected `q1` to have shape (..., {w or width}) like `q0`, got {b.shape}."
+            f"Expected `{n1}` to have shape (..., {w or width}) like `{n0}`, got {b.shape}."
         )
     sa, sb = a.shape[:-1], b.shape[:-1]
     if out is None and width == 4 and sa == sb and (tt.ndim == 0 or tt.shape == sa):
@@ -132,7 +133,7 @@ def _run(fn, q0, q1, t, width, out):
             shape = np.broadcast_shapes(sa, sb, tt.shape)
         except ValueError:
             raise ValueError(
-                f"Cannot broadcast shapes {sa}, {sb} and {tt.shape} of `q0`, `q1` and `t`."
+                f"Cannot broadcast shapes {sa}, {sb} and {tt.shape} of `{n0}`, `{n1}` and `t`."
             ) from None
     if sa == sb == tt.shape:  # nothing to broadcast
         a2, b2, t2 = contiguous(a), contiguous(b), contiguous(tt)
