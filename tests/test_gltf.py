@@ -476,3 +476,38 @@ def test_image_uris_follow_the_output_or_are_embedded(tmp_path):
     with pytest.raises(FormatError, match=r"images\[0\]: uri '../outside.png' leads outside"):
         gltf.write(tmp_path / "x.gltf", gltf.read(src))
     assert not (tmp_path / "x.gltf").exists()
+
+
+def test_unreferenced_buffers_are_never_opened_nor_copied(tmp_path):
+    """A second buffer no buffer view uses, naming a file outside the folder that does not
+    exist: reading would fail if it were opened; the output holds only the used bytes."""
+    src = tmp_path / "in" / "clip.gltf"
+    src.parent.mkdir()
+    gltf_clip(src)
+    _edit(src, lambda d: d["buffers"].append({"uri": "../missing.bin", "byteLength": 64}))
+    doc = gltf.read(src)
+    out = tmp_path / "in" / "out.gltf"
+    gltf.write(out, doc)
+    written = json.loads(out.read_text())
+    assert len(written["buffers"]) == 1 and validate(out) == []
+
+
+@pytest.mark.parametrize(
+    "change,message",
+    [
+        (lambda d: d["bufferViews"][1].update(byteStride=-(2**40)), "byteStride -1099511627776"),
+        (lambda d: d["accessors"][1].update(byteOffset=-16), "byteOffset -16 is out of range"),
+        (lambda d: d["buffers"][0].update(uri="../secret.bin"), "leads outside the input's"),
+        (lambda d: d.update(extras=json.loads("[" * 200 + "]" * 200)), "nests deeper than 100"),
+    ],
+)
+def test_hostile_fields_are_one_line_errors_before_any_decoding(tmp_path, change, message):
+    (tmp_path / "secret.bin").write_bytes(b"\1" * 200)
+    path = tmp_path / "case" / "bad.gltf"
+    path.parent.mkdir()
+    gltf_clip(path)
+    _edit(path, change)
+    with pytest.raises(FormatError, match=message) as info:
+        gltf.read(path)
+    assert str(info.value).startswith(str(path)) and "\n" not in str(info.value)
+    assert validate(path) and message.split()[0] in validate(path)[0]

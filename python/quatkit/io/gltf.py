@@ -413,11 +413,11 @@ class _Checker:
             self.fail(f"{where}: {key} must be an integer, not {_show(value)}")
             return None
         if label and (value < lo or value >= hi):
-            self.fail(f"{where}: {label} {value} does not exist ({hi} in the file)")
+            self.fail(f"{where}: {label} {_show(value)} does not exist ({hi} in the file)")
             return None
         if value < lo or (hi is not None and value >= hi):
             limit = f"{lo}..{hi - 1}" if hi is not None else f">= {lo}"
-            self.fail(f"{where}: {key} {value} is out of range ({limit})")
+            self.fail(f"{where}: {key} {_show(value)} is out of range ({limit})")
             return None
         return value
 
@@ -447,7 +447,7 @@ def check_structure(doc: dict, glb_bin: Optional[int] = None) -> list[str]:
     c = _Checker(doc)
     asset = doc.get("asset")
     if not isinstance(asset, dict) or not isinstance(asset.get("version"), str):
-        c.fail("asset.version is missing")
+        c.fail("the glTF asset.version string is missing")
     elif not asset["version"].startswith("2."):
         c.fail(f"asset.version {asset['version']}: glTF version {asset['version']} is not 2.x")
     buffers, views = c.objects("buffers"), c.objects("bufferViews")
