@@ -38,19 +38,20 @@ def angular_speed_figure(
     ``quatkit.interpolate`` curves). Returns ``path``.
     """
     plt = _pyplot()
-    t = np.linspace(key_times[0], key_times[-1], samples)
+    t = np.linspace(key_times[0], key_times[-1], _samples(key_times, samples))
     fig, ax = plt.subplots(figsize=(9, 4.8), dpi=110)
+    top = 0.0
     for label, curve in curves.items():
         speed = np.linalg.norm(curve.angular_velocity(t), axis=-1)
+        top = max(top, float(np.max(speed)))
         ax.plot(t, speed, label=label, linewidth=1.6)
-    for k in key_times:
-        ax.axvline(k, color="0.85", linewidth=0.8, zorder=0)
+    keys = _mark_keys(ax, key_times)
     ax.set_xlabel("time")
     ax.set_ylabel("angular speed (rad per unit time)")
-    ax.set_title("Angular speed along each interpolation of the same keyframes (grey: keys)")
+    ax.set_title(f"Angular speed along each interpolation of the same keyframes ({keys})")
     ax.legend(ncol=2, fontsize=9, frameon=False)
     ax.set_xlim(t[0], t[-1])
-    ax.set_ylim(bottom=0)
+    _headroom(ax, top)
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
@@ -86,16 +87,62 @@ def squares_figure(
     return path
 
 
+#: Above this many keys in a panel, full-height key lines would merge into a grey fill (a
+#: 2752-frame BVH covered the whole panel); keys become short ticks along the bottom instead.
+KEY_LINES_MAX = 60
+
+#: At most this many key ticks are drawn (every k-th key beyond it), ~2 px apart at the
+#: default figure width.
+KEY_TICKS_MAX = 400
+
+
+def _mark_keys(ax, key_times) -> str:
+    """Key times as grey lines (few keys) or bottom ticks (many); returns the legend phrase."""
+    n = len(key_times)
+    if n <= KEY_LINES_MAX:
+        for k in key_times:
+            ax.axvline(k, color="0.85", linewidth=0.8, zorder=0)
+        return "grey: keys"
+    step = int(np.ceil(n / KEY_TICKS_MAX))
+    shown = np.asarray(key_times)[::step]
+    ax.plot(
+        shown,
+        np.zeros_like(shown),
+        linestyle="none",
+        marker="|",
+        markersize=6,
+        color="0.55",
+        transform=ax.get_xaxis_transform(),
+        clip_on=False,
+        zorder=3,
+    )
+    return "ticks: keys" if step == 1 else f"ticks: one per {step} keys, {n} in all"
+
+
+def _headroom(ax, top: float) -> None:
+    """y from 0 with 8 % room above the highest value, so a constant speed does not sit on
+    the frame (2.51 rad/s did)."""
+    top = float(top) if np.isfinite(top) and top > 0 else 1.0
+    ax.set_ylim(0, top * 1.08)
+
+
+def _samples(key_times, samples: int) -> int:
+    """At least 4 samples per key interval (up to 20 000), so dense keys are not aliased."""
+    return int(min(max(samples, 4 * (len(key_times) - 1) + 1), 20_000))
+
+
 def _speed_panel(ax, curves, key_times, t):
+    top = 0.0
     for label, curve in curves.items():
-        ax.plot(t, np.linalg.norm(curve.angular_velocity(t), axis=-1), label=label, linewidth=1.5)
-    for k in key_times:
-        ax.axvline(k, color="0.85", linewidth=0.8, zorder=0)
+        speed = np.linalg.norm(curve.angular_velocity(t), axis=-1)
+        top = max(top, float(np.max(speed)))
+        ax.plot(t, speed, label=label, linewidth=1.5 if len(key_times) <= KEY_LINES_MAX else 1.0)
+    keys = _mark_keys(ax, key_times)
     ax.set_xlabel("time")
     ax.set_ylabel("angular speed (rad / unit time)")
     ax.set_xlim(t[0], t[-1])
-    ax.set_ylim(bottom=0)
-    ax.set_title("Angular speed (grey: keys)", fontsize=10, loc="left")
+    _headroom(ax, top)
+    ax.set_title(f"Angular speed ({keys})", fontsize=10, loc="left")
 
 
 def _sphere_panel(ax, curves, keys, t, axis):
@@ -107,7 +154,11 @@ def _sphere_panel(ax, curves, keys, t, axis):
         p = curve(t).apply(axis)
         ax.plot(p[:, 0], p[:, 1], p[:, 2], label=label, linewidth=1.5)
     k = keys.apply(axis)
-    ax.scatter(k[:, 0], k[:, 1], k[:, 2], color="k", s=18, depthshade=False, label="keys")
+    # Thousands of 18-point dots hid the path; many keys get small, light dots.
+    size, alpha = (18, 1.0) if len(k) <= KEY_LINES_MAX else (2, 0.5)
+    ax.scatter(
+        k[:, 0], k[:, 1], k[:, 2], color="k", s=size, alpha=alpha, depthshade=False, label="keys"
+    )
     ax.set_box_aspect((1, 1, 1))
     ax.set_xlim(-1, 1)
     ax.set_ylim(-1, 1)
@@ -190,6 +241,7 @@ def track_figure(
     """One figure with angular speed, the sphere path of a body axis and Euler curves of
     every curve through the same keys (what ``quatkit plot`` draws). Returns ``path``."""
     plt = _pyplot()
+    samples = _samples(key_times, samples)
     t = np.linspace(key_times[0], key_times[-1], samples)
     fig = plt.figure(figsize=(14, 9), dpi=100)
     grid = fig.add_gridspec(2, 2, width_ratios=(1.5, 1))
