@@ -87,7 +87,7 @@ def _prepare(folder: Path) -> None:
         source = (tests / name).read_text(encoding="utf-8")
         (folder / name).write_text(_rewrite(source, name), encoding="utf-8")
     here = Path(__file__).parent / "scipy_suite"
-    shutil.copy(here / "conftest_template.py", folder / "conftest.py")
+    shutil.copy(here / "conftest.py.in", folder / "conftest.py")
     (folder / "pytest.ini").write_text(PYTEST_INI, encoding="utf-8")
 
 
