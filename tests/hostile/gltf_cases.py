@@ -330,6 +330,10 @@ def cases(folder: Path) -> list[tuple[str, list[str], Path]]:
     resample("gltf_json_nested_100000", folder / "nested_100000.gltf")
     (folder / "nested_objects.gltf").write_text('{"a":' * 5000 + "1" + "}" * 5000)
     resample("gltf_json_nested_objects_5000", folder / "nested_objects.gltf")
+    # An unterminated string of escaped quotes: a string scan that restarts at every quote
+    # would be quadratic here.
+    (folder / "escaped_quotes.gltf").write_text('{"asset": "' + '\\"' * 1_000_000)
+    resample("gltf_json_unterminated_escaped_quotes", folder / "escaped_quotes.gltf")
     (folder / "not_json.gltf").write_text("{not json")
     resample("gltf_not_json", folder / "not_json.gltf")
     (folder / "array_top.gltf").write_text("[1, 2, 3]")

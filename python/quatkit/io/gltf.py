@@ -100,7 +100,9 @@ MAX_ZERO_ACCESSOR_BYTES = 1 << 26
 
 _GLB_MAGIC, _JSON_CHUNK, _BIN_CHUNK = 0x46546C67, 0x4E4F534A, 0x004E4942
 _SCHEME = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*:")
-_STRING = re.compile(rb'"(?:[^"\\]|\\.)*"', re.DOTALL)
+# A JSON string, as an "unrolled loop" so runs of plain characters match in one C loop
+# (the alternation form took 2.4 s on a 13 MB data URI).
+_STRING = re.compile(rb'"[^"\\]*(?:\\.[^"\\]*)*"', re.DOTALL)
 
 
 def _pygltflib():
@@ -292,12 +294,14 @@ class Document:
 def _json_depth_ok(text: bytes) -> bool:
     """Whether the JSON's bracket nesting stays within MAX_JSON_DEPTH (linear scan; strings
     are removed first so brackets inside them do not count)."""
-    stripped = _STRING.sub(b'""', text)
-    codes = np.frombuffer(stripped, dtype=np.uint8)
-    step = np.zeros(codes.shape, dtype=np.int64)
-    step[(codes == ord("[")) | (codes == ord("{"))] = 1
-    step[(codes == ord("]")) | (codes == ord("}"))] = -1
-    return bool(codes.size == 0 or np.cumsum(step).max() <= MAX_JSON_DEPTH)
+    codes = np.frombuffer(_STRING.sub(b'""', text), dtype=np.uint8)
+    # Only the brackets matter: +1 / -1 at each, summed in order (small arrays, not one
+    # integer per byte of the file).
+    brackets = codes[np.isin(codes, np.frombuffer(b"[{]}", dtype=np.uint8))]
+    if brackets.size == 0:
+        return True
+    step = np.where((brackets == ord("[")) | (brackets == ord("{")), 1, -1).astype(np.int32)
+    return bool(np.cumsum(step).max() <= MAX_JSON_DEPTH)
 
 
 def _reject_constant(name: str):
@@ -311,8 +315,6 @@ def _parse_json(text: bytes, source: str) -> dict:
         decoded = text.decode("utf-8")
     except UnicodeDecodeError as exc:
         raise FormatError(f"{source}: the JSON is not UTF-8 (byte {exc.start})") from None
-    if not _json_depth_ok(text):
-        raise FormatError(f"{source}: the JSON nests deeper than {MAX_JSON_DEPTH} levels")
     try:
         doc = json.loads(decoded, parse_constant=_reject_constant)
     except json.JSONDecodeError as exc:
@@ -320,8 +322,14 @@ def _parse_json(text: bytes, source: str) -> dict:
             f"{source}: not a readable glTF file (JSON error at line {exc.lineno}, column "
             f"{exc.colno}: {exc.msg})"
         ) from None
-    except (ValueError, RecursionError) as exc:  # NaN/Infinity, integers beyond the limit
+    except RecursionError:  # the C parser's own bound, far above MAX_JSON_DEPTH
+        raise FormatError(f"{source}: the JSON nests deeper than {MAX_JSON_DEPTH} levels") from None
+    except ValueError as exc:  # NaN/Infinity, integers beyond the interpreter's digit limit
         raise FormatError(f"{source}: not a readable glTF file ({exc})") from None
+    # The depth scan runs on parsed, hence well-formed, JSON: every string is closed, so the
+    # string pattern matches each one once and the scan stays linear.
+    if not _json_depth_ok(text):
+        raise FormatError(f"{source}: the JSON nests deeper than {MAX_JSON_DEPTH} levels")
     if not isinstance(doc, dict):
         raise FormatError(f"{source}: the JSON is a {type(doc).__name__}, not an object")
     return doc
@@ -1244,11 +1252,14 @@ def resample(
     method: str = "native",
     progress_bar=None,
     animation: AnimationKey = None,
+    max_frames: Optional[int] = None,
 ) -> list[Animation]:
     """The animations of ``doc`` at ``fps`` frames per second over each one's own span.
 
     With ``animation`` (an index or a name) only that animation is resampled and the others
-    are returned unchanged, so indices and names stay those of the file. Frame times are
+    are returned unchanged, so indices and names stay those of the file. More than
+    ``max_frames`` frames (default :data:`quatkit.tracks.MAX_FRAMES`) in an animation is a
+    ``ValueError``. Frame times are
     rounded to float32 (as they will be stored; coincident frames merged, the last key time
     kept) and the values evaluated at those stored times.
 
@@ -1271,7 +1282,8 @@ def resample(
         if (chosen is not None and a != chosen) or not anim.channels:
             out.append(anim)
             continue
-        t = storable_times(sample_times(*anim.span, fps))
+        bound = {} if max_frames is None else {"max_frames": max_frames}
+        t = storable_times(sample_times(*anim.span, fps, **bound))
         channels = list(
             progress(
                 (ch.resample(t, method) for ch in anim.channels),
