@@ -197,6 +197,20 @@ BROKEN = [
     ),
     (lambda d: d["nodes"][1].update(children=[0]), "the hierarchy has a cycle", None),
     (lambda d: d["asset"].update(version="1.0"), "asset.version 1.0", "version 1.0 is not 2.x"),
+    # what the official validator checks beyond the reader: exact float32 bounds, component
+    # types per path, normalized inputs
+    (lambda d: d["accessors"][0].update(max=[1.0000001]), "input min/max [0.0]/[1.0000001]", None),
+    (
+        lambda d: d["accessors"][2].update(componentType=5122, normalized=True, count=18),
+        "output componentType 5122 not allowed for path 'translation'",
+        "componentType 5122 is not allowed for translation",
+    ),
+    (
+        lambda d: d["accessors"][1].update(componentType=5122, count=18),
+        "output componentType 5122 not allowed for path 'rotation'",
+        "componentType 5122 (not normalized) is not allowed for rotation",
+    ),
+    (lambda d: d["accessors"][0].update(min=[0, 0]), "min has 2 entries, SCALAR needs 1", None),
 ]
 
 
@@ -432,6 +446,7 @@ def test_rewriting_drops_replaced_animation_data(tmp_path):
     size = src.stat().st_size
     out = tmp_path / "same.glb"
     gltf.write(out, doc)
+    assert validate(out) == []
     assert out.stat().st_size <= size + 200  # JSON differences only, not a second copy
     few = tmp_path / "few.glb"
     gltf.write(few, doc, gltf.resample(doc, 2))
@@ -464,6 +479,7 @@ def test_image_uris_follow_the_output_or_are_embedded(tmp_path):
     out_dir = tmp_path / "out" / "deep"
     out_dir.mkdir(parents=True)
     gltf.write(out_dir / "o.gltf", doc)
+    assert validate(out_dir / "o.gltf") == []
     images = json.loads((out_dir / "o.gltf").read_text())["images"]
     assert images[0]["uri"] == "../../in/tex/a%20b.png" and images[1]["uri"].startswith("https:")
     assert (out_dir / "../../in/tex/a b.png").read_bytes() == png
@@ -511,3 +527,10 @@ def test_hostile_fields_are_one_line_errors_before_any_decoding(tmp_path, change
         gltf.read(path)
     assert str(info.value).startswith(str(path)) and "\n" not in str(info.value)
     assert validate(path) and message.split()[0] in validate(path)[0]
+
+
+def test_validator_wants_two_cubicspline_keys(tmp_path):
+    path = tmp_path / "one.gltf"
+    gltf_clip(path, "CUBICSPLINE", keys=1)
+    assert "CUBICSPLINE needs at least 2 keys, has 1" in validate(path)[0]
+    assert gltf.read(path).animations[0].channels[0].evaluate([0.3]).shape == (1, 4)
