@@ -23,7 +23,6 @@
 
 use super::piecewise::{Piecewise, SegmentKind};
 use crate::error::{Error, Result};
-use crate::jet::Jet;
 use crate::mat3::Mat3;
 use crate::quat::Quat;
 use crate::real::Real;
@@ -95,13 +94,58 @@ fn right_jacobian_inverse<T: Real>(p: Vec3<T>) -> Mat3<T> {
     add(add(Mat3::IDENTITY, s, T::HALF), s * s, k)
 }
 
-/// `N(p, ṗ)`: the angular acceleration of `exp(p + ṗ·τ)` at `τ = 0` (body frame), exact by
-/// automatic differentiation.
+/// `N(p, ṗ)`: the angular acceleration of `exp(p + ṗ·τ)` at `τ = 0` (body frame), in
+/// closed form: `N = (dJ_r/dτ)·ṗ = 2(p·ṗ)·(−K₁′(θ²)·(p×ṗ) + K₂′(θ²)·p×(p×ṗ)) + K₂(θ²)·ṗ×(p×ṗ)`
+/// with `J_r = I − K₁[p]× + K₂[p]×²`, `K₁ = (1 − cos θ)/θ²`, `K₂ = (θ − sin θ)/θ³` as
+/// functions of `s = θ²` (no square root at `p = 0`), by their Taylor series below `s = 4`
+/// (where the closed forms cancel) and the closed forms above. It was evaluated by jets
+/// through `exp` and the kinematics (about 200 ns a call, most of the build of a 10⁴-key
+/// spline); the test checks the two agree to a few eps.
 fn nonlinear_term<T: Real>(p: Vec3<T>, pd: Vec3<T>) -> Vec3<T> {
-    let jv = |a: T, b: T| Jet { v: a, d: b, dd: T::ZERO };
-    let r = Vec3::new(jv(p.x, pd.x), jv(p.y, pd.y), jv(p.z, pd.z));
-    super::kinematics::angular(Quat::from_scaled_axis(r), 2, super::kinematics::Frame::Body)
+    let [dk1, k2, dk2] = nonlinear_coefficients(p);
+    let pv = T::TWO * p.dot(pd);
+    let w = p.cross(pd);
+    w * (-pv * dk1) + p.cross(w) * (pv * dk2) + pd.cross(w) * k2
 }
+
+/// `[K₁′(θ²), K₂(θ²), K₂′(θ²)]` of [`nonlinear_term`].
+fn nonlinear_coefficients<T: Real>(p: Vec3<T>) -> [T; 3] {
+    let s = p.length_squared();
+    if s < T::from_f64(4.0) {
+        // K₁′ = Σ_{k≥1} (−1)^k k s^{k−1}/(2k+2)!, K₂ = Σ_{k≥0} (−1)^k s^k/(2k+3)!,
+        // K₂′ = Σ_{k≥1} (−1)^k k s^{k−1}/(2k+3)!; 15 terms reach 1e-22 at s = 4.
+        let (mut dk1, mut k2, mut dk2) = (T::ZERO, T::ZERO, T::ZERO);
+        for k in (0..16).rev() {
+            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+            let (f2, f3) = (FACT_INV[2 * k + 2], FACT_INV[2 * k + 3]);
+            k2 = k2 * s + T::from_f64(sign * f3);
+            if k >= 1 {
+                dk1 = dk1 * s + T::from_f64(sign * k as f64 * f2);
+                dk2 = dk2 * s + T::from_f64(sign * k as f64 * f3);
+            }
+        }
+        [dk1, k2, dk2]
+    } else {
+        let t = s.sqrt();
+        let (sn, cs) = t.sin_cos();
+        let (one_minus_cos, t_minus_sin) = (T::ONE - cs, t - sn);
+        let three = T::TWO + T::ONE;
+        let dk1 = (t * sn - T::TWO * one_minus_cos) / (T::TWO * s * s);
+        let dk2 = (one_minus_cos * t - three * t_minus_sin) / (T::TWO * s * s * t);
+        [dk1, t_minus_sin / (s * t), dk2]
+    }
+}
+
+/// `1/k!` for `k = 0..=34`.
+const FACT_INV: [f64; 35] = {
+    let mut f = [1.0; 35];
+    let mut k = 1;
+    while k < 35 {
+        f[k] = f[k - 1] / k as f64;
+        k += 1;
+    }
+    f
+};
 
 fn inverse3<T: Real>(m: &Mat3<T>) -> Option<Mat3<T>> {
     let a = &m.m;
@@ -183,53 +227,67 @@ fn rate_system<T: Real>(unknown: &[usize], inputs: &RateInputs<'_, T>) -> RateSy
 }
 
 /// A block-tridiagonal matrix factored for repeated solves (block Thomas algorithm: the
-/// systems here are block diagonally dominant).
+/// systems here are block diagonally dominant). Refactoring reuses the buffers: fresh
+/// allocations of these 10⁴-block arrays were page faults on every refactorization, a third
+/// of the build time.
 struct BlockThomas<T> {
     /// `L_k · D'_{k−1}⁻¹` (row 0 unused).
     f: Vec<Mat3<T>>,
     /// `D'_k⁻¹`, the inverses of the eliminated diagonal blocks.
     dinv: Vec<Mat3<T>>,
-    up: Vec<Mat3<T>>,
 }
 
 impl<T: Real> BlockThomas<T> {
-    fn new(lo: &[Mat3<T>], di: &[Mat3<T>], up: &[Mat3<T>]) -> Result<Self> {
-        let n = di.len();
-        let singular = |index| Error::Domain { message: "singular C2 system", index };
-        let mut f = vec![Mat3::IDENTITY; n];
-        let mut dinv = Vec::with_capacity(n);
-        dinv.push(inverse3(&di[0]).ok_or(singular(0))?);
-        for k in 1..n {
-            f[k] = lo[k] * dinv[k - 1];
-            let dp = add(di[k], f[k] * up[k - 1], -T::ONE);
-            dinv.push(inverse3(&dp).ok_or(singular(k))?);
-        }
-        Ok(BlockThomas { f, dinv, up: up.to_vec() })
+    fn with_capacity(n: usize) -> Self {
+        BlockThomas { f: Vec::with_capacity(n), dinv: Vec::with_capacity(n) }
     }
 
-    fn solve(&self, b: &mut [Vec3<T>]) {
+    /// Factors the matrix of blocks `lo`, `di`, `up` (replacing an earlier factorization).
+    fn factor(&mut self, lo: &[Mat3<T>], di: &[Mat3<T>], up: &[Mat3<T>]) -> Result<()> {
+        let n = di.len();
+        let singular = |index| Error::Domain { message: "singular C2 system", index };
+        self.f.clear();
+        self.dinv.clear();
+        self.f.push(Mat3::IDENTITY);
+        self.dinv.push(inverse3(&di[0]).ok_or(singular(0))?);
+        for k in 1..n {
+            let f = lo[k] * self.dinv[k - 1];
+            let dp = add(di[k], f * up[k - 1], -T::ONE);
+            self.f.push(f);
+            self.dinv.push(inverse3(&dp).ok_or(singular(k))?);
+        }
+        Ok(())
+    }
+
+    fn solve(&self, up: &[Mat3<T>], b: &mut [Vec3<T>]) {
         let n = b.len();
         for k in 1..n {
             b[k] = b[k] - self.f[k] * b[k - 1];
         }
         b[n - 1] = self.dinv[n - 1] * b[n - 1];
         for k in (0..n - 1).rev() {
-            b[k] = self.dinv[k] * (b[k] - self.up[k] * b[k + 1]);
+            b[k] = self.dinv[k] * (b[k] - up[k] * b[k + 1]);
         }
     }
 }
 
-/// `∂N(p, v)/∂v`. `N` is a quadratic form in `v` (`α = J_r(p)·p̈ + Σᵢ ∂ᵢJ_r(p)·vᵢ·v`), so the
-/// central difference `[N(v + h·e) − N(v − h·e)]/2h` is its exact directional derivative for
-/// any `h`; `h = |v|` balances the rounding of the two terms.
+/// `∂N(p, v)/∂v`, in closed form from [`nonlinear_term`]'s (the derivative of a quadratic
+/// form in `v`): column `e` is `2(p·e)(−K₁′·p×v + K₂′·p×(p×v)) + 2(p·v)(−K₁′·p×e +
+/// K₂′·p×(p×e)) + K₂·(e×(p×v) + v×(p×e))`. (Six evaluations of `N` by central differences
+/// were a third of the build time.)
 fn nonlinear_jacobian<T: Real>(p: Vec3<T>, v: Vec3<T>) -> Mat3<T> {
-    let h = v.length().max(T::from_f64(1e-3));
+    let [dk1, k2, dk2] = nonlinear_coefficients(p);
+    let two = T::TWO;
+    let pv = two * p.dot(v);
+    let w = p.cross(v);
+    let g = w * (-dk1) + p.cross(w) * dk2;
     let mut cols = [Vec3::ZERO; 3];
     for (j, col) in cols.iter_mut().enumerate() {
         let mut e = [T::ZERO; 3];
-        e[j] = h;
+        e[j] = T::ONE;
         let e = Vec3::new(e[0], e[1], e[2]);
-        *col = (nonlinear_term(p, v + e) - nonlinear_term(p, v - e)) / (T::TWO * h);
+        let we = p.cross(e);
+        *col = g * (two * p.dot(e)) + (we * (-dk1) + p.cross(we) * dk2) * pv + (e.cross(w) + v.cross(we)) * k2;
     }
     Mat3::from_rows([
         [cols[0].x, cols[1].x, cols[2].x],
@@ -245,12 +303,15 @@ fn nonlinear_jacobian<T: Real>(p: Vec3<T>, v: Vec3<T>) -> Mat3<T> {
 /// whose error shrinks by ~0.6 per step on keys a radian or more apart, so 64 steps did not
 /// reach 4 eps on 10⁴ random keys); this reaches it in about ten steps of one evaluation of
 /// `N` per key, and the answer solves the same equations.
+const REFAC: f64 = 0.125;
 fn solve_rates<T: Real>(unknown: &[usize], inputs: &RateInputs<'_, T>, omega: &mut [Vec3<T>]) -> Result<()> {
     let sys = rate_system(unknown, inputs);
     let (r, a) = (inputs.r, inputs.a);
     let m = unknown.len();
     let nl_arg = |k: usize, w: &[Vec3<T>]| a[k - 1] * w[k];
-    let mut factor: Option<BlockThomas<T>> = None;
+    let mut factor = BlockThomas::with_capacity(m);
+    let mut fresh_jacobian = true;
+    let mut di: Vec<Mat3<T>> = Vec::with_capacity(m);
     let mut previous = T::INFINITY;
     let mut step = vec![Vec3::ZERO; m];
     let not_converged = |index| Error::Domain {
@@ -258,19 +319,17 @@ fn solve_rates<T: Real>(unknown: &[usize], inputs: &RateInputs<'_, T>, omega: &m
         index,
     };
     for _iteration in 0..64 {
-        if factor.is_none() {
-            let di: Vec<Mat3<T>> = unknown
-                .iter()
-                .enumerate()
-                .map(|(row, &k)| {
-                    if k == 0 {
-                        sys.di[row]
-                    } else {
-                        add(sys.di[row], nonlinear_jacobian(r[k - 1], nl_arg(k, omega)) * a[k - 1], T::ONE)
-                    }
-                })
-                .collect();
-            factor = Some(BlockThomas::new(&sys.lo, &di, &sys.up)?);
+        if fresh_jacobian {
+            di.clear();
+            di.extend(unknown.iter().enumerate().map(|(row, &k)| {
+                if k == 0 {
+                    sys.di[row]
+                } else {
+                    add(sys.di[row], nonlinear_jacobian(r[k - 1], nl_arg(k, omega)) * a[k - 1], T::ONE)
+                }
+            }));
+            factor.factor(&sys.lo, &di, &sys.up)?;
+            fresh_jacobian = false;
         }
         // residual F(ω) = L ω_{k−1} + D ω_k + U ω_{k+1} + N_k − b, and the step −J⁻¹F
         for (row, &k) in unknown.iter().enumerate() {
@@ -283,9 +342,7 @@ fn solve_rates<T: Real>(unknown: &[usize], inputs: &RateInputs<'_, T>, omega: &m
             }
             step[row] = -f;
         }
-        if let Some(f) = &factor {
-            f.solve(&mut step);
-        }
+        factor.solve(&sys.up, &mut step);
         let (mut change, mut size) = (T::ZERO, T::ZERO);
         for (row, &k) in unknown.iter().enumerate() {
             if !step[row].is_finite() {
@@ -297,11 +354,19 @@ fn solve_rates<T: Real>(unknown: &[usize], inputs: &RateInputs<'_, T>, omega: &m
             change = change.max(step[row].length());
             size = size.max(omega[k].length());
         }
-        if change <= T::from_f64(4.0) * T::EPSILON * (T::ONE + size) {
+        let scale = T::ONE + size;
+        if change <= T::from_f64(4.0) * T::EPSILON * scale {
             return Ok(());
         }
-        if change > previous * T::from_f64(0.125) {
-            factor = None; // slow progress: a fresh Jacobian at the current rates
+        // At the rounding floor: a step that no longer halves, already within 64 eps of the
+        // largest rate. Rates of very different sizes (0.5 rad over 1e-3 s next to 1 s) have
+        // a floor of a few hundred eps of the largest, which the test above never met: the
+        // iteration ran on to 30+ steps there, refactoring the Jacobian at every one.
+        if change > previous * T::HALF && change <= T::from_f64(64.0) * T::EPSILON * scale {
+            return Ok(());
+        }
+        if change > previous * T::from_f64(REFAC) {
+            fresh_jacobian = true; // slow progress: a fresh Jacobian at the current rates
         }
         previous = change;
     }
@@ -361,8 +426,22 @@ pub fn build<T: Real>(
     if let Some(i) = fixed.iter().position(|w| w.is_some_and(|w| !w.is_finite())) {
         return Err(Error::NonFinite { what: "angular velocities", index: i });
     }
-    // Initial guess: the mean rates; fixed velocities as given.
-    let mut omega: Vec<Vec3<T>> = (0..n).map(|i| fixed[i].unwrap_or(r[i.min(n - 2)] / dt[i.min(n - 2)])).collect();
+    // Initial guess: fixed velocities as given; inside, the mean rates of the two segments
+    // weighted by the other's duration (the C1 tangent of Catmull-Rom in time, the end
+    // velocity of the segment before taken to key i's frame by A). The forward mean rate
+    // alone was far off next to a short segment (0.5 rad over 1e-3 s after one of 1 s) and
+    // cost Newton four extra factored steps.
+    let mean_rate = |i: usize| {
+        if i == 0 {
+            return r[0] / dt[0];
+        }
+        let before = ainv[i - 1].transpose() * (r[i - 1] / dt[i - 1]);
+        if i == n - 1 {
+            return before;
+        }
+        (before * dt[i] + (r[i] / dt[i]) * dt[i - 1]) / (dt[i - 1] + dt[i])
+    };
+    let mut omega: Vec<Vec3<T>> = (0..n).map(|i| fixed[i].unwrap_or_else(|| mean_rate(i))).collect();
     let unknown: Vec<usize> = (0..n).filter(|&i| fixed[i].is_none()).collect();
     if !unknown.is_empty() {
         let inputs = RateInputs { fixed: &fixed, dt: &dt, r: &r, a: &a, ainv: &ainv };
@@ -396,6 +475,45 @@ fn mat_scale<T: Real>(m: Mat3<T>, s: T) -> Mat3<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::jet::Jet;
+
+    /// The definition: the angular acceleration of `exp(p + v·τ)` at 0, by jets.
+    fn nonlinear_by_jets(p: Vec3<f64>, pd: Vec3<f64>) -> Vec3<f64> {
+        let jv = |a: f64, b: f64| Jet { v: a, d: b, dd: 0.0 };
+        let r = Vec3::new(jv(p.x, pd.x), jv(p.y, pd.y), jv(p.z, pd.z));
+        super::super::kinematics::angular(Quat::from_scaled_axis(r), 2, super::super::kinematics::Frame::Body)
+    }
+
+    #[test]
+    fn closed_form_nonlinear_term_matches_the_jets() {
+        let mut worst = 0.0f64;
+        let mut seed = 1u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for &theta in &[0.0, 1e-8, 1e-3, 0.1, 0.9, 1.9, 1.99999, 2.00001, 2.5, 3.0, 3.1415] {
+            for _ in 0..50 {
+                let p = Vec3::new(rnd(), rnd(), rnd());
+                let p = if theta == 0.0 { Vec3::ZERO } else { p * (theta / p.length()) };
+                let v = Vec3::new(rnd(), rnd(), rnd()) * 3.0;
+                let (a, b) = (nonlinear_term(p, v), nonlinear_by_jets(p, v));
+                worst = worst.max((a - b).length() / (v.length_squared() * (1.0 + theta)));
+            }
+        }
+        // the Jacobian against central differences of the jets (exact for a quadratic form)
+        let (p, v) = (Vec3::new(0.3, -1.1, 0.7), Vec3::new(2.0, 0.5, -1.5));
+        let jac = nonlinear_jacobian(p, v);
+        for j in 0..3 {
+            let mut e = [0.0; 3];
+            e[j] = 1.0;
+            let e = Vec3::from_array(e);
+            let fd = (nonlinear_by_jets(p, v + e) - nonlinear_by_jets(p, v - e)) / 2.0;
+            let col = Vec3::new(jac.m[0][j], jac.m[1][j], jac.m[2][j]);
+            assert!((col - fd).length() < 1e-14, "{j}: {col:?} {fd:?}");
+        }
+        assert!(worst < 8.0 * f64::EPSILON, "{worst:e}");
+    }
 
     #[test]
     fn jacobian_and_inverse_are_inverse_across_the_series_switch() {
