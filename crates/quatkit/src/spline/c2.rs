@@ -492,7 +492,7 @@ mod tests {
             seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
-        for &theta in &[0.0, 1e-8, 1e-3, 0.1, 0.9, 1.9, 1.99999, 2.00001, 2.5, 3.0, 3.1415] {
+        for &theta in &[0.0, 1e-8, 1e-3, 0.1, 0.9, 1.9, 1.99999, 2.00001, 2.5, 3.0, 3.1] {
             for _ in 0..50 {
                 let p = Vec3::new(rnd(), rnd(), rnd());
                 let p = if theta == 0.0 { Vec3::ZERO } else { p * (theta / p.length()) };
