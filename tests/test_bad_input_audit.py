@@ -217,7 +217,9 @@ def table() -> str:
     for name in ENTRY_POINTS:
         cells = " | ".join(_expected(name, c) for c in COLUMNS)
         lines.append(f"| `{name}` | {cells} |")
-    return "\n".join(lines) + "\n"
+    from hostile.formats_doc import section  # the file formats, backed by the hostile corpus
+
+    return "\n".join(lines) + "\n" + section()
 
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "BAD_INPUT.md"

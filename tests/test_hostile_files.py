@@ -52,6 +52,19 @@ def test_every_hostile_case_fails_cleanly(corpus):
     assert not failing, f"{len(failing)} of {len(results)} cases:\n" + harness.report(results)
 
 
+def test_bad_input_doc_names_only_existing_passing_cases(corpus):
+    from hostile import formats_doc
+
+    _, _, results = corpus
+    status = {r.name: not r.problems for r in results}
+    named = formats_doc.case_names()
+    if len(MODULES) == 1:  # without the glTF module its rows cannot be checked
+        named = {n for n in named if not n.startswith(("gltf_", "glb_"))}
+    missing = sorted(n for n in named if n not in status)
+    assert not missing, missing
+    assert all(status[n] for n in named)
+
+
 def test_the_secret_is_untouched(corpus):
     parent, _, _ = corpus
     assert (parent / "secret.bin").read_bytes() == harness.SECRET

@@ -18,8 +18,16 @@ with atheris.instrument_imports():
     from parser_contract import check_input
 
 
+DICTIONARY = os.path.join(os.path.dirname(os.path.abspath(__file__)), "parsers.dict")
+
+
 def main() -> None:
-    atheris.Setup(sys.argv, check_input)
+    argv = list(sys.argv)
+    # The format words (Frames:, CHANNELS, byteStride, uri, ../) let mutations reach the
+    # size and path fields instead of breaking the syntax around them.
+    if not any(a.startswith("-dict=") for a in argv):
+        argv.append(f"-dict={DICTIONARY}")
+    atheris.Setup(argv, check_input)
     atheris.Fuzz()
 
 

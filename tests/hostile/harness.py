@@ -3,7 +3,9 @@
 A case module defines ``cases(folder) -> list[(name, argv, must_name)]``: it writes its
 files into ``folder`` (a fresh directory inside a parent that also holds ``secret.bin``) and
 returns, per case, the arguments after ``quatkit`` and the file (or argument) the error
-message must name. :func:`run_case` runs one case in a fresh interpreter that
+message must name. :func:`run_case` runs one case in a fresh interpreter, and
+:func:`run_batch` many (a forked child per case of one interpreter that imported quatkit
+once, the way :func:`run_all` runs the corpus); each case
 
 - records the path of every ``open`` audit event (``sys.addaudithook``),
 - limits its address space (``RLIMIT_AS``, :data:`MEMORY_LIMIT`),
@@ -83,6 +85,132 @@ class Result:
     seconds: float
     timed_out: bool = False
     problems: list[str] = field(default_factory=list)
+
+
+#: The batch runner: imports quatkit (and what the readers import lazily) once, then forks
+#: one child per case, so each case starts from the same fresh state without paying the
+#: ~0.5-1 s interpreter start-up (220 cases: ~110 s -> a fraction of it). Each child sets
+#: the memory limit, installs the audit hook, sends fds 1/2 to files and runs main(argv);
+#: the parent kills a child that outlives TIMEOUT.
+_BATCH_RUNNER = r"""
+import json, os, resource, signal, sys, time, traceback
+jobs = json.load(open(sys.argv[1]))
+limit, timeout = int(sys.argv[2]), float(sys.argv[3])
+import numpy
+import quatkit.cli, quatkit.io, quatkit.io.bvh, quatkit.io.keyframes_csv
+import quatkit.io.keyframes_json
+try:
+    import quatkit.io.gltf, pygltflib
+except ImportError:
+    pass
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot
+except ImportError:
+    pass
+results = []
+for job in jobs:
+    sys.stdout.flush(); sys.stderr.flush()
+    start = time.monotonic()
+    pid = os.fork()
+    if pid == 0:
+        code = 1
+        try:
+            os.chdir(job["cwd"])
+            for fd, path in ((1, job["out"]), (2, job["err"])):
+                f = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+                os.dup2(f, fd); os.close(f)
+            opened = []
+            def hook(event, args):
+                if event == "open" and args and isinstance(args[0], (str, bytes, os.PathLike)):
+                    opened.append(os.fsdecode(args[0]))
+            resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+            sys.addaudithook(hook)
+            try:
+                code = quatkit.cli.main(job["argv"])
+            except SystemExit as exc:
+                code = exc.code if isinstance(exc.code, int) else 1
+            except BaseException:
+                traceback.print_exc()
+                code = 1
+            paths = list(opened)
+            sys.stdout.flush(); sys.stderr.flush()
+            f = os.open(job["report"], os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+            os.write(f, json.dumps(paths).encode()); os.close(f)
+        finally:
+            os._exit(code if isinstance(code, int) else 1)
+    timed_out, status = False, None
+    while True:
+        done, status = os.waitpid(pid, os.WNOHANG)
+        if done:
+            break
+        if time.monotonic() - start > timeout:
+            os.kill(pid, signal.SIGKILL); os.waitpid(pid, 0); timed_out = True
+            break
+        time.sleep(0.002)
+    code = None if timed_out else os.waitstatus_to_exitcode(status)
+    results.append({"code": code, "timed_out": timed_out, "seconds": time.monotonic() - start})
+print(json.dumps(results))
+"""
+
+
+def run_batch(jobs: list[tuple], workdir: Path, env: dict, tag: str) -> list[Result]:
+    """Run ``jobs`` (``(name, argv, must_name, folder)``) through one fork server."""
+    specs = []
+    for k, (_, argv, _, folder) in enumerate(jobs):
+        base = workdir / f"{tag}-{k}"
+        specs.append(
+            {
+                "argv": argv,
+                "cwd": str(folder),
+                "out": f"{base}.out",
+                "err": f"{base}.err",
+                "report": f"{base}.opened.json",
+            }
+        )
+    spec_file = workdir / f"{tag}-jobs.json"
+    spec_file.write_text(json.dumps(specs))
+    cmd = [sys.executable, "-c", _BATCH_RUNNER, str(spec_file), str(MEMORY_LIMIT), str(TIMEOUT)]
+    proc = subprocess.run(
+        cmd,
+        capture_output=True,
+        timeout=TIMEOUT * len(jobs) + 60,
+        env=env,
+        cwd=workdir,
+        stdin=subprocess.DEVNULL,
+    )
+    lines = proc.stdout.decode().strip().splitlines()
+    if proc.returncode != 0 or not lines:
+        raise RuntimeError(f"batch runner failed: {proc.stderr.decode()[-2000:]}")
+    summary = json.loads(lines[-1])
+    out = []
+    for (name, argv, must_name, _), spec, res in zip(jobs, specs, summary):
+
+        def read(path, default=b""):
+            try:
+                return Path(path).read_bytes()
+            except OSError:
+                return default
+
+        try:
+            opened = json.loads(read(spec["report"], b"[]"))
+        except ValueError:
+            opened = []
+        out.append(
+            Result(
+                name,
+                argv,
+                str(must_name),
+                res["code"],
+                read(spec["out"]),
+                read(spec["err"]),
+                opened,
+                res["seconds"],
+                res["timed_out"],
+            )
+        )
+    return out
 
 
 def allowed_roots(extra: tuple[str, ...] = ()) -> list[str]:
@@ -226,14 +354,23 @@ def run_all(
         for name, argv, must_name in cases:
             jobs_list.append((folder, before, name, argv, must_name))
 
-    def one(job):
-        folder, before, name, argv, must_name = job
-        res = run_case(name, argv, must_name, folder, workdir, env)
-        res.problems = judge(res, folder, before, allowed)
-        return res
+    # Two fork servers side by side (two shared cores), cases dealt out alternately.
+    batches = [jobs_list[k::jobs] for k in range(jobs)]
+
+    def one(k):
+        batch = batches[k]
+        results = run_batch([(j[2], j[3], j[4], j[0]) for j in batch], workdir, env, f"b{k}")
+        for job, res in zip(batch, results):
+            res.problems = judge(res, job[0], job[1], allowed)
+        return results
 
     with ThreadPoolExecutor(max_workers=jobs) as pool:
-        results = list(pool.map(one, jobs_list))
+        parts = list(pool.map(one, range(jobs)))
+    order = {id(j): i for i, j in enumerate(jobs_list)}
+    results = [None] * len(jobs_list)
+    for batch, part in zip(batches, parts):
+        for job, res in zip(batch, part):
+            results[order[id(job)]] = res
     for folder, _ in case_lists:
         before = {str(p) for f, b, *_ in jobs_list if f == folder for p in b}
         left = sorted(p.name for p in folder.iterdir() if str(p) not in before)
