@@ -544,17 +544,27 @@ class Rotation:
                     f"`axes` of shape {ax.shape} and `angles` of shape {a.shape} do not "
                     "broadcast (axes (..., k, 3) against angles (..., k))."
                 ) from None
-            quat, _ = _per_axes_set(
-                ax.astype(dtype, copy=False),
-                a.astype(dtype, copy=False),
-                batch,
-                4,
-                lambda axes_set, rows, part: _core.from_davenport(
-                    axes_set, rows, k, extrinsic, part
-                ),
-                messages,
-            )
-            return Rotation._from_raw(quat)
+            # Each element is the product of its k axis-angle rotations (extrinsic: the first
+            # applied first), by the rotation-vector and composition kernels over the batch.
+            unit = (ax / norms[..., None]).astype(dtype, copy=False)
+            rotvec = np.broadcast_to(unit, batch + (k, 3)) * a.astype(dtype)[..., None]
+            n = math.prod(batch)
+            flat = contiguous(rotvec).reshape(n, k, 3)
+            quat = None
+            for i in range(k):
+                step = kernel(
+                    _core.from_rotvec,
+                    contiguous(flat[:, i]),
+                    batch_shape=batch,
+                    messages=messages,
+                )
+                if quat is None:
+                    quat = step
+                elif extrinsic:
+                    quat = _core.compose_normalized(step, quat)
+                else:
+                    quat = _core.compose_normalized(quat, step)
+            return Rotation._from_raw(quat.reshape(batch + (4,)))
         out = np.empty(a.shape[:-1] + (4,), dtype)
         kernel(
             _core.from_davenport,
