@@ -185,8 +185,9 @@ def _parser() -> argparse.ArgumentParser:
     res.add_argument(
         "--animation",
         metavar="NAME|INDEX",
-        help="glTF to .json/.csv: the animation whose rotation tracks are written (default: "
-        "the first with a rotation channel); glTF to glTF resamples every animation",
+        help="glTF: resample only this animation (by name or index; the others are kept as "
+        "they are); for .json/.csv output, the animation whose rotation tracks are written "
+        "(default: every animation resampled, the first with a rotation channel written)",
     )
     res.add_argument(
         "--lenient",
@@ -343,18 +344,20 @@ def cmd_resample(args) -> None:
     _check_max_frames(args.max_frames)
     if in_kind == "gltf":
         from .io import gltf
-        from .tracks import frame_count
 
         if out_kind not in ("gltf", "json", "csv"):
             raise ValueError("glTF input resamples to .gltf, .glb, .json or .csv")
         doc = gltf.read(args.input)
         if not doc.animations:
             raise ValueError(f"{args.input}: the file has no animations")
-        with _naming(args.input):  # the output bound, checked before any allocation
-            for anim in doc.animations:
-                t0, t1 = anim.span
-                frame_count(t1 - t0, args.fps, args.max_frames)
-        animations = gltf.resample(doc, args.fps, args.method)
+        with _naming(args.input):  # --max-frames is checked before any allocation
+            animations = gltf.resample(
+                doc,
+                args.fps,
+                args.method,
+                animation=args.animation,
+                max_frames=args.max_frames,
+            )
         if out_kind == "gltf":
             gltf.write(args.output, doc, animations)
         else:
@@ -393,13 +396,6 @@ def _naming(path):
         raise ValueError(f"{path}: {exc}") from None
 
 
-def _animation(text):
-    """``--animation``: an index when it is a whole number, else a name."""
-    if text is None:
-        return None
-    return int(text) if text.isascii() and text.isdigit() else text
-
-
 def _check_max_frames(n: int) -> None:
     if n < 1:
         raise ValueError(f"--max-frames must be at least 1, got {n}")
@@ -410,11 +406,12 @@ def _gltf_tracks(doc, args, needs: str):
     needed them."""
     from .io import FormatError
 
-    animation = _animation(args.animation)
     try:
-        return doc.tracks() if animation is None else doc.tracks(animation)
+        # A name or an index, as typed: Document.tracks looks names up first, so an
+        # animation called "1" is found by its name.
+        return doc.tracks(args.animation)
     except FormatError as exc:
-        if "rotation" in str(exc):
+        if "rotation" in str(exc) and "needs" not in str(exc):
             raise FormatError(f"{exc} ({needs} needs rotation keys)") from None
         raise
 

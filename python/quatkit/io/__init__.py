@@ -72,8 +72,7 @@ def read_tracks(
     if kind == "gltf":
         from . import gltf
 
-        doc = gltf.read(path)
-        return doc.tracks() if animation is None else doc.tracks(animation)
+        return gltf.read(path).tracks(animation)
     from . import bvh
 
     return bvh.read(path, strict=strict).tracks()
