@@ -534,3 +534,15 @@ def test_validator_wants_two_cubicspline_keys(tmp_path):
     gltf_clip(path, "CUBICSPLINE", keys=1)
     assert "CUBICSPLINE needs at least 2 keys, has 1" in validate(path)[0]
     assert gltf.read(path).animations[0].channels[0].evaluate([0.3]).shape == (1, 4)
+
+
+def test_write_tracks_single_keys_and_negative_times(tmp_path):
+    path = tmp_path / "one.gltf"
+    gltf.write_tracks(path, [_z_track("a", [0.5], [30])], interpolation="CUBICSPLINE")
+    assert validate(path) == []
+    assert gltf.read(path).animations[0].channels[0].interpolation == "LINEAR"
+    with pytest.raises(ValueError, match="glTF times must not be negative, the first is -1.0"):
+        gltf.write_tracks(tmp_path / "neg.gltf", [_z_track("a", [-1, 0], [0, 30])])
+    with pytest.raises(ValueError, match="not strictly increasing once stored as float32"):
+        gltf.write_tracks(tmp_path / "dup.gltf", [_z_track("a", [0, 1, 1 + 1e-9], [0, 1, 2])])
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["one.gltf"]

@@ -21,6 +21,8 @@ import pytest
 from quatkit.io import gltf
 from quatkit.io.gltf_checks import validate
 
+from conftest import record_accuracy
+
 CORPUS = Path(__file__).parent / "data" / "gltf"
 FILES = sorted(CORPUS.glob("*/*.gltf")) + sorted(CORPUS.glob("*/*.glb"))
 pytestmark = pytest.mark.skipif(not FILES, reason="tests/data/gltf holds no sample files")
@@ -313,8 +315,10 @@ def test_first_animation_without_rotation_picks_the_first_with_one():
     assert len(only[1].channels[0].times) > len(doc.animations[1].channels[0].times)
 
 
-def test_report_worst_errors(capsys):
-    """Prints the worst errors the tests above measured (run with -s to see them)."""
-    with capsys.disabled():
-        for what, err in sorted(WORST.items()):
-            print(f"\n  glTF corpus worst {what}: {err:.2e}", end="")
+def test_report_worst_errors():
+    """The worst errors the tests above measured, in the run's accuracy table."""
+    for what, err in sorted(WORST.items()):
+        unit = "rad" if what.endswith("rotation") else "abs"
+        bound = {"sample": 1e-9 if unit == "rad" else 1e-12}.get(what.split()[0])
+        bound = bound or (3e-7 if unit == "rad" else 1e-6)
+        record_accuracy(f"glTF corpus vs Appendix C: {what}", err, unit, bound)

@@ -215,7 +215,12 @@ AnimationKey = Union[int, str, None]
 
 @dataclass
 class Document:
-    """A glTF file: the pygltflib object, the source path and the decoded animations."""
+    """A glTF file: the pygltflib object, the source path and the decoded animations.
+
+    ``gltf`` (pygltflib) is for reading the scene (node names, hierarchy); :func:`write`
+    starts from the file's own JSON kept in ``source``, so edits to ``gltf`` are not
+    written. Replace animations by passing them to :func:`write`.
+    """
 
     gltf: object
     path: str
@@ -933,11 +938,16 @@ def _stored_times(times: np.ndarray, where: str) -> np.ndarray:
     if t.ndim != 1 or t.size == 0 or not np.all(np.isfinite(t)):
         raise ValueError(f"{where}: times must be a non-empty 1-D array of finite numbers")
     t32 = t.astype(np.float32)
+    if t32[0] < 0:
+        raise ValueError(
+            f"{where}: glTF times must not be negative, the first is {float(t[0])!r} "
+            "(shift the track)"
+        )
     bad = np.flatnonzero(np.diff(t32) <= 0)
     if bad.size:
         raise ValueError(
-            f"{where}: times {t[bad[0]]!r} and {t[bad[0] + 1]!r} are not strictly increasing "
-            "once stored as float32"
+            f"{where}: times {float(t[bad[0]])!r} and {float(t[bad[0] + 1])!r} are not "
+            "strictly increasing once stored as float32"
         )
     return t32
 
@@ -1407,12 +1417,14 @@ def from_tracks(
         if tr.scales is not None:
             items.append(("scale", np.asarray(tr.scales, dtype=np.float64)))
         for path, values in items:
-            if cubic:
+            # One key is constant whatever the interpolation, and CUBICSPLINE needs two.
+            if cubic and len(times) > 1:
                 tangents = (_quat_tangents if path == "rotation" else _vector_tangents)(
                     times, values, method
                 )
                 values = np.stack([tangents[0], values, tangents[1]], axis=1)
-            channels.append(Channel(i, path, times, values, interpolation))
+            kind = interpolation if len(times) > 1 or not cubic else "LINEAR"
+            channels.append(Channel(i, path, times, values, kind))
     return Document(gltf, "<new>", [Animation(name, channels)])
 
 
