@@ -121,16 +121,16 @@ def evaluate(obj):
     raise AssertionError(type(obj))
 
 
-def _assert_same(a, b):
-    assert type(a) is type(b)
+def _assert_same(a, b, name=""):
+    assert type(a) is type(b), name
     ea, eb = evaluate(a), evaluate(b)
-    assert len(ea) == len(eb)
+    assert len(ea) == len(eb), name
     for x, y in zip(ea, eb):
         if x is None or y is None:
-            assert x is None and y is None
+            assert x is None and y is None, name
             continue
-        assert x.dtype == y.dtype and x.shape == y.shape
-        np.testing.assert_array_equal(x, y)
+        assert x.dtype == y.dtype and x.shape == y.shape, name
+        np.testing.assert_array_equal(x, y, err_msg=name)
 
 
 @pytest.mark.parametrize("name", sorted(ALL))
@@ -198,7 +198,7 @@ def test_spawned_pool():
             for n, o in zip(names, objs)
         }
     for name, obj, back in zip(names, objs, identity):
-        _assert_same(obj, back)
+        _assert_same(obj, back, name)
         for x, y in zip(evaluate(obj), remote[name]):
             if x is None:
                 assert y is None
