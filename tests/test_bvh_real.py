@@ -29,7 +29,7 @@ FILES = {
 }
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _text(name: str) -> str:
     path = DATA / name
     if name.endswith(".xz"):
@@ -66,7 +66,7 @@ def _axis_matrix(axis: str, degrees: np.ndarray) -> np.ndarray:
     return np.moveaxis(np.array(rows), (0, 1), (-2, -1))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def reference_read(text: str):
     """(joint names, per-joint channel names, frames array, frame time), by a flat scan:
     a joint starts at ROOT/JOINT, 'End Site' blocks carry no channels."""
@@ -333,3 +333,42 @@ def test_real_file_names_are_recorded_in_provenance():
     text = (Path(__file__).parent / "data" / "PROVENANCE.md").read_text()
     for name in [*FILES, "Boxing_Toes.bvh.xz"]:
         assert re.search(rf"\|\s*bvh/{re.escape(name)}\s*\|", text), name
+
+
+def test_mixed_per_joint_orders_on_real_motion():
+    """The mocapbank motion rewritten with each joint in another of the six orders (angles
+    from scipy, an outside reference), positions first or last: quatkit must read the same
+    matrices, per joint in its own order."""
+    spt = pytest.importorskip("scipy.spatial.transform")
+    text = _text("mocapbank.bvh")
+    names, channels, values, frame_time = reference_read(text)
+    orders = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"]
+    lines, cols, refs, at = ["HIERARCHY"], [], [], 0
+    # a flat chain keeps the rewrite simple; the hierarchy is not what is tested here
+    for k, (name, chans) in enumerate(zip(names, channels)):
+        ref = reference_matrices(chans, values[:, at : at + len(chans)])
+        refs.append(ref)
+        pos = [values[:, at + i] for i, c in enumerate(chans) if c.endswith("position")]
+        at += len(chans)
+        seq = orders[k % 6]
+        angles = spt.Rotation.from_matrix(ref).as_euler(seq, degrees=True)
+        rot_names = [f"{a}rotation" for a in seq]
+        pos_names = ["Xposition", "Yposition", "Zposition"][: len(pos)]
+        if k % 2:
+            names_k, data_k = rot_names + pos_names, [*angles.T, *pos]
+        else:
+            names_k, data_k = pos_names + rot_names, [*pos, *angles.T]
+        cols.extend(data_k)
+        lines += [f"{'ROOT' if k == 0 else 'JOINT'} {name}", "{", "OFFSET 0 1 0"]
+        lines.append(f"CHANNELS {len(names_k)} {' '.join(names_k)}")
+    lines += ["}"] * len(names)
+    lines += ["MOTION", f"Frames: {len(values)}", f"Frame Time: {frame_time}"]
+    table = np.column_stack(cols)
+    lines += [" ".join(repr(float(x)) for x in row) for row in table]
+    clip = bvh.loads("\n".join(lines) + "\n", "mixed.bvh")
+    assert {j.sequence for j in clip.joints} == set(orders)
+    worst = max(
+        float(np.abs(tr.rotations.as_matrix() - ref).max())
+        for tr, ref in zip(clip.tracks(progress_bar=False), refs)
+    )
+    assert worst < 1e-12, worst
