@@ -488,3 +488,24 @@ def test_slerp_nd_messages_name_a_and_b():
     ):
         with pytest.raises(ValueError, match=pattern):
             call()
+
+
+@pytest.mark.parametrize("scale", [-1e300, -1.0, -5e-324])
+def test_from_matrix_left_handed_at_any_scale_names_the_matrix(scale):
+    """The position search takes det's sign on scaled matrices (det of -1e300 I overflowed,
+    a RuntimeWarning, an error under the test configuration)."""
+    with pytest.raises(ValueError, match="determinant.*rotation matrix 1") as info:
+        Rotation.from_matrix(np.stack([np.eye(3), scale * np.eye(3)]))
+    assert_clean(info.value)
+
+
+@pytest.mark.parametrize("x", [1e300, 1.7e308, 5e-324, 1e-310])
+def test_keys_with_extreme_components(x):
+    """Zero keys are found without a norm (which overflows at 1e300); extreme but nonzero
+    keys are the rotations of their direction (half way to a half turn about z)."""
+    keys = np.array([[0, 0, 0, 1.0], [0, 0, x, 0]])
+    for s in (qi.PiecewiseSlerp([0, 1], keys), qi.GltfSampler([0, 1], keys, "LINEAR")):
+        q = s(np.array([0.5])).as_quat()
+        assert abs(abs(q[0] @ [0, 0, np.sin(np.pi / 4), np.cos(np.pi / 4)]) - 1) < 1e-15
+    with pytest.raises(ValueError, match="zero norm quaternion in keyframe rotation 1"):
+        qi.PiecewiseSlerp([0, 1], [[0, 0, 0, 1.0], [0, 0, 0, 0]])

@@ -102,7 +102,7 @@ def _keyframes(times: Any, rotations: Any, minimum: int, name: str):
             f"Times must be in strictly increasing order; times[{i}] = {t[i]} does not "
             f"exceed times[{i - 1}] = {t[i - 1]}."
         )
-    bad = np.flatnonzero(np.linalg.norm(q, axis=1) == 0)
+    bad = np.flatnonzero(~np.any(q != 0, axis=1))  # (a norm would overflow at 1e300)
     if bad.size:
         raise ValueError(f"Found zero norm quaternion in keyframe rotation {bad[0]}.")
     # The keys decide the dtype (float32 keys make a float32 curve, whatever the times'

@@ -412,7 +412,10 @@ class Rotation:
         except ValueError as exc:
             if "determinant" not in str(exc).lower():
                 raise
-            det = np.linalg.det(m2.reshape(-1, 3, 3).astype(np.float64))
+            # the sign of det, on each matrix scaled by its largest entry (no overflow)
+            m3 = m2.reshape(-1, 3, 3).astype(np.float64)
+            scale = np.max(np.abs(m3), axis=(1, 2), keepdims=True)
+            det = np.linalg.det(m3 / np.where(scale > 0, scale, 1.0))
             ind = int(np.flatnonzero(~(det > 0))[0])
             pos = position(ind, batch)
             raise ValueError(
