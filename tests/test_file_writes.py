@@ -203,3 +203,16 @@ def test_csv_header_with_many_columns_is_linear(tmp_path):
     row = ",".join(["0", "0", "0", "0", "1", *(["0"] * len(extra))])
     tracks = keyframes_csv.loads(header + "\n" + row + "\n", "wide.csv")
     assert len(tracks) == 1 and len(tracks[0]) == 1
+
+
+def test_unwritable_folder_names_the_output(tmp_path):
+    if os.geteuid() == 0:
+        pytest.skip("root writes into read-only folders")
+    folder = tmp_path / "ro"
+    folder.mkdir()
+    os.chmod(folder, 0o500)
+    try:
+        with pytest.raises(OSError, match=r"out\.csv: cannot write in"):
+            write_tracks(folder / "out.csv", [_track()])
+    finally:
+        os.chmod(folder, 0o700)

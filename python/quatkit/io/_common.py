@@ -133,7 +133,10 @@ def atomic_output(path: str | os.PathLike, mode: str = "w") -> Iterator:
         mode_bits = stat.S_IMODE(target.stat().st_mode)
     except FileNotFoundError:
         mode_bits = 0o666 & ~_umask()
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".part", dir=directory)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".part", dir=directory)
+    except OSError as exc:
+        raise OSError(f"{path}: cannot write in {directory} ({exc.strerror})") from None
     restore = _install_signal_cleanup(tmp)
     try:
         os.fchmod(fd, mode_bits)
