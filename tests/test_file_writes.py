@@ -206,13 +206,6 @@ def test_csv_header_with_many_columns_is_linear(tmp_path):
 
 
 def test_unwritable_folder_names_the_output(tmp_path):
-    if os.geteuid() == 0:
-        pytest.skip("root writes into read-only folders")
-    folder = tmp_path / "ro"
-    folder.mkdir()
-    os.chmod(folder, 0o500)
-    try:
-        with pytest.raises(OSError, match=r"out\.csv: cannot write in"):
-            write_tracks(folder / "out.csv", [_track()])
-    finally:
-        os.chmod(folder, 0o700)
+    # /proc/self takes no new files, even for root (a chmod-0500 folder would not stop root)
+    with pytest.raises(OSError, match=r"out\.csv: cannot write in /proc/self"):
+        write_tracks("/proc/self/out.csv", [_track()])
