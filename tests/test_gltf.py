@@ -546,3 +546,23 @@ def test_write_tracks_single_keys_and_negative_times(tmp_path):
     with pytest.raises(ValueError, match="not strictly increasing once stored as float32"):
         gltf.write_tracks(tmp_path / "dup.gltf", [_z_track("a", [0, 1, 1 + 1e-9], [0, 1, 2])])
     assert sorted(p.name for p in tmp_path.iterdir()) == ["one.gltf"]
+
+
+def test_large_accessors_without_buffer_view_outside_animations_are_not_decoded(tmp_path):
+    """Zeros (or Draco-compressed data) by the specification: a mesh's 2e7 positions
+    without a bufferView neither fail the read nor get allocated; an animation's do fail."""
+    path = tmp_path / "draco.gltf"
+    gltf_clip(path)
+
+    def add_mesh(d):
+        d["accessors"].append({"componentType": 5126, "count": 20_000_000, "type": "VEC3"})
+        d["meshes"] = [{"primitives": [{"attributes": {"POSITION": len(d["accessors"]) - 1}}]}]
+
+    _edit(path, add_mesh)
+    doc = gltf.read(path)
+    out = tmp_path / "out.glb"
+    gltf.write(out, doc)
+    assert _glb_json(out)["accessors"][0]["count"] == 20_000_000
+    _edit(path, lambda d: d["animations"][0]["samplers"][1].update(output=len(d["accessors"]) - 1))
+    with pytest.raises(FormatError, match="has 20000000 x VEC3, translation with LINEAR"):
+        gltf.read(path)

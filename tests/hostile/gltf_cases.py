@@ -100,12 +100,13 @@ def _blob_with(floats_at: dict[int, list[float]]) -> str:
     return "data:application/octet-stream;base64," + base64.b64encode(bytes(blob)).decode()
 
 
-def _zeros_accessor(count: int):
-    """The rotation output without a bufferView (zeros by the specification) of ``count``."""
+def _zeros_accessor(count: int, accessor: int = 1):
+    """An accessor (default the rotation output) without a bufferView (zeros by the
+    specification) of ``count`` elements."""
 
     def change(doc):
-        doc["accessors"][1].pop("bufferView")
-        doc["accessors"][1]["count"] = count
+        doc["accessors"][accessor].pop("bufferView")
+        doc["accessors"][accessor]["count"] = count
 
     return change
 
@@ -160,6 +161,7 @@ def _edits() -> list[tuple[str, object]]:
         ("accessor_count_string", acc(0, count="3")),
         ("accessor_count_400_digits", acc(0, count=int("9" * 400))),
         ("accessor_no_view_count_1e12", _zeros_accessor(10**12)),
+        ("input_no_view_count_1e9", _zeros_accessor(10**9, accessor=0)),
         ("accessor_view_missing", acc(1, bufferView=9)),
         ("accessor_view_negative", acc(1, bufferView=-1)),
         ("accessor_component_type_unknown", acc(1, componentType=5130)),

@@ -547,11 +547,8 @@ def _check_accessor(c: _Checker, acc: dict, where: str, views: list[dict]) -> No
     if "bufferView" not in acc:
         if "byteOffset" in acc:
             c.fail(f"{where}: byteOffset without a bufferView")
-        if count * element > MAX_ZERO_ACCESSOR_BYTES:
-            c.fail(
-                f"{where}: {count} elements without a bufferView would be "
-                f"{count * element} bytes of zeros (limit {MAX_ZERO_ACCESSOR_BYTES})"
-            )
+        # Without a view the data is zeros (or compressed elsewhere, KHR_draco_mesh_compression):
+        # legal, so the size is bounded only where it is decoded (decode_accessor).
     else:
         v = c.integer(acc, "bufferView", where, hi=len(views), label="bufferView")
         offset = c.integer(acc, "byteOffset", where, default=0)
@@ -747,6 +744,11 @@ def decode_accessor(doc: dict, buffers: _Buffers, index: int, source: str) -> np
     width, count = WIDTHS[acc["type"]], acc["count"]
     item, element = _element_size(acc)
     if "bufferView" not in acc:
+        if count * element > MAX_ZERO_ACCESSOR_BYTES:
+            raise FormatError(
+                f"{where}: {count} elements without a bufferView would be {count * element} "
+                f"bytes of zeros (limit {MAX_ZERO_ACCESSOR_BYTES})"
+            )
         return np.zeros((count, width))
     view = doc["bufferViews"][acc["bufferView"]]
     data = buffers[view["buffer"]]
