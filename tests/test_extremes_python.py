@@ -509,3 +509,22 @@ def test_keys_with_extreme_components(x):
         assert abs(abs(q[0] @ [0, 0, np.sin(np.pi / 4), np.cos(np.pi / 4)]) - 1) < 1e-15
     with pytest.raises(ValueError, match="zero norm quaternion in keyframe rotation 1"):
         qi.PiecewiseSlerp([0, 1], [[0, 0, 0, 1.0], [0, 0, 0, 0]])
+
+
+def test_finite_values_beyond_float32_are_named_not_called_non_finite():
+    """Finite float64 inputs used with float32 data: cast, 1e300 became inf and was reported
+    as non-finite input (with a RuntimeWarning); now refused by value and position, or (for
+    a tolerance) compared in float64."""
+    r = Rotation.from_quat(Rotation.random(4, rng=0).as_quat().astype(np.float32))
+    cases = {
+        "`weights` holds 1e+300 at index 3": lambda: r.mean(weights=[1, 1, 1, 1e300]),
+        "`times` holds 1e+300 at index 3": lambda: qi.CatmullRom([0, 1, 2, 1e300], r),
+        r"`t` holds 1e\+300 at index \(0, 1\)": lambda: qi.CatmullRom([0, 1, 2, 3], r)(
+            np.array([[0.0, 1e300]])
+        ),
+    }
+    for pattern, call in cases.items():
+        with pytest.raises(ValueError, match=pattern) as info:
+            call()
+        assert_clean(info.value)
+    assert np.all(r.approx_equal(r[::-1], atol=1e300))

@@ -59,7 +59,9 @@ def as_float_array(value: Any, name: str, dtype: np.dtype | None = None) -> np.n
     if isinstance(value, np.ndarray):
         arr = value
     elif dtype is not None and type(value) is list and _plain_numbers(value):
-        return np.array(value, dtype)  # one conversion instead of two (times as a list)
+        if dtype != F32:
+            return np.array(value, dtype)  # one conversion instead of two (times as a list)
+        arr = np.array(value, np.float64)
     else:
         try:
             arr = np.asarray(value)
@@ -77,8 +79,26 @@ def as_float_array(value: Any, name: str, dtype: np.dtype | None = None) -> np.n
         raise TypeError(f"`{name}` must contain real numbers, got dtype {arr.dtype}")
     target = dtype or (np.float32 if arr.dtype == np.float32 else np.float64)
     if arr.dtype != target:
+        if target == F32 and arr.dtype.kind == "f" and arr.dtype.itemsize > 4:
+            return _to_float32(arr, name)
         arr = arr.astype(target)
     return arr
+
+
+def _to_float32(arr: np.ndarray, name: str) -> np.ndarray:
+    """``arr`` cast to float32, refusing finite values beyond float32's range: cast, they
+    would become infinities and be reported later as non-finite input the user never gave."""
+    with np.errstate(over="ignore"):
+        out = arr.astype(np.float32)
+    over = np.isinf(out) & np.isfinite(arr)
+    if over.any():
+        first = int(np.flatnonzero(over.reshape(-1))[0])
+        where = f" at index {position(first, arr.shape)}" if arr.ndim else ""
+        raise ValueError(
+            f"`{name}` holds {arr.reshape(-1)[first]}{where}, beyond the float32 range of the "
+            "float32 data it is used with (convert that data to float64)."
+        )
+    return out
 
 
 def _plain_numbers(values: list) -> bool:

@@ -108,7 +108,7 @@ def _keyframes(times: Any, rotations: Any, minimum: int, name: str):
     # The keys decide the dtype (float32 keys make a float32 curve, whatever the times'
     # dtype, as the README promises); times must stay strictly increasing in it.
     dtype = q.dtype
-    tc = t.astype(dtype, copy=False)
+    tc = as_float_array(t, "times", dtype=dtype)  # (refuses finite times beyond float32)
     bad = np.flatnonzero(np.diff(tc) <= 0)
     if bad.size:
         i = bad[0] + 1

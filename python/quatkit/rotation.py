@@ -1114,7 +1114,8 @@ class Rotation:
                 f"{np.prod(self.shape or (1,))} rotations in first and "
                 f"{np.prod(other.shape or (1,))} rotations in second object."
             ) from None
-        return angles < atol
+        # compared in float64: a tolerance beyond float32's range (1e300) must not overflow
+        return np.asarray(angles, dtype=np.float64)[()] < atol
 
     def slerp(self, other: Rotation, t: Any) -> Rotation:
         """Spherical linear interpolation from ``self`` (t=0) to ``other`` (t=1).
