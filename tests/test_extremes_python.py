@@ -517,8 +517,8 @@ def test_finite_values_beyond_float32_are_named_not_called_non_finite():
     a tolerance) compared in float64."""
     r = Rotation.from_quat(Rotation.random(4, rng=0).as_quat().astype(np.float32))
     cases = {
-        "`weights` holds 1e+300 at index 3": lambda: r.mean(weights=[1, 1, 1, 1e300]),
-        "`times` holds 1e+300 at index 3": lambda: qi.CatmullRom([0, 1, 2, 1e300], r),
+        r"`weights` holds 1e\+300 at index 3": lambda: r.mean(weights=[1, 1, 1, 1e300]),
+        r"`times` holds 1e\+300 at index 3": lambda: qi.CatmullRom([0, 1, 2, 1e300], r),
         r"`t` holds 1e\+300 at index \(0, 1\)": lambda: qi.CatmullRom([0, 1, 2, 3], r)(
             np.array([[0.0, 1e300]])
         ),
