@@ -139,8 +139,8 @@ ROWS: list[tuple[str, str, str, tuple[str, ...]]] = [
     ),
     (
         "JSON",
-        "nesting deeper than 64 levels",
-        "error naming the line (checked before parsing)",
+        "nesting deeper than the decoder takes (Python's recursion limit, ~1000 levels)",
+        "error naming the line where the nesting passes 64 levels, not a RecursionError",
         ("json_nested_100000_deep", "json_nested_in_a_field"),
     ),
     (

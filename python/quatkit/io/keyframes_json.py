@@ -27,6 +27,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 from typing import Any, Optional
 
 import numpy as np
@@ -76,11 +77,18 @@ def _kind(x: Any) -> str:
     return {dict: "an object", list: "a list"}.get(type(x), type(x).__name__)
 
 
+_PLAIN = {int, float}
+
+
 def _numbers(value: Any, where: str, n: Optional[int] = None) -> list[float]:
     if not isinstance(value, list):
         raise FormatError(f"{where}: expected a list of numbers, got {_kind(value)}")
     if n is not None and len(value) != n:
         raise FormatError(f"{where}: expected {n} numbers, got {len(value)}")
+    if all(type(x) is float for x in value):
+        out = list(value)
+        if all(math.isfinite(x) for x in out):
+            return out
     return [_float(x, where, i) for i, x in enumerate(value)]
 
 
@@ -93,6 +101,18 @@ def _array(value: Any, where: str, width: int, n: int) -> np.ndarray:
         raise FormatError(
             f"{where}: expected {n} keys of {width} numbers (one per time), got {len(value)}"
         )
+    # Fast path: every key a list of `width` plain ints/floats (bool is excluded by the exact
+    # type test); anything else goes through the checks below for the message.
+    if all(
+        type(k) is list and len(k) == width and all(type(x) in _PLAIN for x in k) for k in value
+    ):
+        try:
+            out = np.array(value, dtype=np.float64)
+        except OverflowError:
+            pass
+        else:
+            if np.isfinite(out).all():
+                return out
     out = np.empty((n, width))
     for i, key in enumerate(value):
         at = f"{where}[{i}]"
@@ -153,29 +173,25 @@ def _track(entry: Any, where: str) -> Track:
         raise FormatError(f"{where}: {exc}") from None
 
 
-#: Deepest JSON nesting accepted; the schema needs 5 levels. Checked before parsing so the
-#: standard library's recursive decoder never hits the recursion limit.
+#: Nesting reported when the standard library's decoder gives up (it stops at Python's
+#: recursion limit, ~1000 levels, with a RecursionError): the error names the line where the
+#: text passes this depth. The schema itself needs 5 levels.
 MAX_DEPTH = 64
 
 
+_TOKENS = re.compile(r'"(?:[^"\\]|\\.)*"|[\[\]{}]')
+
+
 def _check_depth(text: str, source: str) -> None:
-    depth, in_string, escape = 0, False, False
-    if text.count("[") + text.count("{") <= MAX_DEPTH:
-        return
-    for k, ch in enumerate(text):
-        if in_string:
-            if escape:
-                escape = False
-            elif ch == "\\":
-                escape = True
-            elif ch == '"':
-                in_string = False
-        elif ch == '"':
-            in_string = True
-        elif ch in "[{":
+    depth = 0
+    # Strings are skipped whole by the regex (brackets inside them do not count); only the
+    # brackets reach this loop.
+    for m in _TOKENS.finditer(text):
+        ch = m.group()
+        if ch in "[{":
             depth += 1
             if depth > MAX_DEPTH:
-                line = text.count("\n", 0, k) + 1
+                line = text.count("\n", 0, m.start()) + 1
                 raise FormatError(
                     f"{source}, line {line}: nested more than {MAX_DEPTH} levels deep"
                 )
@@ -202,13 +218,14 @@ got the string "false"
     """
     if not isinstance(text, str):
         raise TypeError(f"{source}: JSON text must be a str, got {type(text).__name__}")
-    _check_depth(text, source)
     try:
         doc = json.loads(text, parse_constant=lambda c: math.nan)
     except json.JSONDecodeError as exc:
         raise FormatError(f"{source}, line {exc.lineno}: invalid JSON ({exc.msg})") from None
-    except RecursionError:  # pragma: no cover - _check_depth stops this first
-        raise FormatError(f"{source}: nested too deeply") from None
+    except RecursionError:
+        # The C decoder stops cleanly at the recursion limit; say where the nesting is.
+        _check_depth(text, source)
+        raise FormatError(f"{source}: nested too deeply for the JSON decoder") from None
     if not isinstance(doc, dict):
         raise FormatError(f"{source}: the top level must be a JSON object, got {_kind(doc)}")
     if "format" in doc and doc["format"] != FORMAT:
