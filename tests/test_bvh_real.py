@@ -196,7 +196,7 @@ def test_resample_at_the_files_own_rate_reproduces_it(name):
         at += len(chans)
         a = reference_matrices(chans, values[:, cols])
         b = reference_matrices(chans, same.frames[:, cols])
-        assert _max_angle_deg(a, b) < 1e-5
+        assert _max_angle_deg(a, b) < 1e-9  # measured 6e-13 deg
     # the file's own numbers come back, up to whole turns where the file itself jumps by more
     # than half a turn between frames (quatkit writes continuous channels)
     diff = same.frames - clip.frames
