@@ -79,7 +79,8 @@ def test_indexing_never_reaches_the_quaternion_axis(shape, index):
     r = Rotation.random(shape=shape, rng=0)
     with pytest.raises(IndexError) as info:
         r[index]
-    assert "indexing an array of shape" in str(info.value)
+    text = str(info.value)
+    assert "indexing an array of shape" in text or "out of bounds for axis 0" in text
     with pytest.raises(IndexError):
         r[index] = r[(0,) * len(shape)]
     q = Quaternion(r.as_quat())

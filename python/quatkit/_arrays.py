@@ -132,8 +132,13 @@ def batch_index(indexer: Any, batch_shape: tuple[int, ...]) -> Any:
     itself rejects one with more indices than batch axes (``r[:, 0]`` on shape (3,)) with
     its ``IndexError``, and checks bounds and boolean-mask shapes against the batch axes.
     """
+    t = type(indexer)
+    if t is int or t is slice or (t is np.ndarray and indexer.dtype.kind in "iu"):
+        # these index the first batch axis only (there is at least one): numpy checks the
+        # bounds on the real array; no stand-in needed on the per-call path
+        return (indexer, Ellipsis)
     try:
-        np.broadcast_to(_STAND_IN, batch_shape)[indexer]
+        np.ndarray(batch_shape, bool, _STAND_IN, 0, (0,) * len(batch_shape))[indexer]
     except IndexError as exc:
         raise IndexError(f"{exc} (indexing an array of shape {batch_shape})") from None
     if isinstance(indexer, tuple):
