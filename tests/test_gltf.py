@@ -566,3 +566,101 @@ def test_large_accessors_without_buffer_view_outside_animations_are_not_decoded(
     _edit(path, lambda d: d["animations"][0]["samplers"][1].update(output=len(d["accessors"]) - 1))
     with pytest.raises(FormatError, match="has 20000000 x VEC3, translation with LINEAR"):
         gltf.read(path)
+
+
+def _field_paths(obj, prefix=()):
+    """Every (path, value) of a JSON document, containers included."""
+    yield prefix, obj
+    items = (
+        obj.items() if isinstance(obj, dict) else enumerate(obj) if isinstance(obj, list) else []
+    )
+    for key, value in items:
+        yield from _field_paths(value, prefix + (key,))
+
+
+@pytest.fixture(scope="module")
+def fuzz_base(tmp_path_factory):
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from hostile.gltf_cases import base_json
+
+    folder = tmp_path_factory.mktemp("fuzz")
+    doc = base_json()
+    return folder, doc, [p for p, _ in _field_paths(doc) if p and p[-1] != "uri"]
+
+
+def test_fuzzed_fields_read_or_fail_with_format_error(fuzz_base):
+    """Any field of a valid file replaced by a hostile value (negative, huge, wrong type,
+    containers): the reader returns or raises FormatError, nothing else; the writer then
+    produces a valid file (checked with the validator)."""
+    import copy as copy_
+
+    from hypothesis import given
+    from hypothesis import strategies as st
+
+    folder, base, paths = fuzz_base
+    values = st.one_of(
+        st.integers(-(2**64), 2**64),
+        st.sampled_from([0, 1, 2, 3, 4, 5120, 5126, 252, 256, -1, 2**31, 2**53 + 1]),
+        st.floats(allow_nan=False),
+        st.text(max_size=8),
+        st.sampled_from(["STEP", "CUBICSPLINE", "rotation", "weights", "VEC3", "MAT4", None]),
+        st.booleans(),
+        st.lists(st.integers(-2, 3), max_size=3),
+        st.dictionaries(st.sampled_from(["node", "path", "x"]), st.integers(-1, 2), max_size=2),
+    )
+
+    @given(st.sampled_from(paths), values)
+    def check(path, value):
+        doc = copy_.deepcopy(base)
+        target = doc
+        for key in path[:-1]:
+            target = target[key]
+        target[path[-1]] = value
+        file = folder / "f.gltf"
+        file.write_text(json.dumps(doc))
+        try:
+            d = gltf.read(file)
+        except FormatError as exc:
+            assert "\n" not in str(exc) and str(exc).startswith(str(file))
+            return
+        try:
+            gltf.write(folder / "o.glb", d, gltf.resample(d, 10))
+        except (FormatError, ValueError) as exc:  # e.g. negative times, weights only
+            assert "\n" not in str(exc)
+            return
+        assert validate(folder / "o.glb") == []
+
+    check()
+
+
+def test_fuzzed_glb_bytes_read_or_fail_with_format_error(fuzz_base):
+    """Byte-level damage to a GLB (overwritten 32-bit words, truncation): a read or a
+    one-line FormatError, never another exception."""
+    from hostile.gltf_cases import base_json, glb_bytes
+    from hypothesis import given
+    from hypothesis import strategies as st
+
+    folder = fuzz_base[0]
+    doc = base_json(None)
+    good = glb_bytes(doc)
+
+    @given(
+        st.lists(st.tuples(st.integers(0, len(good) - 4), st.integers(0, 2**32 - 1)), max_size=3),
+        st.integers(8, len(good)),
+    )
+    def check(words, cut):
+        data = bytearray(good[:cut])
+        for at, value in words:
+            if at + 4 <= len(data):
+                data[at : at + 4] = value.to_bytes(4, "little")
+        file = folder / "f.glb"
+        file.write_bytes(bytes(data))
+        try:
+            gltf.read(file)
+        except FormatError as exc:
+            assert "\n" not in str(exc) and str(exc).startswith(str(file))
+
+    check()

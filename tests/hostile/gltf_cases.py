@@ -111,6 +111,16 @@ def _zeros_accessor(count: int, accessor: int = 1):
     return change
 
 
+def _node_chain(n: int):
+    """n nodes each the parent of the next, the last one the parent of the first."""
+
+    def change(doc):
+        doc["nodes"] += [{"children": [len(doc["nodes"]) + i + 1]} for i in range(n)]
+        doc["nodes"][-1]["children"] = [2]
+
+    return change
+
+
 def _edits() -> list[tuple[str, object]]:
     """(name, change) pairs: change(doc) edits a copy of the base JSON in place."""
 
@@ -216,6 +226,10 @@ def _edits() -> list[tuple[str, object]]:
         ("node_children_missing", lambda d: d["nodes"][0].update(children=[5])),
         ("node_children_string", lambda d: d["nodes"][0].update(children="1")),
         ("node_name_number", lambda d: d["nodes"][1].update(name=5)),
+        ("node_cycle", lambda d: d["nodes"][1].update(children=[0])),
+        ("node_own_child", lambda d: d["nodes"][1].update(children=[1])),
+        ("node_two_parents", lambda d: d["nodes"].append({"children": [1]})),
+        ("node_chain_100000_with_cycle", _node_chain(100_000)),
         ("accessors_not_array", lambda d: d.update(accessors={"0": 1})),
         ("asset_missing", drop(lambda d: d, "asset")),
         ("asset_version_1", lambda d: d["asset"].update(version="1.0")),

@@ -510,6 +510,8 @@ def check_structure(doc: dict, glb_bin: Optional[int] = None) -> list[str]:
         for child in children:
             if not _is_int(child) or not 0 <= child < n_nodes:
                 c.fail(f"nodes[{i}]: child {_show(child)} does not exist")
+    if not c.problems:
+        _check_hierarchy(c, nodes)
     for s, scene in enumerate(c.objects("scenes")):
         members = scene.get("nodes", [])
         if not isinstance(members, list) or not all(
@@ -519,6 +521,34 @@ def check_structure(doc: dict, glb_bin: Optional[int] = None) -> list[str]:
     for a, anim in enumerate(c.objects("animations")):
         _check_animation_structure(c, anim, f"animations[{a}]", len(accessors), n_nodes)
     return c.problems
+
+
+def _check_hierarchy(c: _Checker, nodes: list[dict]) -> None:
+    """Nodes form a forest: one parent each and no cycles (walked in O(nodes), since each
+    node has at most one parent), so nothing that walks the hierarchy can loop."""
+    parent: dict[int, int] = {}
+    for i, node in enumerate(nodes):
+        for child in node.get("children", []):
+            if child in parent:
+                c.fail(f"nodes[{child}]: has two parents (nodes {parent[child]} and {i})")
+                return
+            parent[child] = i
+    # 0 unseen, 1 on the current walk up, 2 known to reach a root. Earlier walks end in
+    # state 2, so meeting a 1 means the walk came back to itself.
+    state = [0] * len(nodes)
+    for start in range(len(nodes)):
+        walk, j = [], start
+        while state[j] != 2:
+            if state[j] == 1:
+                c.fail(f"nodes[{j}]: the hierarchy has a cycle")
+                return
+            state[j] = 1
+            walk.append(j)
+            if j not in parent:
+                break
+            j = parent[j]
+        for k in walk:
+            state[k] = 2
 
 
 def _check_accessor(c: _Checker, acc: dict, where: str, views: list[dict]) -> None:

@@ -87,25 +87,11 @@ def _check_bounds(doc: dict, buffers: _Buffers, i: int, problems: list[str]) -> 
 
 
 def _check_nodes(doc: dict, problems: list[str]) -> None:
-    nodes = doc.get("nodes", [])
-    parent: dict[int, int] = {}
-    for i, node in enumerate(nodes):
-        for c in node.get("children", []):
-            if c in parent:
-                problems.append(f"nodes[{c}]: has two parents ({parent[c]} and {i})")
-            else:
-                parent[c] = i
-    for i in range(len(nodes)):
-        seen, j = set(), i
-        while j in parent:
-            if j in seen:
-                problems.append(f"nodes[{i}]: the hierarchy has a cycle")
-                break
-            seen.add(j)
-            j = parent[j]
+    """Scenes list root nodes only (one parent per node and no cycles are structural)."""
+    children = {c for node in doc.get("nodes", []) for c in node.get("children", [])}
     for s, scene in enumerate(doc.get("scenes", [])):
         for node in scene.get("nodes", []):
-            if node in parent:
+            if node in children:
                 problems.append(f"scenes[{s}]: node {node} is not a root")
 
 
