@@ -287,6 +287,10 @@ def _joint(tok: _Tokens, name: str, parent: int, joints: list[Joint], depth: int
             )
 
 
+def _lines(n: int) -> str:
+    return f"{n} frame line" + ("" if n == 1 else "s")
+
+
 class LenientWarning(UserWarning):
     """What lenient reading (``strict=False``) fixed in a file, one warning per fix."""
 
@@ -344,6 +348,7 @@ def loads(text: str, source: str = "<string>", strict: bool = True) -> Clip:
     # The declared count is only compared with the values present, never used to allocate:
     # a 90-byte file claiming 'Frames: 100000000' must not cost memory.
     n = int(count)
+    shown = count if len(count) <= 24 else f"{count[:12]}...({len(count)} digits)"
     rest = tok.items[tok.i :]
     fixes: list[str] = []
     per_line: dict[int, int] = {}
@@ -366,13 +371,13 @@ def loads(text: str, source: str = "<string>", strict: bool = True) -> Clip:
     if len(lines) != n:
         if strict:
             raise tok.error(
-                f"'Frames: {n}' but the file has {len(lines)} frame lines; correct the count, "
-                f"or read it leniently (--lenient, strict=False) to take the {len(lines)} "
-                "lines present",
+                f"'Frames: {shown}' but the file has {_lines(len(lines))}; correct the count, "
+                f"or read it leniently (--lenient, strict=False) to take the {_lines(len(lines))} "
+                "present",
                 fline,
             )
         fixes.append(
-            f"{source}, line {fline}: 'Frames: {n}' but {len(lines)} frame lines; "
+            f"{source}, line {fline}: 'Frames: {shown}' but {_lines(len(lines))}; "
             f"read all {len(lines)}"
         )
         n = len(lines)

@@ -170,7 +170,8 @@ def _track(entry: Any, where: str) -> Track:
     try:
         return Track(name, np.array(times, dtype=np.float64), rotations, **extra)
     except ValueError as exc:
-        raise FormatError(f"{where}: {exc}") from None
+        message = str(exc).removeprefix(f"track {name!r}: ")  # ``where`` names the track
+        raise FormatError(f"{where}: {message}") from None
 
 
 #: Nesting reported when the standard library's decoder gives up (it stops at Python's
@@ -229,9 +230,11 @@ got the string "false"
     if not isinstance(doc, dict):
         raise FormatError(f"{source}: the top level must be a JSON object, got {_kind(doc)}")
     if "format" in doc and doc["format"] != FORMAT:
-        raise FormatError(f"{source}.format: expected {FORMAT!r}, got {_kind(doc['format'])}")
+        raise FormatError(f"{source}: format: expected {FORMAT!r}, got {_kind(doc['format'])}")
     if "version" in doc and doc["version"] != 1:
-        raise FormatError(f"{source}.version: this reader knows version 1, got {doc['version']!r}")
+        raise FormatError(
+            f"{source}: version: this reader knows version 1, got {str(doc['version'])[:20]}"
+        )
     if "tracks" in doc:
         entries = doc["tracks"]
         if not isinstance(entries, list) or not entries:
