@@ -13,7 +13,7 @@ import re
 
 import numpy as np
 import pytest
-from hypothesis import assume, given
+from hypothesis import given
 from hypothesis import strategies as st
 
 import quatkit
@@ -352,8 +352,6 @@ def test_finite_huge_inputs_in_float32_give_float32_rotations():
 
 @given(unit_quat, unit_quat, huge_t)
 def test_slerp_nlerp_at_any_t_are_unit_or_refused(a, b, t):
-    # ends a few ulp apart at huge t: test_slerp_nlerp_of_almost_equal_ends_at_huge_t
-    assume(abs(t) <= 16 or abs(a @ b) < 1 - 1e-12)
     for fn in (slerp, nlerp):
         for dtype in (np.float64, np.float32):
             try:
@@ -366,13 +364,9 @@ def test_slerp_nlerp_at_any_t_are_unit_or_refused(a, b, t):
             assert_unit(q, dtype, tol=1e-4 if dtype == np.float32 else 1e-14)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="Rust slerp/nlerp kernels: ends a few ulp apart extrapolate their norm difference",
-)
 def test_slerp_nlerp_of_almost_equal_ends_at_huge_t():
     """Found by the property above: slerp(a, a (1 + 2^-52), 1e14) had norm 1.0156 (the
-    small-angle branch extrapolates the ends' norm difference, t * 1.1e-16); nlerp of ends
+    small-angle branch extrapolated the ends' norm difference, t * 1.1e-16); nlerp of ends
     3e-16 apart at t = 1e16 raised 'the result leaves the floating-point range'."""
     a = np.array([0.0, 0.0, 0.7071067811865476, 0.7071067811865476])
     b = np.array([0.0, 0.0, 0.7071067811865477, 0.7071067811865477])
