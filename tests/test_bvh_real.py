@@ -172,7 +172,8 @@ def test_resample_spans_the_input(name, fps, frames):
     _, channels, values, _ = reference_read(_text(name))
     out_values = dense.frames
     steps = (clip.frame_count - 1) * clip.frame_time * fps
-    keeps_last = abs(steps - round(steps)) <= max(END_TOLERANCE[0], END_TOLERANCE[1] * steps)
+    tol = min(max(END_TOLERANCE[0], END_TOLERANCE[1] * steps), END_TOLERANCE[2])
+    keeps_last = abs(steps - round(steps)) <= tol
     at = 0
     for chans in channels:
         cols = slice(at, at + len(chans))
@@ -294,6 +295,15 @@ def test_sample_times_closed_form(span, fps, n, last):
     assert len(t) == n and t[0] == 0.0 and t[-1] == last
     assert np.all(np.diff(t) > 0)
     np.testing.assert_allclose(t[1:-1], np.arange(1, n - 1) / fps, rtol=0, atol=1e-15)
+
+
+def test_sample_times_whole_means_whole_for_long_outputs():
+    """2e-5 of 1e5 frames would be 2 frames; the quarter-frame cap keeps a span of 99 999.5
+    frames from being called whole (closed form: floor, then t1 appended)."""
+    t = sample_times(0.0, 99_999.5, 1.0, max_frames=200_000)
+    assert len(t) == 100_001 and t[-2] == 99_999.0 and t[-1] == 99_999.5
+    t = sample_times(0.0, 99_999.9, 1.0, max_frames=200_000)  # 0.1 frame off: whole
+    assert len(t) == 100_001 and t[-1] == 99_999.9 and t[-2] == 99_999.0
 
 
 def test_sample_times_uniform_stops_at_the_last_whole_frame():

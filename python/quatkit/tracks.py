@@ -142,10 +142,11 @@ class Track:
 MAX_FRAMES = 1_000_000
 
 #: How far from a whole number of frames a span may be and still end on its last key: 1e-3
-#: of a frame, or 2e-5 of the span in frames. The second term covers frame times printed to
-#: five significant digits (BVH's ``Frame Time: 0.033333`` is 1/30 s to 1e-5), whose spans
-#: drift by that fraction of their length.
-END_TOLERANCE = (1e-3, 2e-5)
+#: of a frame, or 2e-5 of the span in frames, but never more than a quarter frame. The
+#: second term covers frame times printed to five significant digits (BVH's
+#: ``Frame Time: 0.033333`` is 1/30 s to 1e-5), whose spans drift by that fraction of their
+#: length; the cap keeps "whole" meaning whole for very long outputs.
+END_TOLERANCE = (1e-3, 2e-5, 0.25)
 
 
 def frame_count(span: float, fps: float, max_frames: int = MAX_FRAMES) -> tuple[int, bool]:
@@ -175,7 +176,7 @@ def frame_count(span: float, fps: float, max_frames: int = MAX_FRAMES) -> tuple[
             f"than the limit of {max_frames}; lower --fps or raise the limit with --max-frames"
         )
     whole = round(frames)
-    tol = max(END_TOLERANCE[0], END_TOLERANCE[1] * frames)
+    tol = min(max(END_TOLERANCE[0], END_TOLERANCE[1] * frames), END_TOLERANCE[2])
     if abs(frames - whole) <= tol:
         return int(whole), True
     return int(np.floor(frames)), False
