@@ -664,3 +664,35 @@ def test_fuzzed_glb_bytes_read_or_fail_with_format_error(fuzz_base):
             assert "\n" not in str(exc) and str(exc).startswith(str(file))
 
     check()
+
+
+def test_unknown_extensions_keep_every_accessor_and_pointer_channels_are_not_lost(tmp_path):
+    path = tmp_path / "ext.gltf"
+    gltf_clip(path)
+    _edit(path, lambda d: d.update(extensionsUsed=["EXT_made_up"]))
+    doc = gltf.read(path)
+    out = tmp_path / "out.gltf"
+    gltf.write(out, doc, gltf.resample(doc, 16))
+    written = json.loads(out.read_text())
+    # the 4 old accessors stay (an unknown extension could name them), the new ones follow
+    assert written["accessors"][:4] == json.loads(path.read_text())["accessors"]
+    assert validate(out) == []
+
+    def add_pointer(d):
+        d["extensionsUsed"] = ["KHR_animation_pointer"]
+        d["animations"][0]["channels"].append(
+            {
+                "sampler": 0,
+                "target": {
+                    "path": "pointer",
+                    "extensions": {"KHR_animation_pointer": {"pointer": "/nodes/1/rotation"}},
+                },
+            }  # fmt: skip
+        )
+
+    _edit(path, add_pointer)
+    doc = gltf.read(path)
+    assert [c.path for c in doc.animations[0].channels] == ["rotation", "translation", "scale"]
+    with pytest.raises(FormatError, match=r"animations\[0\].channels\[3\] animates a KHR_anim"):
+        gltf.write(tmp_path / "p.gltf", doc)
+    assert not (tmp_path / "p.gltf").exists()

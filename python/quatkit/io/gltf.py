@@ -95,6 +95,35 @@ INTERPOLATIONS = ("STEP", "LINEAR", "CUBICSPLINE")
 #: JSON nesting deeper than this is refused (glTF itself needs about 8 levels; the bound
 #: keeps parsing, copying and writing away from the interpreter's recursion limit).
 MAX_JSON_DEPTH = 100
+#: Extensions whose accessor and buffer-view references the rewriter knows (none, or
+#: ``bufferView`` / ``attributes`` fields it renumbers); with any other extension in
+#: ``extensionsUsed`` the old accessors and views are kept instead of dropped.
+COMPACTABLE_EXTENSIONS = frozenset(
+    {
+        "KHR_draco_mesh_compression",
+        "KHR_lights_punctual",
+        "KHR_materials_anisotropy",
+        "KHR_materials_clearcoat",
+        "KHR_materials_dispersion",
+        "KHR_materials_emissive_strength",
+        "KHR_materials_ior",
+        "KHR_materials_iridescence",
+        "KHR_materials_sheen",
+        "KHR_materials_specular",
+        "KHR_materials_transmission",
+        "KHR_materials_unlit",
+        "KHR_materials_variants",
+        "KHR_materials_volume",
+        "KHR_materials_pbrSpecularGlossiness",
+        "KHR_mesh_quantization",
+        "KHR_texture_basisu",
+        "KHR_texture_transform",
+        "KHR_xmp_json_ld",
+        "EXT_mesh_gpu_instancing",
+        "EXT_texture_webp",
+        "EXT_texture_avif",
+    }
+)
 #: Bytes an accessor without a buffer view (zeros by the specification) may stand for.
 MAX_ZERO_ACCESSOR_BYTES = 1 << 26
 
@@ -208,6 +237,8 @@ class _Source:
     json: dict
     folder: Optional[Path]
     buffers: _Buffers
+    #: where the file animates with KHR_animation_pointer (read past, cannot be written)
+    pointers: list[str] = field(default_factory=list)
 
 
 AnimationKey = Union[int, str, None]
@@ -957,7 +988,13 @@ def read(path: Union[str, os.PathLike]) -> Document:
         Animation(anim.get("name") or f"animation{a}", _channels(doc, buffers, a, source))
         for a, anim in enumerate(doc.get("animations", []))
     ]
-    return Document(gltf, source, animations, _Source(doc, Path(path).parent, buffers))
+    pointers = [
+        f"animations[{a}].channels[{c}]"
+        for a, anim in enumerate(doc.get("animations", []))
+        for c, ch in enumerate(anim.get("channels", []))
+        if ch["target"]["path"] == "pointer"
+    ]
+    return Document(gltf, source, animations, _Source(doc, Path(path).parent, buffers, pointers))
 
 
 # --------------------------------------------------------------------------------------
@@ -1129,6 +1166,11 @@ def _accessor_refs(doc: dict) -> list[tuple[Any, Any]]:
     for skin in _objects(doc, "skins"):
         if "inverseBindMatrices" in skin:
             refs.append((skin, "inverseBindMatrices"))
+    for node in _objects(doc, "nodes"):
+        instancing = (node.get("extensions") or {}).get("EXT_mesh_gpu_instancing") or {}
+        attributes = instancing.get("attributes") if isinstance(instancing, dict) else None
+        if isinstance(attributes, dict):
+            refs.extend((attributes, k) for k in attributes)
     rest = {k: v for k, v in doc.items() if k not in ("accessors", "bufferViews", "buffers")}
     _extension_refs(rest, "accessor", refs)
     return refs
@@ -1156,7 +1198,14 @@ def _compact(doc: dict, buffers: _Buffers, source: str) -> bytearray:
     if any(name in used for name in ("EXT_meshopt_compression", "KHR_meshopt_compression")):
         raise FormatError(f"{source}: meshopt-compressed buffers cannot be rewritten")
     accessors, views = doc.get("accessors", []), doc.get("bufferViews", [])
-    acc_map = _renumber(_accessor_refs(doc), len(accessors), "accessor", source)
+    unknown = [name for name in used if name not in COMPACTABLE_EXTENSIONS]
+    if unknown:
+        # An extension whose references we do not know could name any accessor or view:
+        # keep them all (the old animation data stays, unreferenced) rather than guess.
+        acc_refs = [(x, "i") for x in ({"i": i} for i in range(len(accessors)))]
+    else:
+        acc_refs = _accessor_refs(doc)
+    acc_map = _renumber(acc_refs, len(accessors), "accessor", source)
     doc["accessors"] = [accessors[old] for old in sorted(acc_map)]
     view_refs = []
     for acc in doc["accessors"]:
@@ -1170,6 +1219,8 @@ def _compact(doc: dict, buffers: _Buffers, source: str) -> bytearray:
             view_refs.append((image, "bufferView"))
     rest = {k: v for k, v in doc.items() if k not in ("bufferViews", "buffers")}
     _extension_refs(rest, "bufferView", view_refs)
+    if unknown:
+        view_refs += [(x, "i") for x in ({"i": i} for i in range(len(views)))]
     view_map = _renumber(view_refs, len(views), "buffer view", source)
     blob, kept = bytearray(), []
     for old in sorted(view_map):
@@ -1277,6 +1328,11 @@ def write(
     7
     """
     out = Path(path)
+    if doc.source is not None and doc.source.pointers:
+        raise FormatError(
+            f"{doc.path}: {doc.source.pointers[0]} animates a KHR_animation_pointer target, "
+            "which quatkit reads past but cannot write back"
+        )
     data, buffers, folder = _document_json(doc)
     blob = _compact(data, buffers, doc.path)
     _pack_animations(
