@@ -580,10 +580,6 @@ def _field_paths(obj, prefix=()):
 
 @pytest.fixture(scope="module")
 def fuzz_base(tmp_path_factory):
-    import sys
-    from pathlib import Path
-
-    sys.path.insert(0, str(Path(__file__).parent))
     from hostile.gltf_cases import base_json
 
     folder = tmp_path_factory.mktemp("fuzz")
@@ -696,3 +692,46 @@ def test_unknown_extensions_keep_every_accessor_and_pointer_channels_are_not_los
     with pytest.raises(FormatError, match=r"animations\[0\].channels\[3\] animates a KHR_anim"):
         gltf.write(tmp_path / "p.gltf", doc)
     assert not (tmp_path / "p.gltf").exists()
+
+
+def test_rewrite_keeps_embedded_images_and_mesh_data_aligned(tmp_path):
+    """A GLB whose image lives in a buffer view of odd length before the mesh data: the
+    rewrite keeps the image bytes and every accessor 4-byte aligned (the validator checks
+    alignment), and drops only the old animation's views."""
+    from hostile.gltf_cases import BLOB, base_json, glb_bytes
+
+    png = b"\x89PNG\r\n\x1a\n" + bytes(range(33))  # 41 bytes
+    positions = np.arange(9, dtype="<f4").tobytes()
+    blob = png + b"\0" * 3 + positions + BLOB
+    doc = base_json(None)
+    doc["buffers"][0]["byteLength"] = len(blob)
+    shift = len(png) + 3 + len(positions)
+    for view in doc["bufferViews"]:
+        view["byteOffset"] += shift
+    doc["bufferViews"] += [
+        {"buffer": 0, "byteOffset": 0, "byteLength": len(png)},
+        {"buffer": 0, "byteOffset": len(png) + 3, "byteLength": len(positions)},
+    ]
+    doc["accessors"].append({"bufferView": 4, "componentType": 5126, "count": 3, "type": "VEC3",
+                             "min": [0, 1, 2], "max": [6, 7, 8]})  # fmt: skip
+    doc["meshes"] = [{"primitives": [{"attributes": {"POSITION": 3}}]}]
+    doc["nodes"][1]["mesh"] = 0
+    doc["images"] = [{"bufferView": 3, "mimeType": "image/png"}]
+    src = tmp_path / "img.glb"
+    src.write_bytes(glb_bytes(doc, blob))
+    assert validate(src) == []
+    d = gltf.read(src)
+    out = tmp_path / "out.glb"
+    gltf.write(out, d, gltf.resample(d, 8))
+    assert validate(out) == []
+    meta = _glb_json(out)
+    raw = out.read_bytes()
+    bin_start = 20 + int.from_bytes(raw[12:16], "little") + 8
+    image_view = meta["bufferViews"][meta["images"][0]["bufferView"]]
+    start = bin_start + image_view.get("byteOffset", 0)
+    assert raw[start : start + image_view["byteLength"]] == png
+    pos = meta["accessors"][meta["meshes"][0]["primitives"][0]["attributes"]["POSITION"]]
+    pos_view = meta["bufferViews"][pos["bufferView"]]
+    start = bin_start + pos_view["byteOffset"]
+    assert raw[start : start + 36] == positions
+    assert len(meta["bufferViews"]) == 2 + 3  # image, positions; new times, rotations, moves
