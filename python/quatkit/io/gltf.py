@@ -10,18 +10,21 @@ normalizes rotations).
 The reader trusts nothing in the file: the JSON is parsed here (nesting depth bounded, GLB
 chunk lengths checked against the file size), every buffer, buffer view and accessor is
 checked (types, offsets, counts, strides of 4 to 252 in multiples of 4, component types,
-bounds against the bytes really present) before any byte is decoded, and a buffer ``uri`` is
-either a ``data:`` URI or a relative path to a regular file inside the input's folder whose
-size matches ``byteLength``. Buffers no buffer view uses are never opened. A bad file raises
-:class:`~quatkit.io.FormatError` naming the file and the object at fault.
+bounds against the bytes really present) before any byte is decoded, the node hierarchy must
+be a forest, and a buffer ``uri`` is either a ``data:`` URI or a relative path to a regular
+file inside the input's folder whose size matches ``byteLength``. Buffers no buffer view uses
+are never opened. A bad file raises :class:`~quatkit.io.FormatError` naming the file and the
+object at fault.
 
 :func:`resample` rebuilds animations at a new frame rate — with the file's own samplers
 (``method="native"``) or by re-splining the keys with a :data:`quatkit.tracks.METHODS`
 method — at times that are strictly increasing once stored as float32. :func:`write` stores
 the document with new animations, keeping nodes, meshes, skins and everything else: the
 replaced animation data is dropped (accessors, buffer views and bytes, references
-renumbered), the remaining bytes go into one buffer (a ``data:`` URI in ``.gltf``, the binary
-chunk in ``.glb``), and image URIs are rewritten relative to the output (or embedded).
+renumbered; with an extension whose references are unknown everything is kept), the remaining
+bytes go into one buffer (a ``data:`` URI in ``.gltf``, the binary chunk in ``.glb``), and
+image URIs are rewritten relative to the output (or embedded). KHR_animation_pointer
+channels are read past and refuse to be written back.
 Rotation tracks are written sign-continuous (see :func:`quatkit.sign_continuous`).
 :func:`from_tracks` / :func:`write_tracks` make a new document, one node per track, with
 STEP, LINEAR or CUBICSPLINE samplers (CUBICSPLINE tangents from a spline's derivatives).
