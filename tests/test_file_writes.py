@@ -54,6 +54,24 @@ def test_new_output_gets_the_umask_mode(tmp_path, umask, mask, expected, suffix)
     assert _mode(plain) == expected
 
 
+@pytest.mark.parametrize("command", ["plot", "view"])
+def test_pictures_and_pages_get_the_same_modes(tmp_path, umask, command):
+    from quatkit.cli import main
+
+    src = tmp_path / "k.json"
+    write_tracks(src, [_track()])
+    umask(0o027)
+    new = tmp_path / ("new.png" if command == "plot" else "new.html")
+    assert main([command, str(src), "--methods", "slerp", "-o", str(new)]) == 0
+    assert _mode(new) == 0o640
+    old = tmp_path / ("old.png" if command == "plot" else "old.html")
+    old.write_text("x")
+    os.chmod(old, 0o664)
+    assert main([command, str(src), "--methods", "slerp", "-o", str(old)]) == 0
+    assert _mode(old) == 0o664 and old.stat().st_size > 100
+    assert not [p for p in tmp_path.iterdir() if p.name.endswith(".part")]
+
+
 @pytest.mark.parametrize("mode", [0o664, 0o640, 0o600, 0o755])
 def test_existing_output_keeps_its_mode(tmp_path, umask, mode):
     umask(0o077)

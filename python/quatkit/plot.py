@@ -29,6 +29,21 @@ def _pyplot():
     return plt
 
 
+def _save(fig, path) -> None:
+    """Save through a temporary file renamed into place (as every quatkit output is): a
+    failed or interrupted save leaves no partial image, and the mode is what open() gives."""
+    from pathlib import Path
+
+    from .io._common import atomic_output
+
+    fmt = Path(path).suffix[1:].lower() or "png"
+    try:
+        with atomic_output(path, "wb") as handle:
+            fig.savefig(handle, format=fmt)
+    except ValueError as exc:  # an image format matplotlib does not write
+        raise ValueError(f"{path}: unknown image file type ({str(exc).splitlines()[0]})") from None
+
+
 def angular_speed_figure(
     curves: dict[str, Any], key_times: np.ndarray, path: str, samples: int = 1200
 ) -> str:
@@ -53,7 +68,7 @@ def angular_speed_figure(
     ax.set_xlim(t[0], t[-1])
     _headroom(ax, top)
     fig.tight_layout()
-    fig.savefig(path)
+    _save(fig, path)
     plt.close(fig)
     return path
 
@@ -82,7 +97,7 @@ def squares_figure(
         ax.axis("off")
     fig.suptitle("Interpolating a shear: the unit square along each method", fontsize=11)
     fig.tight_layout()
-    fig.savefig(path)
+    _save(fig, path)
     plt.close(fig)
     return path
 
@@ -208,7 +223,7 @@ def sphere_path_figure(curves, keys, path: str, axis=(0.0, 0.0, 1.0), samples: i
     _sphere_panel(ax, curves, keys, t, np.asarray(axis, dtype=float))
     ax.legend(fontsize=8, frameon=False, loc="upper left")
     fig.tight_layout()
-    fig.savefig(path)
+    _save(fig, path)
     plt.close(fig)
     return path
 
@@ -222,7 +237,7 @@ def euler_figure(curves, path: str, sequence: str = "ZYX", samples: int = 1200) 
     _euler_panel(ax, curves, t, sequence)
     ax.legend(ncol=2, fontsize=9, frameon=False)
     fig.tight_layout()
-    fig.savefig(path)
+    _save(fig, path)
     plt.close(fig)
     return path
 
@@ -253,6 +268,6 @@ def track_figure(
     fig.legend(handles, labels, loc="lower right", ncol=2, fontsize=9, frameon=False)
     fig.suptitle(title or "Interpolations of the same keyframes", fontsize=12)
     fig.tight_layout()
-    fig.savefig(path)
+    _save(fig, path)
     plt.close(fig)
     return path

@@ -512,6 +512,13 @@ def cases(folder: Path) -> list[tuple[str, list[str], Path]]:
         )
     )
     out.append(
+        (
+            "arg_plot_image_format_unknown",
+            ["plot", str(ok_csv), "--methods", "slerp", "-o", str(folder / "p.txt")],
+            folder / "p.txt",
+        )
+    )
+    out.append(
         ("arg_convert_value_count", ["convert", "1", "2", "3", "--to", "euler"], "--from quat")
     )
     return out
