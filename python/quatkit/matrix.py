@@ -342,6 +342,7 @@ class AffineInterpolator:
         scale: str = "linear",
     ):
         from . import interpolate
+        from .rotation_splines import _key_times
 
         if rotation not in _ROTATION_METHODS:
             raise ValueError(
@@ -354,8 +355,13 @@ class AffineInterpolator:
         a = as_float_array(matrices, "matrices")
         if a.ndim != 3:
             raise ValueError(f"Expected matrices of shape (n, 4, 4) or (n, 3, 4), got {a.shape}.")
+        # float32 keys with times float32 cannot hold (1.7e9 + arange): all in float64, the
+        # result float32 (as Slerp and RotationSpline do)
+        t, wide = _key_times(times, a.dtype)
+        self._out_dtype = a.dtype
+        if wide:
+            a = a.astype(np.float64)
         parts = decompose_affine(a)
-        t = as_float_array(times, "times", dtype=a.dtype)
         if t.ndim != 1 or len(t) != len(a):
             raise ValueError(f"Expected {len(a)} times for {len(a)} matrices, got shape {t.shape}.")
         flips = np.flatnonzero(parts.f[1:] != parts.f[:-1])
@@ -395,7 +401,7 @@ class AffineInterpolator:
                 else _lerp_keys(self.times, k, tt)
             )
             s = np.einsum("...ij,...j,...kj->...ik", u, k, u)
-        out = np.zeros(tt.shape + (4, 4), self.times.dtype)
+        out = np.zeros(tt.shape + (4, 4), getattr(self, "_out_dtype", self.times.dtype))
         out[..., :3, :3] = self.parts.f[0] * rot @ s
         out[..., :3, 3] = trans
         out[..., 3, 3] = 1
@@ -419,6 +425,17 @@ def interpolate_direct(times: Any, matrices: Any, t: Any) -> np.ndarray:
     tk = as_float_array(times, "times", dtype=m.dtype)
     if tk.ndim != 1 or len(tk) != len(m) or len(tk) < 2:
         raise ValueError("Expected at least 2 matrices and one time per matrix.")
+    # NaN times compared false in the order check and gave NaN matrices
+    for name, v in (("times", tk), ("matrices", m)):
+        bad = np.flatnonzero(~np.isfinite(v.reshape(len(v), -1)).all(axis=1))
+        if bad.size:
+            raise ValueError(f"Found non-finite values in `{name}`. First at index {int(bad[0])}.")
     if np.any(np.diff(tk) <= 0):
         raise ValueError("Times must be in strictly increasing order.")
-    return _lerp_keys(tk, m, as_float_array(t, "t", dtype=m.dtype))
+    tt = as_float_array(t, "t", dtype=m.dtype)
+    bad = np.flatnonzero(~np.isfinite(tt.reshape(-1)))
+    if bad.size:
+        pos = np.unravel_index(int(bad[0]), tt.shape) if tt.ndim else ()
+        where = f" First at index {tuple(int(i) for i in pos)}." if tt.ndim else ""
+        raise ValueError(f"Found non-finite values in `t`.{where}")
+    return _lerp_keys(tk, m, tt)

@@ -39,7 +39,9 @@ def _scipy_keys(times: Any, rotations: Any, cls: str):
             raise ValueError("`rotations` must contain at least 2 rotations.")
     if q.ndim > 2:
         raise ValueError("Rotations with more than 1 leading dimension are not supported.")
-    t = as_float_array(times, "times", dtype=q.dtype)
+    t, wide = _key_times(times, q.dtype)
+    if wide:
+        q = q.astype(np.float64)
     if t.ndim != 1:
         if cls == "Slerp":
             raise ValueError(
@@ -53,6 +55,33 @@ def _scipy_keys(times: Any, rotations: Any, cls: str):
         )
     # finite, strictly increasing times: checked by the curve builder (see `_build`)
     return contiguous(t), q
+
+
+def _key_times(times: Any, key_dtype: np.dtype) -> tuple[np.ndarray, bool]:
+    """Times in the keys' dtype, except float32 keys with times float32 cannot hold exactly:
+    then float64, and ``True`` (the curve is built in float64 and its rotations returned as
+    float32). scipy keeps times float64; cast to float32, ``1.7e9 + np.arange(4)`` were four
+    equal times ("Times must be in strictly increasing order")."""
+    if key_dtype != np.float32:
+        return as_float_array(times, "times", dtype=key_dtype), False
+    t = as_float_array(times, "times")
+    if t.dtype == np.float32:
+        return t, False
+    t32 = t.astype(np.float32)
+    with np.errstate(invalid="ignore"):
+        if np.array_equal(t32, t):
+            return t32, False
+    return t, True
+
+
+def _narrow(out: Any, wide: bool) -> Any:
+    """``out`` (a Rotation or an array) as float32 when the curve of float32 keys was built
+    in float64 (see `_key_times`)."""
+    if not wide:
+        return out
+    if isinstance(out, Rotation):
+        return Rotation._from_raw(out._quat.astype(np.float32))
+    return out.astype(np.float32)
 
 
 def _build(builder, t: np.ndarray, q: np.ndarray, cls: str, *args: Any):
@@ -105,6 +134,7 @@ class Slerp(Spline):
         t, q = _scipy_keys(times, rotations, "Slerp")
         # scipy slerps each segment along its shortest arc: align keys pairwise
         super().__init__(_build(_core.Spline.slerp, t, q, "Slerp", True), t, q, extrapolate)
+        self._wide = q.dtype != rotations._quat.dtype  # float32 keys built in float64
         self._rotations = rotations
         self._keep(t, rotations, extrapolate=extrapolate)  # for pickling (Spline.__reduce__)
 
@@ -123,7 +153,7 @@ class Slerp(Spline):
             raise ValueError(
                 f"Interpolation times must be within the range [{lo}, {hi}], both inclusive."
             )
-        out = super().__call__(np.atleast_1d(tt))
+        out = _narrow(super().__call__(np.atleast_1d(tt)), self._wide)
         return out[0] if single else out
 
     def _call_one(self, t: float) -> Rotation:
@@ -139,7 +169,7 @@ class Slerp(Spline):
                 ) from None
             raise kernel_error(exc, self._messages) from None
         rot = Rotation.__new__(Rotation)
-        rot._quat = q
+        rot._quat = q.astype(np.float32) if self._wide else q
         rot._single = True
         return rot
 
@@ -168,6 +198,7 @@ class RotationSpline(Spline):
         t, q = _scipy_keys(times, rotations, "RotationSpline")
         core = _build(_core.Spline.c2, t, q, "RotationSpline", False, "chord", None)
         super().__init__(core, t, q, extrapolate)
+        self._wide = q.dtype != rotations._quat.dtype  # float32 keys built in float64
         self.rotations = rotations
         self._keep(t, rotations, extrapolate=extrapolate)  # for pickling (Spline.__reduce__)
 
@@ -181,4 +212,5 @@ class RotationSpline(Spline):
             out = super().__call__(t1)
         else:
             out = self._angular(t1, order, "body")
+        out = _narrow(out, self._wide)
         return out[0] if single else out

@@ -75,9 +75,46 @@ fn new_output<'py, T: numpy::Element>(like: &Bound<'py, PyAny>, tail: &[usize]) 
     let shape = like.shape();
     let mut dims: Vec<usize> = shape[..shape.len().saturating_sub(1)].to_vec();
     dims.extend_from_slice(tail);
-    // SAFETY: the kernel overwrites every element before Python can see the array.
-    let arr = unsafe { PyArrayDyn::<T>::new(like.py(), dims, false) };
-    Ok(arr.into_any())
+    new_array::<T>(like.py(), &dims)
+}
+
+/// A new uninitialized C-contiguous array of `dims`, or the `MemoryError` numpy raised.
+/// (`PyArray::new` turns numpy's NULL into a panic, "PyObject pointer is null", which
+/// Python sees as a `PanicException` that `except Exception` does not catch.)
+pub(crate) fn new_array<'py, T: numpy::Element>(py: Python<'py>, dims: &[usize]) -> PyResult<Bound<'py, PyAny>> {
+    use numpy::npyffi::{self, npy_intp, PY_ARRAY_API};
+    use numpy::PyArrayDescrMethods;
+    let mut d: Vec<npy_intp> = Vec::new();
+    if d.try_reserve_exact(dims.len()).is_err() {
+        return Err(pyo3::exceptions::PyMemoryError::new_err("cannot allocate the output array"));
+    }
+    for &n in dims {
+        d.push(npy_intp::try_from(n).map_err(|_| {
+            pyo3::exceptions::PyMemoryError::new_err("the output array is larger than the address space")
+        })?);
+    }
+    let ndim = std::os::raw::c_int::try_from(d.len()).map_err(|_| PyValueError::new_err("too many dimensions"))?;
+    // SAFETY: the descriptor reference is stolen by PyArray_NewFromDescr as numpy
+    // documents; a NULL result carries a Python error (MemoryError), fetched below; the kernel
+    // overwrites every element before Python can see the array.
+    unsafe {
+        let ptr = PY_ARRAY_API.PyArray_NewFromDescr(
+            py,
+            npyffi::get_type_object(py, npyffi::NpyTypes::PyArray_Type),
+            T::get_dtype(py).into_dtype_ptr(),
+            ndim,
+            d.as_mut_ptr(),
+            std::ptr::null_mut(),
+            std::ptr::null_mut(),
+            0,
+            std::ptr::null_mut(),
+        );
+        if ptr.is_null() {
+            return Err(PyErr::take(py)
+                .unwrap_or_else(|| pyo3::exceptions::PyMemoryError::new_err("cannot allocate the output array")));
+        }
+        Ok(Bound::from_owned_ptr(py, ptr))
+    }
 }
 
 /// `out` if given, else a new output shaped like `like`'s batch shape followed by `tail`,

@@ -22,12 +22,23 @@ pub struct Spline {
     curve: Curve,
 }
 
-fn quats<T: Real>(flat: &[T]) -> Vec<Quat<T>> {
-    flat.chunks_exact(4).map(|c| Quat::from_xyzw(c[0], c[1], c[2], c[3])).collect()
+/// `n` elements of room, or `MemoryError` (a failed `Vec` allocation aborts the process).
+fn room<E>(n: usize) -> PyResult<Vec<E>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| pyo3::exceptions::PyMemoryError::new_err("cannot allocate the keys"))?;
+    Ok(v)
 }
 
-fn vecs<T: Real>(flat: &[T]) -> Vec<Vec3<T>> {
-    flat.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])).collect()
+fn quats<T: Real>(flat: &[T]) -> PyResult<Vec<Quat<T>>> {
+    let mut v = room(flat.len() / 4)?;
+    v.extend(flat.chunks_exact(4).map(|c| Quat::from_xyzw(c[0], c[1], c[2], c[3])));
+    Ok(v)
+}
+
+fn vecs<T: Real>(flat: &[T]) -> PyResult<Vec<Vec3<T>>> {
+    let mut v = room(flat.len() / 3)?;
+    v.extend(flat.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])));
+    Ok(v)
 }
 
 fn parse_extrapolate(s: &str) -> PyResult<Extrapolate> {
@@ -54,14 +65,14 @@ macro_rules! build_from_keys {
         if $times.cast::<PyArrayDyn<f64>>().is_ok() {
             type $T = f64;
             let ([$t, kflat], []) = views::<$T, _, _>([($times, "times"), ($keys, "keys")], [])?;
-            let mut $k = quats(kflat);
+            let mut $k = quats(kflat)?;
             spline::align_hemispheres(&mut $k, $align).map_err(kernel_error)?;
             let built: quatkit::Result<Piecewise<$T>> = $body;
             Ok(Spline { curve: Curve::F64(built.map_err(kernel_error)?) })
         } else if $times.cast::<PyArrayDyn<f32>>().is_ok() {
             type $T = f32;
             let ([$t, kflat], []) = views::<$T, _, _>([($times, "times"), ($keys, "keys")], [])?;
-            let mut $k = quats(kflat);
+            let mut $k = quats(kflat)?;
             spline::align_hemispheres(&mut $k, $align).map_err(kernel_error)?;
             let built: quatkit::Result<Piecewise<$T>> = $body;
             Ok(Spline { curve: Curve::F32(built.map_err(kernel_error)?) })
@@ -135,7 +146,7 @@ impl Spline {
         let frame = parse_frame(frame)?;
         build_from_keys!(times, keys, align, |t, k, T| {
             let w = input::<T>(omega, "angular_velocities")?;
-            spline::hermite::build(t, &k, &vecs(w), frame)
+            spline::hermite::build(t, &k, &vecs(w)?, frame)
         })
     }
 
@@ -169,8 +180,9 @@ impl Spline {
         };
         build_from_keys!(times, keys, align, |t, k, T| {
             let w = omega.map(|o| input::<T>(o, "angular_velocities")).transpose()?;
-            let fixed: Option<Vec<Option<Vec3<T>>>> =
-                w.map(|w| vecs(w).into_iter().map(|v| if v.x.is_nan() { None } else { Some(v) }).collect());
+            let fixed: Option<Vec<Option<Vec3<T>>>> = w
+                .map(|w| vecs(w).map(|v| v.into_iter().map(|v| if v.x.is_nan() { None } else { Some(v) }).collect()))
+                .transpose()?;
             spline::c2::build(t, &k, boundary, fixed.as_deref())
         })
     }
@@ -201,7 +213,7 @@ impl Spline {
                     ],
                     [],
                 )?;
-                let c = spline::gltf::build(tr, &quats(vr), interp, &quats(ir), &quats(or)).map_err(kernel_error)?;
+                let c = spline::gltf::build(tr, &quats(vr)?, interp, &quats(ir)?, &quats(or)?).map_err(kernel_error)?;
                 Ok(Spline { curve: Curve::$variant(c) })
             }};
         }

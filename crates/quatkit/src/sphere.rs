@@ -6,7 +6,7 @@
 //! are an error rather than a NaN.
 
 use crate::error::{Error, Result};
-use crate::quat::interpolation::{arc_angle, far_phase, slerp_weights, FAR_T};
+use crate::quat::interpolation::{arc_angle, far_slerp, slerp_weights, FAR_T};
 use crate::real::Real;
 
 /// Writes `slerp(a, b, t)` into `out` for unit vectors `a`, `b` of the same dimension.
@@ -42,18 +42,8 @@ pub fn slerp_nd<T: Real>(a: &[T], b: &[T], t: T, out: &mut [T]) -> Result<()> {
         return Ok(());
     }
     if t.abs() > T::from_f64(FAR_T) {
-        // the far form, as in `Quat::slerp`: a·cos(tθ) + u·sin(tθ), u = d + (|d|²/2)·a
-        // normalized, d = b − a (the weights form is NaN at t = 1.7e308)
-        let d2 = minus * minus;
-        let mut un = T::ZERO;
-        for k in 0..n {
-            out[k] = (b[k] - a[k]) + a[k] * (T::HALF * d2);
-            un = un.hypot(out[k]);
-        }
-        let (s, c) = T::from_f64(far_phase(t.to_f64(), theta.to_f64())).sin_cos();
-        for k in 0..n {
-            out[k] = a[k] * c + out[k] / un * s;
-        }
+        // the far form, as in `Quat::slerp` (the weights form is NaN at t = 1.7e308)
+        far_slerp(a, b, t, out);
         return Ok(());
     }
     let (w0, w1) = slerp_weights(theta, t);

@@ -49,6 +49,36 @@ pub(crate) fn far_phase(t: f64, theta: f64) -> f64 {
     (-k).mul_add(C3, r) + lo
 }
 
+/// Slerp far outside `[0, 1]` (`|t| >` [`FAR_T`]) of vectors `a`, `b` of any dimension:
+/// `a·cos(tθ) + u·sin(tθ)` with `u` the unit direction of `b − a` orthogonal to `a` and `θ`
+/// the angle between the directions of `a` and `b`, `atan2(|a|·|u|, a·b)` (ends that differ
+/// only in norm, by rounding, have `θ = 0` and give `a`: from the chord, their norm
+/// difference counted as angle and was extrapolated, norm 1.0156 at t = 1e14). Unit for
+/// every `t` and `θ`; the phase is [`far_phase`].
+pub(crate) fn far_slerp<T: Real>(a: &[T], b: &[T], t: T, out: &mut [T]) {
+    let (mut aa, mut ad) = (T::ZERO, T::ZERO);
+    for k in 0..a.len() {
+        let d = b[k] - a[k];
+        aa += a[k] * a[k];
+        ad += a[k] * d;
+    }
+    let c = ad / aa;
+    let mut un = T::ZERO;
+    for k in 0..a.len() {
+        out[k] = (b[k] - a[k]) - a[k] * c;
+        un = un.hypot(out[k]);
+    }
+    if !(un > T::ZERO) {
+        out.copy_from_slice(a);
+        return;
+    }
+    let theta = (un * aa.sqrt()).atan2(aa + ad);
+    let (s, co) = T::from_f64(far_phase(t.to_f64(), theta.to_f64())).sin_cos();
+    for k in 0..a.len() {
+        out[k] = a[k] * co + out[k] / un * s;
+    }
+}
+
 /// The 4D angle between unit vectors, `2·atan2(|a − b|, |a + b|)`, from the two norms.
 #[inline]
 pub(crate) fn arc_angle<T: Real>(chord_minus: T, chord_plus: T) -> T {
@@ -87,9 +117,11 @@ impl<T: Real> Quat<T> {
             return self.lerp(e, t).normalize();
         }
         // The direction of lerp scaled by 1/|t| (same direction, no overflow of its norm:
-        // t = 1e200 gave a zero quaternion): q0·(1/|t| − sgn t) + q1·sgn t.
+        // t = 1e200 gave a zero quaternion): (q1 − q0)·sgn t + q0/|t|, the difference first
+        // (exact for close ends, whose 1/|t| part `1/|t| − 1` would round away), normalized
+        // with scaling (the sum may be subnormal).
         let sgn = T::ONE.copysign(t);
-        (self * (T::ONE / t.abs() - sgn) + e * sgn).normalize()
+        ((e - self) * sgn + self * (T::ONE / t.abs())).try_normalize().unwrap_or(self)
     }
 
     /// Spherical linear interpolation along the shorter arc between unit quaternions.
@@ -165,13 +197,9 @@ impl<T: Real> Quat<T> {
             return self + (end - self) * t;
         }
         if T::NAME != "jet" && t.abs() > T::from_f64(FAR_T) {
-            // a·cos(tθ) + u·sin(tθ), u the unit tangent from a toward b: d + (|d|²/2)·a
-            // with d = b − a is b − (a·b)·a without the cancellation of a·b ≈ 1.
-            let d = end - self;
-            let u = d + self * (T::HALF * d.length_squared());
-            let u = u / u.length();
-            let (s, c) = T::from_f64(far_phase(t.to_f64(), theta.to_f64())).sin_cos();
-            return self * c + u * s;
+            let mut out = [T::ZERO; 4];
+            far_slerp(&self.to_array(), &end.to_array(), t, &mut out);
+            return Self::from_array(out);
         }
         let (w0, w1) = slerp_weights(theta, t);
         self * w0 + end * w1

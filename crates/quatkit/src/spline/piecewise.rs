@@ -222,10 +222,25 @@ impl<T: Real> Piecewise<T> {
         }
         let (t0, dt) = (self.knots[i], self.knots[i + 1] - self.knots[i]);
         let c = self.controls[i].map(lift);
-        let k = self.local(i).map(Jet::constant);
-        let tj = Jet::variable(t0 + u * dt, T::ONE);
-        let q = segment(self.kind, &c, &k, Jet::constant(t0), Jet::constant(dt), tj);
-        Ok(angular(q, order, frame))
+        if self.kind == SegmentKind::CumulativeBSpline {
+            let k = self.local(i).map(Jet::constant);
+            let tj = Jet::variable(t0 + u * dt, T::ONE);
+            let q = segment(self.kind, &c, &k, Jet::constant(t0), Jet::constant(dt), tj);
+            return Ok(angular(q, order, frame));
+        }
+        // Derivatives in the segment parameter u, then divided by Δ (or Δ²): jets in time
+        // carry d/dt = 1/Δ and d²/dt² = 1/Δ², which overflowed at spacings of 1e-200 into NaN
+        // (inf·0) although the angular velocity, ~1e200, is finite.
+        let q = segment(
+            self.kind,
+            &c,
+            &[Jet::constant(T::ZERO); 6],
+            Jet::constant(T::ZERO),
+            Jet::constant(T::ONE),
+            Jet::variable(u, T::ONE),
+        );
+        let w = angular(q, order, frame);
+        Ok(if order == 1 { w / dt } else { w / dt / dt })
     }
 
     /// Rotations at every time in `t`, written as `[x, y, z, w]` to `out` (4 per time);
