@@ -11,6 +11,7 @@ from __future__ import annotations
 import base64
 import json
 import math
+import os
 import shutil
 import struct
 from pathlib import Path
@@ -322,3 +323,43 @@ def test_report_worst_errors():
         bound = {"sample": 1e-9 if unit == "rad" else 1e-12}.get(what.split()[0])
         bound = bound or (3e-7 if unit == "rad" else 1e-6)
         record_accuracy(f"glTF corpus vs Appendix C: {what}", err, unit, bound)
+
+
+VALIDATOR = os.environ.get("GLTF_VALIDATOR")  # a folder holding the npm gltf-validator package
+_VALIDATE_JS = r"""
+const validator = require(process.argv[1]);
+const fs = require('fs'), path = require('path');
+(async () => {
+  const out = {};
+  for (const f of process.argv.slice(2)) {
+    const r = await validator.validateBytes(new Uint8Array(fs.readFileSync(f)), {
+      uri: f, externalResourceFunction: (uri) => Promise.resolve(
+        new Uint8Array(fs.readFileSync(path.join(path.dirname(f), decodeURI(uri)))))});
+    out[f] = r.issues.messages.filter(m => m.severity <= 1).map(m => m.code + ' ' + m.pointer);
+  }
+  console.log(JSON.stringify(out));
+})();
+"""
+
+
+@pytest.mark.skipif(
+    not (VALIDATOR and shutil.which("node")),
+    reason="set GLTF_VALIDATOR to the npm gltf-validator package folder (and have node)",
+)
+def test_the_official_validator_accepts_every_written_file(tmp_path):
+    """The Khronos validator (an oracle outside quatkit) on rewrites and resamples of the
+    corpus: no errors and no warnings."""
+    import subprocess
+
+    written = []
+    for i, path in enumerate(FILES):
+        doc = gltf.read(path)
+        for fps, suffix in ((None, ".glb"), (24, ".gltf"), (60, ".glb")):
+            out = tmp_path / f"{i}_{fps}{suffix}"
+            gltf.write(out, doc, None if fps is None else gltf.resample(doc, fps))
+            written.append(str(out))
+    res = subprocess.run(
+        ["node", "-e", _VALIDATE_JS, VALIDATOR, *written], capture_output=True, check=True
+    )
+    issues = {f: msgs for f, msgs in json.loads(res.stdout).items() if msgs}
+    assert issues == {}
