@@ -235,7 +235,10 @@ class Spline:
     def _keep(self, *args: Any, **kwargs: Any) -> None:
         """Remember the validated constructor inputs. The compiled curve (``_core.Spline``)
         cannot be pickled; pickling, ``copy`` and multiprocessing store these instead and
-        build the curve again (the build is deterministic: evaluations are bit-identical)."""
+        build the curve again (the build is deterministic: evaluations are bit-identical).
+        Kept by reference, not copied (construction is on the per-call path, 2.3 us for the
+        copies against 4.4 us for ``Slerp([0, 1], r)(t)``): like ``times``, they may be the
+        caller's own arrays, so changing those after the build changes the pickle too."""
         self._recipe = (args, kwargs)
 
     def __reduce__(self):
