@@ -37,6 +37,11 @@ from typing import Optional
 #: taking the machine's memory.
 MEMORY_LIMIT = 1536 * 1024 * 1024
 
+#: Longest error line accepted: messages quote at most a short piece of what they found
+#: (a 1 MB token must not become a 1 MB line). The longest line in the corpus today is ~1000
+#: characters: a glTF accessor message that quotes a 400-digit count in full.
+MAX_LINE = 2000
+
 #: Seconds a case may take (start-up and import included, ~0.5 s of it).
 TIMEOUT = 10.0
 
@@ -295,6 +300,8 @@ def judge(result: Result, folder: Path, before: set[str], allowed: list[str]) ->
         problems.append("traceback on stderr")
     if len(lines) != 1:
         problems.append(f"{len(lines)} stderr lines, expected 1: {err[:300]!r}")
+    elif len(lines[0]) > MAX_LINE:
+        problems.append(f"the error line has {len(lines[0])} characters (at most {MAX_LINE})")
     elif "error:" not in lines[0]:
         problems.append(f"stderr line is not an error: {lines[0][:200]!r}")
     else:

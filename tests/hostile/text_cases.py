@@ -97,6 +97,14 @@ def cases(folder: Path) -> list[tuple[str, list[str], Path]]:
     add("bvh_frames_fraction", "frac.bvh", _bvh_motion(FRAMES3, "2.5"), o_bvh)
     add("bvh_frames_superscript_digit", "sup.bvh", _bvh_motion(FRAMES3, "\u00b3"), o_bvh)
     add("bvh_frames_count_400_digits", "digits.bvh", _bvh_motion(FRAMES3, "9" * 400), o_bvh)
+    add("bvh_frames_count_5000_digits", "digits5k.bvh", _bvh_motion(FRAMES3, "9" * 5000), o_bvh)
+    add(
+        "bvh_channels_count_5000_digits",
+        "ch5k.bvh",
+        BVH_OK.replace("CHANNELS 3", "CHANNELS " + "9" * 5000),
+        o_bvh,
+    )
+    add("bvh_token_of_1mb", "token.bvh", "HIERARCHY" + "X" * 1_000_000, o_bvh)
     add("bvh_nested_10000_deep", "deep.bvh", _deep_bvh(10_000), o_bvh)
     add("bvh_nested_300_deep", "deep300.bvh", _deep_bvh(300), o_bvh)
     add("bvh_frame_time_1e308", "ft308.bvh", _bvh_motion(FRAMES3, frame_time="1e308"), o_bvh)
@@ -281,6 +289,20 @@ def cases(folder: Path) -> list[tuple[str, list[str], Path]]:
         "json_time_400_digit_integer",
         "bigint.json",
         '{"times": [0, ' + "9" * 400 + '], "rotation": {"values": [[0,0,0,1],[0,0,0,1]]}}',
+        conv,
+        command="convert",
+    )
+    add(
+        "json_time_5000_digit_integer",
+        "bigint5k.json",
+        '{"times": [0, ' + "9" * 5000 + '], "rotation": {"values": [[0,0,0,1],[0,0,0,1]]}}',
+        conv,
+        command="convert",
+    )
+    add(
+        "csv_cell_of_100000_characters",
+        "cell.csv",
+        "time,qx,qy,qz,qw\n0,0,0,0," + "x" * 100_000 + "\n",
         conv,
         command="convert",
     )

@@ -189,6 +189,14 @@ def euler_channels(rotations: Rotation, sequence: str) -> np.ndarray:
     return rotations.as_euler(full, degrees=True)[:, : len(sequence)]
 
 
+def _short(token: str) -> str:
+    """A token for an error message: quoted, and cut at 40 characters (a file can hold one
+    megabyte-long 'word', which would make the message that long)."""
+    if len(token) <= 40:
+        return repr(token)
+    return f"{token[:40]!r}... ({len(token)} characters)"
+
+
 class _Tokens:
     """The file as (line, token) pairs with a cursor, for error messages with positions."""
 
@@ -215,7 +223,7 @@ class _Tokens:
     def expect(self, word: str) -> int:
         line, tok = self.next(repr(word))
         if tok != word:
-            raise self.error(f"expected {word!r}, got {tok!r}", line)
+            raise self.error(f"expected {word!r}, got {_short(tok)}", line)
         return line
 
     def number(self, what: str) -> float:
@@ -223,7 +231,7 @@ class _Tokens:
         try:
             x = float(tok)
         except ValueError:
-            raise self.error(f"expected a number for {what}, got {tok!r}", line) from None
+            raise self.error(f"expected a number for {what}, got {_short(tok)}", line) from None
         if not np.isfinite(x):
             raise self.error(f"{what} is not finite ({tok})", line)
         return x
@@ -244,18 +252,19 @@ MAX_DEPTH = 200
 
 def _joint(tok: _Tokens, name: str, parent: int, joints: list[Joint], depth: int = 0) -> None:
     if depth > MAX_DEPTH:
-        raise tok.error(f"joint {name!r} is nested more than {MAX_DEPTH} levels deep")
+        raise tok.error(f"joint {_short(name)} is nested more than {MAX_DEPTH} levels deep")
     tok.expect("{")
     offset = _offset(tok, name)
     line, word = tok.next("CHANNELS")
     if word != "CHANNELS":
-        raise tok.error(f"expected 'CHANNELS' for joint {name!r}, got {word!r}", line)
+        raise tok.error(f"expected 'CHANNELS' for joint {_short(name)}, got {_short(word)}", line)
     cline, count = tok.next("the channel count")
-    # isdigit() alone accepts '²' and other non-ASCII digits that int() then rejects.
-    if not (count.isascii() and count.isdigit()) or int(count) > len(CHANNELS):
+    # isdigit() alone accepts '²' and other non-ASCII digits that int() then rejects; one
+    # digit is all 0..6 needs (int() of 5000 digits would itself raise).
+    if not (len(count) == 1 and count.isascii() and count.isdigit()) or int(count) > len(CHANNELS):
         raise tok.error(
-            f"channel count of joint {name!r} must be an integer from 0 to {len(CHANNELS)}, "
-            f"got {count!r}",
+            f"channel count of joint {_short(name)} must be an integer from 0 to {len(CHANNELS)}, "
+            f"got {_short(count)}",
             cline,
         )
     channels = []
@@ -263,9 +272,9 @@ def _joint(tok: _Tokens, name: str, parent: int, joints: list[Joint], depth: int
         line, ch = tok.next(f"a channel name for joint {name!r}")
         canonical = _CANONICAL.get(ch.lower())
         if canonical is None:
-            raise tok.error(f"unknown channel {ch!r} of joint {name!r}", line)
+            raise tok.error(f"unknown channel {_short(ch)} of joint {_short(name)}", line)
         if canonical in channels:
-            raise tok.error(f"channel {ch!r} repeated in joint {name!r}", line)
+            raise tok.error(f"channel {_short(ch)} repeated in joint {_short(name)}", line)
         channels.append(canonical)
     me = len(joints)
     joints.append(Joint(name, offset, channels, parent))
@@ -283,7 +292,8 @@ def _joint(tok: _Tokens, name: str, parent: int, joints: list[Joint], depth: int
             tok.expect("}")
         else:
             raise tok.error(
-                f"expected 'JOINT', 'End Site' or '}}' in joint {name!r}, got {word!r}", line
+                f"expected 'JOINT', 'End Site' or '}}' in joint {_short(name)}, got {_short(word)}",
+                line,
             )
 
 
@@ -336,7 +346,7 @@ def loads(text: str, source: str = "<string>", strict: bool = True) -> Clip:
     tok.expect("Frames:")
     fline, count = tok.next("the frame count")
     if not (count.isascii() and count.isdigit()):
-        raise tok.error(f"frame count must be a non-negative integer, got {count!r}", fline)
+        raise tok.error(f"frame count must be a non-negative integer, got {_short(count)}", fline)
     tok.expect("Frame")
     tok.expect("Time:")
     frame_time = tok.number("Frame Time")
@@ -347,7 +357,9 @@ def loads(text: str, source: str = "<string>", strict: bool = True) -> Clip:
         raise tok.error("the hierarchy has no channels, so the frames carry no motion", fline)
     # The declared count is only compared with the values present, never used to allocate:
     # a 90-byte file claiming 'Frames: 100000000' must not cost memory.
-    n = int(count)
+    # More digits than any real count: compare as "too many" without int() (which refuses
+    # strings of more than 4300 digits).
+    n = int(count) if len(count) <= 18 else 10**18
     shown = count if len(count) <= 24 else f"{count[:12]}...({len(count)} digits)"
     rest = tok.items[tok.i :]
     fixes: list[str] = []
@@ -393,7 +405,7 @@ def loads(text: str, source: str = "<string>", strict: bool = True) -> Clip:
         try:
             values[k] = float(t)
         except ValueError:
-            raise tok.error(f"frame value {t!r} is not a number", ln) from None
+            raise tok.error(f"frame value {_short(t)} is not a number", ln) from None
     frames = values.reshape(n, width)
     bad = np.argwhere(~np.isfinite(frames))
     if bad.size:

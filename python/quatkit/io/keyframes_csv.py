@@ -33,6 +33,11 @@ _ROTVEC = ["rx", "ry", "rz"]
 _EULER = re.compile(r"^euler_([xyzXYZ]{3})_(deg|rad)_([123])$")
 
 
+def _short(cell: str) -> str:
+    """A cell for an error message, cut at 40 characters."""
+    return repr(cell) if len(cell) <= 40 else f"{cell[:40]!r}... ({len(cell)} characters)"
+
+
 def _rotation_columns(header: dict[str, int], source: str):
     """``(kind, columns, sequence, degrees)`` of the one rotation the header describes."""
     found = []
@@ -109,10 +114,12 @@ def loads(text: str, source: str = "<string>") -> list[Track]:
                 x = float(cell)
             except ValueError:
                 raise FormatError(
-                    f"{source}, line {lineno}, column {c!r}: {cell!r} is not a number"
+                    f"{source}, line {lineno}, column {c!r}: {_short(cell)} is not a number"
                 ) from None
             if not np.isfinite(x):
-                raise FormatError(f"{source}, line {lineno}, column {c!r}: {cell} is not finite")
+                raise FormatError(
+                    f"{source}, line {lineno}, column {c!r}: {cell[:40]} is not finite"
+                )
             values.append(x)
         name = row[index["track"]].strip() if "track" in index else "track"
         groups.setdefault(name, []).append((lineno, values))

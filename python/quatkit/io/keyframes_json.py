@@ -47,6 +47,15 @@ from ._common import (
 FORMAT = "quatkit-keyframes"
 
 
+class _HugeInt(str):
+    """A JSON integer too long for a float (or for int(): Python refuses strings of more
+    than 4300 digits with a ValueError); kept as its digits so the error can name it."""
+
+
+def _parse_int(digits: str):
+    return _HugeInt(digits) if len(digits) > 309 else int(digits)
+
+
 def _is_number(x: Any) -> bool:
     return isinstance(x, (int, float)) and not isinstance(x, bool)
 
@@ -54,6 +63,8 @@ def _is_number(x: Any) -> bool:
 def _float(x: Any, where: str, i: int) -> float:
     """``x`` (item ``i`` of the list at ``where``) as a finite float; anything else (strings,
     booleans, null, 400-digit integers, NaN/Infinity) is an error naming the place."""
+    if isinstance(x, _HugeInt):
+        raise FormatError(f"{where}: item {i} ({len(x)}-digit integer) is too large for a float")
     if not _is_number(x):
         raise FormatError(f"{where}: expected a list of numbers; item {i} is {_kind(x)}")
     try:
@@ -68,6 +79,8 @@ def _float(x: Any, where: str, i: int) -> float:
 
 
 def _kind(x: Any) -> str:
+    if isinstance(x, _HugeInt):
+        return f"a {len(x)}-digit integer"
     if x is None:
         return "null"
     if isinstance(x, bool):
@@ -220,7 +233,7 @@ got the string "false"
     if not isinstance(text, str):
         raise TypeError(f"{source}: JSON text must be a str, got {type(text).__name__}")
     try:
-        doc = json.loads(text, parse_constant=lambda c: math.nan)
+        doc = json.loads(text, parse_constant=lambda c: math.nan, parse_int=_parse_int)
     except json.JSONDecodeError as exc:
         raise FormatError(f"{source}, line {exc.lineno}: invalid JSON ({exc.msg})") from None
     except RecursionError:
