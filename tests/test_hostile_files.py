@@ -147,3 +147,22 @@ def test_runner_records_opens_and_exit_status(tmp_path):
     )
     assert sys.executable
     assert Path(res.opened[0]).is_absolute() or res.opened
+
+
+def test_memory_error_is_one_line_naming_the_file(tmp_path, monkeypatch, capsys):
+    """The net under the size checks: an allocation failure anywhere is exit 2 and one line
+    naming the input, not a traceback."""
+    from quatkit import cli
+    from quatkit.io import bvh
+
+    src = tmp_path / "k.bvh"
+    src.write_text(text_cases.BVH_OK)
+
+    def no_memory(*args, **kwargs):
+        raise MemoryError
+
+    monkeypatch.setattr(bvh, "loads", no_memory)
+    code = cli.main(["resample", str(src), "--fps", "30", "-o", str(tmp_path / "o.bvh")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1
+    assert str(src) in err[0] and "MemoryError: out of memory" in err[0]

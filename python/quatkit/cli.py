@@ -519,7 +519,12 @@ def main(argv: list[str] | None = None) -> int:
     except (RecursionError, OverflowError, MemoryError) as exc:
         # The readers check sizes, depths and ranges first; this is the net under them.
         message = str(exc).splitlines()[0] if str(exc) else "out of memory"
-        print(f"quatkit {args.command}: error: {type(exc).__name__}: {message}", file=sys.stderr)
+        source = getattr(args, "keys", None) or getattr(args, "input", None)
+        where = f"{source}: " if source else ""
+        print(
+            f"quatkit {args.command}: error: {where}{type(exc).__name__}: {message}",
+            file=sys.stderr,
+        )
         return 2
     except KeyboardInterrupt:
         print(f"quatkit {args.command}: interrupted", file=sys.stderr)
