@@ -26,6 +26,8 @@ FILES = {
     "freebvh.bvh": (69, 0.0333333, {"ZYX"}),
     "mocapbank.bvh": (455, 0.033333, {"ZXY"}),
     "cmu_01_01.bvh.xz": (2752, 0.0083333, {"ZYX"}),
+    "pybvh_test1.bvh": (75, 0.033333, {"XYZ", "XZY", "YZX", "ZYX"}),
+    "pybvh_test3.bvh": (100, 0.008333, {"XYZ", "YXZ", "YZX", "ZYX"}),
 }
 
 
@@ -162,6 +164,8 @@ def _max_angle_deg(r1: np.ndarray, r2: np.ndarray) -> float:
         ("mocapbank.bvh", 120, 1817),
         ("cmu_01_01.bvh.xz", 120, 2752),  # 2751 steps of 0.0083333: 1/120 s rounded
         ("cmu_01_01.bvh.xz", 30, 688),  # 687.75 steps: not whole, stops at the last whole
+        ("pybvh_test1.bvh", 60, 149),  # mixed orders per joint, 74 steps of 0.033333 s
+        ("pybvh_test3.bvh", 120, 100),  # 99 steps of 0.008333 s (1/120 s rounded)
     ],
 )
 def test_resample_spans_the_input(name, fps, frames):
@@ -185,7 +189,9 @@ def test_resample_spans_the_input(name, fps, frames):
             assert _max_angle_deg(a[1:], b[1:]) < 1e-6  # last key kept
 
 
-@pytest.mark.parametrize("name", ["freebvh.bvh", "mocapbank.bvh"])
+@pytest.mark.parametrize(
+    "name", ["freebvh.bvh", "mocapbank.bvh", "pybvh_test1.bvh", "pybvh_test3.bvh"]
+)
 def test_resample_at_the_files_own_rate_reproduces_it(name):
     clip = _clip(name)
     same = clip.resample(1 / clip.frame_time, progress_bar=False)
@@ -298,7 +304,7 @@ def test_sample_times_closed_form(span, fps, n, last):
 
 
 def test_sample_times_whole_means_whole_for_long_outputs():
-    """2e-5 of 1e5 frames would be 2 frames; the quarter-frame cap keeps a span of 99 999.5
+    """1e-4 of 1e5 frames would be 10 frames; the quarter-frame cap keeps a span of 99 999.5
     frames from being called whole (closed form: floor, then t1 appended)."""
     t = sample_times(0.0, 99_999.5, 1.0, max_frames=200_000)
     assert len(t) == 100_001 and t[-2] == 99_999.0 and t[-1] == 99_999.5

@@ -142,11 +142,11 @@ class Track:
 MAX_FRAMES = 1_000_000
 
 #: How far from a whole number of frames a span may be and still end on its last key: 1e-3
-#: of a frame, or 2e-5 of the span in frames, but never more than a quarter frame. The
-#: second term covers frame times printed to five significant digits (BVH's
-#: ``Frame Time: 0.033333`` is 1/30 s to 1e-5), whose spans drift by that fraction of their
-#: length; the cap keeps "whole" meaning whole for very long outputs.
-END_TOLERANCE = (1e-3, 2e-5, 0.25)
+#: of a frame, or 1e-4 of the span in frames, but never more than a quarter frame. The
+#: second term covers frame times printed to four significant digits, whose spans drift by
+#: that fraction of their length: BVH's ``Frame Time: 0.008333`` is 1/120 s to 4e-5,
+#: ``0.033333`` is 1/30 s to 1e-5. The cap keeps "whole" meaning whole for long outputs.
+END_TOLERANCE = (1e-3, 1e-4, 0.25)
 
 
 def frame_count(span: float, fps: float, max_frames: int = MAX_FRAMES) -> tuple[int, bool]:
