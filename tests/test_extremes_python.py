@@ -269,9 +269,13 @@ def test_float32_keys_make_a_float32_curve(cls):
     assert got.dtype == np.float32 and s.dtype == np.float32
     ref = cls(times, keys32.astype(np.float64))(t).as_quat()
     assert np.all(np.abs(np.abs(np.sum(got * ref, axis=-1)) - 1) < 1e-5)
-    with pytest.raises(ValueError, match=r"times\[1\].*equal in float32") as info:
-        cls(1.7e9 + np.arange(5.0), keys32)
-    assert_clean(info.value)
+    # times float32 cannot hold (as with quatkit.Slerp): built in float64, results float32;
+    # the reference is the float64 curve on times relative to the first key
+    far = cls(1.7e9 + np.array(times), keys32)
+    got = far(1.7e9 + t).as_quat()
+    assert got.dtype == np.float32 and far.dtype == np.float32
+    assert far.angular_velocity(1.7e9 + t).dtype == np.float32
+    assert np.all(np.abs(np.abs(np.sum(got * ref, axis=-1)) - 1) < 1e-6)
 
 
 # -- messages ---------------------------------------------------------------------------------

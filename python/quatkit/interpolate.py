@@ -105,18 +105,21 @@ def _keyframes(times: Any, rotations: Any, minimum: int, name: str):
     bad = np.flatnonzero(~np.any(q != 0, axis=1))  # (a norm would overflow at 1e300)
     if bad.size:
         raise ValueError(f"Found zero norm quaternion in keyframe rotation {bad[0]}.")
-    # The keys decide the dtype (float32 keys make a float32 curve, whatever the times'
-    # dtype, as the README promises); times must stay strictly increasing in it.
-    dtype = q.dtype
-    tc = as_float_array(t, "times", dtype=dtype)  # (refuses finite times beyond float32)
-    bad = np.flatnonzero(np.diff(tc) <= 0)
-    if bad.size:
-        i = bad[0] + 1
-        raise ValueError(
-            f"times[{i}] = {t[i]} and times[{i - 1}] = {t[i - 1]} are equal in {dtype}, the "
-            "dtype of the keys: pass float64 keys (or times relative to the first key)."
-        )
-    return contiguous(tc), contiguous(q)
+    # The keys decide the result's dtype (float32 keys make float32 rotations, whatever the
+    # times' dtype, as the README promises). Times float32 cannot hold (1.7e9 + arange(4))
+    # keep float64: the curve is then built in float64 and its results returned as float32
+    # (``narrow``), as quatkit.Slerp and RotationSpline do.
+    if q.dtype == np.float32 and t.dtype != np.float32:
+        t32 = as_float_array(t, "times", dtype=np.float32)  # (refuses times beyond float32)
+        if not np.array_equal(t32, t):
+            return contiguous(t), contiguous(q.astype(np.float64)), np.dtype(np.float32)
+        t = t32
+    return contiguous(t.astype(q.dtype, copy=False)), contiguous(q), None
+
+
+def _as_given(q: np.ndarray, narrow: Any) -> np.ndarray:
+    """The keys in the dtype the caller gave (exact: widened from float32), for the recipe."""
+    return q if narrow is None else q.astype(narrow)
 
 
 def _build(builder: Any, t: np.ndarray, *args: Any) -> Any:
@@ -178,20 +181,26 @@ class Spline:
     at arrays of times of any shape.
     """
 
-    def __init__(self, core: Any, times: np.ndarray, keys: np.ndarray, extrapolate: str):
+    #: float32 when the curve of float32 keys is built in float64 (see ``_keyframes``)
+    _narrow: Any = None
+
+    def __init__(
+        self, core: Any, times: np.ndarray, keys: np.ndarray, extrapolate: str, narrow: Any = None
+    ):
         if extrapolate not in _EXTRAPOLATE:
             raise ValueError(f"`extrapolate` must be one of {_EXTRAPOLATE}, got {extrapolate!r}")
         self._core = core
         self._extrapolate = extrapolate
         self.times = times
         self._keys = keys
+        self._narrow = narrow
         # Built on first use: a curve made for one evaluation should not pay for it.
         self._message_cache = None
 
     @property
     def keys(self) -> Rotation:
         """The key rotations (normalized)."""
-        return Rotation.from_quat(self._keys)
+        return Rotation.from_quat(_as_given(self._keys, self._narrow))
 
     @property
     def _messages(self) -> dict[str, str]:
@@ -201,17 +210,18 @@ class Spline:
 
     @property
     def dtype(self) -> np.dtype:
-        """float32 or float64 (that of the keyframes)."""
-        return self.times.dtype
+        """float32 or float64 (that of the keyframes): the dtype of the results."""
+        return self.times.dtype if self._narrow is None else self._narrow
 
     def _times(self, t: Any) -> np.ndarray:
-        return as_float_array(t, "t", dtype=self.dtype)
+        return as_float_array(t, "t", dtype=self.times.dtype)
 
     def _run(self, fn, t: np.ndarray, width: int, *args):
         flat = contiguous(t).reshape(-1)
-        out = np.empty((flat.size, width), self.dtype)
+        out = np.empty((flat.size, width), self.times.dtype)
         kernel(fn, flat, *args, out, batch_shape=t.shape or (1,), messages=self._messages)
-        return out.reshape(t.shape + (width,))
+        out = out.reshape(t.shape + (width,))
+        return out if self._narrow is None else out.astype(self._narrow)
 
     def __call__(self, t: Any) -> Rotation:
         """Rotations at times ``t`` (any shape)."""
@@ -269,9 +279,9 @@ class PiecewiseSlerp(Spline):
     """
 
     def __init__(self, times, rotations, *, extrapolate: str = "clamp", align: bool = True):
-        t, q = _keyframes(times, rotations, 2, "PiecewiseSlerp")
-        super().__init__(_build(_core.Spline.slerp, t, q, align), t, q, extrapolate)
-        self._keep(t, q, extrapolate=extrapolate, align=align)
+        t, q, narrow = _keyframes(times, rotations, 2, "PiecewiseSlerp")
+        super().__init__(_build(_core.Spline.slerp, t, q, align), t, q, extrapolate, narrow)
+        self._keep(t, _as_given(q, narrow), extrapolate=extrapolate, align=align)
 
 
 class CatmullRom(Spline):
@@ -305,10 +315,16 @@ class CatmullRom(Spline):
         extrapolate: str = "clamp",
         align: bool = True,
     ):
-        t, q = _keyframes(times, rotations, 2, "CatmullRom")
+        t, q, narrow = _keyframes(times, rotations, 2, "CatmullRom")
         core = _build(_core.Spline.catmull_rom, t, q, align, parameterization)
-        super().__init__(core, t, q, extrapolate)
-        self._keep(t, q, parameterization=parameterization, extrapolate=extrapolate, align=align)
+        super().__init__(core, t, q, extrapolate, narrow)
+        self._keep(
+            t,
+            _as_given(q, narrow),
+            parameterization=parameterization,
+            extrapolate=extrapolate,
+            align=align,
+        )
 
 
 class Squad(Spline):
@@ -329,9 +345,9 @@ class Squad(Spline):
     """
 
     def __init__(self, times, rotations, *, extrapolate: str = "clamp", align: bool = True):
-        t, q = _keyframes(times, rotations, 2, "Squad")
-        super().__init__(_build(_core.Spline.squad, t, q, align), t, q, extrapolate)
-        self._keep(t, q, extrapolate=extrapolate, align=align)
+        t, q, narrow = _keyframes(times, rotations, 2, "Squad")
+        super().__init__(_build(_core.Spline.squad, t, q, align), t, q, extrapolate, narrow)
+        self._keep(t, _as_given(q, narrow), extrapolate=extrapolate, align=align)
 
 
 class KochanekBartels(Spline):
@@ -362,7 +378,7 @@ class KochanekBartels(Spline):
         extrapolate: str = "clamp",
         align: bool = True,
     ):
-        t, q = _keyframes(times, rotations, 2, "KochanekBartels")
+        t, q, narrow = _keyframes(times, rotations, 2, "KochanekBartels")
         params = []
         for name, value in (("tension", tension), ("continuity", continuity), ("bias", bias)):
             v = as_float_array(value, name, dtype=t.dtype)
@@ -374,9 +390,9 @@ class KochanekBartels(Spline):
                 raise ValueError(f"`{name}` must be finite")
             params.append(contiguous(v))
         core = _build(_core.Spline.kochanek_bartels, t, q, align, *params)
-        super().__init__(core, t, q, extrapolate)
+        super().__init__(core, t, q, extrapolate, narrow)
         tcb = dict(zip(("tension", "continuity", "bias"), params))
-        self._keep(t, q, **tcb, extrapolate=extrapolate, align=align)
+        self._keep(t, _as_given(q, narrow), **tcb, extrapolate=extrapolate, align=align)
 
 
 class Hermite(Spline):
@@ -408,13 +424,13 @@ class Hermite(Spline):
         extrapolate: str = "clamp",
         align: bool = True,
     ):
-        t, q = _keyframes(times, rotations, 2, "Hermite")
+        t, q, narrow = _keyframes(times, rotations, 2, "Hermite")
         w = _velocities(angular_velocities, t, free_rows=False)
         if frame not in _FRAMES:
             raise ValueError(f"`frame` must be 'body' or 'world', got {frame!r}")
         core = _build(_core.Spline.hermite, t, q, align, contiguous(w), frame)
-        super().__init__(core, t, q, extrapolate)
-        self._keep(t, q, w, frame=frame, extrapolate=extrapolate, align=align)
+        super().__init__(core, t, q, extrapolate, narrow)
+        self._keep(t, _as_given(q, narrow), w, frame=frame, extrapolate=extrapolate, align=align)
 
 
 class CumulativeBSpline(Spline):
@@ -444,10 +460,16 @@ class CumulativeBSpline(Spline):
         extrapolate: str = "clamp",
         align: bool = True,
     ):
-        t, q = _keyframes(times, rotations, 4, "CumulativeBSpline")
+        t, q, narrow = _keyframes(times, rotations, 4, "CumulativeBSpline")
         core = _build(_core.Spline.bspline, t, q, align, bool(interpolating))
-        super().__init__(core, t, q, extrapolate)
-        self._keep(t, q, interpolating=bool(interpolating), extrapolate=extrapolate, align=align)
+        super().__init__(core, t, q, extrapolate, narrow)
+        self._keep(
+            t,
+            _as_given(q, narrow),
+            interpolating=bool(interpolating),
+            extrapolate=extrapolate,
+            align=align,
+        )
 
 
 class MinimumAccelerationSpline(Spline):
@@ -486,15 +508,17 @@ class MinimumAccelerationSpline(Spline):
         extrapolate: str = "clamp",
         align: bool = True,
     ):
-        t, q = _keyframes(times, rotations, 2, "MinimumAccelerationSpline")
+        t, q, narrow = _keyframes(times, rotations, 2, "MinimumAccelerationSpline")
         w = (
             None
             if angular_velocities is None
             else _velocities(angular_velocities, t, free_rows=True)
         )
         core = _build(_core.Spline.c2, t, q, align, "natural", w)
-        super().__init__(core, t, q, extrapolate)
-        self._keep(t, q, angular_velocities=w, extrapolate=extrapolate, align=align)
+        super().__init__(core, t, q, extrapolate, narrow)
+        self._keep(
+            t, _as_given(q, narrow), angular_velocities=w, extrapolate=extrapolate, align=align
+        )
 
 
 class GltfSampler(Spline):
@@ -535,7 +559,7 @@ class GltfSampler(Spline):
             a, vals, b = v[:, 0], v[:, 1], v[:, 2]
         else:
             a = vals = b = v
-        tt, vals = _keyframes(t, vals, 2, "GltfSampler")
+        tt, vals, narrow = _keyframes(t, vals, 2, "GltfSampler")
         if interpolation != "CUBICSPLINE":
             # STEP and LINEAR return the stored keys and slerps between them, which the
             # specification defines on unit quaternions: unit keys make the result a
@@ -547,7 +571,7 @@ class GltfSampler(Spline):
             raise ValueError("Found non-finite values in the CUBICSPLINE tangents.")
         core = _build(_core.Spline.gltf, tt, vals, interpolation, a, b)
         self.interpolation = interpolation
-        super().__init__(core, tt, vals, extrapolate)
+        super().__init__(core, tt, vals, extrapolate, narrow)
         self._keep(t, v, interpolation, extrapolate=extrapolate)
 
 
@@ -648,6 +672,7 @@ class ArcLengthSpline(Spline):
         self._extrapolate = spline._extrapolate
         self.times = spline.times
         self._keys = spline._keys
+        self._narrow = spline._narrow
         self._message_cache = None
         knots = np.asarray(spline._core.knots(), dtype=np.float64)
         edges = np.unique(
@@ -662,7 +687,7 @@ class ArcLengthSpline(Spline):
         self._keep(spline, subdivisions=subdivisions)
 
     def _speed_of(self, tau: np.ndarray) -> np.ndarray:
-        w = self.base._angular(tau.astype(self.dtype), 1, "body")
+        w = self.base._angular(tau.astype(self.times.dtype), 1, "body")
         return np.linalg.norm(w.astype(np.float64), axis=-1)
 
     def _piece_lengths(self, edges: np.ndarray) -> np.ndarray:
@@ -714,11 +739,11 @@ class ArcLengthSpline(Spline):
 
     def __call__(self, t: Any) -> Rotation:
         tt = self._checked_times(t)
-        return self.base(self.warp(tt).astype(self.dtype))
+        return self.base(self.warp(tt).astype(self.times.dtype))
 
     def _angular(self, t: Any, order: int, frame: str) -> np.ndarray:
         tt = self._checked_times(t)
-        tau = self.warp(tt).astype(self.dtype)
+        tau = self.warp(tt).astype(self.times.dtype)
         w = self.base._angular(tau, 1, frame).astype(np.float64)
         speed = np.linalg.norm(w, axis=-1, keepdims=True)
         rate = self._speed / np.maximum(speed, 1e-300)  # dtau/dt
