@@ -331,6 +331,32 @@ def op_table() -> dict[str, tuple[int, int, dict[str, Setup]]]:
             ),
         },
     )
+
+    def walk(n, dt):
+        """Random-walk keys 0.5 rad apart at exponentially distributed spacings (issue 13: the
+        C2 rate iteration was slow there, 471 ms against scipy's 82 ms at 1e4 keys)."""
+        k = max(3, min(n, 10_000))
+        rng = np.random.default_rng(3)
+        steps = rng.normal(size=(k, 3))
+        steps *= 0.5 / np.linalg.norm(steps, axis=1, keepdims=True)
+        step_q = QR.from_rotvec(steps).as_quat()
+        q = np.empty((k, 4))
+        q[0] = [0, 0, 0, 1]
+        for i in range(1, k):  # the walk: each key the previous one turned by its step
+            q[i] = (QR.from_quat(q[i - 1]) * QR.from_quat(step_q[i])).as_quat()
+        times = np.cumsum(rng.exponential(1.0, k) + 1e-3)
+        return times.astype(dt), q.astype(dt)
+
+    ops["RotationSpline build, random walk 10k keys"] = (
+        0,
+        0,
+        {
+            "quatkit": lambda n, dt: (
+                lambda tk, q: lambda: quatkit.RotationSpline(tk, QR.from_quat(q))
+            )(*walk(n, dt)),
+            "scipy": lambda n, dt: (lambda tk, q: lambda: SRS(tk, SR.from_quat(q)))(*walk(n, dt)),
+        },
+    )
     ops["mean"] = (
         4,
         0,

@@ -94,6 +94,12 @@ fn right_jacobian_inverse<T: Real>(p: Vec3<T>) -> Mat3<T> {
     add(add(Mat3::IDENTITY, s, T::HALF), s * s, k)
 }
 
+/// `N(p, ṗ)` (see [`nonlinear_with`]), its coefficients computed here.
+#[cfg(test)]
+fn nonlinear_term<T: Real>(p: Vec3<T>, pd: Vec3<T>) -> Vec3<T> {
+    nonlinear_with(nonlinear_coefficients(p), p, pd)
+}
+
 /// `N(p, ṗ)`: the angular acceleration of `exp(p + ṗ·τ)` at `τ = 0` (body frame), in
 /// closed form: `N = (dJ_r/dτ)·ṗ = 2(p·ṗ)·(−K₁′(θ²)·(p×ṗ) + K₂′(θ²)·p×(p×ṗ)) + K₂(θ²)·ṗ×(p×ṗ)`
 /// with `J_r = I − K₁[p]× + K₂[p]×²`, `K₁ = (1 − cos θ)/θ²`, `K₂ = (θ − sin θ)/θ³` as
@@ -101,8 +107,11 @@ fn right_jacobian_inverse<T: Real>(p: Vec3<T>) -> Mat3<T> {
 /// (where the closed forms cancel) and the closed forms above. It was evaluated by jets
 /// through `exp` and the kinematics (about 200 ns a call, most of the build of a 10⁴-key
 /// spline); the test checks the two agree to a few eps.
-fn nonlinear_term<T: Real>(p: Vec3<T>, pd: Vec3<T>) -> Vec3<T> {
-    let [dk1, k2, dk2] = nonlinear_coefficients(p);
+///
+/// The coefficients of `p` are given ([`nonlinear_coefficients`]): they depend on the
+/// segment only, so the Newton iteration computes them once per segment.
+#[inline]
+fn nonlinear_with<T: Real>([dk1, k2, dk2]: [T; 3], p: Vec3<T>, pd: Vec3<T>) -> Vec3<T> {
     let pv = T::TWO * p.dot(pd);
     let w = p.cross(pd);
     w * (-pv * dk1) + p.cross(w) * (pv * dk2) + pd.cross(w) * k2
@@ -275,8 +284,7 @@ impl<T: Real> BlockThomas<T> {
 /// form in `v`): column `e` is `2(p·e)(−K₁′·p×v + K₂′·p×(p×v)) + 2(p·v)(−K₁′·p×e +
 /// K₂′·p×(p×e)) + K₂·(e×(p×v) + v×(p×e))`. (Six evaluations of `N` by central differences
 /// were a third of the build time.)
-fn nonlinear_jacobian<T: Real>(p: Vec3<T>, v: Vec3<T>) -> Mat3<T> {
-    let [dk1, k2, dk2] = nonlinear_coefficients(p);
+fn nonlinear_jacobian<T: Real>([dk1, k2, dk2]: [T; 3], p: Vec3<T>, v: Vec3<T>) -> Mat3<T> {
     let two = T::TWO;
     let pv = two * p.dot(v);
     let w = p.cross(v);
@@ -296,19 +304,26 @@ fn nonlinear_jacobian<T: Real>(p: Vec3<T>, v: Vec3<T>) -> Mat3<T> {
     ])
 }
 
+/// The Jacobian is refactored when a step shrinks by less than this factor. A stale
+/// Jacobian converges linearly at a rate of about its staleness; on 10⁴ random-walk keys the
+/// tail after the far phase shrank by 0.01–0.04 per step, so refreshing below 1/8 (the first
+/// choice) left nine such steps where one refactorization and three steps reach rounding.
+const REFACTOR_BELOW: f64 = 0.05;
+
 /// Solves the knot-rate equations for the `unknown` rates in `omega` (the others fixed): a
 /// Newton iteration whose Jacobian (the linear blocks plus `∂N/∂ω` on the diagonal) is
 /// factored once and kept while it converges fast, refactored when the step shrinks by less
-/// than 8× (Shamanskii's variant of Newton). scipy iterates on `N` alone (a fixed point
+/// than 20× (Shamanskii's variant of Newton, see [`REFACTOR_BELOW`]). scipy iterates on `N`
+/// alone (a fixed point
 /// whose error shrinks by ~0.6 per step on keys a radian or more apart, so 64 steps did not
 /// reach 4 eps on 10⁴ random keys); this reaches it in about ten steps of one evaluation of
 /// `N` per key, and the answer solves the same equations.
-const REFAC: f64 = 0.125;
 fn solve_rates<T: Real>(unknown: &[usize], inputs: &RateInputs<'_, T>, omega: &mut [Vec3<T>]) -> Result<()> {
     let sys = rate_system(unknown, inputs);
     let (r, a) = (inputs.r, inputs.a);
     let m = unknown.len();
     let nl_arg = |k: usize, w: &[Vec3<T>]| a[k - 1] * w[k];
+    let coef: Vec<[T; 3]> = r.iter().map(|&p| nonlinear_coefficients(p)).collect();
     let mut factor = BlockThomas::with_capacity(m);
     let mut fresh_jacobian = true;
     let mut di: Vec<Mat3<T>> = Vec::with_capacity(m);
@@ -325,7 +340,7 @@ fn solve_rates<T: Real>(unknown: &[usize], inputs: &RateInputs<'_, T>, omega: &m
                 if k == 0 {
                     sys.di[row]
                 } else {
-                    add(sys.di[row], nonlinear_jacobian(r[k - 1], nl_arg(k, omega)) * a[k - 1], T::ONE)
+                    add(sys.di[row], nonlinear_jacobian(coef[k - 1], r[k - 1], nl_arg(k, omega)) * a[k - 1], T::ONE)
                 }
             }));
             factor.factor(&sys.lo, &di, &sys.up)?;
@@ -335,7 +350,7 @@ fn solve_rates<T: Real>(unknown: &[usize], inputs: &RateInputs<'_, T>, omega: &m
         for (row, &k) in unknown.iter().enumerate() {
             let mut f = sys.di[row] * omega[k] - sys.rhs[row];
             if k > 0 {
-                f = f + sys.lo[row] * omega[k - 1] + nonlinear_term(r[k - 1], nl_arg(k, omega));
+                f = f + sys.lo[row] * omega[k - 1] + nonlinear_with(coef[k - 1], r[k - 1], nl_arg(k, omega));
             }
             if k + 1 < omega.len() {
                 f = f + sys.up[row] * omega[k + 1];
@@ -365,7 +380,7 @@ fn solve_rates<T: Real>(unknown: &[usize], inputs: &RateInputs<'_, T>, omega: &m
         if change > previous * T::HALF && change <= T::from_f64(64.0) * T::EPSILON * scale {
             return Ok(());
         }
-        if change > previous * T::from_f64(REFAC) {
+        if change > previous * T::from_f64(REFACTOR_BELOW) {
             fresh_jacobian = true; // slow progress: a fresh Jacobian at the current rates
         }
         previous = change;
@@ -503,7 +518,7 @@ mod tests {
         }
         // the Jacobian against central differences of the jets (exact for a quadratic form)
         let (p, v) = (Vec3::new(0.3, -1.1, 0.7), Vec3::new(2.0, 0.5, -1.5));
-        let jac = nonlinear_jacobian(p, v);
+        let jac = nonlinear_jacobian(nonlinear_coefficients(p), p, v);
         for j in 0..3 {
             let mut e = [0.0; 3];
             e[j] = 1.0;
