@@ -179,3 +179,12 @@ def test_viewer_of_the_long_file_shows_a_few_key_boxes(browser, tmp_path, long_t
             break
         time.sleep(0.05)
     assert note == "12 of 2752 keys shown, evenly spaced"
+
+
+def test_viewer_samples_keep_up_with_dense_keys(long_track):
+    from quatkit.viewer import page_data
+
+    data = page_data(long_track, ["slerp"])
+    assert len(data["methods"]["slerp"]["times"]) >= 2 * (len(long_track) - 1)
+    few = page_data(_constant_track(), ["slerp"])
+    assert len(few["methods"]["slerp"]["times"]) == 241  # 4 s at 60 fps, both ends

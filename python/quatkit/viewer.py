@@ -46,8 +46,11 @@ def page_data(track: Track, methods: Sequence[str], fps: float = 60.0, duration:
     if not methods:
         raise ValueError("name at least one method")
     t0, t1 = float(track.times[0]), float(track.times[-1])
-    # At most ~2400 samples per method keeps the page small; the page nlerps between them.
-    rate = min(fps, 2400 / max(t1 - t0, 1e-9))
+    # ~2400 samples per method keep the page small (the page nlerps between them), but never
+    # fewer than two per key interval up to 12 000, so a 2752-frame clip is not aliased.
+    span = max(t1 - t0, 1e-9)
+    budget = min(max(2400, 2 * (len(track) - 1)), 12_000)
+    rate = min(max(fps, 2 * (len(track) - 1) / span), budget / span)
     t = sample_times(t0, t1, rate)
     data = {}
     for name in methods:
