@@ -227,3 +227,13 @@ def test_unwritable_folder_names_the_output(tmp_path):
     # /proc/self takes no new files, even for root (a chmod-0500 folder would not stop root)
     with pytest.raises(OSError, match=r"out\.csv: cannot write in /proc/self"):
         write_tracks("/proc/self/out.csv", [_track()])
+
+
+def test_csv_errors_count_physical_lines():
+    """A quoted track name spanning two lines, and blank lines before the header: the error
+    names the line the bad row starts on (counted by hand here)."""
+    text = '\n\ntime,qx,qy,qz,qw,track\n0,0,0,0,1,"a\nb"\n1,0,0,0,x,"a\nb"\n'
+    with pytest.raises(ValueError, match=r"f\.csv, line 6, column 'qw'"):
+        keyframes_csv.loads(text, "f.csv")
+    with pytest.raises(ValueError, match=r"f\.csv, line 3: no rotation columns"):
+        keyframes_csv.loads("\n\ntime,a\n0,1\n", "f.csv")

@@ -38,7 +38,7 @@ def _short(cell: str) -> str:
     return repr(cell) if len(cell) <= 40 else f"{cell[:40]!r}... ({len(cell)} characters)"
 
 
-def _rotation_columns(header: dict[str, int], source: str):
+def _rotation_columns(header: dict[str, int], where: str):
     """``(kind, columns, sequence, degrees)`` of the one rotation the header describes."""
     found = []
     if all(c in header for c in _QUAT):
@@ -54,30 +54,38 @@ def _rotation_columns(header: dict[str, int], source: str):
             euler.setdefault((m.group(1), m.group(2)), {})[m.group(3)] = c
     for (seq, unit), cols in euler.items():
         if len(cols) != 3:
-            raise FormatError(f"{source}, line 1: Euler columns for {seq} need _1, _2 and _3")
+            raise FormatError(f"{where}: Euler columns for {seq} need _1, _2 and _3")
         found.append(("euler", [cols["1"], cols["2"], cols["3"]], seq, unit == "deg"))
     if not found:
         raise FormatError(
-            f"{source}, line 1: no rotation columns (qx,qy,qz,qw | m00..m22 | rx,ry,rz | "
+            f"{where}: no rotation columns (qx,qy,qz,qw | m00..m22 | rx,ry,rz | "
             "euler_<SEQ>_<deg|rad>_1..3)"
         )
     if len(found) > 1:
         kinds = " and ".join(f[0] for f in found)
-        raise FormatError(f"{source}, line 1: more than one rotation given ({kinds})")
+        raise FormatError(f"{where}: more than one rotation given ({kinds})")
     return found[0]
 
 
 def loads(text: str, source: str = "<string>") -> list[Track]:
     """Tracks from CSV text (columns in the module docstring)."""
+    if not isinstance(text, str):
+        raise TypeError(f"{source}: CSV text must be a str, got {type(text).__name__}")
     reader = csv.reader(_io.StringIO(text, newline=""))
+    # (the line a row starts on, the row): a quoted field may span lines, so rows and lines
+    # are counted apart.
+    lines = []
+    start = 1
     try:
-        rows = list(reader)
+        for row in reader:
+            if row and any(c.strip() for c in row):
+                lines.append((start, row))
+            start = reader.line_num + 1
     except csv.Error as exc:
         raise FormatError(f"{source}, line {reader.line_num}: {exc}") from None
-    lines = [(i + 1, r) for i, r in enumerate(rows) if r and any(c.strip() for c in r)]
     if not lines:
         raise FormatError(f"{source}: empty file")
-    _, header = lines[0]
+    header_line, header = lines[0]
     header = [c.strip() for c in header]
     # One pass into a dict: list.count/list.index per column made a 100 000-column header
     # take over a minute.
@@ -85,12 +93,13 @@ def loads(text: str, source: str = "<string>") -> list[Track]:
     for k, c in enumerate(header):
         if c in index:
             raise FormatError(
-                f"{source}, line 1: duplicate column {c!r} (columns {index[c] + 1} and {k + 1})"
+                f"{source}, line {header_line}: duplicate column {c!r} (columns "
+                f"{index[c] + 1} and {k + 1})"
             )
         index[c] = k
     if "time" not in index:
-        raise FormatError(f"{source}, line 1: no 'time' column")
-    kind, rot_cols, seq, degrees = _rotation_columns(index, source)
+        raise FormatError(f"{source}, line {header_line}: no 'time' column")
+    kind, rot_cols, seq, degrees = _rotation_columns(index, f"{source}, line {header_line}")
     optional = {
         name: cols
         for name, cols in (("translations", ["tx", "ty", "tz"]), ("scales", ["sx", "sy", "sz"]))
@@ -99,7 +108,7 @@ def loads(text: str, source: str = "<string>") -> list[Track]:
     for name, cols in optional.items():
         missing = [c for c in cols if c not in index]
         if missing:
-            raise FormatError(f"{source}, line 1: {name} column {missing[0]!r} missing")
+            raise FormatError(f"{source}, line {header_line}: {name} column {missing[0]!r} missing")
     numeric = ["time"] + rot_cols + [c for cols in optional.values() for c in cols]
     groups: dict[str, list] = {}
     for lineno, row in lines[1:]:
