@@ -609,6 +609,7 @@ def run(samples: int, seed: int = 1) -> Report:
     polar_rows(report, n, rng)
     mean_rows(report, n, rng)
     matrix_edge_rows(report, n, rng)
+    extreme_rows(report, n, rng)
     drift_rows(report)
     return report
 
@@ -822,6 +823,140 @@ def matrix_edge_rows(report, n, rng):
             errs = [float(ref.angle_between(nearest[i], ref.mpq(out[i]))) for i in range(m)]
             cells[lib] = stats(errs)
         report.add("from_matrix", name, np.float64, "rad", cells)
+
+
+def _cells(libs, fn_of, errors_of):
+    """Per library: ``errors_of(fn_of(lib))`` summarized, or what it raised."""
+    cells = {}
+    for lib in libs:
+        out = peer_call(lambda: fn_of(lib))
+        cells[lib] = (
+            f"raises {type(out).__name__}" if isinstance(out, Exception) else stats(errors_of(out))
+        )
+    return cells
+
+
+def extreme_rows(report, n, rng):
+    """Inputs at the ends of the float range (issue 13): quaternions of subnormal or huge
+    components, matrices scaled far from 1, slerp far outside [0, 1], C2 splines at extreme
+    time units, and alignment of huge vectors. References: mpmath from the exact inputs,
+    and for the splines the same library's curve at time unit 1 (a curve does not depend on
+    the unit of time)."""
+    libs = ["quatkit"] + (["scipy"] if SciRot is not None else [])
+    m = max(8, n // 4)
+    base = set_uniform(m, rng)
+    froms = {"quatkit": Rotation.from_quat}
+    if SciRot is not None:
+        froms["scipy"] = SciRot.from_quat
+    eps = EPS[np.float64]
+    for scale, name in [
+        (2.0**-1070, "x 2^-1070 (subnormal)"),
+        (1e-310, "x 1e-310"),
+        (1e300, "x 1e300"),
+        (8e307, "x 8e307"),
+    ]:
+        q = base * scale
+        exact = [ref.normalize(ref.mpq(x)) for x in q]
+        report.add(
+            "from_quat",
+            f"components {name}",
+            np.float64,
+            "eps",
+            _cells(
+                libs,
+                lambda lib: froms[lib](q).as_quat(),
+                lambda out: [float(vec_err(exact[i], out[i], eps)) for i in range(m)],
+            ),
+        )
+    mats = Rotation.from_quat(base).as_matrix()
+    nearest = [ref.normalize(ref.mpq(x)) for x in base]
+    fm = {"quatkit": Rotation.from_matrix}
+    if SciRot is not None:
+        fm["scipy"] = SciRot.from_matrix
+    for scale in (1e200, 1e-200):
+        report.add(
+            "from_matrix",
+            f"rotation x {scale:g}",
+            np.float64,
+            "rad",
+            _cells(
+                libs,
+                lambda lib: fm[lib](scale * mats).as_quat(),
+                lambda out: [
+                    float(ref.angle_between(nearest[i], ref.mpq(out[i]))) for i in range(m)
+                ],
+            ),
+        )
+    # slerp far out: the error over |t|·theta·eps (what the rounding of theta alone gives),
+    # and the norm at t where no digit of the phase is left
+    q0 = set_uniform(m, rng)
+    q1 = (Rotation.from_quat(q0) * Rotation.from_rotvec(rng.normal(size=(m, 3)) * 0.4)).as_quat()
+    theta = [float(ref.angle_between(ref.mpq(a), ref.mpq(b))) / 2 for a, b in zip(q0, q1)]
+    for t in (1e3, 1e8, 1e13):
+        exact = [ref.slerp(ref.mpq(a), ref.mpq(b), mp.mpf(t)) for a, b in zip(q0, q1)]
+        cells = _cells(
+            ["quatkit"],
+            lambda lib: quatkit.slerp(q0, q1, t),
+            lambda out: [
+                float(vec_err(exact[i], out[i], eps)) / (1 + t * theta[i]) for i in range(m)
+            ],
+        )
+        report.add("slerp", f"t = {t:g}", np.float64, "eps/(|t|θ)", cells)
+    for t in (1e16, 1e300, 1.7e308):
+        cells = _cells(
+            ["quatkit"],
+            lambda lib: quatkit.slerp(q0, q1, t),
+            lambda out: [abs(float(mp.norm(ref.mpq(o))) - 1) / eps for o in out],
+        )
+        report.add("slerp", f"t = {t:g}: | |q| - 1 |", np.float64, "eps", cells)
+    # C2 splines at extreme time units against the same curve at unit 1
+    k = 12
+    times = np.cumsum(rng.uniform(0.3, 1.7, size=k))
+    keys = Rotation.from_rotvec(rng.normal(size=(k, 3)) * 0.8)
+    te = np.linspace(times[0], times[-1], 200)
+    splines = {"quatkit": lambda t: quatkit.RotationSpline(t, keys)}
+    if SciRot is not None:
+        skeys = SciRot.from_quat(keys.as_quat())
+        splines["scipy"] = lambda t: SciSpline(t, skeys)
+    ref_curve = {
+        lib: peer_call(lambda lib=lib: mk(times)(te).as_quat()) for lib, mk in splines.items()
+    }
+    for scale in (1e20, 1e150, 1e-200):
+        tes = np.clip(te * scale, times[0] * scale, times[-1] * scale)
+
+        def errs(out, lib):
+            return [
+                float(ref.angle_between(ref.mpq(a), ref.mpq(b)))
+                for a, b in zip(ref_curve[lib], out)
+            ]
+
+        cells = {}
+        for lib, mk in splines.items():
+            out = peer_call(lambda: mk(times * scale)(tes).as_quat())
+            cells[lib] = (
+                f"raises {type(out).__name__}"
+                if isinstance(out, Exception)
+                else stats(errs(out, lib))
+            )
+        report.add("RotationSpline", f"time unit {scale:g} vs unit 1", np.float64, "rad", cells)
+    # alignment of huge vectors: rssd relative to scale x rssd at scale 1
+    b = rng.normal(size=(20, 3))
+    a = Rotation.from_quat(set_uniform(1, rng)[0]).apply(b) + 1e-3 * rng.normal(size=(20, 3))
+    aligns = {"quatkit": Rotation.align_vectors}
+    if SciRot is not None:
+        aligns["scipy"] = SciRot.align_vectors
+    # (powers of two, so the scaled inputs are exact and the reference is scale x rssd)
+    for scale in (2.0**512, 2.0**997):
+        cells = {}
+        for lib, fn in aligns.items():
+            base_rssd = fn(a, b)[1]
+            out = peer_call(lambda: fn(a * scale, b * scale)[1])
+            cells[lib] = (
+                f"raises {type(out).__name__}"
+                if isinstance(out, Exception)
+                else stats([abs(out / scale - base_rssd) / base_rssd / eps])
+            )
+        report.add("align_vectors rssd", f"vectors x {scale:.3g}", np.float64, "eps", cells)
 
 
 def drift_rows(report):
