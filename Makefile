@@ -15,7 +15,8 @@ $(PY):
 	$(PY) -m pip install --quiet --upgrade pip
 
 $(STAMP): $(PY) constraints.txt pyproject.toml
-	$(PIP) maturin numpy scipy pytest hypothesis mpmath ruff matplotlib pygltflib tqdm selenium
+	$(PIP) maturin numpy scipy pytest hypothesis mpmath ruff matplotlib pygltflib tqdm selenium \
+	  'dask[array]' distributed zarr
 	touch $@
 
 # Release build of the extension, installed into the venv (editable: python/ is used in place).
