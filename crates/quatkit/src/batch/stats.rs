@@ -198,9 +198,6 @@ pub fn align_vectors<T: Real>(a: &[T], b: &[T], weights: Option<&[T]>) -> Result
     if w.len() != n {
         return Err(Error::Length { what: "weights", expected: n, got: w.len() });
     }
-    if n == 0 {
-        return Err(Error::Domain { message: "at least one pair of vectors is needed", index: 0 });
-    }
     // Weights: non-negative, not NaN, at most one infinite (these returned Ok(NaN) before).
     let mut infinite: Vec<usize> = vec![];
     for (i, &wi) in w.iter().enumerate() {
