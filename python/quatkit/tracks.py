@@ -269,3 +269,6 @@ def resample(
     check_method(method)
     t = sample_times(track.times[0], track.times[-1], fps, max_frames=max_frames)
     return evaluate(track, t, method)
+
+
+from .skeleton import Skeleton  # noqa: E402, F401  (hierarchical tracks; imports this module)

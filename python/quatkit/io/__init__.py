@@ -35,7 +35,14 @@ from typing import Optional
 from ..tracks import Track
 from ._common import REPRESENTATIONS, FormatError
 
-__all__ = ["FormatError", "REPRESENTATIONS", "read_tracks", "write_tracks", "kind_of"]
+__all__ = [
+    "FormatError",
+    "REPRESENTATIONS",
+    "read_tracks",
+    "read_skeleton",
+    "write_tracks",
+    "kind_of",
+]
 
 KINDS = {".json": "json", ".csv": "csv", ".gltf": "gltf", ".glb": "gltf", ".bvh": "bvh"}
 
@@ -76,6 +83,48 @@ def read_tracks(
     from . import bvh
 
     return bvh.read(path, strict=strict).tracks()
+
+
+def read_skeleton(
+    path: str | os.PathLike, animation: Optional[int | str] = None, strict: bool = True
+):
+    """The joint tree of a BVH or glTF file as a :class:`quatkit.tracks.Skeleton`, for
+    forward kinematics (``joint_positions(t)``, ``world_poses(t)``, ...).
+
+    BVH: the ``ROOT``/``JOINT`` entries in file order, ``End Site`` points through
+    ``end_site_positions``; ``strict=False`` reads leniently (see
+    :func:`quatkit.io.bvh.loads`). glTF: the nodes of the scene that ``animation`` (an
+    index, a name, or None for the first) animates, depth-first. Other formats hold no
+    hierarchy: ``ValueError``.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from quatkit.io import read_skeleton
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "arm.bvh"
+    >>> _ = path.write_text(
+    ...     "HIERARCHY\\nROOT a\\n{ OFFSET 0 0 0 CHANNELS 1 Zrotation\\n"
+    ...     "JOINT b\\n{ OFFSET 1 0 0 CHANNELS 0 }\\n}\\n"
+    ...     "MOTION\\nFrames: 2\\nFrame Time: 1\\n0\\n90\\n")
+    >>> sk = read_skeleton(path)
+    >>> sk.joint_names, sk.joint_positions(1.0)[1].round(12).tolist()
+    (['a', 'b'], [0.0, 1.0, 0.0])
+    """
+    from ..skeleton import Skeleton
+
+    kind = kind_of(path)
+    if kind == "bvh":
+        from . import bvh
+
+        return Skeleton.from_bvh(bvh.read(path, strict=strict))
+    if kind == "gltf":
+        from . import gltf
+
+        return Skeleton.from_gltf(gltf.read(path), animation)
+    raise ValueError(
+        f"{path}: {kind.upper()} files hold tracks without a hierarchy; a skeleton needs a "
+        ".bvh, .gltf or .glb file"
+    )
 
 
 def pick_track(tracks: list[Track], name: Optional[str], source: str = "") -> Track:
