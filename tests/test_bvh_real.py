@@ -26,8 +26,9 @@ FILES = {
     "freebvh.bvh": (69, 0.0333333, {"ZYX"}),
     "mocapbank.bvh": (455, 0.033333, {"ZXY"}),
     "cmu_01_01.bvh.xz": (2752, 0.0083333, {"ZYX"}),
-    "pybvh_test1.bvh": (75, 0.033333, {"XYZ", "XZY", "YZX", "ZYX"}),
-    "pybvh_test3.bvh": (100, 0.008333, {"XYZ", "YXZ", "YZX", "ZYX"}),
+    # XYZ and YXZ joints, 6 channels on inner joints too, 0.041667 (1/24 s rounded)
+    "bvhtools_test3.bvh.xz": (3089, 0.041667, {"XYZ", "YXZ"}),
+    "bvh_anim_simple.bvh": (2, 0.033333333, {"ZXY"}),  # two joints, two frames, ZXY
 }
 
 
@@ -164,8 +165,9 @@ def _max_angle_deg(r1: np.ndarray, r2: np.ndarray) -> float:
         ("mocapbank.bvh", 120, 1817),
         ("cmu_01_01.bvh.xz", 120, 2752),  # 2751 steps of 0.0083333: 1/120 s rounded
         ("cmu_01_01.bvh.xz", 30, 688),  # 687.75 steps: not whole, stops at the last whole
-        ("pybvh_test1.bvh", 60, 149),  # mixed orders per joint, 74 steps of 0.033333 s
-        ("pybvh_test3.bvh", 120, 100),  # 99 steps of 0.008333 s (1/120 s rounded)
+        ("bvhtools_test3.bvh.xz", 24, 3089),  # 3088 steps of 0.041667 s (1/24 s rounded)
+        ("bvhtools_test3.bvh.xz", 60, 7721),  # the same span is 7720 steps of 1/60 s
+        ("bvh_anim_simple.bvh", 60, 3),  # one step of 0.033333333 s is two of 1/60 s
     ],
 )
 def test_resample_spans_the_input(name, fps, frames):
@@ -190,7 +192,7 @@ def test_resample_spans_the_input(name, fps, frames):
 
 
 @pytest.mark.parametrize(
-    "name", ["freebvh.bvh", "mocapbank.bvh", "pybvh_test1.bvh", "pybvh_test3.bvh"]
+    "name", ["freebvh.bvh", "mocapbank.bvh", "bvhtools_test3.bvh.xz", "bvh_anim_simple.bvh"]
 )
 def test_resample_at_the_files_own_rate_reproduces_it(name):
     clip = _clip(name)
@@ -388,3 +390,17 @@ def test_mixed_per_joint_orders_on_real_motion():
         for tr, ref in zip(clip.tracks(progress_bar=False), refs)
     )
     assert worst < 1e-12, worst
+
+
+@pytest.mark.parametrize("name", ["freebvh.bvh", "mocapbank.bvh"])
+def test_crlf_files_read_from_disk_as_the_reference_decodes_their_bytes(name):
+    """Both ship with CRLF line ends (bvhtoolbox's sdist): read from the path, the bytes'
+    own line ends reach the parser, not the newline translation of _text."""
+    raw = (DATA / name).read_bytes()
+    assert raw.count(b"\r\n") == raw.count(b"\n") > 0
+    names, channels, frames, frame_time = reference_read(raw.decode("ascii"))
+    clip = bvh.read(DATA / name)
+    assert [j.name for j in clip.joints] == names
+    assert [list(j.channels) for j in clip.joints] == [c or [] for c in channels]
+    assert clip.frame_time == frame_time
+    np.testing.assert_array_equal(clip.frames, frames)

@@ -292,28 +292,65 @@ def test_output_in_another_folder_opens_there(tmp_path, path):
 
 
 def test_interpolation_kinds_are_covered():
+    """LINEAR on every path, skins with animated joints and morph weights. No registry
+    package found here ships STEP or CUBICSPLINE samples (tests/data/PROVENANCE.md): those
+    are covered by the generated files of tests/test_gltf.py."""
     kinds = {
         (c.path, c.interpolation)
         for f in FILES
         for a in gltf.read(f).animations
         for c in a.channels
     }
-    assert {("rotation", "CUBICSPLINE"), ("rotation", "LINEAR"), ("translation", "CUBICSPLINE"),
-            ("scale", "CUBICSPLINE"), ("weights", "CUBICSPLINE"), ("weights", "LINEAR"),
-            ("translation", "LINEAR"), ("scale", "LINEAR")} <= kinds  # fmt: skip
+    assert {("rotation", "LINEAR"), ("translation", "LINEAR"), ("scale", "LINEAR"),
+            ("weights", "LINEAR")} <= kinds  # fmt: skip
+    assert sum(1 for f in FILES if ref_load(f)[0].get("skins")) == 3
 
 
-def test_first_animation_without_rotation_picks_the_first_with_one():
-    doc = gltf.read(CORPUS / "03_all_animations" / "03_all_animations.gltf")
-    assert [a.paths for a in doc.animations] == [["translation"], ["scale"], ["rotation"]]
-    tracks = doc.tracks()
-    assert [t.meta["animation"] for t in tracks] == ["CubeAction"]
-    assert doc.tracks("CubeAction")[0].name == tracks[0].name
-    with pytest.raises(ValueError, match="animation 0 .'SphereAction'. animates translation"):
-        doc.tracks(0)
-    only = gltf.resample(doc, 30, animation="ConeAction")
-    assert only[0] is doc.animations[0] and only[2] is doc.animations[2]
+def test_a_file_without_rotation_names_what_it_animates():
+    doc = gltf.read(CORPUS / "AnimatedMorphCube" / "AnimatedMorphCube.gltf")
+    assert [a.paths for a in doc.animations] == [["weights"]]
+    with pytest.raises(
+        gltf.FormatError, match="no animation has a rotation channel; the file has 0 'Square'"
+    ):
+        doc.tracks()
+
+
+def test_an_animation_picked_by_name_or_number_in_a_skin():
+    """RiggedSimple animates each of its two joints in an animation of its own."""
+    path = CORPUS / "RiggedSimple" / "RiggedSimple.gltf"
+    doc = gltf.read(path)
+    assert [a.name for a in doc.animations] == ["animation0", "animation1"]
+    assert [{c[0] for c in chans} for chans in ref_channels(path)] == [{2}, {3}]
+    (first,) = doc.tracks()
+    (second,) = doc.tracks("animation1")
+    assert first.meta["node"] == 2 and second.meta["node"] == 3
+    assert doc.tracks(1)[0].name == second.name
+    only = gltf.resample(doc, 30, animation="animation1")
+    assert only[0] is doc.animations[0]
     assert len(only[1].channels[0].times) > len(doc.animations[1].channels[0].times)
+
+
+INVALID = Path(__file__).parent / "data" / "gltf_invalid"
+
+
+def test_a_real_file_that_breaks_the_specification_is_refused_in_one_line(tmp_path, capsys):
+    """easy-gltf's box_sparse.glb gives accessor 2 a byteOffset and no bufferView, which the
+    specification forbids (the Khronos validator reports UNSATISFIED_DEPENDENCY
+    /accessors/2/byteOffset, see PROVENANCE.md): refused by name, nothing written."""
+    from quatkit.cli import main
+
+    src = INVALID / "box_sparse.glb"
+    before = src.read_bytes()
+    with pytest.raises(gltf.FormatError) as err:
+        gltf.read(src)
+    message = str(err.value)
+    assert "\n" not in message and str(src) in message
+    assert "accessors[2]: byteOffset without a bufferView" in message
+    out = tmp_path / "x.glb"
+    assert main(["resample", str(src), "--fps", "30", "-o", str(out)]) == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and "accessors[2]" in lines[0] and not out.exists()
+    assert src.read_bytes() == before
 
 
 def test_report_worst_errors():
@@ -348,18 +385,27 @@ const fs = require('fs'), path = require('path');
 )
 def test_the_official_validator_accepts_every_written_file(tmp_path):
     """The Khronos validator (an oracle outside quatkit) on rewrites and resamples of the
-    corpus: no errors and no warnings."""
+    corpus: no error or warning that the source file does not have itself (the old sample
+    skins carry mesh-level ones: RiggedFigure's WEIGHTS_0 sums, skinned meshes on non-root
+    nodes, simple_skin's joints of zero weight; the rewrites keep meshes as they are). The
+    invalid real file is reported where PROVENANCE.md says."""
     import subprocess
 
-    written = []
+    written = {}
     for i, path in enumerate(FILES):
         doc = gltf.read(path)
         for fps, suffix in ((None, ".glb"), (24, ".gltf"), (60, ".glb")):
             out = tmp_path / f"{i}_{fps}{suffix}"
             gltf.write(out, doc, None if fps is None else gltf.resample(doc, fps))
-            written.append(str(out))
+            written[str(out)] = str(path)
+    invalid = str(INVALID / "box_sparse.glb")
     res = subprocess.run(
-        ["node", "-e", _VALIDATE_JS, VALIDATOR, *written], capture_output=True, check=True
+        ["node", "-e", _VALIDATE_JS, VALIDATOR, *map(str, FILES), invalid, *written],
+        capture_output=True,
+        check=True,
     )
-    issues = {f: msgs for f, msgs in json.loads(res.stdout).items() if msgs}
-    assert issues == {}
+    found = json.loads(res.stdout)
+    assert found[invalid] == ["UNSATISFIED_DEPENDENCY /accessors/2/byteOffset"]
+    new = {f: set(found[f]) - set(found[src]) for f, src in written.items()}
+    assert {f: m for f, m in new.items() if m} == {}
+    assert any(found[str(f)] for f in FILES)  # the subtraction above is not vacuous
