@@ -266,7 +266,7 @@ fn align_scaled<T: Real>(a: &[T], b: &[T], w: &[T], infinite: &[usize]) -> Resul
     ];
     let (vals, vecs) = sym4_eigen(k);
     let top = vals[3];
-    let rotation = Quat::from_array(vecs[3]).canonical();
+    let rotation = refine(a, b, w, Quat::from_array(vecs[3])).canonical();
     // The residual directly: `Σw(|a|²+|b|²) − 2λ` cancels badly for good fits.
     let rssd = weighted_residual(a, b, w, rotation, None);
     // zeta = Π (s_a + s_b) = Π (λmax − λk)/2; kappa = Σ s_a·s_b = (λmax² − ‖B‖²)/2.
@@ -294,6 +294,11 @@ fn align_primary<T: Real>(a: &[T], b: &[T], w: &[T], p: usize) -> Result<Alignme
         return Err(Error::ZeroNorm { what: "primary vectors", index: p });
     };
     let q_pri = Quat::from_rotation_arc(b_pri, a_pri);
+    // Near 180° the arc's axis comes from a cross product of nearly opposite vectors (5e-12
+    // rad off at 1e-4 from antiparallel); a second arc from where b lands to a, between
+    // nearly equal vectors, puts it on a to rounding.
+    let q_pri = (Quat::from_rotation_arc(q_pri.mul_vec3(b_pri).try_normalize().unwrap_or(a_pri), a_pri) * q_pri)
+        .normalize();
     let (mut sin_sum, mut cos_sum) = (T::ZERO, T::ZERO);
     for i in (0..n).filter(|&i| i != p) {
         let c = q_pri.mul_vec3(Vec3::load(&b[3 * i..]));
@@ -306,6 +311,69 @@ fn align_primary<T: Real>(a: &[T], b: &[T], w: &[T], p: usize) -> Result<Alignme
     let skip = if w[p] == T::INFINITY { Some(p) } else { None };
     let rssd = weighted_residual(a, b, w, rotation, skip);
     Ok(Alignment { rotation, rssd, sensitivity: [T::NAN; 9] })
+}
+
+/// Newton steps on the rotation after Davenport's q-method: the eigenvector of a `K` whose
+/// entries span the weights' range carries an error of `eps·w_max/w_min` in the directions
+/// the small weights fix (3e-6 rad at weights 1e10 and 1, where scipy's SVD is right to
+/// 3e-16). With `c = R·b`, `F(φ) = Σ w a·(exp(φ×)·c)` has gradient `Σ w (c − a) × a` (the
+/// `a × a = 0` form, exact for pairs that fit well) and Hessian `−M`,
+/// `M = Σ w ((a·c)·I − (c·aᵀ + a·cᵀ)/2)`; the step is `φ = M⁻¹·g`. Steps are taken only
+/// while `M` is positive definite and the step small (a refinement near the optimum, never
+/// a jump between optima of a degenerate problem); two or three reach rounding.
+fn refine<T: Real>(a: &[T], b: &[T], w: &[T], q0: Quat<T>) -> Quat<T> {
+    let mut q = q0.normalize();
+    for _ in 0..4 {
+        let mut g = Vec3::ZERO;
+        let mut m = [[T::ZERO; 3]; 3];
+        for i in 0..w.len() {
+            let (ai, ci) = (Vec3::load(&a[3 * i..]), q.mul_vec3(Vec3::load(&b[3 * i..])));
+            g = g + (ci - ai).cross(ai) * w[i];
+            let (d, av, cv) = (ai.dot(ci), ai.to_array(), ci.to_array());
+            for r in 0..3 {
+                for c in 0..3 {
+                    let diag = if r == c { d } else { T::ZERO };
+                    m[r][c] += w[i] * (diag - T::HALF * (cv[r] * av[c] + av[r] * cv[c]));
+                }
+            }
+        }
+        // positive definite (leading minors), else no step
+        let m1 = m[0][0];
+        let m2 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+        let mm = Mat3::from_rows(m);
+        let det = mm.determinant();
+        if !(m1 > T::ZERO && m2 > T::ZERO && det > T::ZERO) {
+            break;
+        }
+        let Some(step) = solve3(&mm, g) else { break };
+        let size = step.length();
+        if !(size < T::from_f64(1e-3)) {
+            break;
+        }
+        q = (Quat::from_scaled_axis(step) * q).normalize();
+        if size <= T::from_f64(4.0) * T::EPSILON {
+            break;
+        }
+    }
+    q
+}
+
+/// `m⁻¹·v` by Cramer's rule, or `None` for a singular or non-finite system.
+fn solve3<T: Real>(m: &Mat3<T>, v: Vec3<T>) -> Option<Vec3<T>> {
+    let det = m.determinant();
+    if !(det.abs() > T::ZERO) || !det.is_finite() {
+        return None;
+    }
+    let col = |j: usize| {
+        let mut c = *m;
+        let vv = v.to_array();
+        for (r, row) in c.m.iter_mut().enumerate() {
+            row[j] = vv[r];
+        }
+        c.determinant() / det
+    };
+    let x = Vec3::new(col(0), col(1), col(2));
+    x.is_finite().then_some(x)
 }
 
 /// `sqrt(Σ wᵢ·|aᵢ − R·bᵢ|²)`, leaving out element `skip`.
