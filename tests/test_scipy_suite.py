@@ -44,14 +44,9 @@ EXCLUDED = {
 
 # node id (without parameters) -> why it fails today; the test below requires these to fail
 # (so a fix is noticed) and everything else to pass.
-KNOWN_FAILING = {
-    "test_rotation.py::test_align_vectors_antiparallel": (
-        "needs a Rust fix in batch::align_vectors (stats.rs), measured against mpmath at 60 "
-        "digits over the test's 100 near-antiparallel cases: with weights [1e10, 1] the "
-        "q-method's eigenvector is 3.0e-6 off the exact matrix (scipy's SVD: 3.3e-16), the "
-        "eigen gap that fixes the rotation about the primary axis is ~1 against |K| ~ 1e10; "
-        "with [inf, 1] from_rotation_arc near 180 degrees is 5.0e-12 off (scipy: 8.9e-16)"
-    ),
+KNOWN_FAILING: dict[str, str] = {
+    # test_rotation.py::test_align_vectors_antiparallel passes since the Rust fix in
+    # batch::align_vectors (Newton refinement after the q-method, corrected primary arc)
 }
 
 IMPORT = re.compile(r"^from scipy\.spatial\.transform import (?P<names>[\w, ]+)$", re.MULTILINE)
@@ -269,11 +264,8 @@ def _antiparallel_cases():
     return [(np.array([d.apply([1.0, 0, 0]), [0, 1, 0]]), b) for d in small]
 
 
-@pytest.mark.xfail(
-    strict=True, reason="batch::align_vectors (Rust): q-method loses eps*w_max/w_min, 3e-6"
-)
 def test_align_vectors_large_weight_ratio_against_mpmath():
-    """scipy is right here (3.3e-16 from the 60-digit SVD); the q-method is 3e-6 off."""
+    """scipy is right here (3.3e-16 from the 60-digit SVD); the bare q-method was 3e-6 off."""
     from quatkit import Rotation
 
     for a, b in _antiparallel_cases():
@@ -281,9 +273,8 @@ def test_align_vectors_large_weight_ratio_against_mpmath():
         np.testing.assert_allclose(ours, _wahba_mp(a, b, [1e10, 1]), atol=1e-13)
 
 
-@pytest.mark.xfail(strict=True, reason="batch::align_vectors (Rust): rotation arc near 180 deg")
 def test_align_vectors_infinite_weight_near_antiparallel_against_mpmath():
-    """The limit of infinite weight (1e40 at 60 digits); scipy 8.9e-16, quatkit 5e-12."""
+    """The limit of infinite weight (1e40 at 60 digits); scipy 8.9e-16, the bare arc 5e-12."""
     from quatkit import Rotation
 
     for a, b in _antiparallel_cases():
