@@ -297,8 +297,8 @@ fn align_primary<T: Real>(a: &[T], b: &[T], w: &[T], p: usize) -> Result<Alignme
     // Near 180° the arc's axis comes from a cross product of nearly opposite vectors (5e-12
     // rad off at 1e-4 from antiparallel); a second arc from where b lands to a, between
     // nearly equal vectors, puts it on a to rounding.
-    let q_pri = (Quat::from_rotation_arc(q_pri.mul_vec3(b_pri).try_normalize().unwrap_or(a_pri), a_pri) * q_pri)
-        .normalize();
+    let q_pri =
+        (Quat::from_rotation_arc(q_pri.mul_vec3(b_pri).try_normalize().unwrap_or(a_pri), a_pri) * q_pri).normalize();
     let (mut sin_sum, mut cos_sum) = (T::ZERO, T::ZERO);
     for i in (0..n).filter(|&i| i != p) {
         let c = q_pri.mul_vec3(Vec3::load(&b[3 * i..]));
