@@ -1,10 +1,21 @@
 """The animated viewer: one self-contained HTML page (no network access; the data and the
 drawing code are inlined) that plays a track's motion with each interpolation method.
 
-The page draws the object (a box with body axes) turning, the keyframes as a strip, the
-angular speed of every method over time (the current one highlighted, a cursor at the
-current time) and the path of the body's z axis on the sphere. A menu switches the method,
-a slider scrubs time. Drawing is plain canvas 2D, so the page needs no library.
+For one track the page draws the object (a box with body axes) turning, the keyframes as a
+strip, the angular speed of every method over time (the current one highlighted, a cursor
+at the current time) and the path of the body's z axis on the sphere. For a
+:class:`~quatkit.tracks.Skeleton` it draws the figure instead (bones, joints, a ground
+grid, a camera framing the whole motion that the mouse orbits), computing forward
+kinematics in the page from the joints' local poses, and the panels show the selected
+joint's rotation. A menu switches the method, a slider scrubs time. Drawing is plain
+canvas 2D, so the page needs no library.
+
+Skeleton data stays compact: each joint's local rotation at the key times as float32
+quaternions (the ``slerp`` curve, which the page slerps between keys exactly as
+:meth:`Skeleton.joint_positions` does), and for every other method only its difference
+from slerp at the midpoints (at the keys too where the method leaves them), as rotation
+vectors quantized to int16 per joint; translations and scales as float32. The 2752-frame,
+31-joint CMU walk with four methods is a 3.9 MB page.
 
 Examples
 --------
@@ -20,6 +31,7 @@ True
 
 from __future__ import annotations
 
+import base64
 import html
 import json
 import os
@@ -29,7 +41,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from .io._common import atomic_output
-from .tracks import Track, curve, method_names, sample_times
+from .tracks import Skeleton, Track, curve, method_names, sample_times
 
 #: Methods shown when none are named.
 DEFAULT_METHODS = ("slerp", "catmull-rom", "squad", "min-accel")
@@ -74,20 +86,213 @@ def page_data(track: Track, methods: Sequence[str], fps: float = 60.0, duration:
     }
 
 
-def page(
-    track: Track, methods: Optional[Sequence[str]] = None, title: Optional[str] = None, **kw
-) -> str:
-    """The HTML text of the viewer for ``track`` (methods default to :data:`DEFAULT_METHODS`;
-    ``kw`` as for :func:`page_data`)."""
-    methods = list(methods or DEFAULT_METHODS)
+#: Most key times a skeleton page stores; beyond it the poses are sampled evenly.
+MAX_SKELETON_KEYS = 8000
+
+
+def _b64(array: np.ndarray, dtype: str) -> str:
+    return base64.b64encode(np.ascontiguousarray(array, dtype=dtype).tobytes()).decode("ascii")
+
+
+def _continuous(q: np.ndarray) -> np.ndarray:
+    """Quaternions (frames, joints, 4) with each joint's neighbours in one hemisphere."""
+    dots = np.einsum("nji,nji->nj", q[1:], q[:-1])
+    flip = np.cumsum(dots < 0, axis=0) % 2
+    out = q.copy()
+    out[1:][flip == 1] *= -1
+    return out
+
+
+def _rotvec_of(q: np.ndarray) -> np.ndarray:
+    """Rotation vectors of unit quaternions (..., 4), short way (w >= 0)."""
+    q = np.where(q[..., 3:] < 0, -q, q)
+    v = q[..., :3]
+    s = np.linalg.norm(v, axis=-1)
+    angle = 2 * np.arctan2(s, q[..., 3])
+    scale = np.divide(angle, s, out=np.full_like(s, 2.0), where=s > 1e-300)
+    return v * scale[..., None]
+
+
+def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    ax, ay, az, aw = np.moveaxis(a, -1, 0)
+    bx, by, bz, bw = np.moveaxis(b, -1, 0)
+    return np.stack(
+        [
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+            aw * bw - ax * bx - ay * by - az * bz,
+        ],
+        axis=-1,
+    )
+
+
+def skeleton_page_data(
+    skeleton: Skeleton,
+    methods: Sequence[str],
+    joint: Optional[str] = None,
+    duration: float = 0.0,
+    **_ignored,
+) -> dict:
+    """The JSON a skeleton page embeds (see the module docstring for the layout): the
+    hierarchy, rest poses, the slerp local poses at the key times, each other method's
+    quantized difference from slerp, the box the motion spans and the selected joint."""
+    if not methods:
+        raise ValueError("name at least one method")
     for name in methods:
-        if name not in method_names():
-            raise ValueError(f"unknown method {name!r}; choose from {', '.join(method_names())}")
-    data = json.dumps(page_data(track, methods, **kw), separators=(",", ":"))
+        skeleton._check_method(name)
+    grid = skeleton.key_times
+    if len(grid) < 2:
+        raise ValueError(f"{skeleton.name}: one key time; the viewer needs at least 2")
+    exact = len(grid) <= MAX_SKELETON_KEYS
+    if not exact:
+        grid = np.linspace(grid[0], grid[-1], MAX_SKELETON_KEYS)
+    mids = (grid[1:] + grid[:-1]) / 2
+    both = np.empty(2 * len(grid) - 1)
+    both[0::2], both[1::2] = grid, mids
+    rot_j = [j for j, k in enumerate(skeleton.rotations) if k is not None]
+    tr_j = [j for j, k in enumerate(skeleton.translations) if k is not None]
+    sc_j = [j for j, k in enumerate(skeleton.scales) if k is not None]
+
+    def local(t, method):
+        lin, trans, q = skeleton._local(t, method)
+        scale = (
+            np.stack(
+                [
+                    skeleton._vector(skeleton.scales, skeleton.rest_scales, j, t, method)
+                    for j in sc_j
+                ],
+                axis=1,
+            )
+            if sc_j
+            else np.zeros((len(t), 0, 3))
+        )
+        return q[:, rot_j], trans[:, tr_j], scale
+
+    base_q, base_t, base_s = local(grid, "slerp")
+    base_q = _continuous(base_q)
+    positions = np.concatenate(
+        [skeleton.joint_positions(grid), skeleton.end_site_positions(grid)], axis=1
+    )
+    low, high = positions.min(axis=(0, 1)), positions.max(axis=(0, 1))
+    size = float(np.linalg.norm(high - low)) or 1.0
+    per_method = {}
+    for name in methods:
+        if name == "slerp":
+            per_method[name] = {}
+            continue
+        q, t, s = local(both, name)
+        ref_q = np.empty_like(q)
+        ref_q[0::2] = base_q
+        half = (
+            base_q[:-1]
+            + np.where(np.einsum("nji,nji->nj", base_q[:-1], base_q[1:])[..., None] < 0, -1, 1)
+            * base_q[1:]
+        )
+        ref_q[1::2] = half / np.linalg.norm(half, axis=-1, keepdims=True)
+        delta = _rotvec_of(_quat_mul(q, ref_q * [-1, -1, -1, 1]))  # q = exp(delta) * slerp
+        ref_t = np.empty_like(t)
+        ref_t[0::2], ref_t[1::2] = base_t, (base_t[:-1] + base_t[1:]) / 2
+        ref_s = np.empty_like(s)
+        ref_s[0::2], ref_s[1::2] = base_s, (base_s[:-1] + base_s[1:]) / 2
+        at_keys = bool(
+            (delta[0::2].size and np.abs(delta[0::2]).max() > 1e-9)
+            or (t.size and np.abs(t[0::2] - ref_t[0::2]).max() > 1e-9 * size)
+            or (s.size and np.abs(s[0::2] - ref_s[0::2]).max() > 1e-9)
+        )
+        keep = slice(None) if at_keys else slice(1, None, 2)
+        delta, t, s = delta[keep], t[keep], s[keep]
+        # one int16 step per joint: its largest difference / 32767 (1e-9 rad for a 120 fps
+        # walk); a joint where the method equals slerp costs zeros
+        scale = np.abs(delta).max(axis=(0, 2)) if delta.size else np.zeros(len(rot_j))
+        step = np.where(scale > 0, scale / 32767, 1.0)
+        quant = np.round(delta / step[None, :, None]).astype("<i2")
+        per_method[name] = {
+            "atKeys": at_keys,
+            "rot": _b64(quant, "<i2"),
+            "rotStep": step.tolist(),
+            "trans": _b64(t, "<f4"),
+            "scale": _b64(s, "<f4"),
+        }
+    names = skeleton.joint_names
+    selected = 0
+    if rot_j:  # the joint that turns the most (the root of a walk barely does)
+        dots = np.abs(np.einsum("nji,nji->nj", base_q[1:], base_q[:-1]))
+        travel = np.sum(2 * np.arccos(np.clip(dots, 0, 1)), axis=0)
+        selected = rot_j[int(np.argmax(travel))]
+    if joint is not None:
+        if joint not in names:
+            shown = ", ".join(repr(n) for n in names[:12])
+            raise ValueError(f"{skeleton.name}: no joint {joint!r}; the file has {shown}")
+        selected = names.index(joint)
+    t0, t1 = float(grid[0]), float(grid[-1])
+    return {
+        "t0": t0,
+        "t1": t1,
+        "playback": (t1 - t0) / duration if duration > 0 else 1.0,
+        "skeleton": {
+            "names": names,
+            "parents": skeleton.parents.tolist(),
+            "bones": skeleton.bones,
+            "ends": {
+                "parents": skeleton.end_site_parents.tolist(),
+                "offsets": skeleton.end_site_offsets.tolist(),
+            },
+            "grid": grid.tolist(),
+            "exact": exact,
+            "rest": {
+                "t": skeleton.rest_translations.tolist(),
+                "q": skeleton.rest_rotations.tolist(),
+                "s": skeleton.rest_scales.tolist(),
+                "m": {str(j): m.reshape(-1).tolist() for j, m in skeleton.rest_matrices.items()},
+            },
+            "rotJoints": rot_j,
+            "transJoints": tr_j,
+            "scaleJoints": sc_j,
+            "rot": _b64(base_q, "<f4"),
+            "trans": _b64(base_t, "<f4"),
+            "scale": _b64(base_s, "<f4"),
+            "methods": per_method,
+            "low": low.tolist(),
+            "high": high.tolist(),
+            "size": size,
+            "joint": selected,
+        },
+        "methods": {name: {} for name in methods},
+    }
+
+
+def _is_figure(skeleton: Skeleton) -> bool:
+    """Whether a skeleton is worth drawing as a figure: at least one bone and something
+    animated (a file with one animated node keeps the turning object)."""
+    return bool(skeleton.bones) and skeleton.joint_count > 1
+
+
+def page(
+    track: Track | Skeleton,
+    methods: Optional[Sequence[str]] = None,
+    title: Optional[str] = None,
+    **kw,
+) -> str:
+    """The HTML text of the viewer for ``track`` — a :class:`~quatkit.tracks.Track`, or a
+    :class:`~quatkit.tracks.Skeleton` drawn as a figure (``joint=`` picks the joint whose
+    panels show first) — with ``methods`` (default :data:`DEFAULT_METHODS`; ``kw`` as for
+    :func:`page_data` / :func:`skeleton_page_data`)."""
+    methods = list(methods or DEFAULT_METHODS)
+    if isinstance(track, Skeleton):
+        payload = skeleton_page_data(track, methods, **kw)
+        name = track.name
+    else:
+        for m in methods:
+            if m not in method_names():
+                raise ValueError(f"unknown method {m!r}; choose from {', '.join(method_names())}")
+        payload = page_data(track, methods, **kw)
+        name = track.name
+    data = json.dumps(payload, separators=(",", ":"))
     # "</" cannot end the script element early once escaped.
     data = data.replace("</", "<\\/")
     template = (Path(__file__).parent / "viewer_template.html").read_text(encoding="utf-8")
-    name = html.escape(title or f"quatkit viewer: {track.name}")
+    name = html.escape(title or f"quatkit viewer: {name}")
     return template.replace("__TITLE__", name).replace("__DATA__", data)
 
 
