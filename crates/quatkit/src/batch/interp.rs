@@ -86,7 +86,9 @@ pub fn slerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> 
         // Far extrapolation (|t| > 16) again by the scalar far form, which stays unit where
         // the lanes' weights lose it (one comparison per row; none for a single t in range).
         let far = T::from_f64(crate::quat::interpolation::FAR_T);
-        if st == 0 && !(t[0].abs() > far) {
+        let own_t = if st == 0 { &t[..1] } else { &t[start..start + rows.len() / 4] };
+        // a branch-free pass first (it vectorizes); rows are revisited only if one is far
+        if !own_t.iter().fold(false, |any, x| any | (x.abs() > far)) {
             return Ok(());
         }
         for (k, o) in rows.chunks_exact_mut(4).enumerate() {
