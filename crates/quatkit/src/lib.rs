@@ -20,6 +20,7 @@
 //! ## Map
 //!
 //! - [`Quat`] (`quat/`): construction, conversion, algebra, operators, interpolation;
+//! - [`DualQuat`]: dual quaternions and rigid motions (screws, exp coordinates, sclerp);
 //! - [`euler`]: Euler and Davenport angles ([`EulerSeq`]);
 //! - [`Rotation2`]: 2D rotations as unit complex numbers;
 //! - [`slerp_nd`]: slerp of unit vectors of any dimension;
@@ -43,6 +44,7 @@
 
 pub mod affine;
 pub mod batch;
+mod dual_quat;
 pub mod eigen;
 pub mod error;
 pub mod euler;
@@ -56,6 +58,7 @@ mod sphere;
 pub mod spline;
 mod vec3;
 
+pub use dual_quat::{DualQuat, Screw};
 pub use error::{Error, Result};
 pub use euler::EulerSeq;
 pub use mat3::{Mat3, Mat4};

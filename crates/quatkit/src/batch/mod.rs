@@ -24,6 +24,7 @@
 //! - `interp.rs`: slerp, nlerp and lerp with per-element `t`;
 //! - `stats.rs`: chordal mean, reduction by symmetry groups, vector alignment (Wahba);
 //! - `matrix.rs`: polar decomposition, nearest rotations, affine decomposition;
+//! - `rigid.rs`: rigid motions (poses, dual quaternions, exp coordinates, sclerp, blending);
 //! - `streaming.rs`: the block loops of renormalized compose, rotate and to_matrix;
 //! - `lanes.rs`: slerp on lane blocks (polynomial atan and sinc);
 //! - `euler_lanes.rs`: Euler angles on lane blocks (polynomial atan2).
@@ -34,6 +35,7 @@ mod euler_lanes;
 mod interp;
 mod lanes;
 mod matrix;
+mod rigid;
 mod rotate;
 mod stats;
 mod streaming;
@@ -42,6 +44,7 @@ pub use algebra::*;
 pub use convert::*;
 pub use interp::*;
 pub use matrix::*;
+pub use rigid::*;
 pub use rotate::*;
 pub use stats::*;
 

@@ -1,0 +1,333 @@
+//! Batch kernels of rigid motions and dual quaternions.
+//!
+//! A *pose* is 7 scalars `[qx, qy, qz, qw, tx, ty, tz]`: the unit quaternion of the rotation
+//! then the translation, the motion `x ↦ R·x + t` (what `RigidTransform` stores). Dual
+//! quaternions are 8 scalars in scipy's layout (real `[x, y, z, w]`, then dual). Exponential
+//! coordinates are 6 scalars `(ω, v)`, angular part first. Matrices are 16 row-major.
+//!
+//! The contract is the one of every kernel: finite output or an error naming the lowest bad
+//! element; threads above [`super::PARALLEL_MIN_ELEMENTS`] rows and the per-thread loops
+//! built for AVX-512/AVX2 through `map`/`zip2`.
+//!
+//! This file provides: `pose_compose`, `pose_apply`, `pose_inverse`, `pose_from_matrix`,
+//! `pose_to_matrix`, `pose_to_dual_quat`, `pose_from_dual_quat`, `pose_to_exp_coords`,
+//! `pose_from_exp_coords`, `pose_pow`, `pose_sclerp`, `pose_blend`; `dq_mul`, `dq_inverse`,
+//! `dq_normalize`, `dq_norm`, `dq_exp`, `dq_ln`, `dq_pow`.
+
+use super::{broadcast, check_finite, check_out, count, map, zip2};
+use crate::dual_quat::{left_jacobian_mul, DualQuat};
+use crate::error::{Error, Result};
+use crate::quat::Quat;
+use crate::real::Real;
+use crate::vec3::Vec3;
+
+fn load_pose<T: Real>(s: &[T]) -> (Quat<T>, Vec3<T>) {
+    (Quat::load(s), Vec3::load(&s[4..]))
+}
+
+fn store_pose<T: Real>(q: Quat<T>, t: Vec3<T>, s: &mut [T]) {
+    q.store(s);
+    t.store(&mut s[4..]);
+}
+
+fn pose_dq<T: Real>(s: &[T]) -> DualQuat<T> {
+    let (q, t) = load_pose(s);
+    DualQuat::from_rotation_translation(q, t)
+}
+
+fn store_dq_pose<T: Real>(d: DualQuat<T>, s: &mut [T]) {
+    store_pose(d.real, d.translation(), s);
+}
+
+/// Compositions `a·b` of poses (`b` applied first): `(q_a·q_b, t_a + R_a·t_b)`, the rotation
+/// renormalized so that long chains do not drift (as `Rotation.__mul__`).
+///
+/// ```
+/// let a = [0.0f64, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0];
+/// let mut out = [0.0; 7];
+/// quatkit::batch::pose_compose(&a, &a, &mut out).unwrap();
+/// assert_eq!(out, [0.0, 0.0, 0.0, 1.0, 2.0, 0.0, 0.0]);
+/// ```
+pub fn pose_compose<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
+    zip2(a, 7, b, 7, out, 7, |_, x, y, o| {
+        let (qa, ta) = load_pose(x);
+        let (qb, tb) = load_pose(y);
+        store_pose((qa * qb).renormalize(), ta + qa.mul_vec3(tb), o);
+        Ok(())
+    })
+}
+
+/// `R·v + t` (or, with `inverse`, `Rᵀ·(v − t)`) for poses and vectors (3 scalars), either
+/// broadcast. Errors on non-finite vectors.
+pub fn pose_apply<T: Real>(p: &[T], v: &[T], inverse: bool, out: &mut [T]) -> Result<()> {
+    check_finite("vectors", v, 3)?;
+    zip2(p, 7, v, 3, out, 3, |_, x, y, o| {
+        let (q, t) = load_pose(x);
+        let v = Vec3::load(y);
+        let r = if inverse { q.conjugate().mul_vec3(v - t) } else { q.mul_vec3(v) + t };
+        r.store(o);
+        Ok(())
+    })
+}
+
+/// Inverse poses `(q*, −R ᵀ·t)`.
+pub fn pose_inverse<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
+    map(p, 7, out, 7, |_, x, o| {
+        let (q, t) = load_pose(x);
+        let qi = q.conjugate();
+        store_pose(qi, -qi.mul_vec3(t), o);
+        Ok(())
+    })
+}
+
+/// Poses of row-major 4×4 matrices, validated: finite, last row `[0, 0, 0, 1]`, rotation
+/// block with `det > 0` (a non-orthogonal block becomes its nearest rotation, as
+/// `Rotation.from_matrix`).
+pub fn pose_from_matrix<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
+    check_finite("matrix", m, 16)?;
+    map(m, 16, out, 7, |i, x, o| {
+        let mut a = [T::ZERO; 16];
+        a.copy_from_slice(&x[..16]);
+        let d = DualQuat::try_from_mat4(&a).map_err(|e| e.at(i))?;
+        store_pose(d.real, Vec3::new(a[3], a[7], a[11]), o);
+        Ok(())
+    })
+}
+
+/// Row-major 4×4 matrices of poses.
+pub fn pose_to_matrix<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
+    map(p, 7, out, 16, |_, x, o| {
+        let (q, t) = load_pose(x);
+        let m = super::matrix_entries(q.x, q.y, q.z, q.w);
+        o[..3].copy_from_slice(&m[..3]);
+        o[3] = t.x;
+        o[4..7].copy_from_slice(&m[3..6]);
+        o[7] = t.y;
+        o[8..11].copy_from_slice(&m[6..9]);
+        o[11] = t.z;
+        o[12] = T::ZERO;
+        o[13] = T::ZERO;
+        o[14] = T::ZERO;
+        o[15] = T::ONE;
+        Ok(())
+    })
+}
+
+/// Unit dual quaternions (8 scalars, scipy's layout) of poses.
+pub fn pose_to_dual_quat<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
+    map(p, 7, out, 8, |_, x, o| {
+        pose_dq(x).store(o);
+        Ok(())
+    })
+}
+
+/// Poses of dual quaternions, normalized first (real part unit, dual part made orthogonal
+/// to it); errors on non-finite values and zero real parts.
+pub fn pose_from_dual_quat<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
+    check_finite("dual_quat", d, 8)?;
+    map(d, 8, out, 7, |i, x, o| {
+        let u = DualQuat::load(x).try_normalize().map_err(|e| e.at(i))?;
+        store_dq_pose(u, o);
+        Ok(())
+    })
+}
+
+/// Exponential coordinates `(ω, v)` of poses, `|ω| ≤ π`.
+pub fn pose_to_exp_coords<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
+    map(p, 7, out, 6, |_, x, o| {
+        let (q, t) = load_pose(x);
+        let q = if q.w < T::ZERO { -q } else { q };
+        let (w, v) = DualQuat::from_rotation_translation(q, t).to_exp_coords();
+        w.store(o);
+        v.store(&mut o[3..]);
+        Ok(())
+    })
+}
+
+/// Poses of exponential coordinates; errors on non-finite input.
+pub fn pose_from_exp_coords<T: Real>(e: &[T], out: &mut [T]) -> Result<()> {
+    check_finite("exp_coords", e, 6)?;
+    map(e, 6, out, 7, |_, x, o| {
+        let w = Vec3::load(x);
+        let v = Vec3::load(&x[3..]);
+        store_pose(Quat::from_scaled_axis(w), left_jacobian_mul(w, v), o);
+        Ok(())
+    })
+}
+
+/// Three operands `(a: width wa, b: width wb, t: width 1)`, each of one element or `n`.
+fn zip3<T: Real>(
+    (a, wa): (&[T], usize),
+    (b, wb): (&[T], usize),
+    t: &[T],
+    out: &mut [T],
+    wo: usize,
+    f: impl Fn(&[T], &[T], T, &mut [T]) + Sync,
+) -> Result<()> {
+    // a second operand of width 0 is absent (one empty element, broadcast)
+    let nb = if wb == 0 { 1 } else { count("b", b.len(), wb)? };
+    let (n, [sa, sb, st]) = broadcast([count("a", a.len(), wa)?, nb, t.len()])?;
+    check_out(out.len(), n, wo)?;
+    super::parallel_rows(out, wo, |start, rows| {
+        for (k, o) in rows.chunks_exact_mut(wo).enumerate() {
+            let i = start + k;
+            let (x, y, s) = (&a[wa * sa * i..], &b[wb * sb * i..], t[st * i]);
+            f(x, y, s, o);
+            super::finite_row(i, &[&[s]], o)?;
+        }
+        Ok(())
+    })
+}
+
+/// Powers `p^t` of poses (`t` per element or one): the screw motion scaled by `t`, the
+/// shorter one for non-integer `t`.
+pub fn pose_pow<T: Real>(p: &[T], t: &[T], out: &mut [T]) -> Result<()> {
+    check_finite("n", t, 1)?;
+    zip3((p, 7), (&[], 0), t, out, 7, |x, _, s, o| {
+        let (q, tr) = load_pose(x);
+        let q = if q.w < T::ZERO { -q } else { q };
+        let (w, v) = DualQuat::from_rotation_translation(q, tr).to_exp_coords();
+        store_pose(Quat::from_scaled_axis(w * s), left_jacobian_mul(w * s, v * s), o);
+    })
+}
+
+/// Screw linear interpolation `a·(a⁻¹·b)^t` of poses (see [`DualQuat::sclerp`]); each of
+/// `a`, `b`, `t` broadcast when of one element. Errors on non-finite `t` (the poses are
+/// the library's own, trusted unit rotations).
+pub fn pose_sclerp<T: Real>(a: &[T], b: &[T], t: &[T], out: &mut [T]) -> Result<()> {
+    check_finite("t", t, 1)?;
+    zip3((a, 7), (b, 7), t, out, 7, |x, y, s, o| {
+        let (qa, ta) = load_pose(x);
+        let (qb, tb) = load_pose(y);
+        // relative pose a⁻¹·b, the shorter way
+        let qai = qa.conjugate();
+        let qd = qai * qb;
+        let qd = if qd.w < T::ZERO { -qd } else { qd };
+        let td = qai.mul_vec3(tb - ta);
+        let (w, v) = DualQuat::from_rotation_translation(qd, td).to_exp_coords();
+        let qs = Quat::from_scaled_axis(w * s);
+        let ts = left_jacobian_mul(w * s, v * s);
+        store_pose((qa * qs).renormalize(), ta + qa.mul_vec3(ts), o);
+    })
+}
+
+/// Dual-quaternion products `a·b` (8 scalars each, either broadcast).
+pub fn dq_mul<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
+    zip2(a, 8, b, 8, out, 8, |_, x, y, o| {
+        (DualQuat::load(x) * DualQuat::load(y)).store(o);
+        Ok(())
+    })
+}
+
+/// Inverses of dual quaternions; errors on zero real parts.
+pub fn dq_inverse<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
+    map(d, 8, out, 8, |i, x, o| {
+        let d = DualQuat::load(x);
+        if !(d.real.length_squared() > T::ZERO) {
+            return Err(Error::ZeroNorm { what: "dual quaternion", index: i });
+        }
+        d.inverse().store(o);
+        Ok(())
+    })
+}
+
+/// Unit dual quaternions of the same motions (see [`DualQuat::try_normalize`]).
+pub fn dq_normalize<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
+    map(d, 8, out, 8, |i, x, o| {
+        DualQuat::load(x).try_normalize().map_err(|e| e.at(i))?.store(o);
+        Ok(())
+    })
+}
+
+/// Norms as dual numbers `(|r|, r·d/|r|)` (2 scalars each); a zero real part gives `(0, 0)`.
+pub fn dq_norm<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
+    map(d, 8, out, 2, |_, x, o| {
+        let d = DualQuat::load(x);
+        let n = d.real.length();
+        o[0] = n;
+        o[1] = if n > T::ZERO { d.real.dot(d.dual) / n } else { T::ZERO };
+        Ok(())
+    })
+}
+
+/// Dual-quaternion exponentials.
+pub fn dq_exp<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
+    map(d, 8, out, 8, |_, x, o| {
+        DualQuat::load(x).exp().store(o);
+        Ok(())
+    })
+}
+
+/// Principal dual-quaternion logarithms; errors on zero real parts.
+pub fn dq_ln<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
+    map(d, 8, out, 8, |i, x, o| {
+        let d = DualQuat::load(x);
+        if !(d.real.length_squared() > T::ZERO) {
+            return Err(Error::ZeroNorm { what: "dual quaternion", index: i });
+        }
+        d.ln().store(o);
+        Ok(())
+    })
+}
+
+/// Powers `d^t = exp(t·ln d)` (`t` per element or one); errors on zero real parts.
+pub fn dq_pow<T: Real>(d: &[T], t: &[T], out: &mut [T]) -> Result<()> {
+    check_finite("t", t, 1)?;
+    for (i, x) in d.chunks_exact(8).enumerate() {
+        if !(DualQuat::load(x).real.length_squared() > T::ZERO) {
+            return Err(Error::ZeroNorm { what: "dual quaternion", index: i });
+        }
+    }
+    zip3((d, 8), (&[], 0), t, out, 8, |x, _, s, o| DualQuat::load(x).powf(s).store(o))
+}
+
+/// Blends of poses for skinning: for each of the `m` rows of `weights` (`n` bones each), the
+/// normalized weighted sum of the bones' dual quaternions (dual-quaternion linear blending,
+/// Kavan et al. 2008), each bone's rotation sign taken to agree with the row's heaviest
+/// bone. With `iterations > 0`, dual-quaternion iterative blending refines it: the weighted
+/// mean of the bones' logarithms relative to the current estimate, `iterations` times.
+pub fn pose_blend<T: Real>(bones: &[T], weights: &[T], iterations: usize, out: &mut [T]) -> Result<()> {
+    let n = count("bones", bones.len(), 7)?;
+    check_finite("weights", weights, n.max(1))?;
+    let m = if n == 0 { 0 } else { count("weights", weights.len(), n)? };
+    check_out(out.len(), m, 7)?;
+    let dqs: Vec<DualQuat<T>> = bones.chunks_exact(7).map(pose_dq).collect();
+    super::parallel_rows(out, 7, |start, rows| {
+        for (k, o) in rows.chunks_exact_mut(7).enumerate() {
+            let i = start + k;
+            let w = &weights[i * n..(i + 1) * n];
+            let heaviest = (0..n).fold(0, |b, j| if w[j].abs() > w[b].abs() { j } else { b });
+            let pivot = dqs[heaviest].real;
+            let mut acc = DualQuat::new(Quat::from_array([T::ZERO; 4]), Quat::from_array([T::ZERO; 4]));
+            for (j, d) in dqs.iter().enumerate() {
+                let s = if d.real.dot(pivot) < T::ZERO { -w[j] } else { w[j] };
+                acc = DualQuat::new(acc.real + d.real * s, acc.dual + d.dual * s);
+            }
+            let mut b = acc.try_normalize().map_err(|_| Error::Domain {
+                message: "the weighted sum of the bones' dual quaternions has a zero real part",
+                index: i,
+            })?;
+            for _ in 0..iterations {
+                let bi = b.conjugate();
+                let total = w.iter().fold(T::ZERO, |a, &x| a + x);
+                let mut lw = Vec3::ZERO;
+                let mut lv = Vec3::ZERO;
+                for (j, d) in dqs.iter().enumerate() {
+                    let mut r = bi * *d;
+                    if r.real.w < T::ZERO {
+                        r = DualQuat::new(-r.real, -r.dual);
+                    }
+                    let (ew, ev) = r.to_exp_coords();
+                    lw = lw + ew * w[j];
+                    lv = lv + ev * w[j];
+                }
+                let inv = T::ONE / total;
+                let step = DualQuat::from_exp_coords(lw * inv, lv * inv);
+                b = b * step;
+            }
+            store_dq_pose(b, o);
+            super::finite_row(i, &[w], o)?;
+        }
+        Ok(())
+    })
+}
