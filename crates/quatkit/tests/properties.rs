@@ -24,6 +24,14 @@ fn eps<T: Real>(k: f64) -> f64 {
     k * T::EPSILON.to_f64()
 }
 
+/// Component-wise `|a - b| <= tol` (as a proptest failure, not a panic).
+fn close<T: Real>(a: &[T], b: &[T], tol: f64) -> Result<(), TestCaseError> {
+    for (x, y) in a.iter().zip(b) {
+        prop_assert!((x.to_f64() - y.to_f64()).abs() <= tol, "{a:?} vs {b:?}");
+    }
+    Ok(())
+}
+
 fn vdist<T: Real>(a: Vec3<T>, b: Vec3<T>) -> f64 {
     (a - b).length().to_f64()
 }
@@ -165,14 +173,24 @@ macro_rules! properties {
                     batch::from_rotvec(&out3.clone(), &mut out4).unwrap();
                     for i in 0..n {
                         let r = Vec3::new(out3[3 * i], out3[3 * i + 1], out3[3 * i + 2]);
-                        prop_assert_eq!(&out4[4 * i..4 * i + 4], &Quat::from_scaled_axis(r).to_array()[..]);
+                        // the lane kernels (f64 polynomials) run every row, short batches
+                        // included, so that a row's result never depends on the batch split
+                        // (tests/chunk_invariance.rs): equal to the scalar code to rounding
+                        close(&out4[4 * i..4 * i + 4], &Quat::from_scaled_axis(r).to_array(), eps::<T>(8.0))?;
                     }
                     let seq = EulerSeq::parse("ZXY").unwrap();
                     batch::to_euler(&flat, seq, &mut out3).unwrap();
-                    for i in 0..n { prop_assert_eq!(&out3[3 * i..3 * i + 3], &qs[i].to_euler(seq).0[..]); }
+                    for i in 0..n {
+                        let want = qs[i].to_euler(seq).0;
+                        for c in 0..3 {
+                            // on the circle: an angle at ±π may come out at either end
+                            let d = (out3[3 * i + c].to_f64() - want[c].to_f64()).abs();
+                            prop_assert!(d.min((d - 2.0 * std::f64::consts::PI).abs()) <= eps::<T>(8.0 * std::f64::consts::PI));
+                        }
+                    }
                     let t: Vec<T> = (0..n).map(|i| T::from_f64(i as f64 / n as f64)).collect();
                     batch::slerp(&flat, &flat[..4], &t, &mut out4).unwrap();
-                    for i in 0..n { prop_assert_eq!(&out4[4 * i..4 * i + 4], &qs[i].slerp(qs[0], t[i]).to_array()[..]); }
+                    for i in 0..n { close(&out4[4 * i..4 * i + 4], &qs[i].slerp(qs[0], t[i]).to_array(), eps::<T>(8.0))?; }
                     let mut ang = vec![T::ZERO; n];
                     batch::magnitude(&flat, &mut ang).unwrap();
                     for i in 0..n { prop_assert_eq!(ang[i], qs[i].angle()); }

@@ -13,7 +13,7 @@ use core::f64::consts::{FRAC_PI_2, PI};
 
 use multiversion::multiversion;
 
-use super::lanes::{atan_unit, load_rows, Lane, LANES};
+use super::lanes::{atan_unit, load_rows, load_rows_padded, Lane, LANES};
 use crate::euler::EulerSeq;
 use crate::real::Real;
 
@@ -52,8 +52,10 @@ fn wrap(x: f64) -> f64 {
 }
 
 /// Euler angles (3 per row) of the quaternion rows `start..start + out.len()/3` of `q`, in
-/// lane blocks. Returns the rows written (a multiple of [`LANES`]; the caller does the rest)
-/// and the first of them at gimbal lock, if any.
+/// lane blocks. Returns the rows written (all of them) and the first at gimbal lock, if any.
+/// The last, short block is padded with identity rows (their angles and locks discarded), so
+/// a row's angles do not depend on its position in the batch or the batch's length: a batch
+/// split in chunks gives bit-identical angles (the scalar tail differed by up to 1.8e-15).
 #[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
 pub(crate) fn to_euler_rows<T: Real>(q: &[T], seq: EulerSeq, start: usize, out: &mut [T]) -> (usize, Option<usize>) {
     // the constants of `Quat::to_euler` for this sequence
@@ -63,8 +65,13 @@ pub(crate) fn to_euler_rows<T: Real>(q: &[T], seq: EulerSeq, start: usize, out: 
     let noise = 2.0 * T::EPSILON.to_f64();
     let rows = out.len() / 3;
     let (mut done, mut first_lock) = (0, None);
-    while done + LANES <= rows {
-        let u: [[T; LANES]; 4] = load_rows(q, 1, start + done);
+    while done < rows {
+        let m = (rows - done).min(LANES);
+        let u: [[T; LANES]; 4] = if m == LANES {
+            load_rows(q, 1, start + done)
+        } else {
+            load_rows_padded(q, start + done, m, [T::ZERO, T::ZERO, T::ZERO, T::ONE])
+        };
         let (mut a, mut b, mut c, mut d) = ([0.0; LANES], [0.0; LANES], [0.0; LANES], [0.0; LANES]);
         let (mut ab, mut cd) = ([0.0; LANES], [0.0; LANES]);
         for l in 0..LANES {
@@ -76,7 +83,9 @@ pub(crate) fn to_euler_rows<T: Real>(q: &[T], seq: EulerSeq, start: usize, out: 
         }
         let (half_sum, half_diff, middle) = (atan2_lanes(&b, &a), atan2_lanes(&d, &c), atan2_lanes(&cd, &ab));
         let mut locked = [false; LANES];
-        let rows_out = &mut out[3 * done..3 * (done + LANES)];
+        // a short block writes into a scratch block, copied out below (the full ones directly)
+        let mut scratch = [T::ZERO; 3 * LANES];
+        let rows_out = if m == LANES { &mut out[3 * done..3 * (done + LANES)] } else { &mut scratch[..] };
         for l in 0..LANES {
             let lock_zero = cd[l] <= noise * ab[l];
             let lock_pi = !lock_zero && ab[l] <= noise * cd[l];
@@ -103,10 +112,13 @@ pub(crate) fn to_euler_rows<T: Real>(q: &[T], seq: EulerSeq, start: usize, out: 
                 *o = T::from_f64(wrap(v));
             }
         }
-        if first_lock.is_none() {
-            first_lock = locked.iter().position(|&x| x).map(|l| start + done + l);
+        if m < LANES {
+            out[3 * done..3 * (done + m)].copy_from_slice(&scratch[..3 * m]);
         }
-        done += LANES;
+        if first_lock.is_none() {
+            first_lock = locked[..m].iter().position(|&x| x).map(|l| start + done + l);
+        }
+        done += m;
     }
     (done, first_lock)
 }
@@ -148,7 +160,7 @@ mod tests {
         let q = &q[4 * offset..];
         let mut lanes = vec![T::ZERO; 3 * n];
         let (done, lock) = to_euler_rows(q, seq, 0, &mut lanes);
-        assert_eq!(done, n / LANES * LANES);
+        assert_eq!(done, n);
         let mut first = None;
         for r in 0..done {
             let (expected, locked) = Quat::load(&q[4 * r..]).to_euler(seq);

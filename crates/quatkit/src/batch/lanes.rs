@@ -16,8 +16,9 @@
 //! The arithmetic is done in f64 for both float types (f32 inputs are widened), so the lane
 //! path is as accurate as the scalar one: the tests compare them element by element (within
 //! 4 eps·(|1 − t| + |t|) per component, and bit-equal ends), and the mpmath accuracy tests run on this path. Chunks whose
-//! `t` is beyond ±1e5 (extrapolation far outside the keys) or shorter than a lane array go
-//! through the scalar code.
+//! `t` is beyond ±1e5 (extrapolation far outside the keys) go through the scalar code one by
+//! one; a batch's last, short block is padded and runs the lanes (so an element's result
+//! does not depend on where it sits in the batch or how long the batch is).
 
 use multiversion::multiversion;
 
@@ -188,7 +189,13 @@ fn slerp_lanes(a: &[Lane; 4], b: &[Lane; 4], t: &Lane) -> [Lane; 4] {
 
 /// Slerps the elements `start..start + out.len()/4` (of the broadcast batch: `s0`, `s1`,
 /// `st` are 0 for an operand given once, 1 otherwise) in lane arrays; returns how many
-/// leading elements it wrote (a multiple of [`LANES`]; the caller does the rest).
+/// leading elements it wrote: all of them.
+///
+/// An element's result depends only on its own inputs, never on its position or the batch
+/// length (so a batch split into chunks gives bit-identical results, the contract of
+/// `quatkit.dask`): the last, short block runs the same lane code padded with identity
+/// rows, and an element whose `|t|` is beyond [`T_LIMIT`] (or NaN) takes the scalar slerp on
+/// its own instead of sending its whole block (and every later one) to the scalar path.
 #[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
 pub(crate) fn slerp_rows<T: Real>(
     q0: &[T],
@@ -200,45 +207,62 @@ pub(crate) fn slerp_rows<T: Real>(
 ) -> usize {
     let rows = out.len() / 4;
     let mut done = 0;
-    while done + LANES <= rows {
+    while done < rows {
         let base = start + done;
+        let m = (rows - done).min(LANES);
         let mut tl = [0.0f64; LANES];
-        for (l, x) in tl.iter_mut().enumerate() {
+        for (l, x) in tl.iter_mut().enumerate().take(m) {
             *x = t[st * (base + l)].to_f64();
         }
-        if tl.iter().any(|x| !(x.abs() <= T_LIMIT)) {
-            break;
+        let far = tl.iter().any(|x| !(x.abs() <= T_LIMIT));
+        if far {
+            // the lanes compute garbage-free values at t = 0 there; overwritten below
+            tl.iter_mut().for_each(|x| *x = if x.abs() <= T_LIMIT { *x } else { 0.0 });
         }
         let mut a = [[0.0f64; LANES]; 4];
         let mut b = [[0.0f64; LANES]; 4];
-        for l in 0..LANES {
+        a[3] = [1.0; LANES];
+        b[3] = [1.0; LANES];
+        for l in 0..m {
             for c in 0..4 {
                 a[c][l] = q0[4 * s0 * (base + l) + c].to_f64();
                 b[c][l] = q1[4 * s1 * (base + l) + c].to_f64();
             }
         }
         let r = slerp_lanes(&a, &b, &tl);
-        for l in 0..LANES {
+        for l in 0..m {
             for c in 0..4 {
                 out[4 * (done + l) + c] = T::from_f64(r[c][l]);
             }
         }
-        done += LANES;
+        if far {
+            for l in 0..m {
+                let i = base + l;
+                if !(t[st * i].to_f64().abs() <= T_LIMIT) {
+                    let o = &mut out[4 * (done + l)..4 * (done + l + 1)];
+                    Quat::load(&q0[4 * s0 * i..]).slerp(Quat::load(&q1[4 * s1 * i..]), t[st * i]).store(o);
+                }
+            }
+        }
+        done += m;
     }
     done
 }
 
 /// Unit quaternions of rotation vectors, `Quat::from_scaled_axis`'s formula
 /// `(r·sinc(|r|/2)/2, cos(|r|/2))` with [`sinc_cos`] on lane blocks, in f64 for both float
-/// types (libm's `sin`/`cos` and the scalar series were ~90% of the time). Blocks holding a
-/// half angle beyond the reduction's range (or NaN) stop the lane path; returns the rows
-/// written (a multiple of [`LANES`]; the caller does the rest).
+/// types (libm's `sin`/`cos` and the scalar series were ~90% of the time). Returns the rows
+/// written: all of them. As in [`slerp_rows`], the last short block is padded (zero vectors)
+/// and a row whose half angle is beyond the reduction's range (or NaN) takes the scalar
+/// formula on its own, so every row's result is independent of its position in the batch.
 #[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
 pub(crate) fn from_rotvec_rows<T: Real>(r: &[T], start: usize, out: &mut [T]) -> usize {
     let rows = out.len() / 4;
     let mut done = 0;
-    while done + LANES <= rows {
-        let v: [[T; LANES]; 3] = load_rows(r, 1, start + done);
+    while done < rows {
+        let m = (rows - done).min(LANES);
+        let v: [[T; LANES]; 3] =
+            if m == LANES { load_rows(r, 1, start + done) } else { load_rows_padded(r, start + done, m, [T::ZERO; 3]) };
         let mut vf = [[0.0f64; LANES]; 3];
         let mut half = [0.0; LANES];
         for l in 0..LANES {
@@ -247,12 +271,13 @@ pub(crate) fn from_rotvec_rows<T: Real>(r: &[T], start: usize, out: &mut [T]) ->
             }
             half[l] = (vf[0][l] * vf[0][l] + vf[1][l] * vf[1][l] + vf[2][l] * vf[2][l]).sqrt() * 0.5;
         }
-        if half.iter().any(|h| !(*h <= T_LIMIT)) {
-            break;
+        let far = half.iter().any(|h| !(*h <= T_LIMIT));
+        if far {
+            half.iter_mut().for_each(|h| *h = if *h <= T_LIMIT { *h } else { 0.0 });
         }
         let (s, c) = sinc_cos(&half);
-        let rows_out = &mut out[4 * done..4 * (done + LANES)];
-        for l in 0..LANES {
+        let rows_out = &mut out[4 * done..4 * (done + m)];
+        for l in 0..m {
             let k = 0.5 * s[l];
             rows_out[4 * l..4 * l + 4].copy_from_slice(&[
                 T::from_f64(vf[0][l] * k),
@@ -261,7 +286,16 @@ pub(crate) fn from_rotvec_rows<T: Real>(r: &[T], start: usize, out: &mut [T]) ->
                 T::from_f64(c[l]),
             ]);
         }
-        done += LANES;
+        if far {
+            for l in 0..m {
+                let h = (vf[0][l] * vf[0][l] + vf[1][l] * vf[1][l] + vf[2][l] * vf[2][l]).sqrt() * 0.5;
+                if !(h <= T_LIMIT) {
+                    let row = &r[3 * (start + done + l)..];
+                    Quat::from_scaled_axis(crate::vec3::Vec3::load(row)).store(&mut rows_out[4 * l..4 * l + 4]);
+                }
+            }
+        }
+        done += m;
     }
     done
 }
@@ -297,6 +331,25 @@ pub(crate) fn load_rows<T: Real, const W: usize>(x: &[T], stride: usize, base: u
             for c in 0..W {
                 out[c][l] = rows[W * l + c];
             }
+        }
+    }
+    out
+}
+
+/// Rows `base..base + m` (`m ≤ LANES`) of a stride-1 operand of width `W` transposed to
+/// lanes, the lanes past `m` filled with `pad`: the last, short block of a batch runs the
+/// lane code like every other block.
+#[inline(always)]
+pub(crate) fn load_rows_padded<T: Real, const W: usize>(
+    x: &[T],
+    base: usize,
+    m: usize,
+    pad: [T; W],
+) -> [[T; LANES]; W] {
+    let mut out = [[T::ZERO; LANES]; W];
+    for l in 0..LANES {
+        for c in 0..W {
+            out[c][l] = if l < m { x[W * (base + l) + c] } else { pad[c] };
         }
     }
     out
@@ -373,7 +426,7 @@ mod tests {
         let mut fast = vec![T::from_f64(0.0); 4 * n];
         let mut slow = fast.clone();
         let done = slerp_rows(a, b, tt, strides, 0, &mut fast);
-        assert_eq!(done, n / LANES * LANES);
+        assert_eq!(done, n);
         slerp_rest(a, b, tt, strides, done, &mut fast[4 * done..]);
         slerp_rest(a, b, tt, strides, 0, &mut slow);
         for i in 0..n {
@@ -423,7 +476,7 @@ mod tests {
                 let m = r.len() / 3;
                 let mut fast = vec![0.0; 4 * m];
                 let done = from_rotvec_rows(r, 0, &mut fast);
-                assert_eq!(done, m / LANES * LANES);
+                assert_eq!(done, m);
                 for i in 0..done {
                     let want = Quat::from_scaled_axis(crate::vec3::Vec3::load(&r[3 * i..])).to_array();
                     for c in 0..4 {
@@ -438,11 +491,18 @@ mod tests {
     }
 
     #[test]
-    fn far_extrapolation_falls_back_to_the_scalar_path() {
+    fn far_extrapolation_falls_back_to_the_scalar_path_element_by_element() {
         let q0 = [0.0f64, 0.0, 0.0, 1.0].repeat(LANES);
         let q1 = [0.0f64, 0.0, 1.0, 0.0].repeat(LANES);
-        let t = [1e6f64; LANES];
+        let mut t = [0.25f64; LANES];
+        t[5] = 1e6;
         let mut out = vec![0.0; 4 * LANES];
-        assert_eq!(slerp_rows(&q0, &q1, &t, (1, 1, 1), 0, &mut out), 0);
+        assert_eq!(slerp_rows(&q0, &q1, &t, (1, 1, 1), 0, &mut out), LANES);
+        let far = Quat::load(&q0[..]).slerp(Quat::load(&q1[..]), 1e6).to_array();
+        assert_eq!(&out[20..24], &far[..]);
+        // the in-range neighbours keep the lane result they have in a block without it
+        let mut alone = vec![0.0; 4];
+        slerp_rows(&q0[..4], &q1[..4], &t[..1], (1, 1, 1), 0, &mut alone);
+        assert_eq!(&out[..4], &alone[..]);
     }
 }
