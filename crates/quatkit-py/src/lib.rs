@@ -448,6 +448,9 @@ fn align_vectors(
     })
 }
 
+// after the macros: rigid.rs uses `dispatch!` and `kernel!`
+mod rigid;
+
 /// quatkit's compiled kernels. Use the `quatkit` package, not this module.
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -499,5 +502,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nearest_rotation, m)?)?;
     m.add_function(wrap_pyfunction!(decompose_affine, m)?)?;
     m.add_function(wrap_pyfunction!(compose_affine, m)?)?;
+    rigid::register(m)?;
     Ok(())
 }
