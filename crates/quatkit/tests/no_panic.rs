@@ -1,8 +1,10 @@
 //! No public function of the crate panics on bad data.
 //!
-//! Every public function and method (enumerated from the source: `grep -rn "pub fn"
-//! crates/quatkit/src`, the list at the end of this file's `API` constant) is called with
-//! empty, mismatched, non-finite, zero, subnormal and huge inputs, for f64 and f32. A call
+//! Every public function and method (enumerated from the source with `grep -rn "pub fn"
+//! crates/quatkit/src`: the batch kernels, `Quat`, `Vec3`, `Mat3`/`Mat4`, `Rotation2`,
+//! `DualQuat`, Euler sequences, the spline builders and `Piecewise`, polar, affine, eigen,
+//! jets and the real helpers) is called with empty, mismatched, non-finite, zero,
+//! subnormal and huge inputs, for f64 and f32. A new public function belongs here. A call
 //! may return an error or a value; it may not panic (index out of bounds, subtraction
 //! overflow, division by zero, `unwrap` on `None` — debug builds check integer overflow).
 //! Each call runs under `catch_unwind`, and the test reports every call that panicked.
@@ -16,7 +18,7 @@ use quatkit::spline::{
     self, bezier, bspline, c2, catmull_rom, gltf, hermite, keys, kinematics, kochanek_bartels, squad, Extrapolate,
     Frame, Piecewise, SegmentKind,
 };
-use quatkit::{affine, slerp_nd, EulerSeq, Mat3, Mat4, Quat, Real, Rotation2, Vec3};
+use quatkit::{affine, slerp_nd, DualQuat, EulerSeq, Mat3, Mat4, Quat, Real, Rotation2, Screw, Vec3};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// Scalar values that break naive code.
@@ -563,11 +565,101 @@ fn splines<T: Real>(log: &mut Log) {
     }
 }
 
+fn rigid<T: Real>(log: &mut Log) {
+    let s = slices::<T>();
+    let f = few::<T>();
+    type Unary<T> = fn(&[T], &mut [T]) -> quatkit::Result<()>;
+    let unary: [(&str, Unary<T>); 12] = [
+        ("pose_inverse", batch::pose_inverse),
+        ("pose_from_matrix", batch::pose_from_matrix),
+        ("pose_to_matrix", batch::pose_to_matrix),
+        ("pose_to_dual_quat", batch::pose_to_dual_quat),
+        ("pose_from_dual_quat", batch::pose_from_dual_quat),
+        ("pose_to_exp_coords", batch::pose_to_exp_coords),
+        ("pose_from_exp_coords", batch::pose_from_exp_coords),
+        ("dq_inverse", batch::dq_inverse),
+        ("dq_normalize", batch::dq_normalize),
+        ("dq_norm", batch::dq_norm),
+        ("dq_exp", batch::dq_exp),
+        ("dq_ln", batch::dq_ln),
+    ];
+    for (name, k) in unary {
+        for x in &s {
+            for n in [0, 1, 2, 6, 7, 8, 12, 14, 16, 32] {
+                log.call(name, || {
+                    let _ = k(x, &mut vec![T::ZERO; n]);
+                });
+            }
+        }
+    }
+    type Binary<T> = fn(&[T], &[T], &mut [T]) -> quatkit::Result<()>;
+    let binary: [(&str, Binary<T>); 4] = [
+        ("pose_compose", batch::pose_compose),
+        ("pose_pow", batch::pose_pow),
+        ("dq_mul", batch::dq_mul),
+        ("dq_pow", batch::dq_pow),
+    ];
+    for (name, k) in binary {
+        for a in &s {
+            for b in &f {
+                for n in [0, 7, 8, 14, 16] {
+                    log.call(name, || {
+                        let _ = k(a, b, &mut vec![T::ZERO; n]);
+                        let _ = k(b, a, &mut vec![T::ZERO; n]);
+                    });
+                }
+            }
+        }
+    }
+    for a in &s {
+        for b in &f {
+            for n in [0, 3, 6, 7, 14] {
+                log.call("pose_apply", || {
+                    let _ = batch::pose_apply(a, b, false, &mut vec![T::ZERO; n]);
+                    let _ = batch::pose_apply(b, a, true, &mut vec![T::ZERO; n]);
+                });
+                for it in [0, 1, 3, 100] {
+                    log.call("pose_blend", || {
+                        let _ = batch::pose_blend(a, b, it, &mut vec![T::ZERO; n]);
+                        let _ = batch::pose_blend(b, a, it, &mut vec![T::ZERO; n]);
+                    });
+                }
+            }
+            for t in &f {
+                log.call("pose_sclerp", || {
+                    let _ = batch::pose_sclerp(a, b, t, &mut vec![T::ZERO; 14]);
+                    let _ = batch::pose_sclerp(b, a, t, &mut []);
+                });
+            }
+        }
+    }
+    let qs = quat_cases::<T>();
+    let vs = vec_cases::<T>();
+    for (i, &q) in qs.iter().enumerate() {
+        let p = qs[(i * 7 + 3) % qs.len()];
+        let v = vs[i % vs.len()];
+        for &t in &specials::<T>() {
+            log.call("DualQuat", || {
+                let d = DualQuat::new(q, p);
+                let e = DualQuat::from_rotation_translation(q, v);
+                let _ = (d.to_array(), DualQuat::from_array(d.to_array()), d.rotation(), d.translation());
+                let _ = (d.conjugate(), d.dual_conjugate(), d.full_conjugate(), d.norm(), d.try_normalize());
+                let _ = (d.inverse(), d.exp(), d.ln(), d.powf(t), d.to_exp_coords(), e.to_mat4());
+                let _ = (DualQuat::from_exp_coords(v, v * t), DualQuat::try_from_mat4(&e.to_mat4()));
+                let _ = (d.transform_point(v), d.screw(), d.sclerp(e, t), e.sclerp(d, t), d.is_finite());
+                let _ = DualQuat::from_screw(Screw { axis: v, moment: v, angle: t, displacement: t });
+                let _ = DualQuat::<T>::try_from_mat4(&[t; 16]);
+            });
+        }
+    }
+}
+
 fn run<T: Real>() -> Log {
     let mut log = Log { calls: 0, panics: vec![] };
     batch_kernels::<T>(&mut log);
     scalar_api::<T>(&mut log);
     splines::<T>(&mut log);
+    rigid::<T>(&mut log);
     log
 }
 
