@@ -627,7 +627,7 @@ fn rigid<T: Real>(log: &mut Log) {
             }
             for t in &f {
                 log.call("pose_sclerp", || {
-                    let _ = batch::pose_sclerp(a, b, t, &mut vec![T::ZERO; 14]);
+                    let _ = batch::pose_sclerp(a, b, t, &mut [T::ZERO; 14]);
                     let _ = batch::pose_sclerp(b, a, t, &mut []);
                 });
             }
