@@ -418,3 +418,63 @@ def test_constructor_checks():
         Skeleton(["a"], [-1], rotations=[Keys([0, 0], [[0, 0, 0, 1]] * 2)])
     with pytest.raises(ValueError, match="zero norm"):
         Skeleton(["a"], [-1], rotations=[Keys([0, 1], [[0, 0, 0, 0]] * 2)])
+
+
+# ------------------------------------------------------------------ CLI, plot and page data
+def test_cli_view_and_plot_of_a_hierarchical_file(tmp_path, capsys):
+    from quatkit.cli import main
+
+    bvh = _bvh_path("cmu_01_01.bvh.xz", tmp_path)
+    html = tmp_path / "walk.html"
+    assert main(["view", str(bvh), "-o", str(html), "--track", "LeftArm"]) == 0
+    text = html.read_text()
+    data = json.loads(
+        text.split('id="quatkit-data" type="application/json">')[1].split("</script>")[0]
+    )
+    names = data["skeleton"]["names"]
+    assert len(names) == 31 and names[data["skeleton"]["joint"]] == "LeftArm"
+    assert len(text) < 5_000_000
+    png = tmp_path / "walk.png"
+    assert main(["plot", str(bvh), "--joints", "LeftHand,Head", "-o", str(png)]) == 0
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    capsys.readouterr()
+    assert main(["plot", str(bvh), "--joints", "Tail", "-o", str(png)]) == 2
+    assert "no joint 'Tail'" in capsys.readouterr().err
+    csv = tmp_path / "a.csv"
+    csv.write_text("time,qx,qy,qz,qw\n0,0,0,0,1\n1,0,0,0,1\n")
+    assert main(["plot", str(csv), "--joints", "a", "-o", str(png)]) == 2
+    assert "--joints needs a .bvh, .gltf or .glb file" in capsys.readouterr().err
+
+
+def test_plot_draws_the_api_trajectories(cmu, monkeypatch, tmp_path):
+    from quatkit import plot
+
+    figures = []
+    monkeypatch.setattr(plot, "_save", lambda fig, path: figures.append(fig))
+    plot.skeleton_figure(cmu, ["LeftHand", "RightFoot"], str(tmp_path / "x.png"), method="squad")
+    fig = figures[0]
+    height = [ax for ax in fig.axes if ax.get_title(loc="left") == "height over time"][0]
+    j = cmu.joint_names.index("RightFoot")
+    line = [ln for ln in height.get_lines() if ln.get_label() == "RightFoot"][0]
+    t, y = line.get_data()
+    assert np.allclose(y, cmu.joint_positions(t, "squad")[:, j, 1], rtol=0, atol=1e-12)
+    # a constant curve is not pinned to the panel's border
+    lo, hi = height.get_ylim()
+    assert lo < y.min() and hi > y.max()
+    with pytest.raises(ValueError, match="no joint 'Tail'"):
+        plot.skeleton_figure(cmu, ["Tail"], str(tmp_path / "y.png"))
+
+
+def test_page_data_is_compact_and_holds_the_api_poses(cmu):
+    from quatkit.viewer import skeleton_page_data
+
+    data = skeleton_page_data(cmu, ["slerp", "squad"])["skeleton"]
+    n, rot = len(data["grid"]), data["rotJoints"]
+    base = np.frombuffer(base64.b64decode(data["rot"]), "<f4").reshape(n, len(rot), 4)
+    _, _, q = cmu._local(np.array(data["grid"]), "slerp")
+    dots = np.abs(np.einsum("nji,nji->nj", base.astype(float), q[:, rot]))
+    assert np.max(1 - dots) < 1e-12 + 2e-7  # float32 storage
+    squad = data["methods"]["squad"]
+    assert squad["atKeys"] is False  # squad passes through the keys: midpoints only
+    quant = np.frombuffer(base64.b64decode(squad["rot"]), "<i2")
+    assert quant.size == (n - 1) * len(rot) * 3

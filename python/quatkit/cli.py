@@ -231,6 +231,11 @@ def _parser() -> argparse.ArgumentParser:
     plot.add_argument(
         "--axis", default="z", choices=("x", "y", "z"), help="body axis traced on the sphere"
     )
+    plot.add_argument(
+        "--joints",
+        help="BVH/glTF: comma-separated joints (BVH joints, glTF nodes) whose trajectories to "
+        "draw, with a strip of the skeleton's poses over time (method: the first of --methods)",
+    )
     return parser
 
 
@@ -439,6 +444,18 @@ def cmd_plot(args) -> None:
     from .plot import track_figure
     from .tracks import curve
 
+    if args.joints is not None:
+        from .plot import skeleton_figure
+
+        skeleton = _skeleton(args, need=True)
+        joints = [j.strip() for j in args.joints.split(",") if j.strip()]
+        if not joints:
+            raise ValueError("--joints is empty")
+        method = [m.strip() for m in args.methods.split(",") if m.strip()][0]
+        skeleton._check_method(method)
+        skeleton_figure(skeleton, joints, args.output, method=method, title=Path(args.keys).name)
+        print(f"{args.output}: {len(joints)} joint trajectories and poses of {skeleton.name}")
+        return
     methods = _methods(args.methods)
     track = _one_track(args)
     if len(track) < 2:
@@ -457,9 +474,44 @@ def cmd_plot(args) -> None:
     print(f"{args.output}: {len(methods)} methods through {len(track)} keys of {track.name!r}")
 
 
+def _skeleton(args, need: bool = False):
+    """The file's skeleton when it has a figure to draw (a BVH file, a glTF node tree with
+    bones), else None (``need``: a ValueError saying why)."""
+    from .io import FormatError, kind_of, read_skeleton
+    from .viewer import _is_figure
+
+    if kind_of(args.keys) not in ("bvh", "gltf"):
+        if need:
+            raise ValueError(f"{args.keys}: --joints needs a .bvh, .gltf or .glb file")
+        return None
+    try:
+        skeleton = read_skeleton(args.keys, animation=args.animation, strict=not args.lenient)
+    except FormatError:
+        if need:
+            raise
+        return None  # the track reader says what is wrong, in the command's own terms
+    if not _is_figure(skeleton):
+        if need:
+            raise ValueError(f"{args.keys}: no joint hierarchy (one animated node)")
+        return None
+    return skeleton
+
+
 def cmd_view(args) -> None:
     from .viewer import write_page
 
+    skeleton = _skeleton(args)
+    if skeleton is not None:  # the figure, with the chosen joint's panels
+        methods = [m.strip() for m in args.methods.split(",") if m.strip()]
+        if not methods:
+            raise ValueError("--methods is empty")
+        title = Path(args.keys).name
+        write_page(args.output, skeleton, methods, title=title, joint=args.track)
+        print(
+            f"{args.output}: viewer for the skeleton of {title} ({skeleton.joint_count} joints, "
+            f"{len(skeleton.key_times)} key times, {len(methods)} methods)"
+        )
+        return
     methods = _methods(args.methods)
     track = _one_track(args)
     write_page(args.output, track, methods, title=f"{Path(args.keys).name}: {track.name}")

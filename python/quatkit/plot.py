@@ -271,3 +271,151 @@ def track_figure(
     _save(fig, path)
     plt.close(fig)
     return path
+
+
+def _horizontal_direction(root: np.ndarray) -> np.ndarray:
+    """The unit direction in the ground plane (x, z; y is up) along which ``root`` (n, 3)
+    moves most: the principal axis of its horizontal path (x when it stays put)."""
+    xz = root[:, [0, 2]] - root[:, [0, 2]].mean(axis=0)
+    if not np.any(xz):
+        return np.array([1.0, 0.0])
+    _, _, vt = np.linalg.svd(xz, full_matrices=False)
+    d = vt[0]
+    # point the way the motion goes, so time runs left to right
+    return d if np.dot(xz[-1] - xz[0], d) >= 0 else -d
+
+
+def skeleton_figure(
+    skeleton,
+    joints,
+    path: str,
+    *,
+    method: str = "slerp",
+    poses: int = 8,
+    title: str = "",
+    samples: int = 1500,
+) -> str:
+    """A skeleton's motion in one PNG (what ``quatkit plot FILE --joints ...`` draws): a strip
+    of ``poses`` poses side by side, seen from the side of the direction the figure travels
+    (each drawn about its root, so a walk that turns back does not pile up), and the
+    trajectories of the named ``joints`` from above and
+    as height over time. ``skeleton`` is a :class:`quatkit.tracks.Skeleton`. Returns ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> from quatkit.plot import skeleton_figure
+    >>> from quatkit.skeleton import Keys, Skeleton
+    >>> arm = Skeleton(["a", "b"], [-1, 0], rest_translations=[[0, 1, 0], [0, 1, 0]],
+    ...                translations=[Keys([0, 1], [[0, 1, 0], [2, 1, 0]]), None])
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "arm.png"
+    >>> skeleton_figure(arm, ["b"], out) == out
+    True
+    """
+    plt = _pyplot()
+    names = list(skeleton.joint_names)
+    for name in joints:
+        if name not in names:
+            shown = ", ".join(repr(n) for n in names[:12])
+            raise ValueError(f"{skeleton.name}: no joint {name!r}; the skeleton has {shown}")
+    if poses < 1:
+        raise ValueError(f"poses must be at least 1, got {poses}")
+    t0, t1 = skeleton.span
+    keys = skeleton.key_times
+    t = np.linspace(t0, t1, int(min(max(samples, 2 * len(keys)), 20_000)))
+    pos = skeleton.joint_positions(t, method)
+    ends = skeleton.end_site_positions(t, method)
+    size = skeleton.size() or 1.0
+    d = _horizontal_direction(pos[:, 0])
+    along = pos[..., 0] * d[0] + pos[..., 2] * d[1]
+    along_end = ends[..., 0] * d[0] + ends[..., 2] * d[1]
+    picks = np.linspace(0, len(t) - 1, poses).round().astype(int)
+    # Poses side by side about their roots (where they are along the way is what the
+    # top view shows), a pose's widest extent apart.
+    rel = along - along[:, :1]
+    rel_end = along_end - along[:, :1]
+    width = float(np.ptp(np.concatenate([rel[picks], rel_end[picks]], axis=1), axis=1).max())
+    spread = 1.25 * max(width, 0.2 * size)
+    along, along_end = rel, rel_end
+    fig = plt.figure(figsize=(14, 9), dpi=100)
+    grid = fig.add_gridspec(2, 2, height_ratios=(1.1, 1))
+    strip = fig.add_subplot(grid[0, :])
+    colors = plt.cm.viridis(np.linspace(0, 0.9, poses))
+    segments = list(skeleton.bones)
+    for k, (i, color) in enumerate(zip(picks, colors)):
+        shift = spread * k
+        for a, b in segments:
+            strip.plot(
+                [along[i, a] + shift, along[i, b] + shift],
+                [pos[i, a, 1], pos[i, b, 1]],
+                color=color,
+                linewidth=2,
+                solid_capstyle="round",
+            )
+        for e, j in enumerate(skeleton.end_site_parents):
+            strip.plot(
+                [along[i, j] + shift, along_end[i, e] + shift],
+                [pos[i, j, 1], ends[i, e, 1]],
+                color=color,
+                linewidth=2,
+                solid_capstyle="round",
+            )
+        for name in joints:
+            j = names.index(name)
+            strip.plot(along[i, j] + shift, pos[i, j, 1], "o", color="#d9480f", markersize=4)
+        low = min(pos[:, :, 1].min(), ends[:, :, 1].min() if ends.size else np.inf)
+        strip.text(
+            along[i, 0] + shift,
+            low - 0.06 * size,
+            f"t={t[i]:.2f}",
+            ha="center",
+            fontsize=8,
+            color="#444",
+        )
+    ground = min(pos[:, :, 1].min(), ends[:, :, 1].min() if ends.size else np.inf)
+    strip.axhline(ground, color="#bbb", linewidth=1, zorder=0)
+    strip.set_aspect("equal", adjustable="datalim")
+    strip.set_title(
+        f"{poses} poses ({method}) from the side, left to right in time", fontsize=10, loc="left"
+    )
+    strip.axis("off")
+
+    top = fig.add_subplot(grid[1, 0])
+    height = fig.add_subplot(grid[1, 1])
+    top.plot(pos[:, 0, 0], pos[:, 0, 2], color="#bbb", linewidth=1, label=f"{names[0]} (root)")
+    for k, name in enumerate(joints):
+        j = names.index(name)
+        color = plt.cm.tab10(k % 10)
+        top.plot(pos[:, j, 0], pos[:, j, 2], color=color, linewidth=1.2, label=name)
+        top.plot(pos[picks, j, 0], pos[picks, j, 2], "o", color=color, markersize=3)
+        height.plot(t, pos[:, j, 1], color=color, linewidth=1.2, label=name)
+    top.set_aspect("equal", adjustable="datalim")
+    top.set_xlabel("x")
+    top.set_ylabel("z")
+    top.set_title("trajectories from above (dots: the poses' times)", fontsize=10, loc="left")
+    top.legend(fontsize=8, frameon=True, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    height.set_xlabel("time")
+    height.set_ylabel("height (y)")
+    height.set_xlim(t0, t1)
+    height.set_title("height over time", fontsize=10, loc="left")
+    # Constant curves sit inside the panel, not on its border, and read without an offset.
+    values = pos[:, [names.index(n) for n in joints], 1]
+    if values.size:
+        lo, hi = float(values.min()), float(values.max())
+        pad = max(0.08 * (hi - lo), 0.05 * size)
+        height.set_ylim(lo - pad, hi + pad)
+    height.ticklabel_format(useOffset=False, axis="y")
+    chosen = pos[:, [0] + [names.index(n) for n in joints]]
+    # a margin around the paths (equal aspect widens the other axis as needed)
+    lo, hi = chosen[..., [0, 2]].min(axis=(0, 1)), chosen[..., [0, 2]].max(axis=(0, 1))
+    pad = np.maximum(0.08 * (hi - lo), 0.05 * size)
+    top.update_datalim([lo - pad, hi + pad])
+    top.autoscale_view()
+    top.ticklabel_format(useOffset=False)
+    for x in t[picks]:
+        height.axvline(x, color="#eee", linewidth=1, zorder=0)
+    fig.suptitle(title or f"{skeleton.name}: {len(names)} joints", fontsize=12)
+    fig.tight_layout()
+    _save(fig, path)
+    plt.close(fig)
+    return path
