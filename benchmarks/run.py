@@ -379,6 +379,43 @@ def op_table() -> dict[str, tuple[int, int, dict[str, Setup]]]:
             return lambda: curve(t)
 
         ops[f"{name}(t), 10k keys"] = (1, 4, {"quatkit": setup})
+
+    def cmu_fk(n, dt, cached):
+        """Joint positions of the CMU 01_01 walk (31 joints, 2752 frames) at 120 fps: one
+        file, so only the N = 1 column (the time of the whole call)."""
+        if n != 1:
+            raise ValueError("one file: timed at N = 1 only")
+        import lzma
+        import tempfile
+
+        from quatkit.io import read_skeleton
+        from quatkit.tracks import sample_times
+
+        data = os.path.join(os.path.dirname(__file__), "..", "tests", "data", "bvh")
+        with open(os.path.join(data, "cmu_01_01.bvh.xz"), "rb") as f:
+            text = lzma.decompress(f.read())
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "cmu_01_01.bvh")
+            with open(path, "wb") as f:
+                f.write(text)
+            sk = read_skeleton(path)
+        t = sample_times(*sk.span, 120)
+        if cached:
+            sk.joint_positions(t)
+            return lambda: sk.joint_positions(t)
+        # the curves are built on first use: clear them to time build + evaluation
+        return lambda: (sk._curves.clear(), sk.joint_positions(t))
+
+    ops["Skeleton FK, CMU 01_01 at 120 fps (build+eval)"] = (
+        0,
+        0,
+        {"quatkit": lambda n, dt: cmu_fk(n, dt, False)},
+    )
+    ops["Skeleton FK, CMU 01_01 at 120 fps (curves built)"] = (
+        0,
+        0,
+        {"quatkit": lambda n, dt: cmu_fk(n, dt, True)},
+    )
     return ops
 
 
