@@ -16,6 +16,8 @@ import textwrap
 import mpmath as mp
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation as SR
 from scipy.spatial.transform import RotationSpline as SRS
 from scipy.spatial.transform import Slerp as SSlerp
@@ -222,6 +224,35 @@ def test_rotation_spline_is_invariant_to_the_time_unit(scale):
     # and the curve is scipy's (at scale 1, scipy's iteration converges here)
     s = SRS(times, keys)
     assert (SR.from_quat(base(te).as_quat()).inv() * s(te)).magnitude().max() < 1e-9
+
+
+@given(
+    st.integers(-830, 830).map(lambda e: 2.0**e),
+    st.integers(0, 2**32 - 1),
+    st.sampled_from(["RotationSpline", "MinimumAccelerationSpline"]),
+)
+def test_c2_curves_at_any_time_unit(scale, seed, cls):
+    """Property: huge and tiny time units (2^-830..2^830) leave the C2 curves unchanged.
+    Powers of two keep the scaled times exact, so the curves agree to rounding (decimal
+    scales perturb the times by an ulp, which short segments between far keys amplify to
+    ~1e-13 rad: the conditioning of the curve, not an error of the method)."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(2, 9))
+    times = np.cumsum(rng.uniform(0.05, 2.0, size=n))
+    q = SR.from_rotvec(rng.normal(size=(n, 3)) * rng.uniform(0.1, 1.0)).as_quat()
+    te = np.linspace(times[0], times[-1], 41)
+    if cls == "RotationSpline":
+        a, b = (
+            RotationSpline(times, Rotation.from_quat(q)),
+            RotationSpline(times * scale, Rotation.from_quat(q)),
+        )
+    else:
+        a, b = (
+            qi.MinimumAccelerationSpline(times, q),
+            qi.MinimumAccelerationSpline(times * scale, q),
+        )
+    te_s = np.clip(te * scale, times[0] * scale, times[-1] * scale)
+    assert (a(te).inv() * b(te_s)).magnitude().max() < 4 * EPS
 
 
 @pytest.mark.parametrize("scale", [1e-200, 1e20, 1e150])
