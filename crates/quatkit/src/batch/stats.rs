@@ -228,6 +228,13 @@ pub fn align_vectors<T: Real>(a: &[T], b: &[T], weights: Option<&[T]>) -> Result
     };
     let (ea, eb) = (top_exp(a, false), top_exp(b, false));
     let ew = top_exp(w, true) & !1; // even, so that its square root is a power of two
+                                    // Data whose products and squares stay far inside the range is solved as given: no
+                                    // copies (and no allocation that could fail for large inputs).
+                                    // (entries of K are w·a·b, squared by the eigensolver: a quarter of the exponent range)
+    let limit = (-crate::real::exponent_of(T::MIN_POSITIVE)) / 4; // 255 for f64, 31 for f32
+    if ea.abs() + eb.abs() + ew.abs() <= limit {
+        return align_scaled(a, b, w, &infinite);
+    }
     let scale = |s: &[T], e: i32| -> Vec<T> { s.iter().map(|&v| crate::real::mul_pow2(v, -e)).collect() };
     let (a_s, b_s, w_s) = (scale(a, ea), scale(b, eb), scale(w, ew));
     let mut found = align_scaled(&a_s, &b_s, &w_s, &infinite)?;
