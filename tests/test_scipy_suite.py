@@ -1,9 +1,10 @@
-"""scipy's own rotation tests, run against quatkit.
+"""scipy's own rotation and rigid-transform tests, run against quatkit.
 
 The test files shipped inside the installed scipy (``scipy/spatial/transform/tests``) are
-copied into a temporary folder at test time, their imports of ``Rotation``, ``Slerp`` and
-``RotationSpline`` rewritten to quatkit's, and run by pytest in a subprocess. The project
-keeps no copy of scipy's test code: what runs is whatever the installed scipy ships.
+copied into a temporary folder at test time, their imports of ``Rotation``, ``Slerp``,
+``RotationSpline`` and ``RigidTransform`` rewritten to quatkit's, and run by pytest in a
+subprocess. The project keeps no copy of scipy's test code: what runs is whatever the
+installed scipy ships.
 
 Left out (``EXCLUDED``) are only the tests of scipy's private helpers and of its backend
 selection, which have no quatkit counterpart.
@@ -24,7 +25,12 @@ import pytest
 
 scipy = pytest.importorskip("scipy")
 
-FILES = ("test_rotation.py", "test_rotation_spline.py", "test_rotation_groups.py")
+FILES = (
+    "test_rotation.py",
+    "test_rotation_spline.py",
+    "test_rotation_groups.py",
+    "test_rigid_transform.py",
+)
 
 # node id -> why it is not run against quatkit
 EXCLUDED = {
@@ -50,7 +56,7 @@ KNOWN_FAILING: dict[str, str] = {
 }
 
 IMPORT = re.compile(r"^from scipy\.spatial\.transform import (?P<names>[\w, ]+)$", re.MULTILINE)
-OURS = {"Rotation", "Slerp", "RotationSpline"}
+OURS = {"Rotation", "Slerp", "RotationSpline", "RigidTransform"}
 
 PYTEST_INI = """\
 [pytest]
@@ -89,8 +95,13 @@ def _prepare(folder: Path) -> None:
 def test_rewrite_points_the_imports_at_quatkit():
     src = "import numpy as np\nfrom scipy.spatial.transform import Rotation, Slerp\n"
     assert _rewrite(src, "x.py") == "import numpy as np\nfrom quatkit import Rotation, Slerp\n"
-    with pytest.raises(AssertionError, match="RigidTransform"):
-        _rewrite("from scipy.spatial.transform import Rotation, RigidTransform\n", "x.py")
+    with pytest.raises(AssertionError, match="Frobnicator"):
+        _rewrite("from scipy.spatial.transform import Rotation, Frobnicator\n", "x.py")
+    # scipy's private helpers stay scipy's (the pattern matches the public import only)
+    private = "from scipy.spatial.transform._rigid_transform import normalize_dual_quaternion\n"
+    assert _rewrite(private + "from scipy.spatial.transform import RigidTransform\n", "x.py") == (
+        private + "from quatkit import RigidTransform\n"
+    )
 
 
 def _outcomes(junit: Path) -> dict[str, str]:

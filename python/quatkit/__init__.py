@@ -23,13 +23,16 @@ from . import interpolate, matrix
 from ._core import __version__
 from .continuity import sign_continuous
 from .quaternion import Quaternion
+from .rigid_transform import RigidTransform
 from .rotation import Rotation
 from .rotation2d import Rotation2D
 from .rotation_splines import RotationSpline, Slerp
+from .sclerp import sclerp
 from .slerp import lerp, nlerp, slerp, slerp_nd
 
 __all__ = [
     "Quaternion",
+    "RigidTransform",
     "Rotation",
     "Rotation2D",
     "RotationSpline",
@@ -38,6 +41,7 @@ __all__ = [
     "nlerp",
     "slerp",
     "slerp_nd",
+    "sclerp",
     "sign_continuous",
     "interpolate",
     "matrix",

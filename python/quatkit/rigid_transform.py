@@ -1,0 +1,592 @@
+"""RigidTransform: rotations with translations, a drop-in for scipy's ``RigidTransform``.
+
+A transform is stored as a *pose* array of shape ``(..., 7)``: the unit quaternion
+``[x, y, z, w]`` of the rotation, then the translation; ``tf.apply(v)`` is ``R·v + t`` and
+``(p * q).apply(v) == p.apply(q.apply(v))``. Every operation is one ``_core.pose_*`` kernel.
+A rotation block that is scaled or sheared is orthonormalized to the nearest rotation, as
+scipy does; to keep the scale use :func:`quatkit.matrix.decompose_affine`.
+
+The one representation that is not a pose: ``RigidTransform(matrix, normalize=False)``
+keeps the matrix as given (``copy=False`` shares it, as scipy's), and every operation reads
+it afresh.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from ._arrays import F32, F64, as_float_array, batch_index, contiguous, kernel_error
+from .rotation import Rotation, _batch_shape
+
+__all__ = ["RigidTransform"]
+
+_MATRIX_MESSAGES = {
+    "nonfinite": "Found non-finite (NaN or inf) values in `matrix`.",
+    "determinant": "Non-positive determinant (left-handed or null coordinate frame) in "
+    "rotation matrix.",
+}
+_DUAL_MESSAGES = {
+    "nonfinite": "Found non-finite (NaN or inf) values in `dual_quat`.",
+    "zeronorm": "Found dual quaternions with a zero real part in `dual_quat`.",
+}
+_EXP_MESSAGES = {"nonfinite": "Found non-finite (NaN or inf) values in `exp_coords`."}
+_VECTOR_MESSAGES = {"nonfinite": "Found non-finite (NaN or inf) values in `vector`."}
+
+
+def _call(fn, messages, shape, *args):
+    try:
+        return fn(*args)
+    except _core.KernelError as exc:
+        raise kernel_error(exc, messages, shape) from None
+
+
+def _poses_from_matrix(m: np.ndarray) -> np.ndarray:
+    shape = m.shape[:-2]
+    flat = contiguous(m).reshape(-1, 16)
+    bottom = flat[:, 12:]
+    ok = (bottom == np.array([0, 0, 0, 1], bottom.dtype)).all(axis=1)
+    if not ok.all():
+        # scipy's sentence, naming the first offending matrix
+        first = int(np.argmin(ok))
+        idx = tuple(int(i) for i in np.unravel_index(first, shape)) if shape else ()
+        raise ValueError(
+            f"Expected last row of transformation matrix {idx} to be exactly [0, 0, 0, 1], "
+            f"got {bottom[first]}"
+        )
+    p = _call(_core.pose_from_matrix, _MATRIX_MESSAGES, shape, flat)
+    return p.reshape(shape + (7,))
+
+
+def _broadcast(a: np.ndarray, b: np.ndarray, message) -> tuple[np.ndarray, np.ndarray]:
+    sa, sb = a.shape[:-1], b.shape[:-1]
+    try:
+        shape = np.broadcast_shapes(sa, sb)
+    except ValueError:
+        raise ValueError(message()) from None
+    a = np.ascontiguousarray(np.broadcast_to(a, shape + a.shape[-1:]))
+    b = np.ascontiguousarray(np.broadcast_to(b, shape + b.shape[-1:]))
+    return a, b
+
+
+class RigidTransform:
+    """Rigid transforms (rotation then translation) in 3 dimensions, scipy's API.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit import RigidTransform, Rotation
+    >>> tf = RigidTransform.from_components([1, 0, 0], Rotation.from_euler("z", 90, degrees=True))
+    >>> tf.apply([1, 0, 0]).round(12)
+    array([1., 1., 0.])
+    >>> (tf * tf.inv()).as_matrix().round(12)
+    array([[1., 0., 0., 0.],
+           [0., 1., 0., 0.],
+           [0., 0., 1., 0.],
+           [0., 0., 0., 1.]])
+    """
+
+    __slots__ = ("_p", "_raw")
+
+    def __init__(self, matrix: Any, normalize: bool = True, copy: bool = True):
+        m = as_float_array(matrix, "matrix")
+        if m.ndim < 2 or m.shape[-2:] != (4, 4):
+            raise ValueError(f"Expected `matrix` to have shape (..., 4, 4), got {m.shape}.")
+        if normalize:
+            self._p = _poses_from_matrix(m)
+            self._raw = None
+        else:
+            # kept as given (scipy: "not checked"); a copy only when asked for
+            self._p = None
+            self._raw = np.array(m, copy=True) if copy else m
+
+    @classmethod
+    def _from_pose(cls, p: np.ndarray) -> RigidTransform:
+        tf = cls.__new__(cls)
+        tf._p = p
+        tf._raw = None
+        return tf
+
+    @property
+    def _pose(self) -> np.ndarray:
+        if self._raw is None:
+            return self._p
+        m = self._raw
+        flat = np.ascontiguousarray(m[..., :3, :3]).reshape(-1, 9)
+        q = np.empty((flat.shape[0], 4), m.dtype)
+        _core.from_matrix(flat, True, q)
+        p = np.concatenate([q.reshape(m.shape[:-2] + (4,)), m[..., :3, 3]], axis=-1)
+        return np.ascontiguousarray(p)
+
+    @property
+    def _matrix(self) -> np.ndarray:
+        # scipy's private attribute, which scipy's own tests read (gh-24436's regression test)
+        return self.as_matrix()
+
+    # -- construction -----------------------------------------------------------------
+
+    @staticmethod
+    def from_matrix(matrix: Any) -> RigidTransform:
+        """From 4×4 matrices ``[[R, t], [0, 0, 0, 1]]``, shape (..., 4, 4).
+
+        The rotation blocks are orthonormalized (the nearest rotation); a bottom row other
+        than ``[0, 0, 0, 1]``, non-finite values and ``det <= 0`` are errors.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatkit import RigidTransform
+        >>> m = np.eye(4)
+        >>> m[:3, 3] = [1, 2, 3]
+        >>> RigidTransform.from_matrix(m).translation
+        array([1., 2., 3.])
+        """
+        return RigidTransform(matrix)
+
+    @staticmethod
+    def from_rotation(rotation: Rotation) -> RigidTransform:
+        """A transform of rotations alone.
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform, Rotation
+        >>> RigidTransform.from_rotation(Rotation.identity()).translation
+        array([0., 0., 0.])
+        """
+        if not isinstance(rotation, Rotation):
+            raise TypeError(
+                f"Expected `rotation` to be a `Rotation` instance, got {type(rotation)}."
+            )
+        q = rotation._quat
+        p = np.zeros(q.shape[:-1] + (7,), q.dtype)
+        p[..., :4] = q
+        return RigidTransform._from_pose(p)
+
+    @staticmethod
+    def from_translation(translation: Any) -> RigidTransform:
+        """A transform of translations alone, shape (..., 3).
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> RigidTransform.from_translation([1, 2, 3]).apply([0, 0, 0])
+        array([1., 2., 3.])
+        """
+        t = as_float_array(translation, "translation")
+        if t.ndim == 0 or t.shape[-1] != 3:
+            raise ValueError(f"Expected `translation` to have shape (..., 3), got {t.shape}.")
+        if not np.isfinite(t).all():
+            raise ValueError("Found non-finite (NaN or inf) values in `translation`.")
+        p = np.zeros(t.shape[:-1] + (7,), t.dtype)
+        p[..., 3] = 1
+        p[..., 4:] = t
+        return RigidTransform._from_pose(p)
+
+    @staticmethod
+    def from_components(translation: Any, rotation: Rotation) -> RigidTransform:
+        """Rotate by ``rotation``, then translate by ``translation`` (broadcast).
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform, Rotation
+        >>> r = Rotation.from_rotvec([0, 0, 1.0])
+        >>> tf = RigidTransform.from_components([1, 2, 3], r)
+        >>> bool(np.allclose(tf.apply([1, 0, 0]), r.apply([1, 0, 0]) + [1, 2, 3]))
+        True
+        """
+        if not isinstance(rotation, Rotation):
+            raise TypeError(
+                f"Expected `rotation` to be a `Rotation` instance, got {type(rotation)}."
+            )
+        t = as_float_array(translation, "translation")
+        if t.ndim == 0 or t.shape[-1] != 3:
+            raise ValueError(f"Expected `translation` to have shape (..., 3), got {t.shape}.")
+        if not np.isfinite(t).all():
+            raise ValueError("Found non-finite (NaN or inf) values in `translation`.")
+        q = rotation._quat
+        dtype = F32 if (q.dtype == F32 and t.dtype == F32) else F64
+        if q.shape[:-1] == t.shape[:-1]:
+            p = np.concatenate([q, t], axis=-1, dtype=dtype)
+        else:
+            try:
+                shape = np.broadcast_shapes(q.shape[:-1], t.shape[:-1])
+            except ValueError:
+                raise ValueError(
+                    f"Cannot broadcast {q.shape[:-1]} rotations to {t.shape[:-1]} translations."
+                ) from None
+            p = np.empty(shape + (7,), dtype)
+            p[..., :4] = q
+            p[..., 4:] = t
+        return RigidTransform._from_pose(p)
+
+    @staticmethod
+    def from_exp_coords(exp_coords: Any) -> RigidTransform:
+        """From exponential coordinates ``(ω, v)``, shape (..., 6): ``R = exp(ω)``,
+        ``t = J(ω)·v`` with ``J`` the left Jacobian of SO(3).
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> RigidTransform.from_exp_coords([0, 0, 0, 1, 2, 3]).translation
+        array([1., 2., 3.])
+        """
+        e = as_float_array(exp_coords, "exp_coords")
+        if e.ndim == 0 or e.shape[-1] != 6:
+            raise ValueError(f"Expected `exp_coords` to have shape (..., 6), got {e.shape}.")
+        return RigidTransform._from_pose(
+            _call(_core.pose_from_exp_coords, _EXP_MESSAGES, e.shape[:-1], contiguous(e))
+        )
+
+    @staticmethod
+    def from_dual_quat(dual_quat: Any, *, scalar_first: bool = False) -> RigidTransform:
+        """From dual quaternions (real part then dual part, each ``[x, y, z, w]`` or with
+        ``scalar_first`` ``[w, x, y, z]``), normalized first.
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> RigidTransform.from_dual_quat([0, 0, 0, 1, 0.5, 0, 0, 0]).translation
+        array([1., 0., 0.])
+        """
+        d = as_float_array(dual_quat, "dual_quat")
+        if d.ndim == 0 or d.shape[-1] != 8:
+            raise ValueError(f"Expected `dual_quat` to have shape (..., 8), got {d.shape}.")
+        if scalar_first:
+            d = d[..., [1, 2, 3, 0, 5, 6, 7, 4]]
+        d = contiguous(d)
+        try:
+            return RigidTransform._from_pose(_core.pose_from_dual_quat(d))
+        except _core.KernelError as exc:
+            if exc.args[1] != "zeronorm":
+                raise kernel_error(exc, _DUAL_MESSAGES, d.shape[:-1]) from None
+        # scipy's rule (its tests assert it): a zero real part is taken as the identity
+        # rotation, the dual part kept. `quatkit.DualQuaternion` raises instead.
+        d = d.copy()
+        zero = ~(d[..., :4] != 0).any(axis=-1)
+        d[zero, :4] = np.array([0, 0, 0, 1], d.dtype)
+        return RigidTransform._from_pose(
+            _call(_core.pose_from_dual_quat, _DUAL_MESSAGES, d.shape[:-1], d)
+        )
+
+    @staticmethod
+    def identity(num: int | None = None, *, shape: Any = None) -> RigidTransform:
+        """Identity transforms: one, ``num`` of them, or an array of ``shape``.
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> RigidTransform.identity(2).shape
+        (2,)
+        """
+        if num is not None and shape is not None:
+            raise ValueError("Only one of `num` and `shape` can be specified.")
+        if shape is not None:
+            batch = _batch_shape(shape)
+        elif num is not None:
+            batch = (num,)
+        else:
+            batch = ()
+        p = np.zeros(batch + (7,))
+        p[..., 3] = 1
+        return RigidTransform._from_pose(p)
+
+    @staticmethod
+    def concatenate(
+        transforms: RigidTransform | Iterable[RigidTransform],
+    ) -> RigidTransform:
+        """Join transforms along the first axis (single ones count as one).
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> one, two = RigidTransform.identity(), RigidTransform.identity(2)
+        >>> RigidTransform.concatenate([one, two]).shape
+        (3,)
+        """
+        if isinstance(transforms, RigidTransform):
+            return RigidTransform._from_pose(transforms._pose.copy())
+        items = list(transforms)
+        if not all(isinstance(x, RigidTransform) for x in items):
+            raise TypeError("input must contain RigidTransform objects only")
+        poses = [np.atleast_2d(x._pose) for x in items]
+        return RigidTransform._from_pose(np.concatenate(poses, axis=0))
+
+    # -- conversion ---------------------------------------------------------------------
+
+    def as_matrix(self) -> np.ndarray:
+        """The 4×4 matrices, shape (..., 4, 4) (a new array).
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> RigidTransform.identity().as_matrix().shape
+        (4, 4)
+        """
+        if self._raw is not None:
+            return np.array(self._raw, copy=True)
+        return _core.pose_to_matrix(self._p)
+
+    def as_components(self) -> tuple[np.ndarray, Rotation]:
+        """``(translation, rotation)``.
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> t, r = RigidTransform.from_translation([1, 2, 3]).as_components()
+        >>> t
+        array([1., 2., 3.])
+        """
+        return self.translation, self.rotation
+
+    def as_exp_coords(self) -> np.ndarray:
+        """Exponential coordinates ``(ω, v)``, shape (..., 6), ``|ω| <= π``.
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> RigidTransform.from_translation([1, 2, 3]).as_exp_coords()
+        array([0., 0., 0., 1., 2., 3.])
+        """
+        return _core.pose_to_exp_coords(contiguous(self._pose))
+
+    def as_dual_quat(self, *, scalar_first: bool = False) -> np.ndarray:
+        """Unit dual quaternions, shape (..., 8): real part then dual part.
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> RigidTransform.from_translation([2, 0, 0]).as_dual_quat()
+        array([0., 0., 0., 1., 1., 0., 0., 0.])
+        """
+        d = _core.pose_to_dual_quat(contiguous(self._pose))
+        if scalar_first:
+            d = d[..., [3, 0, 1, 2, 7, 4, 5, 6]]
+        return d
+
+    @property
+    def rotation(self) -> Rotation:
+        """The rotation parts."""
+        return Rotation._from_raw(np.ascontiguousarray(self._pose[..., :4]))
+
+    @property
+    def translation(self) -> np.ndarray:
+        """The translation parts, shape (..., 3) (a new array)."""
+        return np.array(self._pose[..., 4:], copy=True)
+
+    @property
+    def single(self) -> bool:
+        """Whether this is one transform (not subscriptable, no length)."""
+        return self._pose.ndim == 1
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """The batch shape."""
+        return self._pose.shape[:-1]
+
+    # -- operations ---------------------------------------------------------------------
+
+    def apply(self, vector: Any, inverse: bool = False) -> np.ndarray:
+        """``R·v + t`` (with ``inverse``: ``Rᵀ·(v − t)``), broadcasting.
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> tf = RigidTransform.from_translation([1, 0, 0])
+        >>> tf.apply([[0, 0, 0], [1, 1, 1]], inverse=True)
+        array([[-1.,  0.,  0.],
+               [ 0.,  1.,  1.]])
+        """
+        p = self._pose
+        v = as_float_array(vector, "vector")
+        if v.ndim == 0 or v.shape[-1] != 3:
+            raise ValueError(f"Expected vector to have shape (..., 3), got {v.shape}.")
+        if v.dtype is not p.dtype:
+            v = v.astype(p.dtype)
+        if p.ndim == 1 or p.shape[:-1] == v.shape[:-1]:
+            return _call(
+                _core.pose_apply, _VECTOR_MESSAGES, v.shape[:-1], p, contiguous(v), bool(inverse)
+            )
+
+        def message():
+            return (
+                f"operands could not be broadcast together with shapes {p.shape[:-1]} and "
+                f"{v.shape[:-1]}"
+            )
+
+        p2, v2 = _broadcast(p, v, message)
+        return _call(_core.pose_apply, _VECTOR_MESSAGES, v2.shape[:-1], p2, v2, bool(inverse))
+
+    def __mul__(self, other: Any):
+        """Composition: ``(p * q).apply(v) == p.apply(q.apply(v))``."""
+        if not isinstance(other, RigidTransform):
+            return NotImplemented
+        a, b = self._pose, other._pose
+        if a.dtype != b.dtype:
+            a, b = a.astype(F64), b.astype(F64)
+        if a.shape == b.shape:
+            return RigidTransform._from_pose(_core.pose_compose(a, b))
+
+        def message():
+            sa = a.shape[:-1] if a.ndim > 1 else (1,)
+            sb = b.shape[:-1] if b.ndim > 1 else (1,)
+            return f"Cannot broadcast {sa} transforms in first to {sb} transforms in second object."
+
+        if a.ndim == 1 or b.ndim == 1:
+            n = a.shape[:-1] if b.ndim == 1 else b.shape[:-1]
+            out = np.empty(n + (7,), a.dtype)
+            _core.pose_compose(a, b, out)
+            return RigidTransform._from_pose(out)
+        a2, b2 = _broadcast(a, b, message)
+        return RigidTransform._from_pose(_core.pose_compose(a2, b2))
+
+    def __pow__(self, n: Any, modulus: None = None) -> RigidTransform:
+        """``n``-fold composition; a fraction of the screw motion for non-integer ``n``
+        (``from_exp_coords(as_exp_coords() * n)``).
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> (RigidTransform.from_translation([2, 0, 0]) ** 0.5).translation
+        array([1., 0., 0.])
+        """
+        if modulus is not None:
+            raise NotImplementedError("modulus not supported")
+        value = float(np.asarray(n).reshape(()))
+        if not np.isfinite(value):
+            raise ValueError(f"Exponent must be finite, got {value}")
+        p = contiguous(self._pose)
+        if value == 1:
+            return RigidTransform._from_pose(p.copy())
+        if value == 0:
+            return RigidTransform.identity(shape=p.shape[:-1])._astype(p.dtype)
+        if value == -1:
+            return self.inv()
+        t = np.array([value], p.dtype)
+        return RigidTransform._from_pose(_core.pose_pow(p, t))
+
+    def _astype(self, dtype) -> RigidTransform:
+        return RigidTransform._from_pose(self._pose.astype(dtype, copy=False))
+
+    def inv(self) -> RigidTransform:
+        """The inverse transforms ``(Rᵀ, −Rᵀ·t)``.
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> RigidTransform.from_translation([1, 2, 3]).inv().translation
+        array([-1., -2., -3.])
+        """
+        return RigidTransform._from_pose(_core.pose_inverse(contiguous(self._pose)))
+
+    def sclerp(self, other: RigidTransform, t: Any) -> RigidTransform:
+        """Screw linear interpolation to ``other`` at ``t`` (see :func:`quatkit.sclerp`).
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> a, b = RigidTransform.identity(), RigidTransform.from_translation([2, 0, 0])
+        >>> a.sclerp(b, 0.25).translation
+        array([0.5, 0. , 0. ])
+        """
+        from .sclerp import sclerp
+
+        return sclerp(self, other, t)
+
+    def mean(self, weights: Any = None, axis: Any = None) -> RigidTransform:
+        """The chordal mean of the rotations with the (weighted) mean of the translations.
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> RigidTransform.from_translation([[0, 0, 0], [2, 0, 0]]).mean().translation
+        array([1., 0., 0.])
+        """
+        p = self._pose
+        shape = p.shape[:-1]
+        if p.ndim == 1:
+            p = p[None]
+            shape = (1,)
+        if 0 in shape:
+            raise ValueError("Mean of an empty rotation set is undefined.")
+        nd = len(shape)
+        if axis is None:
+            axes = tuple(range(nd))
+        elif isinstance(axis, (int, np.integer)):
+            axes = (int(axis),)
+        elif isinstance(axis, tuple):
+            axes = axis
+        else:
+            raise ValueError("`axis` must be None, int, or tuple of ints.")
+        if axes and (min(axes) < -nd or max(axes) > nd - 1):
+            raise ValueError(f"axis {axes} is out of bounds for transform with shape {shape}.")
+        axes = tuple(sorted({a % nd for a in axes}))
+        r = Rotation._from_raw(np.ascontiguousarray(p[..., :4]))
+        t = p[..., 4:]
+        if weights is None:
+            rm = r.mean(axis=axes)
+            tm = t.mean(axis=axes)
+        else:
+            w = as_float_array(weights, "weights")
+            if (w < 0).any():
+                raise ValueError("`weights` must be non-negative.")
+            if w.shape != shape and not (self.single and w.shape == (1,)):
+                raise ValueError(
+                    f"Expected `weights` to match transform shape, got shape {w.shape} for "
+                    f"{self.shape} transformations."
+                )
+            w = w.reshape(shape)
+            rm = r.mean(weights=w, axis=axes)
+            tm = (t * w[..., None]).sum(axis=axes) / w[..., None].sum(axis=axes)
+        return RigidTransform.from_components(tm.astype(p.dtype, copy=False), rm)
+
+    # -- container protocol --------------------------------------------------------------
+
+    def __len__(self) -> int:
+        p = self._pose
+        if p.ndim == 1:
+            raise TypeError("Single transform has no len")
+        return p.shape[0]
+
+    def __bool__(self) -> bool:
+        return True
+
+    def __getitem__(self, indexer: Any) -> RigidTransform:
+        p = self._pose
+        if p.ndim == 1:
+            raise TypeError("Single transform is not subscriptable.")
+        if p.shape[0] == 0 and isinstance(indexer, (list, np.ndarray)) and len(indexer) == 0:
+            return RigidTransform._from_pose(p[indexer].copy())
+        sub = p[batch_index(indexer, p.shape[:-1])]
+        return RigidTransform._from_pose(np.ascontiguousarray(sub))
+
+    def __setitem__(self, indexer: Any, value: RigidTransform) -> None:
+        p = self._pose
+        if p.ndim == 1:
+            raise TypeError("Single transform is not subscriptable.")
+        if not isinstance(value, RigidTransform):
+            raise TypeError("value must be a RigidTransform object")
+        if self._raw is not None:
+            # the matrix is the state: write matrices
+            self._raw[batch_index(indexer, p.shape[:-1]) + (slice(None),)] = value.as_matrix()
+            return
+        self._p = p = p.copy() if not p.flags.writeable else p
+        p[batch_index(indexer, p.shape[:-1])] = value._pose
+
+    def __iter__(self) -> Iterator[RigidTransform]:
+        p = self._pose
+        if p.ndim == 1:
+            raise TypeError("Single transform is not iterable.")
+        for i in range(p.shape[0]):
+            yield RigidTransform._from_pose(np.ascontiguousarray(p[i]))
+
+    def __reduce__(self):
+        # pickles the pose (7 numbers each), not the 16 of the matrix
+        return (RigidTransform._from_pose, (np.array(self._pose, copy=True),))
+
+    def __repr__(self) -> str:
+        m = f"{self.as_matrix()!r}".splitlines()
+        m[1:] = [" " * 27 + line for line in m[1:]]
+        return "RigidTransform.from_matrix(" + "\n".join(m) + ")"
