@@ -354,9 +354,14 @@ def test_shapes_and_pose_consistency(cmu):
     t = np.array([[0.5, 1.0, 1.5], [2.0, 2.5, 3.0]])
     pos = cmu.joint_positions(t, "squad")
     assert pos.shape == (2, 3, 31, 3)
-    world = cmu.world_poses(t, "squad")
-    local = cmu.local_poses(t, "squad")
+    world = cmu.world_matrices(t, "squad")
+    local = cmu.local_matrices(t, "squad")
     assert world.shape == local.shape == (2, 3, 31, 4, 4)
+    # the RigidTransform forms hold the same poses
+    rigid_w, rigid_l = cmu.world_poses(t, "squad"), cmu.local_poses(t, "squad")
+    assert rigid_w.shape == rigid_l.shape == (2, 3, 31)
+    assert np.max(np.abs(rigid_w.as_matrix() - world)) < 1e-12 * cmu.size()
+    assert np.max(np.abs(rigid_l.as_matrix() - local)) < 1e-12 * cmu.size()
     assert np.array_equal(world[..., :3, 3], pos)
     assert np.all(world[..., 3, :] == [0, 0, 0, 1])
     # world = world(parent) · local, checked joint by joint here
@@ -405,6 +410,22 @@ def test_bad_method_and_files(cmu, tmp_path):
         read_skeleton(csv)
     with pytest.raises(ValueError, match="AnimatedMorphCube.gltf: animation .* no node's pose"):
         read_skeleton(DATA / "gltf" / "AnimatedMorphCube" / "AnimatedMorphCube.gltf")
+
+
+def test_scaled_nodes_are_matrices_not_rigid_transforms():
+    from quatkit.skeleton import Keys
+
+    sk = Skeleton(
+        ["a", "b"],
+        [-1, 0],
+        rest_translations=[[0, 0, 0], [1, 0, 0]],
+        scales=[Keys([0, 1], [[1, 1, 1], [2, 2, 2]]), None],
+    )
+    assert sk.world_matrices(1.0)[1, :3, 3].tolist() == [2.0, 0.0, 0.0]
+    assert sk.joint_positions(1.0)[1].tolist() == [2.0, 0.0, 0.0]
+    with pytest.raises(ValueError, match="joint 0 \\('a'\\) is scaled.*use world_matrices"):
+        sk.world_poses(1.0)
+    assert sk.world_poses(0.0).shape == (2,)  # unscaled at t = 0
 
 
 def test_constructor_checks():

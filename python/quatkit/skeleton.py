@@ -13,6 +13,9 @@ listed before their children. Forward kinematics composes the local poses down t
   order, the local pose ``T · R · S`` of the node's TRS (or its static ``matrix``), the
   chosen animation's channels replacing the animated properties.
 
+Poses come as :class:`quatkit.RigidTransform` (:meth:`Skeleton.world_poses`,
+:meth:`Skeleton.local_poses`) or as 4×4 matrices, which also hold glTF scales
+(:meth:`Skeleton.world_matrices`, :meth:`Skeleton.local_matrices`).
 Evaluation takes times of any shape and an interpolation ``method`` from
 :data:`quatkit.tracks.METHODS` (``slerp`` by default; glTF also ``native``, the file's own
 samplers). Each joint's curve is evaluated once over all times, the rotations become
@@ -471,33 +474,82 @@ class Skeleton:
         return m.reshape(shape + m.shape[1:])
 
     # ----------------------------------------------------------------------------------
-    def local_poses(self, t, method: str = "slerp") -> np.ndarray:
+    def local_matrices(self, t, method: str = "slerp") -> np.ndarray:
         """Each joint's pose relative to its parent at times ``t``: ``(*t.shape, J, 4, 4)``
-        matrices ``T · R · S``.
+        matrices ``T · R · S`` (with the scales :meth:`local_poses` cannot hold).
 
         Examples
         --------
         >>> from quatkit.skeleton import Keys, Skeleton
         >>> sk = Skeleton(["a"], [-1], translations=[Keys([0, 2], [[0, 0, 0], [2, 4, 6]])])
-        >>> sk.local_poses(1.0)[0, :3, 3].tolist()
+        >>> sk.local_matrices(1.0)[0, :3, 3].tolist()
         [1.0, 2.0, 3.0]
         """
         lin, p, _ = self._local(t, method)
         return self._matrices(lin, p, np.shape(t))
 
-    def world_poses(self, t, method: str = "slerp") -> np.ndarray:
+    def world_matrices(self, t, method: str = "slerp") -> np.ndarray:
         """Each joint's pose in the world at times ``t``: ``(*t.shape, J, 4, 4)`` matrices,
-        the product of the local poses from the root down.
+        the product of the local matrices from the root down.
 
         Examples
         --------
         >>> from quatkit.skeleton import Skeleton
         >>> sk = Skeleton(["a", "b"], [-1, 0], rest_translations=[[1, 0, 0], [0, 2, 0]])
-        >>> sk.world_poses([0.0]).shape, sk.world_poses(0.0)[1, :3, 3].tolist()
+        >>> sk.world_matrices([0.0]).shape, sk.world_matrices(0.0)[1, :3, 3].tolist()
         ((1, 2, 4, 4), [1.0, 2.0, 0.0])
         """
         lin, p = self._world(t, method)
         return self._matrices(lin, p, np.shape(t))
+
+    def _rigid(self, lin, p, shape, what):
+        from .rigid_transform import RigidTransform
+
+        # A RigidTransform is a rotation and a translation: a scaled glTF node is not one.
+        err = np.abs(np.einsum("nkji,nkjl->nkil", lin, lin) - np.eye(3)).max(axis=(2, 3))
+        bad = np.argwhere(err > 1e-9)
+        if bad.size:
+            j = int(bad[0][1])
+            raise ValueError(
+                f"{self.name}: the {what} pose of joint {j} ({self.joint_names[j]!r}) is "
+                "scaled, which a RigidTransform cannot hold; use "
+                f"{'local' if what == 'local' else 'world'}_matrices"
+            )
+        n = lin.shape[:2]
+        rot = Rotation.from_matrix(lin.reshape(-1, 3, 3)).as_quat().reshape(n + (4,))
+        rot = Rotation.from_quat(rot.reshape(shape + rot.shape[1:]))
+        return RigidTransform.from_components(p.reshape(shape + p.shape[1:]), rot)
+
+    def local_poses(self, t, method: str = "slerp"):
+        """Each joint's pose relative to its parent at times ``t``: a
+        :class:`quatkit.RigidTransform` of shape ``(*t.shape, J)`` (a scaled glTF node is a
+        ``ValueError``; :meth:`local_matrices` holds scales).
+
+        Examples
+        --------
+        >>> from quatkit.skeleton import Keys, Skeleton
+        >>> sk = Skeleton(["a"], [-1], translations=[Keys([0, 2], [[0, 0, 0], [2, 4, 6]])])
+        >>> sk.local_poses(1.0).translation.tolist()
+        [[1.0, 2.0, 3.0]]
+        """
+        lin, p, _ = self._local(t, method)
+        return self._rigid(lin, p, np.shape(t), "local")
+
+    def world_poses(self, t, method: str = "slerp"):
+        """Each joint's pose in the world at times ``t``: a :class:`quatkit.RigidTransform`
+        of shape ``(*t.shape, J)``, the product of the local poses from the root down (a
+        scaled glTF node is a ``ValueError``; :meth:`world_matrices` holds scales).
+
+        Examples
+        --------
+        >>> from quatkit.skeleton import Skeleton
+        >>> sk = Skeleton(["a", "b"], [-1, 0], rest_translations=[[1, 0, 0], [0, 2, 0]])
+        >>> poses = sk.world_poses([0.0, 1.0])
+        >>> poses.shape, poses[0, 1].translation.tolist()
+        ((2, 2), [1.0, 2.0, 0.0])
+        """
+        lin, p = self._world(t, method)
+        return self._rigid(lin, p, np.shape(t), "world")
 
     def joint_positions(self, t, method: str = "slerp") -> np.ndarray:
         """The joints' world positions at times ``t``: ``(*t.shape, J, 3)``.
