@@ -5,7 +5,9 @@
 //! `p_i'(0) = ω_i` (the body angular velocity at key `i`) and `p_i'(Δ_i) = J_r(r_i)⁻¹·ω_{i+1}`.
 //! The knot velocities `ω` are chosen so that the angular acceleration is continuous: a
 //! block-tridiagonal system in the `ω`, nonlinear through the term `N(p, ṗ)` of the angular
-//! acceleration `α = J_r(p)·p̈ + N(p, ṗ)`, solved by fixed-point iteration on `N`.
+//! acceleration `α = J_r(p)·p̈ + N(p, ṗ)`, solved by Newton's method (see `solve_rates`) in
+//! a time unit of the order of the key spacing; the segment cubics are stored in the segment
+//! parameter `u = τ/Δ_i`, so the curve does not depend on the unit of time.
 //!
 //! This file provides [`build`] with two boundary treatments:
 //! - [`Boundary::ChordRates`]: the end velocities are the end segments' mean rates
@@ -16,10 +18,11 @@
 //!   conditions of minimizing `∫|α|² dt` (the natural cubic spline), the starting point of
 //!   Ramamoorthi & Barr 1997.
 //!
-//! Differences from scipy: `N` is evaluated exactly by automatic differentiation (scipy's
-//! closed forms switch to short series at |r| = 1e-4 and lose digits just above), `J_r` and
-//! its inverse use series below |r| = 0.1, and the iteration runs to a few eps instead of
-//! 1e-9.
+//! Differences from scipy: `N` and its Jacobian are closed forms whose coefficients switch
+//! to their Taylor series below |r| = 2 (scipy's switch to short series at |r| = 1e-4 and
+//! lose digits just above; ours are tested against automatic differentiation), `J_r` and its
+//! inverse use series below |r| = 0.1, and Newton runs to a few eps instead of scipy's ten
+//! fixed-point steps.
 
 use super::piecewise::{Piecewise, SegmentKind};
 use crate::error::{Error, Result};
