@@ -22,6 +22,7 @@ Conventions
 from . import interpolate, matrix
 from ._core import __version__
 from .continuity import sign_continuous
+from .dual_quaternion import DualQuaternion
 from .quaternion import Quaternion
 from .rigid_transform import RigidTransform
 from .rotation import Rotation
@@ -31,6 +32,7 @@ from .sclerp import sclerp
 from .slerp import lerp, nlerp, slerp, slerp_nd
 
 __all__ = [
+    "DualQuaternion",
     "Quaternion",
     "RigidTransform",
     "Rotation",

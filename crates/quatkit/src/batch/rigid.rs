@@ -84,7 +84,8 @@ pub fn pose_inverse<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
 /// block with `det > 0` (a non-orthogonal block becomes its nearest rotation, as
 /// `Rotation.from_matrix`).
 pub fn pose_from_matrix<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
-    check_finite("matrix", m, 16)?;
+    // no whole-array finiteness pass first: each matrix is checked in index order with the
+    // others (non-finite, last row, determinant), so the error reported is the lowest one
     map(m, 16, out, 7, |i, x, o| {
         let mut a = [T::ZERO; 16];
         a.copy_from_slice(&x[..16]);
@@ -124,7 +125,7 @@ pub fn pose_to_dual_quat<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
 /// Poses of dual quaternions, normalized first (real part unit, dual part made orthogonal
 /// to it); errors on non-finite values and zero real parts.
 pub fn pose_from_dual_quat<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
-    check_finite("dual_quat", d, 8)?;
+    // finiteness is checked per element by `try_normalize` (lowest index of either kind)
     map(d, 8, out, 7, |i, x, o| {
         let u = DualQuat::load(x).try_normalize().map_err(|e| e.at(i))?;
         store_dq_pose(u, o);

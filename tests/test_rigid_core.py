@@ -1,0 +1,301 @@
+"""RigidTransform and sclerp against oracles outside quatkit: pytransform3d's dual-quaternion
+ScLERP, mpmath's 50-digit SE(3) exponential, a dual-quaternion power series written here,
+and scipy's RigidTransform; bad input and the kernel contract (threads, lowest index)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from quatkit import RigidTransform, Rotation, sclerp
+
+scipy_rt = pytest.importorskip("scipy.spatial.transform")
+
+
+def _random(n, rng, scale=1.0):
+    t = rng.normal(size=(n, 3)) * scale
+    return RigidTransform.from_components(t, Rotation.random(n, rng=rng))
+
+
+# -- independent dual-quaternion arithmetic (numpy, written for the tests) ---------------------
+
+
+def _qmul(a, b):
+    """Hamilton product of scalar-last quaternions."""
+    ax, ay, az, aw = np.moveaxis(a, -1, 0)
+    bx, by, bz, bw = np.moveaxis(b, -1, 0)
+    return np.stack(
+        [
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+            aw * bw - ax * bx - ay * by - az * bz,
+        ],
+        axis=-1,
+    )
+
+
+def _dqmul(a, b):
+    return np.concatenate(
+        [
+            _qmul(a[..., :4], b[..., :4]),
+            _qmul(a[..., :4], b[..., 4:]) + _qmul(a[..., 4:], b[..., :4]),
+        ],
+        axis=-1,
+    )
+
+
+def _dq_exp_series(x, terms=40):
+    """exp of a dual quaternion by its power series (small arguments only)."""
+    out = np.zeros_like(x)
+    out[..., 3] = 1
+    term = out.copy()
+    for k in range(1, terms):
+        term = _dqmul(term, x) / k
+        out = out + term
+    return out
+
+
+def _to_pt3d(dq):
+    """Scipy layout (real xyzw, dual xyzw) to pytransform3d's (w x y z, w x y z)."""
+    return dq[..., [3, 0, 1, 2, 7, 4, 5, 6]]
+
+
+# -- sclerp ------------------------------------------------------------------------------------
+
+
+def test_sclerp_matches_pytransform3d():
+    pt = pytest.importorskip("pytransform3d.transformations")
+    rng = np.random.default_rng(15)
+    a, b = _random(300, rng, 3.0), _random(300, rng, 3.0)
+    t = rng.uniform(-0.5, 1.5, 300)
+    ours = sclerp(a, b, t).as_dual_quat()
+    da, db = a.as_dual_quat(), b.as_dual_quat()
+    worst = 0.0
+    for i in range(300):
+        start, end = _to_pt3d(da[i]), _to_pt3d(db[i])
+        # pytransform3d follows the sign it is given: give it the shorter way, as sclerp takes
+        rel = _qmul(a.rotation[i].inv().as_quat(), b.rotation[i].as_quat())
+        if rel[3] < 0:
+            end = -end
+        ref = pt.dual_quaternion_sclerp(start, end, t[i])
+        mine = _to_pt3d(ours[i])
+        mine = mine if np.dot(mine[:4], ref[:4]) >= 0 else -mine
+        worst = max(worst, np.abs(mine - ref).max())
+    assert worst < 1e-12, worst
+
+
+def test_sclerp_endpoints_and_method_agree():
+    rng = np.random.default_rng(1)
+    a, b = _random(50, rng), _random(50, rng)
+    np.testing.assert_allclose(sclerp(a, b, 0.0).as_matrix(), a.as_matrix(), atol=1e-15)
+    np.testing.assert_allclose(sclerp(a, b, 1.0).as_matrix(), b.as_matrix(), atol=2e-14)
+    np.testing.assert_array_equal(a.sclerp(b, 0.3).as_matrix(), sclerp(a, b, 0.3).as_matrix())
+
+
+def test_sclerp_pure_translation_is_a_line_at_constant_speed():
+    a = RigidTransform.from_translation([1.0, 2.0, 3.0])
+    b = RigidTransform.from_translation([4.0, -2.0, 3.5])
+    t = np.linspace(0, 1, 11)
+    got = sclerp(a, b, t)
+    np.testing.assert_allclose(got.translation, [1, 2, 3] + t[:, None] * [3, -4, 0.5], atol=1e-15)
+    assert np.all(got.rotation.magnitude() == 0)
+
+
+def test_sclerp_identical_poses_stay_put():
+    rng = np.random.default_rng(2)
+    a = _random(20, rng)
+    got = sclerp(a, a, rng.uniform(0, 1, 20))
+    np.testing.assert_allclose(got.as_matrix(), a.as_matrix(), atol=1e-15)
+
+
+def test_sclerp_half_turn_is_a_screw_of_angle_pi():
+    # a half turn about z through the point (1, 0, 0) with 2 along the axis
+    r = Rotation.from_rotvec([0, 0, np.pi])
+    p = np.array([1.0, 0, 0])
+    b = RigidTransform.from_components(p - r.apply(p) + [0, 0, 2], r)
+    a = RigidTransform.identity()
+    for t in (0.25, 0.5, 0.75):
+        got = sclerp(a, b, t)
+        assert abs(got.rotation.magnitude() - np.pi * t) < 1e-15
+        # the axis stays fixed: the point on it moves along z only, by 2t
+        np.testing.assert_allclose(got.apply(p), p + [0, 0, 2 * t], atol=1e-15)
+
+
+def test_sclerp_constant_screw_velocity():
+    """Equal steps in t give equal relative motions (constant twist)."""
+    rng = np.random.default_rng(3)
+    a, b = _random(1, rng, 2.0)[0], _random(1, rng, 2.0)[0]
+    steps = sclerp(a, b, np.linspace(0, 1, 9))
+    rel = [(steps[k].inv() * steps[k + 1]).as_exp_coords() for k in range(8)]
+    np.testing.assert_allclose(rel, np.broadcast_to(rel[0], (8, 6)), atol=1e-13)
+
+
+def test_sclerp_broadcasting_and_errors():
+    rng = np.random.default_rng(4)
+    a, b = _random(1, rng)[0], _random(5, rng)
+    assert sclerp(a, b, 0.5).shape == (5,)
+    assert sclerp(a, b[0], np.zeros((2, 3))).shape == (2, 3)
+    with pytest.raises(ValueError, match="non-finite.*`t`"):
+        sclerp(a, b, np.nan)
+    with pytest.raises(ValueError, match="Cannot broadcast"):
+        sclerp(b, b, np.zeros(3))
+    with pytest.raises(TypeError, match="RigidTransform"):
+        sclerp(a, Rotation.identity(), 0.5)
+
+
+# -- exponential coordinates against mpmath ------------------------------------------------------
+
+
+def _se3_exp_mp(xi):
+    mp = pytest.importorskip("mpmath")
+    with mp.workdps(50):
+        w = mp.matrix([mp.mpf(x) for x in xi[:3]])
+        v = mp.matrix([mp.mpf(x) for x in xi[3:]])
+        th = mp.sqrt(w[0] ** 2 + w[1] ** 2 + w[2] ** 2)
+        W = mp.matrix([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
+        eye = mp.eye(3)
+        if th == 0:
+            return np.eye(3), np.array([float(x) for x in v])
+        R = eye + mp.sin(th) / th * W + (1 - mp.cos(th)) / th**2 * W * W
+        J = eye + (1 - mp.cos(th)) / th**2 * W + (th - mp.sin(th)) / th**3 * W * W
+        t = J * v
+        return np.array(R.tolist(), dtype=float), np.array([float(x) for x in t])
+
+
+@pytest.mark.parametrize("angle", [0.0, 1e-9, 1e-4, 0.3, 0.999, 1.0, 1.001, 2.0, 3.0, 3.14159])
+def test_exp_coords_against_mpmath(angle):
+    rng = np.random.default_rng(int(angle * 1000))
+    axis = rng.normal(size=3)
+    axis /= np.linalg.norm(axis)
+    xi = np.concatenate([axis * angle, rng.normal(size=3) * 3])
+    tf = RigidTransform.from_exp_coords(xi)
+    R, t = _se3_exp_mp(xi)
+    np.testing.assert_allclose(tf.as_matrix()[:3, :3], R, atol=4e-16)
+    np.testing.assert_allclose(tf.translation, t, atol=8 * np.finfo(float).eps * np.abs(t).max())
+    back = tf.as_exp_coords()
+    np.testing.assert_allclose(back, xi, atol=2e-14)
+
+
+def test_dual_quaternion_exp_matches_its_power_series():
+    """The kernel's exp of half the twist is the dual-quaternion exponential."""
+    from quatkit import _core
+
+    rng = np.random.default_rng(5)
+    x = rng.normal(size=(50, 8)) * 0.4
+    np.testing.assert_allclose(_core.dq_exp(x), _dq_exp_series(x), atol=1e-14)
+    pure = x.copy()
+    pure[:, [3, 7]] = 0
+    dq = RigidTransform.from_exp_coords(2 * pure[:, [0, 1, 2, 4, 5, 6]]).as_dual_quat()
+    np.testing.assert_allclose(dq, _dq_exp_series(pure), atol=1e-14)
+    np.testing.assert_allclose(_core.dq_ln(_core.dq_exp(x)), x, atol=1e-14)
+
+
+# -- against scipy ---------------------------------------------------------------------------------
+
+
+def test_operations_agree_with_scipy():
+    S = scipy_rt.RigidTransform
+    rng = np.random.default_rng(6)
+    m = _random(200, rng, 5.0).as_matrix()
+    s, q = S.from_matrix(m), RigidTransform.from_matrix(m)
+    v = rng.normal(size=(200, 3))
+    np.testing.assert_allclose(q.as_matrix(), s.as_matrix(), atol=1e-15)
+    np.testing.assert_allclose((q * q[::-1]).as_matrix(), (s * s[::-1]).as_matrix(), atol=1e-14)
+    np.testing.assert_allclose(q.inv().as_matrix(), s.inv().as_matrix(), atol=1e-14)
+    np.testing.assert_allclose(q.apply(v), s.apply(v), atol=1e-14)
+    np.testing.assert_allclose(q.apply(v, inverse=True), s.apply(v, inverse=True), atol=1e-14)
+    np.testing.assert_allclose(q.as_exp_coords(), s.as_exp_coords(), atol=1e-13)
+    d = rng.normal(size=(200, 8))
+    np.testing.assert_allclose(
+        RigidTransform.from_dual_quat(d).as_matrix(), S.from_dual_quat(d).as_matrix(), atol=1e-14
+    )
+
+
+def test_scaled_rotation_block_becomes_the_nearest_rotation():
+    m = np.eye(4)
+    m[:3, :3] = 2.5 * Rotation.from_rotvec([0.1, 0.2, 0.3]).as_matrix()
+    m[:3, 3] = [1, 2, 3]
+    tf = RigidTransform.from_matrix(m)
+    np.testing.assert_allclose(tf.rotation.as_rotvec(), [0.1, 0.2, 0.3], atol=1e-15)
+    np.testing.assert_array_equal(tf.translation, [1, 2, 3])
+
+
+# -- bad input -----------------------------------------------------------------------------------
+
+
+def test_bad_matrices_name_the_position():
+    m = np.tile(np.eye(4), (2, 3, 1, 1))
+    keep = m.copy()
+    bad = m.copy()
+    bad[1, 2, 0, 1] = np.nan
+    with pytest.raises(ValueError, match=r"non-finite.*`matrix`.*\(1, 2\)"):
+        RigidTransform.from_matrix(bad)
+    bad = m.copy()
+    bad[1, 0, 0, 0] = -1
+    with pytest.raises(ValueError, match=r"Non-positive determinant.*\(1, 0\)"):
+        RigidTransform.from_matrix(bad)
+    bad = m.copy()
+    bad[0, 1, :3, :3] = 0
+    with pytest.raises(ValueError, match=r"Non-positive determinant.*\(0, 1\)"):
+        RigidTransform.from_matrix(bad)
+    bad = m.copy()
+    bad[1, 1, 3, 0] = 1e-300
+    with pytest.raises(ValueError, match=r"last row of transformation matrix \(1, 1\)"):
+        RigidTransform.from_matrix(bad)
+    with pytest.raises(ValueError, match=r"shape \(\.\.\., 4, 4\)"):
+        RigidTransform.from_matrix(np.eye(3))
+    with pytest.raises(TypeError, match="complex"):
+        RigidTransform.from_matrix(np.eye(4, dtype=complex))
+    np.testing.assert_array_equal(m, keep)
+
+
+def test_other_bad_inputs():
+    with pytest.raises(ValueError, match=r"non-finite.*`exp_coords`.*index 1"):
+        RigidTransform.from_exp_coords([[0] * 6, [0, 0, np.inf, 0, 0, 0]])
+    with pytest.raises(ValueError, match=r"non-finite.*`dual_quat`"):
+        RigidTransform.from_dual_quat([0, 0, 0, 1, np.nan, 0, 0, 0])
+    with pytest.raises(ValueError, match=r"non-finite.*`vector`.*index 2"):
+        RigidTransform.identity().apply([[0, 0, 0], [0, 0, 0], [np.nan, 0, 0]])
+    with pytest.raises(ValueError, match=r"non-finite.*`translation`"):
+        RigidTransform.from_translation([0, np.nan, 0])
+    with pytest.raises(ValueError, match="Exponent must be finite"):
+        RigidTransform.identity() ** np.inf
+    with pytest.raises(ValueError, match="Expected vector to have shape"):
+        RigidTransform.identity().apply([1, 2])
+
+
+def test_threads_give_the_single_thread_results_and_the_lowest_error():
+    rng = np.random.default_rng(7)
+    n = 150_000  # above the kernels' 65 536-element threshold
+    tf = _random(n, rng)
+    v = rng.normal(size=(n, 3))
+    whole = tf.apply(v)
+    idx = [0, 70_000, n - 1]
+    for i in idx:
+        np.testing.assert_array_equal(whole[i], tf[i].apply(v[i]))
+    m = tf.as_matrix()
+    m[[100_000, 140_000], 0, 0] = np.nan
+    m[90_000, :3, :3] *= -1
+    with pytest.raises(ValueError, match=r"index 90000"):
+        RigidTransform.from_matrix(m)
+    e = tf.as_exp_coords()
+    np.testing.assert_array_equal(
+        RigidTransform.from_exp_coords(e[idx]).as_matrix(),
+        RigidTransform.from_exp_coords(e).as_matrix()[idx],
+    )
+
+
+def test_pickle_copy_and_float32():
+    import pickle
+
+    rng = np.random.default_rng(8)
+    tf = _random(4, rng)
+    back = pickle.loads(pickle.dumps(tf))
+    np.testing.assert_array_equal(back.as_matrix(), tf.as_matrix())
+    m32 = tf.as_matrix().astype(np.float32)
+    t32 = RigidTransform.from_matrix(m32)
+    assert t32.as_matrix().dtype == np.float32
+    np.testing.assert_allclose(
+        t32.apply(np.ones((4, 3), np.float32)), tf.apply(np.ones((4, 3))), atol=1e-5
+    )
