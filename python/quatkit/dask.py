@@ -67,7 +67,7 @@ def _as_dask(x: Any, name: str) -> da.Array:
     return da.asarray(np.asarray(x))
 
 
-def _located(fn, name: str):
+def _located(fn, name: str, core: int = 1):
     """Chunk function ``fn`` whose ValueError names the chunk's position in the whole array
     (the in-memory message counts from the chunk's own start)."""
 
@@ -78,7 +78,7 @@ def _located(fn, name: str):
             where = ""
             if block_info and 0 in block_info:
                 loc = block_info[0]["array-location"]
-                start = tuple(int(a) for a, _ in loc[:-1]) if loc else ()
+                start = tuple(int(a) for a, _ in loc[: len(loc) - core])
                 where = f" (in the chunk of `{name}` starting at index {start})"
             raise ValueError(f"{exc}{where}") from None
 
@@ -92,18 +92,18 @@ def _core_map(fn, x: da.Array, core_in: int, core_out: tuple[int, ...], dtype, n
     if nb < 0:
         raise ValueError(f"`{name}` needs at least {core_in} axes, got shape {x.shape}")
     x = x.rechunk({i: -1 for i in range(nb, x.ndim)})
-    batch = tuple(range(nb))
-    in_idx = batch + tuple(range(100, 100 + core_in))
-    out_idx = batch + tuple(range(200, 200 + len(core_out)))
-    return da.blockwise(
-        _located(fn, name),
-        out_idx,
-        x,
-        in_idx,
-        new_axes={200 + k: n for k, n in enumerate(core_out)},
+    k_in, k_out = core_in, len(core_out)
+    kw: dict[str, Any] = {}
+    if k_out > k_in:
+        kw["new_axis"] = list(range(nb + k_in, nb + k_out))
+    elif k_out < k_in:
+        kw["drop_axis"] = list(range(nb + k_out, nb + k_in))
+    return x.map_blocks(
+        _located(fn, name, core_in),
+        chunks=x.chunks[:nb] + tuple((n,) for n in core_out),
         dtype=dtype,
-        concatenate=True,
-        meta=np.empty((0,) * len(out_idx), dtype),
+        meta=np.empty((0,) * (nb + k_out), dtype),
+        **kw,
     )
 
 
@@ -342,9 +342,6 @@ class Rotation:
         """Compute the chunks and keep them in (cluster) memory; still a lazy Rotation."""
         return Rotation(self._q.persist(**kwargs))
 
-    def __dask_graph__(self):
-        return self._q.__dask_graph__()
-
     # -- conversions -----------------------------------------------------------------------
 
     def _unary(self, fn, width: tuple[int, ...], name: str) -> da.Array:
@@ -531,11 +528,16 @@ def mean(rotations: Rotation, weights: Any = None) -> _Rotation:
             )
         w = w.rechunk(q.chunks[:-1])
 
-        def block(b, wb):
+        def check(wb):
             if not np.all(np.isfinite(wb)):
                 raise ValueError("`weights` must be finite.")
             if np.any(wb < 0):
                 raise ValueError("`weights` must be non-negative.")
+            return wb
+
+        w = w.map_blocks(_located(check, "weights", 0), dtype=w.dtype)
+
+        def block(b, wb):
             return _outer_block(b, wb).reshape((1,) * (wb.ndim - 1) + (1, 17))
 
         parts = da.blockwise(
@@ -757,8 +759,8 @@ def resample(
     dtype = r.dtype
     tdtype = _float_dtype(t.dtype, "times")
     # the in-memory curve's own option errors, now, on a two-key curve
-    probe_v = np.zeros((2, 3)) if vel is not None else None
-    _curve(method, np.array([0.0, 1.0]), np.array([[0, 0, 0, 1.0]] * 2), probe_v, kwargs)
+    probe_v = np.zeros((4, 3)) if vel is not None else None
+    _curve(method, np.arange(4.0), np.array([[0, 0, 0, 1.0]] * 4), probe_v, kwargs)
 
     # hemisphere alignment along the whole series, lazily: s_i = prod_{k<=i} sign(q_k·q_{k-1})
     q = r._q.rechunk({1: -1})
