@@ -499,3 +499,21 @@ def test_page_data_is_compact_and_holds_the_api_poses(cmu):
     assert squad["atKeys"] is False  # squad passes through the keys: midpoints only
     quant = np.frombuffer(base64.b64decode(squad["rot"]), "<i2")
     assert quant.size == (n - 1) * len(rot) * 3
+
+
+def test_page_draws_a_stub_for_the_last_joint_of_a_skin():
+    """simple_skin's two joints coincide (a zero-length bone): the page gives the turning
+    end joint a stub along its local +y so the rotation shows, and frames the drawn joints
+    only (not the mesh node at the origin)."""
+    from quatkit.viewer import skeleton_page_data
+
+    sk = read_skeleton(DATA / "gltf" / "simple_skin" / "simple_skin.gltf")
+    data = skeleton_page_data(sk, ["native"])["skeleton"]
+    assert data["tips"]["parents"] == [2]
+    length = data["tips"]["offsets"][0][1]
+    assert length > 0
+    world = sk.world_matrices(sk.key_times)[:, 2]
+    tips = world[:, :3, 3] + length * world[:, :3, 1]
+    assert np.all(tips.min(axis=0) >= np.array(data["low"]) - 1e-12)
+    assert np.all(tips.max(axis=0) <= np.array(data["high"]) + 1e-12)
+    assert data["low"][1] == pytest.approx(1.0)  # joints at y = 1; the mesh node (y = 0) is out

@@ -171,9 +171,14 @@ def skeleton_page_data(
 
     base_q, base_t, base_s = local(grid, "slerp")
     base_q = _continuous(base_q)
-    positions = np.concatenate(
-        [skeleton.joint_positions(grid), skeleton.end_site_positions(grid)], axis=1
-    )
+    tips, tip_offsets = _tips(skeleton)
+    lin, p = skeleton._world(grid, "slerp")
+    tip_pos = np.einsum("nkij,kj->nki", lin[:, tips], tip_offsets) + p[:, tips]
+    # The box the camera frames: what is drawn (bones, end sites, tips), not every scene
+    # node (a glTF camera or light node far away would shrink the figure to a dot).
+    drawn = sorted({j for bone in skeleton.bones for j in bone} | set(tips)) or [0]
+    drawn = sorted(set(drawn) | set(skeleton.end_site_parents.tolist()))
+    positions = np.concatenate([p[:, drawn], skeleton.end_site_positions(grid), tip_pos], axis=1)
     low, high = positions.min(axis=(0, 1)), positions.max(axis=(0, 1))
     size = float(np.linalg.norm(high - low)) or 1.0
     per_method = {}
@@ -238,6 +243,7 @@ def skeleton_page_data(
                 "parents": skeleton.end_site_parents.tolist(),
                 "offsets": skeleton.end_site_offsets.tolist(),
             },
+            "tips": {"parents": tips, "offsets": tip_offsets.tolist()},
             "grid": grid.tolist(),
             "exact": exact,
             "rest": {
@@ -260,6 +266,35 @@ def skeleton_page_data(
         },
         "methods": {name: {} for name in methods},
     }
+
+
+def _tips(skeleton: Skeleton) -> tuple[list[int], np.ndarray]:
+    """Short stubs along the local +y axis (the bone direction of Blender and most skin
+    exporters) for the last joints of a glTF skin's chains, which, unlike BVH End Sites,
+    have no point to draw a bone to: a turning hand joint would otherwise not show. Their
+    length is half the mean bone length (a fifth of the rest figure's size when every bone
+    has zero length, as in the glTF tutorial's simple skin)."""
+    if len(skeleton.end_site_parents) or skeleton.name.lower().endswith(".bvh"):
+        return [], np.zeros((0, 3))
+    parents_of_bones = {p for p, _ in skeleton.bones}
+    leaves = [c for _, c in skeleton.bones if c not in parents_of_bones]
+    if not leaves:
+        return [], np.zeros((0, 3))
+    t0 = skeleton.span[0]
+    pos = skeleton.joint_positions(t0)
+    lengths = [np.linalg.norm(pos[c] - pos[p]) for p, c in skeleton.bones]
+    lengths = [x for x in lengths if x > 0]
+    if lengths:
+        length = 0.5 * float(np.mean(lengths))
+    else:
+        extent = float(np.linalg.norm(np.ptp(pos, axis=0)))
+        length = 0.2 * extent if extent > 0 else 1.0
+    world = skeleton.world_matrices(t0)
+    offsets = []
+    for j in leaves:  # the stub's length in the joint's (possibly scaled) frame
+        scale = float(np.linalg.norm(world[j, :3, 1])) or 1.0
+        offsets.append([0.0, length / scale, 0.0])
+    return leaves, np.array(offsets)
 
 
 def _is_figure(skeleton: Skeleton) -> bool:
