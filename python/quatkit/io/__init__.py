@@ -95,8 +95,8 @@ def read_skeleton(
     ``end_site_positions``; ``strict=False`` reads leniently (see
     :func:`quatkit.io.bvh.loads`). glTF: the nodes of the scene that ``animation`` (an
     index, a name, or None: the first, or all of them together when no two animate the
-    same property, as files with one animation per joint have) animates, depth-first. Other formats hold no
-    hierarchy: ``ValueError``.
+    same property, as files with one animation per joint have) animates, depth-first.
+    Other formats hold no hierarchy: ``ValueError``.
 
     Examples
     --------
