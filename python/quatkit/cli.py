@@ -30,6 +30,7 @@ EXAMPLES = """examples:
   quatkit convert keys.csv --to matrix -o keys-matrices.json
   quatkit resample walk.bvh --fps 120 --method catmull-rom -o walk-120.bvh
   quatkit resample robot.glb --fps 30 -o robot-30.glb
+  quatkit resample 'clips/*.bvh' --fps 60 -o out/ --workers 4   one task per file (dask)
   quatkit plot keys.json -o keys.png
   quatkit view walk.bvh --track Hips -o walk.html
 """
@@ -91,6 +92,31 @@ def _max_frames_arg(p) -> None:
         type=int,
         default=MAX_FRAMES,
         help=f"largest number of output frames per track (default {MAX_FRAMES})",
+    )
+
+
+def _collection_args(p) -> None:
+    g = p.add_argument_group(
+        "several files",
+        "Several inputs (files or quoted globs) are one task per file: each output goes to "
+        "the directory -o OUTDIR, named after its input's stem with --suffix; a failure is "
+        "reported with its file and the others go on; exit status 1 if any failed.",
+    )
+    g.add_argument(
+        "--suffix",
+        help="output suffix in OUTDIR, e.g. .glb or .json (default: the input's own)",
+    )
+    g.add_argument(
+        "--workers",
+        type=int,
+        metavar="N",
+        help="run the files on a local dask.distributed cluster of N worker processes "
+        "(needs quatkit[dask]; default: one after the other in this process)",
+    )
+    g.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run the files on an existing dask.distributed cluster (tcp://host:8786)",
     )
 
 
@@ -164,8 +190,13 @@ def _parser() -> argparse.ArgumentParser:
         "--seq", default="ZYX", help="Euler sequence for euler in or out (default ZYX)"
     )
     conv.add_argument("--degrees", action="store_true", help="angles in degrees (euler, rotvec)")
-    conv.add_argument("-o", "--output", help="output file (needed when converting a file)")
+    conv.add_argument(
+        "-o",
+        "--output",
+        help="output file (needed when converting a file); with several files, the OUTDIR",
+    )
     _read_args(conv)
+    _collection_args(conv)
 
     res = _add(
         sub,
@@ -176,11 +207,16 @@ def _parser() -> argparse.ArgumentParser:
         "(default slerp) at FPS frames per second, keeping the node hierarchy or skeleton.",
         "quatkit resample walk.bvh --fps 60 --method squad -o walk.glb",
     )
-    res.add_argument("input", help=".gltf, .glb or .bvh file")
+    res.add_argument(
+        "input", nargs="+", help=".gltf, .glb or .bvh file (several files or globs: see -o)"
+    )
     res.add_argument("--fps", type=float, required=True, help="output frames per second")
     _method_arg(res, "native for glTF, slerp for BVH", extra=("native (glTF only)",))
     res.add_argument(
-        "-o", "--output", required=True, help="output (.gltf, .glb, .bvh, .json, .csv)"
+        "-o",
+        "--output",
+        required=True,
+        help="output (.gltf, .glb, .bvh, .json, .csv); with several inputs, the OUTDIR",
     )
     res.add_argument(
         "--animation",
@@ -196,6 +232,7 @@ def _parser() -> argparse.ArgumentParser:
         "or the last line is cut short, and report each fix on stderr (default: strict)",
     )
     _max_frames_arg(res)
+    _collection_args(res)
 
     plot = _add(
         sub,
@@ -304,6 +341,9 @@ def cmd_convert(args) -> None:
             raise ValueError(
                 f"unknown representation {rep!r}; use one of {', '.join(REPRESENTATIONS)}"
             )
+    files = _collection_inputs(args.value, args)
+    if files is not None:
+        return _run_collection(args, files, "value")
     if len(args.value) == 1 and Path(args.value[0]).suffix and not _looks_numeric(args.value[0]):
         if not args.output:
             raise ValueError("converting a file needs -o OUTPUT")
@@ -336,6 +376,12 @@ def _looks_numeric(text: str) -> bool:
 
 def cmd_resample(args) -> None:
     from .io import kind_of, write_tracks
+
+    if isinstance(args.input, list):
+        files = _collection_inputs(args.input, args)
+        if files is not None:
+            return _run_collection(args, files, "input")
+        args.input = args.input[0]
 
     in_kind, out_kind = kind_of(args.input), kind_of(args.output)
     if in_kind not in ("gltf", "bvh"):
@@ -388,6 +434,157 @@ def cmd_resample(args) -> None:
     print(
         f"{args.output}: {len(dense.joints)} joints, {dense.frame_count} frames at {args.fps:g} fps"
     )
+
+
+# -- several files: one task per file, serially or on a dask.distributed cluster ------------
+
+_GLOB = re.compile(r"[*?\[]")
+
+
+def _collection_inputs(values: list[str], args) -> list[str] | None:
+    """The input files of a collection run (globs expanded, in order, each once), or None
+    for a run on one input as before (one file, no --workers/--scheduler)."""
+    many = len(values) > 1 or args.workers is not None or args.scheduler is not None
+    many = many or any(_GLOB.search(v) and not Path(v).exists() for v in values)
+    if not many:
+        return None
+    if args.command == "convert" and any(_looks_numeric(v) for v in values):
+        return None  # a value given as numbers
+    import glob
+
+    files: list[str] = []
+    for v in values:
+        if _GLOB.search(v) and not Path(v).exists():
+            found = sorted(glob.glob(v, recursive=True))
+            if not found:
+                raise ValueError(f"{v}: no file matches this pattern")
+            files.extend(found)
+        else:
+            files.append(v)
+    files = list(dict.fromkeys(files))
+    if args.workers is not None and args.scheduler is not None:
+        raise ValueError("give --workers or --scheduler, not both")
+    if args.workers is not None and args.workers < 1:
+        raise ValueError(f"--workers must be at least 1, got {args.workers}")
+    if not args.output:
+        raise ValueError("several inputs need -o OUTDIR")
+    if Path(args.output).exists() and not Path(args.output).is_dir():
+        raise ValueError(f"{args.output}: with several inputs -o names a directory")
+    if args.suffix is not None and not re.fullmatch(r"\.[A-Za-z0-9]+", args.suffix):
+        raise ValueError(f"--suffix must look like .json or .glb, got {args.suffix!r}")
+    return files
+
+
+def _collection_task(command: str, options: dict, field: str, src: str, dst: str):
+    """One file of a collection (runs in a worker process or here): the single-file command
+    on ``src`` -> ``dst``. Returns ``(src, dst, None)`` or ``(src, None, one-line reason)``."""
+    import contextlib
+    import io
+
+    ns = argparse.Namespace(**options)
+    setattr(ns, field, [src] if field == "value" else src)
+    ns.output = dst
+    ns.workers = ns.scheduler = None
+    try:
+        with warnings.catch_warnings(), contextlib.redirect_stdout(io.StringIO()):
+            _report_lenient_fixes(command)
+            COMMANDS[command](ns)
+    except Exception as exc:  # every failure is one line naming the file; the others go on
+        text = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        if not isinstance(exc, (ValueError, TypeError, OSError)):
+            text = f"{type(exc).__name__}: {text}"
+        if not text.startswith(src):
+            text = f"{src}: {text}"
+        return src, None, text
+    return src, dst, None
+
+
+def _bar(total: int, desc: str):
+    """A tqdm bar on stderr when it is a terminal and tqdm is installed, else None."""
+    if not sys.stderr.isatty():
+        return None
+    try:
+        from tqdm import tqdm
+    except ImportError:
+        return None
+    return tqdm(total=total, desc=desc, unit="file", leave=False, file=sys.stderr)
+
+
+def _run_collection(args, files: list[str], field: str) -> int:
+    """Run ``files`` one task each; failures on stderr, a summary line; status 1 if any
+    failed."""
+    outdir = Path(args.output)
+    outdir.mkdir(parents=True, exist_ok=True)
+    jobs, failed = [], []
+    seen: dict[Path, str] = {}
+    inputs = {Path(f).resolve(): f for f in files}
+    for src in files:
+        dst = outdir / (Path(src).stem + (args.suffix or Path(src).suffix))
+        if dst in seen:
+            failed.append((src, f"{src}: output {dst} is also the output of {seen[dst]}"))
+        elif dst.resolve() in inputs:
+            which = "the input" if inputs[dst.resolve()] == src else inputs[dst.resolve()]
+            failed.append((src, f"{src}: the output {dst} would overwrite {which}"))
+        else:
+            seen[dst] = src
+            jobs.append((src, str(dst)))
+    options = {k: v for k, v in vars(args).items() if k not in (field, "output")}
+    command = args.command
+    bar = _bar(len(jobs), f"quatkit {command}")
+    results = []
+
+    def done(result):
+        results.append(result)
+        if result[2] is not None:
+            print(f"quatkit {command}: error: {result[2]}", file=sys.stderr)
+        if bar is not None:
+            bar.update(1)
+
+    if args.workers is None and args.scheduler is None:
+        for src, dst in jobs:
+            done(_collection_task(command, options, field, src, dst))
+    else:
+        try:
+            from distributed import Client, LocalCluster, as_completed
+        except ImportError:
+            raise ImportError(
+                "--workers/--scheduler need dask.distributed: pip install 'quatkit[dask]'"
+            ) from None
+        cluster = None
+        if args.scheduler is not None:
+            client = Client(args.scheduler, timeout="20s")
+        else:
+            cluster = LocalCluster(
+                n_workers=args.workers,
+                threads_per_worker=1,
+                processes=True,
+                dashboard_address=":0",
+                silence_logs=40,
+            )
+            client = Client(cluster)
+        try:
+            futures = [
+                client.submit(_collection_task, command, options, field, s, d, pure=False)
+                for s, d in jobs
+            ]
+            for future in as_completed(futures):
+                try:
+                    done(future.result())
+                except Exception as exc:  # a worker lost, not the file's own error
+                    src = jobs[futures.index(future)][0]
+                    done((src, None, f"{src}: task failed: {type(exc).__name__}: {exc}"))
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    if bar is not None:
+        bar.close()
+    for _src, reason in failed:
+        print(f"quatkit {command}: error: {reason}", file=sys.stderr)
+    bad = len(failed) + sum(1 for r in results if r[2] is not None)
+    good = len(files) - bad
+    print(f"quatkit {command}: {good} of {len(files)} file(s) written to {outdir}, {bad} failed")
+    return 1 if bad else 0
 
 
 @contextmanager
@@ -563,7 +760,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         with warnings.catch_warnings():
             _report_lenient_fixes(args.command)
-            COMMANDS[args.command](args)
+            status = COMMANDS[args.command](args)
     except (ValueError, TypeError, OSError, ImportError) as exc:
         message = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         print(f"quatkit {args.command}: error: {message}", file=sys.stderr)
@@ -581,7 +778,7 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"quatkit {args.command}: interrupted", file=sys.stderr)
         return 130
-    return 0
+    return status or 0  # a collection run: 1 when any file failed
 
 
 if __name__ == "__main__":  # pragma: no cover
