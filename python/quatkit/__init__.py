@@ -29,6 +29,7 @@ from .rotation import Rotation
 from .rotation2d import Rotation2D
 from .rotation_splines import RotationSpline, Slerp
 from .sclerp import sclerp
+from .skinning import blend, skin
 from .slerp import lerp, nlerp, slerp, slerp_nd
 
 __all__ = [
@@ -44,6 +45,8 @@ __all__ = [
     "slerp",
     "slerp_nd",
     "sclerp",
+    "blend",
+    "skin",
     "sign_continuous",
     "interpolate",
     "matrix",

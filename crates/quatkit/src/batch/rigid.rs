@@ -286,7 +286,8 @@ pub fn dq_pow<T: Real>(d: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 /// normalized weighted sum of the bones' dual quaternions (dual-quaternion linear blending,
 /// Kavan et al. 2008), each bone's rotation sign taken to agree with the row's heaviest
 /// bone. With `iterations > 0`, dual-quaternion iterative blending refines it: the weighted
-/// mean of the bones' logarithms relative to the current estimate, `iterations` times.
+/// mean of the bones' screw coordinates relative to the current estimate is applied as a
+/// step, until the step is below 8 eps or after `iterations` steps.
 pub fn pose_blend<T: Real>(bones: &[T], weights: &[T], iterations: usize, out: &mut [T]) -> Result<()> {
     let n = count("bones", bones.len(), 7)?;
     check_finite("weights", weights, n.max(1))?;
@@ -323,8 +324,13 @@ pub fn pose_blend<T: Real>(bones: &[T], weights: &[T], iterations: usize, out: &
                     lv = lv + ev * w[j];
                 }
                 let inv = T::ONE / total;
-                let step = DualQuat::from_exp_coords(lw * inv, lv * inv);
-                b = b * step;
+                let (sw, sv) = (lw * inv, lv * inv);
+                b = b * DualQuat::from_exp_coords(sw, sv);
+                // converged (the iteration is linear: each step shrinks by a constant factor)
+                let tol = T::from_f64(8.0) * T::EPSILON;
+                if sw.length() <= tol && sv.length() <= tol * (T::ONE + b.translation().length()) {
+                    break;
+                }
             }
             store_dq_pose(b, o);
             super::finite_row(i, &[w], o)?;

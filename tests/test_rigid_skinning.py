@@ -1,0 +1,128 @@
+"""quatkit.blend / quatkit.skin against Kavan et al.'s formulas written here in numpy, the
+candy-wrapper geometry (closed form: a rigid twist keeps the tube's radius), and bad input."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from quatkit import RigidTransform, Rotation, blend, skin
+from quatkit.skinning import candy_wrapper, candy_wrapper_figure
+
+
+def _cross(a, b):
+    return np.cross(a, b)
+
+
+def _dlb_reference(dq, w, v):
+    """Kavan et al. 2008, Algorithm 1: blend, normalize, and transform by the closed form
+    v' = v + 2 r×(r×v + w0·v) + 2 (w0·d − dw·r + r×d), (r, w0) the real part, (d, dw) dual."""
+    pivot = dq[np.argmax(w, axis=1)]  # heaviest bone of each vertex
+    sign = np.sign(np.einsum("nk,mk->mn", dq[:, :4], pivot[:, :4]))
+    b = np.einsum("mn,nk->mk", w * sign, dq)
+    n = np.linalg.norm(b[:, :4], axis=1, keepdims=True)
+    b = b / n
+    r, w0 = b[:, :3], b[:, 3:4]
+    d, dw = b[:, 4:7], b[:, 7:8]
+    # remove the part of the dual along the real part (the normalization of the paper)
+    dot = (b[:, :4] * b[:, 4:]).sum(axis=1, keepdims=True)
+    d, dw = d - dot * r, dw - dot * w0
+    return v + 2 * _cross(r, _cross(r, v) + w0 * v) + 2 * (w0 * d - dw * r + _cross(r, d))
+
+
+def _rig(rng, n_bones=4, m=500):
+    bones = RigidTransform.from_components(
+        rng.normal(size=(n_bones, 3)), Rotation.random(n_bones, rng=rng)
+    )
+    w = rng.random((m, n_bones)) ** 3
+    return bones, w, rng.normal(size=(m, 3))
+
+
+def test_dlb_matches_the_papers_formula():
+    rng = np.random.default_rng(0)
+    bones, w, v = _rig(rng)
+    ref = _dlb_reference(bones.as_dual_quat(), w, v)
+    np.testing.assert_allclose(skin(v, bones, w), ref, atol=1e-13)
+
+
+def test_linear_is_the_weighted_matrix_sum():
+    rng = np.random.default_rng(1)
+    bones, w, v = _rig(rng)
+    m = np.einsum("mn,nij->mij", w / w.sum(1, keepdims=True), bones.as_matrix())
+    ref = np.einsum("mij,mj->mi", m[:, :3, :3], v) + m[:, :3, 3]
+    np.testing.assert_allclose(skin(v, bones, w, method="linear"), ref, atol=1e-13)
+
+
+def test_dib_is_the_fixed_point_of_the_screw_mean():
+    """After refinement the weighted mean of the bones' screw coordinates relative to the blend
+    is (nearly) zero; DLB's is not."""
+    rng = np.random.default_rng(2)
+    bones, w, _ = _rig(rng, m=50)
+
+    def residual(b):
+        out = []
+        for i in range(len(b)):
+            rel = (b[i].inv() * bones).as_exp_coords()
+            out.append(np.abs((w[i][:, None] * rel).sum(0) / w[i].sum()).max())
+        return max(out)
+
+    assert residual(blend(bones, w, "dib")) < 1e-14 < 1e-3 * residual(blend(bones, w, "dlb"))
+
+
+def test_one_bone_weights_give_that_bone_exactly():
+    rng = np.random.default_rng(3)
+    bones, _, v = _rig(rng, m=4)
+    w = np.eye(4)
+    for method in ("dlb", "dib"):
+        np.testing.assert_allclose(skin(v, bones, w, method), bones.apply(v), atol=1e-14)
+
+
+def test_candy_wrapper_linear_collapses_dlb_keeps_the_radius():
+    v, bones, w = candy_wrapper(25, 16)
+    for method in ("dlb", "dib"):
+        p = skin(v, bones, w, method)
+        np.testing.assert_allclose(np.hypot(p[:, 1], p[:, 2]), 1.0, atol=1e-14)
+        np.testing.assert_allclose(p[:, 0], v[:, 0], atol=1e-14)
+    p = skin(v, bones, w, "linear")
+    middle = np.isclose(v[:, 0], 1.0)
+    # at weight 1/2 the blend of a 0 and a 180 degree twist maps the ring onto the axis
+    np.testing.assert_allclose(np.hypot(p[middle, 1], p[middle, 2]), 0.0, atol=1e-15)
+
+
+def test_candy_wrapper_figure(tmp_path):
+    pytest.importorskip("matplotlib")
+    out = tmp_path / "candy.png"
+    candy_wrapper_figure(str(out))
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_bad_input():
+    rng = np.random.default_rng(4)
+    bones, w, v = _rig(rng, m=5)
+    keep = w.copy()
+    with pytest.raises(ValueError, match=r"shape \(m, 4\)"):
+        blend(bones, w[:, :3])
+    bad = w.copy()
+    bad[2, 1] = -0.1
+    with pytest.raises(ValueError, match="non-negative. First at row 2"):
+        blend(bones, bad)
+    bad = w.copy()
+    bad[3] = 0
+    with pytest.raises(ValueError, match="positive sum. First at row 3"):
+        blend(bones, bad)
+    bad = w.copy()
+    bad[1, 0] = np.nan
+    with pytest.raises(ValueError, match="non-finite.*row 1"):
+        blend(bones, bad)
+    with pytest.raises(ValueError, match="`method`"):
+        blend(bones, w, "lbs")
+    with pytest.raises(TypeError, match="RigidTransform"):
+        blend(Rotation.identity(4), w)
+    with pytest.raises(ValueError, match="rows"):
+        skin(v[:3], bones, w)
+    with pytest.raises(ValueError, match="non-finite.*`vertices`"):
+        skin(np.full((5, 3), np.inf), bones, w)
+    # opposite bones with equal weights: the dual quaternions cancel
+    r = RigidTransform.from_rotation(Rotation.from_rotvec([[0, 0, 0], [2 * np.pi - 1e-9, 0, 0]]))
+    np.testing.assert_array_equal(w, keep)
+    assert blend(r, [[0.5, 0.5]]).shape == (1,)
