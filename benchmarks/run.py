@@ -9,7 +9,8 @@ Peers get their native layout (quaternion dtype arrays, quaternionic arrays, sci
 objects) built before timing, so no conversion is timed.
 
 Writes ``benchmarks/RESULTS.md``. Options: ``--sizes 1,1000,1000000``, ``--dtype float64``
-(or ``float32``, or ``both``), ``--quick`` (fewer repeats), ``--out PATH``.
+(or ``float32``, or ``both``), ``--quick`` (fewer repeats), ``--out PATH``, ``--curves`` (only the
+curve family's table, issue 14, printed).
 """
 
 from __future__ import annotations
@@ -482,10 +483,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--only", default="", help="comma-separated substrings of operation names")
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "RESULTS.md"))
+    ap.add_argument(
+        "--curves",
+        action="store_true",
+        help="only the curve-family table (printed; RESULTS.md is not rewritten)",
+    )
     args = ap.parse_args(argv)
     sizes = [int(float(s)) for s in args.sizes.split(",")]
     dtypes = ["float64", "float32"] if args.dtype == "both" else [args.dtype]
     only = [s for s in args.only.split(",") if s]
+    if args.curves:
+        curves_table(dtypes, args.quick, only)
+        return 0
     rows = []
     for dtname in dtypes:
         dt = np.dtype(dtname)
@@ -630,6 +639,115 @@ def write(rows, path: str, extras: list[str] = ()) -> None:
         lines += ["", "## Import time and memory", ""] + list(extras)
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
+
+
+# --- the curve family (issue 14): `--curves` runs this table alone --------------------------
+
+
+def simd_level() -> str:
+    """The widest of the lane kernels' targets this CPU has (what the run-time dispatch of
+    the `multiversion` crate picks: AVX-512F+VL+DQ with FMA, AVX2 with FMA, or baseline)."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            flags = next((ln.split(":", 1)[1].split() for ln in f if ln.startswith("flags")), [])
+    except OSError:
+        flags = []
+    has = set(flags)
+    if {"avx512f", "avx512vl", "avx512dq", "fma"} <= has:
+        return "AVX-512"
+    if {"avx2", "fma"} <= has:
+        return "AVX2"
+    return "baseline"
+
+
+def curve_keys(k: int, dt, seed: int = 8):
+    """A random walk of 0.1-1 rad per key at uneven times (0.5-1.5 apart): keys every method
+    (and scipy's RotationSpline) converges on."""
+    rng = np.random.default_rng(seed)
+    steps = rng.normal(size=(k, 3))
+    steps *= rng.uniform(0.1, 1.0, (k, 1)) / np.linalg.norm(steps, axis=1, keepdims=True)
+    steps[0] = 0
+    q = QR.from_rotvec(np.cumsum(steps, axis=0)).as_quat()  # the walk in rotvec coordinates
+    times = np.cumsum(rng.uniform(0.5, 1.5, k))
+    return times.astype(dt), q.astype(dt)
+
+
+def curve_methods():
+    qi = quatkit.interpolate
+    return {
+        "Slerp": lambda t, r: quatkit.Slerp(t, r),
+        "PiecewiseSlerp": lambda t, r: qi.PiecewiseSlerp(t, r),
+        "Squad": lambda t, r: qi.Squad(t, r),
+        "CatmullRom": lambda t, r: qi.CatmullRom(t, r),
+        "KochanekBartels": lambda t, r: qi.KochanekBartels(t, r, tension=0.2),
+        "Hermite": lambda t, r: qi.Hermite(t, r, np.full((len(t), 3), 0.3, t.dtype)),
+        "CumulativeBSpline": lambda t, r: qi.CumulativeBSpline(t, r),
+        "RotationSpline": lambda t, r: quatkit.RotationSpline(t, r),
+        "MinimumAccelerationSpline": lambda t, r: qi.MinimumAccelerationSpline(t, r),
+    }
+
+
+def curves_table(dtypes, quick: bool, only: list[str]) -> list[str]:
+    """ns per evaluation time of every curve method (eval, angular_velocity) and its build
+    (ms), at 1e3/1e4 keys x 1e3/1e6 times, each beside the element-wise `quatkit.slerp` of
+    as many pairs measured in the same run (the ratio column), scipy where it has the method."""
+    level = simd_level()
+    lines = [
+        "## Curve family (issue 14)",
+        "",
+        f"SIMD level: **{level}** (the lane kernels' dispatch on this CPU); {machine()}.",
+        "Random-walk keys (0.1-1 rad per key, times 0.5-1.5 apart), random times in the key "
+        "span. ns per evaluation time (build: ms per curve), medians of repeats; **x slerp**: "
+        "over element-wise `quatkit.slerp` of as many (pairs, t) in the same run.",
+        "",
+        "| dtype | method | keys | times | eval | x slerp | angular_velocity | x eval "
+        "| build ms | scipy eval | scipy build ms |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    print(f"SIMD level: {level}")
+    for dtname in dtypes:
+        dt = np.dtype(dtname)
+        for k in (1_000, 10_000):
+            tk, q = curve_keys(k, dt)
+            r = QR.from_quat(q)
+            for n in (1_000, 1_000_000):
+                t = np.random.default_rng(9).uniform(tk[0], tk[-1], n).astype(dt)
+                a, b, u = unit_quats(n, dt, 10), unit_quats(n, dt, 11), params(n, dt)
+                slerp = median_time(lambda a=a, b=b, u=u: quatkit.slerp(a, b, u), n, quick)
+                for name, make in curve_methods().items():
+                    if only and not any(o in name for o in only):
+                        continue
+                    curve = make(tk, r)
+                    ev = median_time(lambda c=curve, t=t: c(t), n, quick)
+                    av = median_time(lambda c=curve, t=t: c.angular_velocity(t), n, quick)
+                    build = (
+                        median_time(lambda m=make, tk=tk, r=r: m(tk, r), 1, quick)
+                        if n == 1_000
+                        else None
+                    )
+                    sc_ev = sc_build = None
+                    peer = {"Slerp": SSlerp, "RotationSpline": SRS}.get(name) if SR else None
+                    if peer is not None and dtname == "float64":
+                        sr = SR.from_quat(q)
+                        sc = peer(tk, sr)
+                        sc_ev = median_time(lambda s=sc, t=t: s(t), n, quick)
+                        if n == 1_000:
+                            sc_build = median_time(lambda p=peer, tk=tk, sr=sr: p(tk, sr), 1, quick)
+                    cells = [
+                        f"{ev / n * 1e9:.1f}",
+                        f"{ev / slerp:.2f}",
+                        f"{av / n * 1e9:.1f}",
+                        f"{av / ev:.2f}",
+                        f"{build * 1e3:.2f}" if build is not None else "",
+                        f"{sc_ev / n * 1e9:.0f}" if sc_ev is not None else "",
+                        f"{sc_build * 1e3:.2f}" if sc_build is not None else "",
+                    ]
+                    lines.append(
+                        f"| {dtname} | {name} | {k:g} | {n:g} | " + " | ".join(cells) + " |"
+                    )
+                    print(lines[-1])
+                print(f"| {dtname} | slerp element-wise | | {n:g} | {slerp / n * 1e9:.1f} |")
+    return lines
 
 
 if __name__ == "__main__":
