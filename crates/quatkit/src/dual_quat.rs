@@ -331,6 +331,12 @@ impl<T: Real> DualQuat<T> {
     /// `det > 0` of the rotation block (a non-orthogonal block goes to its nearest rotation,
     /// as [`Quat::try_from_mat3`]).
     pub fn try_from_mat4(m: &[T; 16]) -> Result<Self> {
+        let r = Self::try_rotation_of_mat4(m)?;
+        Ok(Self::from_rotation_translation(r, Vec3::new(m[3], m[7], m[11])))
+    }
+
+    /// The validated rotation of a 4×4 matrix (the checks of [`DualQuat::try_from_mat4`]).
+    pub(crate) fn try_rotation_of_mat4(m: &[T; 16]) -> Result<Quat<T>> {
         if !m.iter().all(|x| x.is_finite()) {
             return Err(Error::NonFinite { what: "matrix", index: 0 });
         }
@@ -338,8 +344,7 @@ impl<T: Real> DualQuat<T> {
             return Err(Error::Domain { message: "last row of transformation matrix is not [0, 0, 0, 1]", index: 0 });
         }
         let block = Mat3::from_rows([[m[0], m[1], m[2]], [m[4], m[5], m[6]], [m[8], m[9], m[10]]]);
-        let r = Quat::try_from_mat3(&block)?;
-        Ok(Self::from_rotation_translation(r, Vec3::new(m[3], m[7], m[11])))
+        Quat::try_from_mat3(&block)
     }
 
     /// Applies the motion of a unit dual quaternion to a point: `R·p + t`.

@@ -49,35 +49,140 @@ fn store_dq_pose<T: Real>(d: DualQuat<T>, s: &mut [T]) {
 /// assert_eq!(out, [0.0, 0.0, 0.0, 1.0, 2.0, 0.0, 0.0]);
 /// ```
 pub fn pose_compose<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
-    zip2(a, 7, b, 7, out, 7, |_, x, y, o| {
-        let (qa, ta) = load_pose(x);
-        let (qb, tb) = load_pose(y);
-        store_pose((qa * qb).renormalize(), ta + qa.mul_vec3(tb), o);
-        Ok(())
-    })
+    super::zip2_blocks(
+        a,
+        7,
+        b,
+        7,
+        out,
+        7,
+        |_, x, y, o| {
+            compose_row(x, y, o);
+            Ok(())
+        },
+        // pairs one-to-one: the block as one loop of fixed-width rows
+        |a, b, strides, first, rows| {
+            if strides != (1, 1) {
+                return 0;
+            }
+            let pairs = a[7 * first..].chunks_exact(7).zip(b[7 * first..].chunks_exact(7));
+            for (o, (x, y)) in rows.chunks_exact_mut(7).zip(pairs) {
+                compose_row(x, y, o);
+            }
+            rows.len() / 7
+        },
+    )
+}
+
+/// `R·v` with `R` from the streaming formula (no division for unit quaternions).
+#[inline(always)]
+fn rot<T: Real>(m: &[T; 9], v: [T; 3]) -> [T; 3] {
+    [
+        m[0] * v[0] + m[1] * v[1] + m[2] * v[2],
+        m[3] * v[0] + m[4] * v[1] + m[5] * v[2],
+        m[6] * v[0] + m[7] * v[1] + m[8] * v[2],
+    ]
+}
+
+/// `Rᵀ·v`.
+#[inline(always)]
+fn rot_t<T: Real>(m: &[T; 9], v: [T; 3]) -> [T; 3] {
+    [
+        m[0] * v[0] + m[3] * v[1] + m[6] * v[2],
+        m[1] * v[0] + m[4] * v[1] + m[7] * v[2],
+        m[2] * v[0] + m[5] * v[1] + m[8] * v[2],
+    ]
+}
+
+#[inline(always)]
+fn compose_row<T: Real>(x: &[T], y: &[T], o: &mut [T]) {
+    let (qa, qb) = (Quat::load(x), Quat::load(y));
+    (qa * qb).renormalize().store(o);
+    let m = super::matrix_entries(qa.x, qa.y, qa.z, qa.w);
+    let r = rot(&m, [y[4], y[5], y[6]]);
+    o[4] = x[4] + r[0];
+    o[5] = x[5] + r[1];
+    o[6] = x[6] + r[2];
+}
+
+#[inline(always)]
+fn apply_row<T: Real>(m: &[T; 9], x: &[T], y: &[T], inverse: bool, o: &mut [T]) {
+    let r = if inverse {
+        rot_t(m, [y[0] - x[4], y[1] - x[5], y[2] - x[6]])
+    } else {
+        let r = rot(m, [y[0], y[1], y[2]]);
+        [r[0] + x[4], r[1] + x[5], r[2] + x[6]]
+    };
+    o[..3].copy_from_slice(&r);
 }
 
 /// `R·v + t` (or, with `inverse`, `Rᵀ·(v − t)`) for poses and vectors (3 scalars), either
 /// broadcast. Errors on non-finite vectors.
 pub fn pose_apply<T: Real>(p: &[T], v: &[T], inverse: bool, out: &mut [T]) -> Result<()> {
     check_finite("vectors", v, 3)?;
-    zip2(p, 7, v, 3, out, 3, |_, x, y, o| {
-        let (q, t) = load_pose(x);
-        let v = Vec3::load(y);
-        let r = if inverse { q.conjugate().mul_vec3(v - t) } else { q.mul_vec3(v) + t };
-        r.store(o);
-        Ok(())
-    })
+    super::zip2_blocks(
+        p,
+        7,
+        v,
+        3,
+        out,
+        3,
+        |_, x, y, o| {
+            apply_row(&super::matrix_entries(x[0], x[1], x[2], x[3]), x, y, inverse, o);
+            Ok(())
+        },
+        // one pose for many vectors (its matrix once) or pairs: fixed-width loops
+        |p, v, strides, first, rows| match strides {
+            (0, 1) => {
+                let m = super::matrix_entries(p[0], p[1], p[2], p[3]);
+                for (o, y) in rows.chunks_exact_mut(3).zip(v[3 * first..].chunks_exact(3)) {
+                    apply_row(&m, p, y, inverse, o);
+                }
+                rows.len() / 3
+            }
+            (1, 1) => {
+                let pairs = p[7 * first..].chunks_exact(7).zip(v[3 * first..].chunks_exact(3));
+                for (o, (x, y)) in rows.chunks_exact_mut(3).zip(pairs) {
+                    apply_row(&super::matrix_entries(x[0], x[1], x[2], x[3]), x, y, inverse, o);
+                }
+                rows.len() / 3
+            }
+            _ => 0,
+        },
+    )
 }
 
 /// Inverse poses `(q*, −R ᵀ·t)`.
 pub fn pose_inverse<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
-    map(p, 7, out, 7, |_, x, o| {
-        let (q, t) = load_pose(x);
-        let qi = q.conjugate();
-        store_pose(qi, -qi.mul_vec3(t), o);
-        Ok(())
-    })
+    super::map_blocks(
+        p,
+        7,
+        out,
+        7,
+        |_, x, o| {
+            inverse_row(x, o);
+            Ok(())
+        },
+        |p, first, rows| {
+            for (o, x) in rows.chunks_exact_mut(7).zip(p[7 * first..].chunks_exact(7)) {
+                inverse_row(x, o);
+            }
+            rows.len() / 7
+        },
+    )
+}
+
+#[inline(always)]
+fn inverse_row<T: Real>(x: &[T], o: &mut [T]) {
+    let m = super::matrix_entries(x[0], x[1], x[2], x[3]);
+    let r = rot_t(&m, [x[4], x[5], x[6]]);
+    o[0] = -x[0];
+    o[1] = -x[1];
+    o[2] = -x[2];
+    o[3] = x[3];
+    o[4] = -r[0];
+    o[5] = -r[1];
+    o[6] = -r[2];
 }
 
 /// Poses of row-major 4×4 matrices, validated: finite, last row `[0, 0, 0, 1]`, rotation
@@ -89,8 +194,8 @@ pub fn pose_from_matrix<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
     map(m, 16, out, 7, |i, x, o| {
         let mut a = [T::ZERO; 16];
         a.copy_from_slice(&x[..16]);
-        let d = DualQuat::try_from_mat4(&a).map_err(|e| e.at(i))?;
-        store_pose(d.real, Vec3::new(a[3], a[7], a[11]), o);
+        let q = DualQuat::try_rotation_of_mat4(&a).map_err(|e| e.at(i))?;
+        store_pose(q, Vec3::new(a[3], a[7], a[11]), o);
         Ok(())
     })
 }
