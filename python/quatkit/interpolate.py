@@ -47,6 +47,7 @@ import numpy as np
 
 from . import _core
 from ._arrays import as_float_array, contiguous, kernel, kernel_error, position
+from .rigid_spline import RigidSpline  # noqa: F401  (poses: quatkit.interpolate.RigidSpline)
 from .rotation import Rotation
 
 __all__ = [

@@ -1,0 +1,280 @@
+"""RigidSpline: keyframe curves of poses (rotation + translation), with twists.
+
+Methods:
+
+- ``"sclerp"``: screw motion between consecutive keys (C0 at keys, constant twist on each
+  segment): ``T_k · exp(s·log(T_k⁻¹·T_{k+1}))``, ``s`` the fraction of the segment's time.
+- ``"decoupled"``: the rotation by any rotation curve of :mod:`quatkit.interpolate`
+  (``rotation=``, default :class:`~quatkit.interpolate.CatmullRom`) and the translation
+  by a natural C2 cubic spline through the key translations.
+- ``"bspline"``: the cumulative cubic B-spline on SE(3) (Lovegrove, Patron-Perez & Sibley
+  2013) with the keys as control poses, approximating and C2; uniform knots over the time
+  span, and phantom control poses ``T_0·T_1⁻¹·T_0`` (and at the end likewise) so that it
+  starts at the first key and ends at the last. Its twist and the twist's derivative are
+  exact (the recursion of Sommer, Usenko, Schubert, Demmel & Cremers 2020).
+
+``velocity(t, frame)`` is the twist, angular part first like exponential coordinates,
+shape ``t.shape + (6,)``: ``frame="body"`` gives ``(ω_body, Rᵀ·ṗ)``, ``frame="world"``
+gives ``(ω_world, ṗ − ω_world × p)``; ``acceleration(t, frame)`` is its time derivative in
+the same frame. Times outside the keys are clamped.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ._arrays import F64, as_float_array
+from .rigid_transform import RigidTransform
+
+__all__ = ["RigidSpline"]
+
+_METHODS = ("sclerp", "decoupled", "bspline")
+_FRAMES = ("body", "world")
+
+
+def _poses(p: np.ndarray) -> RigidTransform:
+    return RigidTransform._from_pose(np.ascontiguousarray(p))
+
+
+def _exp(xi: np.ndarray) -> np.ndarray:
+    return RigidTransform.from_exp_coords(xi)._pose
+
+
+def _log(p: np.ndarray) -> np.ndarray:
+    return _poses(p).as_exp_coords()
+
+
+def _mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return (_poses(a) * _poses(b))._pose
+
+
+def _inv(a: np.ndarray) -> np.ndarray:
+    return _poses(a).inv()._pose
+
+
+def _rot_t(p: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Rᵀ·v for poses p."""
+    return _poses(p).rotation.apply(v, inverse=True)
+
+
+def _rot(p: np.ndarray, v: np.ndarray) -> np.ndarray:
+    return _poses(p).rotation.apply(v)
+
+
+def _ad_inv(p: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Ad_{T⁻¹}·(ω, v) = (Rᵀω, Rᵀ(v − t × ω))."""
+    w, v = x[..., :3], x[..., 3:]
+    t = p[..., 4:]
+    return np.concatenate([_rot_t(p, w), _rot_t(p, v - np.cross(t, w))], axis=-1)
+
+
+def _ad(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """ad_x·y = (ω_x × ω_y, ω_x × v_y + v_x × ω_y)."""
+    wx, vx, wy, vy = x[..., :3], x[..., 3:], y[..., :3], y[..., 3:]
+    return np.concatenate([np.cross(wx, wy), np.cross(wx, vy) + np.cross(vx, wy)], axis=-1)
+
+
+def _natural_cubic(times: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Second derivatives at the knots of the natural cubic spline through (times, y)."""
+    n = len(times)
+    m = np.zeros_like(y)
+    if n < 3:
+        return m
+    h = np.diff(times)
+    rhs = 6 * ((y[2:] - y[1:-1]) / h[1:, None] - (y[1:-1] - y[:-2]) / h[:-1, None])
+    diag = 2 * (h[:-1] + h[1:])
+    off = h[1:-1]
+    # Thomas algorithm (the system is symmetric, diagonally dominant)
+    c = np.zeros(n - 2)
+    d = np.zeros_like(rhs)
+    c[0] = off[0] / diag[0] if n > 3 else 0.0
+    d[0] = rhs[0] / diag[0]
+    for i in range(1, n - 2):
+        den = diag[i] - off[i - 1] * c[i - 1]
+        c[i] = off[i] / den if i < n - 3 else 0.0
+        d[i] = (rhs[i] - off[i - 1] * d[i - 1]) / den
+    for i in range(n - 4, -1, -1):
+        d[i] = d[i] - c[i] * d[i + 1]
+    m[1:-1] = d
+    return m
+
+
+class RigidSpline:
+    """A curve of rigid transforms through (or, for ``"bspline"``, near) keyframes.
+
+    Parameters
+    ----------
+    times : array_like, shape (n,)
+        Increasing key times.
+    transforms : RigidTransform, shape (n,)
+        The key poses.
+    method : {"sclerp", "decoupled", "bspline"}
+    rotation : class, optional
+        For ``"decoupled"``: a rotation curve of :mod:`quatkit.interpolate` built as
+        ``rotation(times, rotations)`` (default ``CatmullRom``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit import RigidTransform, Rotation
+    >>> from quatkit.interpolate import RigidSpline
+    >>> r = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 0, 2]])
+    >>> keys = RigidTransform.from_components([[0, 0, 0], [1, 0, 0], [2, 1, 0]], r)
+    >>> s = RigidSpline([0, 1, 2], keys, method="sclerp")
+    >>> s(1.0).translation.round(12)
+    array([1., 0., 0.])
+    >>> s.velocity(0.5)[:3].round(12)  # body angular velocity: 1 rad/s about z
+    array([0., 0., 1.])
+    """
+
+    def __init__(
+        self, times: Any, transforms: RigidTransform, method: str = "sclerp", rotation=None
+    ):
+        if method not in _METHODS:
+            raise ValueError(f"`method` must be one of {_METHODS}, got {method!r}.")
+        if not isinstance(transforms, RigidTransform):
+            raise TypeError(
+                f"Expected `transforms` to be a RigidTransform, got {type(transforms)}."
+            )
+        t = as_float_array(times, "times").astype(F64)
+        p = np.ascontiguousarray(transforms._pose.astype(F64))
+        if t.ndim != 1 or p.ndim != 2 or len(t) != len(p):
+            raise ValueError(
+                f"Expected `times` (n,) and `transforms` (n,) of one length, got {t.shape} and "
+                f"{transforms.shape}."
+            )
+        if len(t) < 2:
+            raise ValueError(f"RigidSpline needs at least 2 keys, got {len(t)}.")
+        if not np.isfinite(t).all():
+            raise ValueError("Found non-finite (NaN or inf) values in `times`.")
+        bad = np.flatnonzero(np.diff(t) <= 0)
+        if bad.size:
+            raise ValueError(f"`times` must be strictly increasing; not at index {bad[0] + 1}.")
+        self.times, self.method, self._p = t, method, p
+        if method == "sclerp":
+            self._xi = _log(_mul(_inv(p[:-1]), p[1:]))  # per-segment screw
+        elif method == "decoupled":
+            from . import interpolate
+            from .rotation import Rotation
+
+            cls = rotation if rotation is not None else interpolate.CatmullRom
+            self._rot = cls(t, Rotation._from_raw(np.ascontiguousarray(p[:, :4])))
+            self._m = _natural_cubic(t, p[:, 4:])
+        else:
+            phantom0 = _mul(_mul(p[:1], _inv(p[1:2])), p[:1])
+            phantom1 = _mul(_mul(p[-1:], _inv(p[-2:-1])), p[-1:])
+            c = np.concatenate([phantom0, p, phantom1])
+            self._omega = _log(_mul(_inv(c[:-1]), c[1:]))  # n + 1 relative screws
+            self._c = c
+            self._delta = (t[-1] - t[0]) / (len(t) - 1)
+
+    # -- evaluation -----------------------------------------------------------------------
+
+    def _clamped(self, t: Any) -> np.ndarray:
+        tt = as_float_array(t, "t").astype(F64)
+        if not np.isfinite(tt).all():
+            raise ValueError("Found non-finite (NaN or inf) values in `t`.")
+        return np.clip(tt, self.times[0], self.times[-1])
+
+    def _segment(self, tt: np.ndarray):
+        k = np.clip(np.searchsorted(self.times, tt, side="right") - 1, 0, len(self.times) - 2)
+        h = self.times[k + 1] - self.times[k]
+        return k, (tt - self.times[k]) / h, h
+
+    def _bspline_state(self, tt: np.ndarray, order: int):
+        """Pose, body twist and its derivative (per unit time) of the SE(3) B-spline."""
+        u = (tt - self.times[0]) / self._delta
+        i = np.clip(np.floor(u).astype(int), 0, len(self.times) - 2)
+        u = u - i
+        b = [
+            (5 + 3 * u - 3 * u**2 + u**3) / 6,
+            (1 + 3 * u + 3 * u**2 - 2 * u**3) / 6,
+            u**3 / 6,
+        ]
+        db = [(3 - 6 * u + 3 * u**2) / 6, (3 + 6 * u - 6 * u**2) / 6, u**2 / 2]
+        ddb = [u - 1, 1 - 2 * u, u]
+        pose = self._c[i]  # C_{i-1} (index shifted by the phantom)
+        w = np.zeros(tt.shape + (6,))
+        dw = np.zeros(tt.shape + (6,))
+        for j in range(3):
+            om = self._omega[i + j]
+            a = _exp(b[j][..., None] * om)
+            pose = _mul(pose, a)
+            if order:
+                y = _ad_inv(a, w)
+                step = db[j][..., None] * om
+                dw = _ad_inv(a, dw) + _ad(y, step) + ddb[j][..., None] * om
+                w = y + step
+        return pose, w / self._delta, dw / self._delta**2
+
+    def __call__(self, t: Any) -> RigidTransform:
+        """The poses at times ``t`` (any shape)."""
+        tt = self._clamped(t)
+        if self.method == "bspline":
+            return _poses(self._bspline_state(tt, 0)[0])
+        if self.method == "sclerp":
+            k, s, _ = self._segment(tt)
+            return _poses(_mul(self._p[k], _exp(s[..., None] * self._xi[k])))
+        r = self._rot(tt)
+        p, _, _ = self._translation(tt)
+        return RigidTransform.from_components(p, r)
+
+    def _translation(self, tt: np.ndarray):
+        k, s, h = self._segment(tt)
+        y, m = self._p[:, 4:], self._m
+        y0, y1, m0, m1 = y[k], y[k + 1], m[k], m[k + 1]
+        a, b, hh = (1 - s)[..., None], s[..., None], h[..., None]
+        pos = a * y0 + b * y1 + ((a**3 - a) * m0 + (b**3 - b) * m1) * hh**2 / 6
+        vel = (y1 - y0) / hh + ((1 - 3 * a**2) * m0 + (3 * b**2 - 1) * m1) * hh / 6
+        acc = a * m0 + b * m1
+        return pos, vel, acc
+
+    def _body(self, tt: np.ndarray):
+        """pose, body twist, body twist derivative."""
+        if self.method == "bspline":
+            return self._bspline_state(tt, 1)
+        if self.method == "sclerp":
+            k, s, h = self._segment(tt)
+            pose = _mul(self._p[k], _exp(s[..., None] * self._xi[k]))
+            w = self._xi[k] / h[..., None]
+            return pose, w, np.zeros_like(w)
+        pos, vel, acc = self._translation(tt)
+        r = self._rot(tt)
+        pose = RigidTransform.from_components(pos, r)._pose
+        wb = self._rot.angular_velocity(tt, frame="body")
+        dwb = self._rot.angular_acceleration(tt, frame="body")
+        vb = _rot_t(pose, vel)
+        # d/dt (Rᵀ·ṗ) = Rᵀ·p̈ − ω_body × (Rᵀ·ṗ)
+        dvb = _rot_t(pose, acc) - np.cross(wb, vb)
+        return pose, np.concatenate([wb, vb], -1), np.concatenate([dwb, dvb], -1)
+
+    def _twist(self, t: Any, frame: str, order: int) -> np.ndarray:
+        if frame not in _FRAMES:
+            raise ValueError(f"`frame` must be 'body' or 'world', got {frame!r}.")
+        pose, w, dw = self._body(self._clamped(t))
+        if frame == "body":
+            return w if order == 1 else dw
+        p = pose[..., 4:]
+        ww = _rot(pose, w[..., :3])
+        pdot = _rot(pose, w[..., 3:])
+        if order == 1:
+            return np.concatenate([ww, pdot - np.cross(ww, p)], -1)
+        dww = _rot(pose, dw[..., :3])  # R·ω̇_b (Ṙ·ω_b = R·(ω_b × ω_b) = 0)
+        pddot = _rot(pose, np.cross(w[..., :3], w[..., 3:]) + dw[..., 3:])
+        return np.concatenate([dww, pddot - np.cross(dww, p) - np.cross(ww, pdot)], -1)
+
+    def velocity(self, t: Any, frame: str = "body") -> np.ndarray:
+        """The twist at times ``t``, shape ``t.shape + (6,)`` (see the module docs)."""
+        return self._twist(t, frame, 1)
+
+    def acceleration(self, t: Any, frame: str = "body") -> np.ndarray:
+        """The time derivative of :meth:`velocity` in the same frame."""
+        return self._twist(t, frame, 2)
+
+    def __repr__(self) -> str:
+        return (
+            f"RigidSpline(<{len(self.times)} keys on [{self.times[0]}, {self.times[-1]}]>, "
+            f"method={self.method!r})"
+        )
