@@ -132,8 +132,9 @@ class RigidTransform:
     def from_matrix(matrix: Any) -> RigidTransform:
         """From 4×4 matrices ``[[R, t], [0, 0, 0, 1]]``, shape (..., 4, 4).
 
-        The rotation blocks are orthonormalized (the nearest rotation); a bottom row other
-        than ``[0, 0, 0, 1]``, non-finite values and ``det <= 0`` are errors.
+        The rotation blocks are orthonormalized (the nearest rotation, as scipy does: a
+        scale or shear is dropped; :func:`quatkit.matrix.decompose_affine` keeps it); a
+        bottom row other than ``[0, 0, 0, 1]``, non-finite values and ``det <= 0`` are errors.
 
         Examples
         --------
