@@ -96,3 +96,20 @@ fn slerp_does_not_depend_on_the_batch_split() {
         batch::slerp(&a, &b, &tt, o).unwrap();
     });
 }
+
+#[test]
+fn threaded_batches_equal_their_chunks() {
+    // above the threading threshold the whole call splits the rows between threads at
+    // places no lane block is aligned to; chunks of 65 537 rows start elsewhere again
+    let n = 300_001;
+    let q = units(n, 21);
+    let seq = EulerSeq::parse("XYZ").unwrap();
+    let mut whole = vec![0.0; 3 * n];
+    batch::to_euler(&q, seq, &mut whole).unwrap();
+    let mut parts = vec![0.0; 3 * n];
+    for first in (0..n).step_by(65_537) {
+        let last = (first + 65_537).min(n);
+        batch::to_euler(&q[4 * first..4 * last], seq, &mut parts[3 * first..3 * last]).unwrap();
+    }
+    assert!(whole.iter().zip(&parts).all(|(a, b)| a.to_bits() == b.to_bits()));
+}
