@@ -240,7 +240,13 @@ fn threaded_spline_evaluation_equals_one_time_at_a_time_and_reports_the_first_er
     let mut w = vec![0.0; 3 * n];
     curve.eval_angular(&t, 1, Frame::Body, Extrapolate::Error, &mut w).unwrap();
     for i in (0..n).step_by(1009).chain([n - 1]) {
-        assert_eq!(&out[4 * i..4 * i + 4], &curve.eval_one(t[i], Extrapolate::Error, i).unwrap().to_array()[..]);
+        // eval runs the lane path (its own tests compare it with eval_one within eps, in
+        // tests/lane_eval.rs); a time evaluated alone gives the same bits as in the threads
+        let mut one = [0.0; 4];
+        curve.eval(&t[i..i + 1], Extrapolate::Error, &mut one).unwrap();
+        assert_eq!(&out[4 * i..4 * i + 4], &one[..]);
+        let want = curve.eval_one(t[i], Extrapolate::Error, i).unwrap().to_array();
+        assert!(out[4 * i..4 * i + 4].iter().zip(want).all(|(a, b)| (a - b).abs() <= 16.0 * f64::EPSILON));
         let wi = curve.eval_angular_one(t[i], 1, Frame::Body, Extrapolate::Error, i).unwrap();
         assert_eq!(&w[3 * i..3 * i + 3], &wi.to_array()[..]);
     }

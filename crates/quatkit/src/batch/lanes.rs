@@ -187,6 +187,91 @@ fn slerp_lanes(a: &[Lane; 4], b: &[Lane; 4], t: &Lane) -> [Lane; 4] {
     out
 }
 
+/// `Quat::slerp_long` on lane blocks: the arc from `a` to `b` as given (no hemisphere
+/// flip), the spline evaluators' slerp. The half angle `atan2(|b − a|, |b + a|)` may pass
+/// π/4 here, so the ratio is taken the way that keeps it in `[0, 1]` and reflected
+/// (`atan2(m, p) = π/2 − atan(p/m)` for `m > p`). Lanes where the lane formula is not the
+/// scalar one get `scalar[l] = true` (their result is a placeholder) and the caller
+/// recomputes them with the scalar code: exactly antipodal ends (the scalar tie-break) and
+/// `|t|` beyond `FAR_T` or NaN (the scalar far-extrapolation formula).
+#[inline(always)]
+pub(crate) fn slerp_long_lanes(a: &[Lane; 4], b: &[Lane; 4], t: &Lane, scalar: &mut [bool; LANES]) -> [Lane; 4] {
+    let (mut ratio, mut long, mut tl) = ([0.0; LANES], [false; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        let (mut m, mut p) = (0.0, 0.0);
+        for c in 0..4 {
+            m += (b[c][l] - a[c][l]) * (b[c][l] - a[c][l]);
+            p += (b[c][l] + a[c][l]) * (b[c][l] + a[c][l]);
+        }
+        let (m, p) = (m.sqrt(), p.sqrt());
+        let bad = p == 0.0 || !(t[l].abs() <= crate::quat::interpolation::FAR_T);
+        scalar[l] |= bad;
+        long[l] = m > p;
+        ratio[l] = if bad {
+            0.0
+        } else if m > p {
+            p / m
+        } else {
+            m / p
+        };
+        tl[l] = if bad { 0.0 } else { t[l] };
+    }
+    let half = atan_unit(&ratio);
+    let (mut theta, mut ut, mut tt) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        theta[l] = if long[l] { core::f64::consts::PI - 2.0 * half[l] } else { 2.0 * half[l] };
+        ut[l] = (1.0 - tl[l]) * theta[l];
+        tt[l] = tl[l] * theta[l];
+    }
+    let (s, su, st) = (sinc(&theta), sinc(&ut), sinc(&tt));
+    let mut out = [[0.0; LANES]; 4];
+    for l in 0..LANES {
+        let (w0, w1) = ((1.0 - tl[l]) * su[l] / s[l], tl[l] * st[l] / s[l]);
+        for c in 0..4 {
+            let lerp = a[c][l] + (b[c][l] - a[c][l]) * tl[l];
+            out[c][l] = if theta[l] == 0.0 { lerp } else { a[c][l] * w0 + b[c][l] * w1 };
+        }
+    }
+    out
+}
+
+/// Hamilton products `a·b` on lane blocks (`Quat`'s `Mul`, same order of operations).
+#[inline(always)]
+pub(crate) fn mul_lanes(a: &[Lane; 4], b: &[Lane; 4]) -> [Lane; 4] {
+    let mut o = [[0.0; LANES]; 4];
+    for l in 0..LANES {
+        let (px, py, pz, pw) = (a[0][l], a[1][l], a[2][l], a[3][l]);
+        let (rx, ry, rz, rw) = (b[0][l], b[1][l], b[2][l], b[3][l]);
+        o[0][l] = pw * rx + px * rw + (py * rz - pz * ry);
+        o[1][l] = pw * ry + py * rw + (pz * rx - px * rz);
+        o[2][l] = pw * rz + pz * rw + (px * ry - py * rx);
+        o[3][l] = pw * rw - (px * rx + py * ry + pz * rz);
+    }
+    o
+}
+
+/// `exp` of pure quaternions `(v, 0)`, `(v·sinc|v|, cos|v|)`, on lane blocks; lanes with
+/// `|v|` beyond the reduction's range (or NaN) get `scalar[l] = true` and a placeholder.
+#[inline(always)]
+pub(crate) fn exp_pure_lanes(v: &[Lane; 3], scalar: &mut [bool; LANES]) -> [Lane; 4] {
+    let mut a = [0.0; LANES];
+    for l in 0..LANES {
+        let n = (v[0][l] * v[0][l] + v[1][l] * v[1][l] + v[2][l] * v[2][l]).sqrt();
+        let bad = !(n <= T_LIMIT);
+        scalar[l] |= bad;
+        a[l] = if bad { 0.0 } else { n };
+    }
+    let (s, c) = sinc_cos(&a);
+    let mut o = [[0.0; LANES]; 4];
+    for l in 0..LANES {
+        for k in 0..3 {
+            o[k][l] = v[k][l] * s[l];
+        }
+        o[3][l] = c[l];
+    }
+    o
+}
+
 /// Slerps the elements `start..start + out.len()/4` (of the broadcast batch: `s0`, `s1`,
 /// `st` are 0 for an operand given once, 1 otherwise) in lane arrays; returns how many
 /// leading elements it wrote: all of them.

@@ -33,7 +33,7 @@ mod algebra;
 mod convert;
 mod euler_lanes;
 mod interp;
-mod lanes;
+pub(crate) mod lanes;
 mod matrix;
 mod rigid;
 mod rotate;

@@ -6,11 +6,13 @@
 
 use super::keys::{locate, validate_times, Extrapolate, SegmentIndex};
 use super::kinematics::{angular, Frame};
+use crate::batch::lanes::{exp_pure_lanes, mul_lanes, slerp_long_lanes, Lane, LANES};
 use crate::error::{Error, Result};
 use crate::jet::Jet;
 use crate::quat::Quat;
 use crate::real::Real;
 use crate::vec3::Vec3;
+use multiversion::multiversion;
 
 /// How a segment turns its four controls `[c0, c1, c2, c3]` into a curve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -54,6 +56,10 @@ pub struct Piecewise<T> {
     pub(crate) local_knots: Vec<[T; 6]>,
     /// Finds the segment of a time; made by `validated()` (empty before).
     pub(crate) lookup: SegmentIndex<T>,
+    /// For `CumulativeBSpline`: `log(c_{j−1}* c_j)`, j = 1..3, per segment (the lane
+    /// evaluator's form: three exps and products instead of three logs per time); made by
+    /// `validated()` with the scalar evaluator's own formula, empty for other kinds.
+    pub(crate) logs: Vec<[Vec3<T>; 3]>,
 }
 
 #[inline]
@@ -158,13 +164,20 @@ impl<T: Real> Piecewise<T> {
         controls: Vec<[Quat<T>; 4]>,
         local_knots: Vec<[T; 6]>,
     ) -> Result<Self> {
-        Piecewise { knots, kind, controls, local_knots, lookup: SegmentIndex::default() }.validated()
+        Piecewise { knots, kind, controls, local_knots, lookup: SegmentIndex::default(), logs: vec![] }.validated()
     }
 
     /// `self` once [`Piecewise::validate`] passes, with its segment lookup table built.
     fn validated(mut self) -> Result<Self> {
         self.validate()?;
         self.lookup = SegmentIndex::new(&self.knots);
+        if self.kind == SegmentKind::CumulativeBSpline {
+            self.logs = self
+                .controls
+                .iter()
+                .map(|c| core::array::from_fn(|j| (c[j].conjugate() * c[j + 1]).ln().vector()))
+                .collect();
+        }
         Ok(self)
     }
 
@@ -225,7 +238,15 @@ impl<T: Real> Piecewise<T> {
         if self.kind == SegmentKind::CumulativeBSpline {
             let k = self.local(i).map(Jet::constant);
             let tj = Jet::variable(t0 + u * dt, T::ONE);
-            let q = segment(self.kind, &c, &k, Jet::constant(t0), Jet::constant(dt), tj);
+            // the segment's logs are constants: taken from the table, not as logs of jets
+            // (three jet logarithms per time were most of the cost, 9× the evaluation)
+            let b = bspline_basis(&k, tj);
+            let (b3, b2) = (b[3], b[2] + b[3]);
+            let mut q = c[0];
+            for (w, bj) in self.logs[i].iter().zip([b[1] + b2, b2, b3]) {
+                let v = Vec3::new(Jet::constant(w.x), Jet::constant(w.y), Jet::constant(w.z));
+                q = q * Quat::from_vector_scalar(v * bj, Jet::constant(T::ZERO)).exp();
+            }
             return Ok(angular(q, order, frame));
         }
         // Derivatives in the segment parameter u, then divided by Δ (or Δ²): jets in time
@@ -247,14 +268,93 @@ impl<T: Real> Piecewise<T> {
     /// on both cores for long `t` (each time is evaluated by the same code either way).
     pub fn eval(&self, t: &[T], mode: Extrapolate, out: &mut [T]) -> Result<()> {
         crate::batch::check_out(out.len(), t.len(), 4)?;
+        let lanes = !matches!(self.kind, SegmentKind::Step | SegmentKind::GltfCubic);
         crate::batch::parallel_rows(out, 4, |start, rows| {
-            for (k, o) in rows.chunks_exact_mut(4).enumerate() {
-                let (i, tk) = (start + k, t[start + k]);
-                self.eval_one(tk, mode, i)?.store(o);
-                crate::batch::finite_row(i, &[&[tk]], o)?;
+            if lanes {
+                return eval_rows(self, t, mode, start, rows);
             }
-            Ok(())
+            self.eval_scalar(t, mode, start, rows)
         })
+    }
+
+    /// Rows `start..` of [`Piecewise::eval`] one time at a time by the scalar code.
+    fn eval_scalar(&self, t: &[T], mode: Extrapolate, start: usize, rows: &mut [T]) -> Result<()> {
+        for (k, o) in rows.chunks_exact_mut(4).enumerate() {
+            let (i, tk) = (start + k, t[start + k]);
+            self.eval_one(tk, mode, i)?.store(o);
+            crate::batch::finite_row(i, &[&[tk]], o)?;
+        }
+        Ok(())
+    }
+
+    /// One block of [`LANES`] located times (segment `seg[l]`, parameter `u[l]`, absolute time
+    /// `at[l]` for the B-spline) on the lanes, in f64 for both float types: the scalar
+    /// formulas of [`segment`] with the lane slerp, exp and product. Lanes the lane formulas
+    /// do not cover are marked in `scalar` for the caller.
+    #[inline(always)]
+    fn lanes(&self, seg: &[usize; LANES], u: &Lane, at: &Lane, scalar: &mut [bool; LANES]) -> [Lane; 4] {
+        let ctl = |j: usize| -> [Lane; 4] {
+            let mut c = [[0.0; LANES]; 4];
+            for l in 0..LANES {
+                let q = self.controls[seg[l]][j];
+                (c[0][l], c[1][l], c[2][l], c[3][l]) = (q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64());
+            }
+            c
+        };
+        match self.kind {
+            SegmentKind::Slerp => slerp_long_lanes(&ctl(0), &ctl(1), u, scalar),
+            SegmentKind::Squad => {
+                let mut h = [0.0; LANES];
+                for l in 0..LANES {
+                    h[l] = 2.0 * u[l] * (1.0 - u[l]);
+                }
+                let outer = slerp_long_lanes(&ctl(0), &ctl(3), u, scalar);
+                let inner = slerp_long_lanes(&ctl(1), &ctl(2), u, scalar);
+                slerp_long_lanes(&outer, &inner, &h, scalar)
+            }
+            SegmentKind::Bezier => {
+                let (c0, c1, c2, c3) = (ctl(0), ctl(1), ctl(2), ctl(3));
+                let (b01, b12, b23) = (
+                    slerp_long_lanes(&c0, &c1, u, scalar),
+                    slerp_long_lanes(&c1, &c2, u, scalar),
+                    slerp_long_lanes(&c2, &c3, u, scalar),
+                );
+                let (b012, b123) = (slerp_long_lanes(&b01, &b12, u, scalar), slerp_long_lanes(&b12, &b23, u, scalar));
+                slerp_long_lanes(&b012, &b123, u, scalar)
+            }
+            SegmentKind::RotvecCubic => {
+                let (c1, c2, c3) = (ctl(1), ctl(2), ctl(3));
+                let mut half = [[0.0; LANES]; 3];
+                for l in 0..LANES {
+                    for k in 0..3 {
+                        half[k][l] = ((c1[k][l] * u[l] + c2[k][l]) * u[l] + c3[k][l]) * u[l] * 0.5;
+                    }
+                }
+                mul_lanes(&ctl(0), &exp_pure_lanes(&half, scalar))
+            }
+            SegmentKind::CumulativeBSpline => {
+                let mut b = [[0.0; LANES]; 3];
+                for l in 0..LANES {
+                    let k = self.local_knots[seg[l]].map(|x| x.to_f64());
+                    let n = bspline_basis(&k, at[l]);
+                    b[2][l] = n[3];
+                    b[1][l] = n[2] + n[3];
+                    b[0][l] = n[1] + b[1][l];
+                }
+                let mut q = ctl(0);
+                for j in 0..3 {
+                    let mut v = [[0.0; LANES]; 3];
+                    for l in 0..LANES {
+                        let w = self.logs[seg[l]][j];
+                        (v[0][l], v[1][l], v[2][l]) =
+                            (w.x.to_f64() * b[j][l], w.y.to_f64() * b[j][l], w.z.to_f64() * b[j][l]);
+                    }
+                    q = mul_lanes(&q, &exp_pure_lanes(&v, scalar));
+                }
+                q
+            }
+            SegmentKind::Step | SegmentKind::GltfCubic => unreachable!("evaluated by the scalar path"),
+        }
     }
 
     /// Angular velocities or accelerations at every time in `t` (3 per time).
@@ -272,4 +372,59 @@ impl<T: Real> Piecewise<T> {
             Ok(())
         })
     }
+}
+
+/// Rows `start..` of [`Piecewise::eval`] in blocks of [`LANES`] times: each time's segment
+/// from the table, the segment formula on the lanes (compiled for AVX-512, AVX2+FMA and the
+/// baseline). A block with a time the scalar path rejects runs the scalar loop, so the error
+/// is the one (and at the index) the scalar path reports; lanes the lane formulas do not
+/// cover (far extrapolation, antipodal slerp ends) take the scalar segment on their own. The
+/// last, short block is padded with the first segment at u = 0, so a time's result does not
+/// depend on where it sits in the batch.
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
+fn eval_rows<T: Real>(curve: &Piecewise<T>, t: &[T], mode: Extrapolate, start: usize, out: &mut [T]) -> Result<()> {
+    let rows = out.len() / 4;
+    let mut done = 0;
+    while done < rows {
+        let (base, m) = (start + done, (rows - done).min(LANES));
+        let block = &mut out[4 * done..4 * (done + m)];
+        let (mut seg, mut u, mut at) = ([0usize; LANES], [0.0f64; LANES], [0.0f64; LANES]);
+        if curve.kind == SegmentKind::CumulativeBSpline {
+            at = [curve.local_knots[0][2].to_f64(); LANES];
+        }
+        let mut ok = true;
+        for l in 0..m {
+            match locate(&curve.knots, &curve.lookup, t[base + l], mode, base + l) {
+                Ok((i, ul, _)) => {
+                    seg[l] = i;
+                    u[l] = ul.to_f64();
+                    let (t0, dt) = (curve.knots[i], curve.knots[i + 1] - curve.knots[i]);
+                    at[l] = (t0 + ul * dt).to_f64();
+                }
+                Err(_) => {
+                    ok = false;
+                    break;
+                }
+            }
+        }
+        if !ok {
+            curve.eval_scalar(t, mode, base, block)?;
+            done += m;
+            continue;
+        }
+        let mut scalar = [false; LANES];
+        let q = curve.lanes(&seg, &u, &at, &mut scalar);
+        for (l, o) in block.chunks_exact_mut(4).enumerate() {
+            if scalar[l] {
+                curve.eval_one(t[base + l], mode, base + l)?.store(o);
+            } else {
+                for c in 0..4 {
+                    o[c] = T::from_f64(q[c][l]);
+                }
+            }
+            crate::batch::finite_row(base + l, &[&[t[base + l]]], o)?;
+        }
+        done += m;
+    }
+    Ok(())
 }

@@ -1,0 +1,155 @@
+//! The curves' batch evaluation (`Piecewise::eval`, blocks of 64 times on the lanes: lane
+//! slerp, exp and products with polynomial trigonometry) against the scalar evaluator of one
+//! time (`Piecewise::eval_one`, libm's `atan2`/`sin`/`cos`), for every segment kind the lanes
+//! take: within a few eps per component, the fallbacks (far extrapolation, antipodal ends,
+//! errors) identical to the scalar path, and every time's result independent of where it
+//! sits in the batch.
+
+use quatkit::spline::{bspline, c2, catmull_rom, hermite, kochanek_bartels, squad};
+use quatkit::spline::{Extrapolate, Frame, Piecewise, SegmentKind};
+use quatkit::{Quat, Real, Vec3};
+
+fn lcg(state: &mut u64) -> f64 {
+    *state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+    ((*state >> 11) as f64) / ((1u64 << 53) as f64)
+}
+
+/// A random walk of `n` keys, steps up to `max_step` rad, at uneven times.
+fn walk<T: Real>(n: usize, max_step: f64, seed: u64) -> (Vec<T>, Vec<Quat<T>>) {
+    let mut s = seed;
+    let (mut times, mut keys) = (vec![], vec![]);
+    let (mut t, mut q) = (0.0, Quat::<f64>::IDENTITY);
+    for _ in 0..n {
+        times.push(T::from_f64(t));
+        keys.push(Quat::from_xyzw(T::from_f64(q.x), T::from_f64(q.y), T::from_f64(q.z), T::from_f64(q.w)));
+        let v = Vec3::new(lcg(&mut s) - 0.5, lcg(&mut s) - 0.5, lcg(&mut s) - 0.5);
+        q = q * Quat::from_scaled_axis(v * (max_step * lcg(&mut s) / v.length()));
+        t += 0.2 + 1.6 * lcg(&mut s);
+    }
+    (times, keys)
+}
+
+/// Every builder whose curves the lanes evaluate (Slerp with keys as given: arcs beyond
+/// 90° take the long way, which the lane slerp must follow as `slerp_long` does).
+fn curves<T: Real>(n: usize, max_step: f64, seed: u64) -> Vec<(&'static str, Piecewise<T>)> {
+    let (times, keys) = walk::<T>(n, max_step, seed);
+    let mut raw = keys.clone();
+    for (i, q) in raw.iter_mut().enumerate() {
+        if i % 3 == 1 {
+            *q = -*q; // signs as given: some segments are long arcs
+        }
+    }
+    let slerp_controls = raw.windows(2).map(|w| [w[0], w[1], w[0], w[1]]).collect();
+    let w: Vec<Vec3<T>> =
+        (0..n).map(|i| Vec3::new(T::from_f64(0.3), T::from_f64(-0.2 * i as f64 / n as f64), T::ONE)).collect();
+    let tcb = vec![T::from_f64(0.2); n];
+    vec![
+        ("slerp", Piecewise::new(times.clone(), SegmentKind::Slerp, slerp_controls, vec![]).unwrap()),
+        ("squad", squad::build(&times, &keys).unwrap()),
+        ("catmull-rom", catmull_rom::build(&times, &keys, catmull_rom::Parameterization::Time).unwrap()),
+        ("kochanek-bartels", kochanek_bartels::build(&times, &keys, &tcb, &tcb, &tcb).unwrap()),
+        ("hermite", hermite::build(&times, &keys, &w, Frame::Body).unwrap()),
+        ("b-spline", bspline::build(&times, &keys).unwrap()),
+        ("rotvec c2", c2::build(&times, &keys, c2::Boundary::ChordRates, None).unwrap()),
+    ]
+}
+
+/// Times inside, on the knots, just outside, and far outside (the scalar far formula).
+fn times_for<T: Real>(knots: &[T], seed: u64) -> Vec<T> {
+    let mut s = seed;
+    let (a, b) = (knots[0].to_f64(), knots[knots.len() - 1].to_f64());
+    let mut t: Vec<T> = (0..1000).map(|_| T::from_f64(a + (b - a) * lcg(&mut s))).collect();
+    t.extend(knots.iter().copied());
+    t.extend([a - 0.3, b + 0.4, a - 1e3, b + 5e4, b + 1e7].map(T::from_f64));
+    t.extend((0..37).map(|_| T::from_f64(a + (b - a) * lcg(&mut s))));
+    t
+}
+
+fn check<T: Real>(tol_eps: f64) {
+    for (seed, step) in [(1u64, 0.3), (2, 1.2), (3, 2.8)] {
+        for (name, curve) in curves::<T>(40, step, seed) {
+            let t = times_for(curve.knots(), seed + 10);
+            for mode in [Extrapolate::Clamp, Extrapolate::Extrapolate] {
+                let mut out = vec![T::ZERO; 4 * t.len()];
+                curve.eval(&t, mode, &mut out).unwrap();
+                for (i, &ti) in t.iter().enumerate() {
+                    let want = curve.eval_one(ti, mode, i).unwrap().to_array();
+                    // extrapolation scales the weights (|1 − u| + |u|)
+                    let u = ((ti.to_f64() - curve.knots()[0].to_f64()).abs() + 1.0).max(1.0);
+                    let far = (u / 0.2).min(1e8);
+                    // A long arc of 4D angle π − φ is ill-conditioned like 1/sin φ (the
+                    // weights divide by sin θ = sin φ, and θ itself is rounded to the ulp of
+                    // ~π in either code): the tolerance carries that factor.
+                    let seg = curve.knots().partition_point(|k| *k <= ti).clamp(1, curve.knots().len() - 1) - 1;
+                    let c = curve.controls()[seg];
+                    let d = c[0].dot(c[1]).to_f64();
+                    let cond = if name == "slerp" && d < 0.0 { 1.0 / (1.0 - d * d).sqrt().max(1e-3) } else { 1.0 };
+                    for c in 0..4 {
+                        let (f, w) = (out[4 * i + c].to_f64(), want[c].to_f64());
+                        let tol = tol_eps
+                            * cond
+                            * T::EPSILON.to_f64()
+                            * if mode == Extrapolate::Extrapolate { far } else { 1.0 };
+                        assert!(
+                            (f - w).abs() <= tol,
+                            "{name} step {step} {mode:?} t[{i}] = {ti:?} comp {c}: {f} vs {w}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn lane_evaluation_equals_the_scalar_evaluator_f64() {
+    check::<f64>(16.0);
+}
+
+#[test]
+fn lane_evaluation_equals_the_scalar_evaluator_f32() {
+    // the lanes compute in f64: the f32 scalar path's own rounding is the difference
+    check::<f32>(24.0);
+}
+
+#[test]
+fn results_do_not_depend_on_the_position_in_the_batch() {
+    for (name, curve) in curves::<f64>(50, 1.0, 7) {
+        let t = times_for(curve.knots(), 8);
+        let mut whole = vec![0.0; 4 * t.len()];
+        curve.eval(&t, Extrapolate::Extrapolate, &mut whole).unwrap();
+        for split in [1usize, 7, 63, 64, 65, 333] {
+            for (k, chunk) in t.chunks(split).enumerate() {
+                let mut part = vec![0.0; 4 * chunk.len()];
+                curve.eval(chunk, Extrapolate::Extrapolate, &mut part).unwrap();
+                assert_eq!(&part[..], &whole[4 * k * split..4 * (k * split + chunk.len())], "{name} split {split}");
+            }
+        }
+    }
+}
+
+#[test]
+fn antipodal_slerp_ends_take_the_scalar_tie_break() {
+    let q = Quat::from_xyzw(0.1f64, -0.3, 0.5, 0.8).normalize();
+    let curve = Piecewise::new(vec![0.0, 1.0], SegmentKind::Slerp, vec![[q, -q, q, -q]], vec![]).unwrap();
+    let t: Vec<f64> = (0..100).map(|i| i as f64 / 99.0).collect();
+    let mut out = vec![0.0; 400];
+    curve.eval(&t, Extrapolate::Error, &mut out).unwrap();
+    for (i, &ti) in t.iter().enumerate() {
+        assert_eq!(&out[4 * i..4 * i + 4], &curve.eval_one(ti, Extrapolate::Error, i).unwrap().to_array()[..]);
+    }
+}
+
+#[test]
+fn errors_name_the_first_bad_time_as_the_scalar_path_does() {
+    let (_, curve) = curves::<f64>(10, 0.5, 4).remove(1);
+    let mut t: Vec<f64> = (0..200).map(|i| i as f64 * 0.01).collect();
+    t[130] = f64::NAN;
+    t[150] = 1e9;
+    let mut out = vec![0.0; 800];
+    let err = curve.eval(&t, Extrapolate::Error, &mut out).unwrap_err();
+    assert_eq!(err, curve.eval_one(t[130], Extrapolate::Error, 130).unwrap_err());
+    t[130] = 0.5;
+    let err = curve.eval(&t, Extrapolate::Error, &mut out).unwrap_err();
+    assert_eq!(err, curve.eval_one(t[150], Extrapolate::Error, 150).unwrap_err());
+}
