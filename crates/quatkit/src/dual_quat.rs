@@ -118,8 +118,24 @@ pub(crate) fn left_jacobian_mul<T: Real>(w: Vec3<T>, v: Vec3<T>) -> Vec3<T> {
     v + wv * a + w.cross(wv) * b
 }
 
+/// The pose `(exp(ω), J(ω)·v)` of exponential coordinates, with one `cos`/`sinc` of the half
+/// angle shared by the rotation and the Jacobian (`sin θ = θ·sinc(θ/2)·cos(θ/2)`).
+pub(crate) fn exp_coords_pose<T: Real>(w: Vec3<T>, v: Vec3<T>) -> (Quat<T>, Vec3<T>) {
+    let th2 = w.length_squared();
+    if !th2.is_finite() {
+        return (Quat::from_scaled_axis(w), left_jacobian_mul(w, v));
+    }
+    let (c, s) = crate::real::cos_sinc_from_sq(th2 * T::from_f64(0.25));
+    let q = Quat::from_vector_scalar(w * (T::HALF * s), c);
+    let a = T::HALF * s * s;
+    // (θ − sin θ)/θ³ = (1 − s·c)/θ² above 1 (s·c = sin θ/θ ≤ 0.85: no cancellation)
+    let b = if th2 < T::ONE { jac_c2(th2.sqrt()) } else { (T::ONE - s * c) / th2 };
+    let wv = w.cross(v);
+    (q, v + wv * a + w.cross(wv) * b)
+}
+
 /// `J(ω)⁻¹·t` for a unit quaternion `r = (sin h·ω̂, cos h)` (so `ω = 2h·ω̂`, `h ∈ [0, π)`).
-fn inv_left_jacobian_mul<T: Real>(r: Quat<T>, t: Vec3<T>) -> (Vec3<T>, Vec3<T>) {
+pub(crate) fn inv_left_jacobian_mul<T: Real>(r: Quat<T>, t: Vec3<T>) -> (Vec3<T>, Vec3<T>) {
     let vr = r.vector();
     let s = vr.length();
     let h = s.atan2(r.scalar());
@@ -258,8 +274,7 @@ impl<T: Real> DualQuat<T> {
     pub fn exp(self) -> Self {
         let u = self.real.vector();
         let w = self.dual.vector();
-        let r = Quat::from_scaled_axis(u * T::TWO);
-        let t = left_jacobian_mul(u * T::TWO, w * T::TWO);
+        let (r, t) = exp_coords_pose(u * T::TWO, w * T::TWO);
         let unit = Self::from_rotation_translation(r, t);
         let es = self.real.scalar().exp();
         let sd = self.dual.scalar();
@@ -299,7 +314,8 @@ impl<T: Real> DualQuat<T> {
     /// The unit dual quaternion of the exponential coordinates `(ω, v)`.
     #[must_use]
     pub fn from_exp_coords(w: Vec3<T>, v: Vec3<T>) -> Self {
-        Self::from_rotation_translation(Quat::from_scaled_axis(w), left_jacobian_mul(w, v))
+        let (q, t) = exp_coords_pose(w, v);
+        Self::from_rotation_translation(q, t)
     }
 
     /// The row-major 4×4 homogeneous matrix of a unit dual quaternion.

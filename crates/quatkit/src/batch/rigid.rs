@@ -15,7 +15,7 @@
 //! `dq_normalize`, `dq_norm`, `dq_exp`, `dq_ln`, `dq_pow`.
 
 use super::{broadcast, check_finite, check_out, count, map, zip2};
-use crate::dual_quat::{left_jacobian_mul, DualQuat};
+use crate::dual_quat::{exp_coords_pose, inv_left_jacobian_mul, DualQuat};
 use crate::error::{Error, Result};
 use crate::quat::Quat;
 use crate::real::Real;
@@ -243,7 +243,7 @@ pub fn pose_to_exp_coords<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
     map(p, 7, out, 6, |_, x, o| {
         let (q, t) = load_pose(x);
         let q = if q.w < T::ZERO { -q } else { q };
-        let (w, v) = DualQuat::from_rotation_translation(q, t).to_exp_coords();
+        let (w, v) = inv_left_jacobian_mul(q, t);
         w.store(o);
         v.store(&mut o[3..]);
         Ok(())
@@ -256,7 +256,8 @@ pub fn pose_from_exp_coords<T: Real>(e: &[T], out: &mut [T]) -> Result<()> {
     map(e, 6, out, 7, |_, x, o| {
         let w = Vec3::load(x);
         let v = Vec3::load(&x[3..]);
-        store_pose(Quat::from_scaled_axis(w), left_jacobian_mul(w, v), o);
+        let (q, t) = exp_coords_pose(w, v);
+        store_pose(q, t, o);
         Ok(())
     })
 }
@@ -292,8 +293,9 @@ pub fn pose_pow<T: Real>(p: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     zip3((p, 7), (&[], 0), t, out, 7, |x, _, s, o| {
         let (q, tr) = load_pose(x);
         let q = if q.w < T::ZERO { -q } else { q };
-        let (w, v) = DualQuat::from_rotation_translation(q, tr).to_exp_coords();
-        store_pose(Quat::from_scaled_axis(w * s), left_jacobian_mul(w * s, v * s), o);
+        let (w, v) = inv_left_jacobian_mul(q, tr);
+        let (q, t) = exp_coords_pose(w * s, v * s);
+        store_pose(q, t, o);
     })
 }
 
@@ -310,9 +312,8 @@ pub fn pose_sclerp<T: Real>(a: &[T], b: &[T], t: &[T], out: &mut [T]) -> Result<
         let qd = qai * qb;
         let qd = if qd.w < T::ZERO { -qd } else { qd };
         let td = qai.mul_vec3(tb - ta);
-        let (w, v) = DualQuat::from_rotation_translation(qd, td).to_exp_coords();
-        let qs = Quat::from_scaled_axis(w * s);
-        let ts = left_jacobian_mul(w * s, v * s);
+        let (w, v) = inv_left_jacobian_mul(qd, td);
+        let (qs, ts) = exp_coords_pose(w * s, v * s);
         store_pose((qa * qs).renormalize(), ta + qa.mul_vec3(ts), o);
     })
 }
