@@ -11,7 +11,8 @@ Methods:
   2013) with the keys as control poses, approximating and C2; uniform knots over the time
   span, and phantom control poses ``T_0·T_1⁻¹·T_0`` (and at the end likewise) so that it
   starts at the first key and ends at the last. Its twist and the twist's derivative are
-  exact (the recursion of Sommer, Usenko, Schubert, Demmel & Cremers 2020).
+  exact (the recursion of Sommer, Usenko, Schubert, Demmel & Cremers 2020). With
+  ``interpolating=True`` the control poses are solved for so that it passes every key.
 
 ``velocity(t, frame)`` is the twist, angular part first like exponential coordinates,
 shape ``t.shape + (6,)``: ``frame="body"`` gives ``(ω_body, Rᵀ·ṗ)``, ``frame="world"``
@@ -76,6 +77,18 @@ def _ad(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     return np.concatenate([np.cross(wx, wy), np.cross(wx, vy) + np.cross(vx, wy)], axis=-1)
 
 
+def _adjoint(p: np.ndarray) -> np.ndarray:
+    """The 6×6 adjoint of one pose on (ω, v): [[R, 0], [t̂·R, R]]."""
+    r = _poses(p).rotation.as_matrix()
+    t = p[4:]
+    hat = np.array([[0, -t[2], t[1]], [t[2], 0, -t[0]], [-t[1], t[0], 0]])
+    out = np.zeros((6, 6))
+    out[:3, :3] = r
+    out[3:, 3:] = r
+    out[3:, :3] = hat @ r
+    return out
+
+
 def _natural_cubic(times: np.ndarray, y: np.ndarray) -> np.ndarray:
     """Second derivatives at the knots of the natural cubic spline through (times, y)."""
     n = len(times)
@@ -114,6 +127,9 @@ class RigidSpline:
     rotation : class, optional
         For ``"decoupled"``: a rotation curve of :mod:`quatkit.interpolate` built as
         ``rotation(times, rotations)`` (default ``CatmullRom``).
+    interpolating : bool
+        For ``"bspline"``: solve for control poses so that the curve passes through every
+        key at its time (like ``CumulativeBSpline(interpolating=True)``), still C2.
 
     Examples
     --------
@@ -130,7 +146,12 @@ class RigidSpline:
     """
 
     def __init__(
-        self, times: Any, transforms: RigidTransform, method: str = "sclerp", rotation=None
+        self,
+        times: Any,
+        transforms: RigidTransform,
+        method: str = "sclerp",
+        rotation=None,
+        interpolating: bool = False,
     ):
         if method not in _METHODS:
             raise ValueError(f"`method` must be one of {_METHODS}, got {method!r}.")
@@ -163,12 +184,86 @@ class RigidSpline:
             self._rot = cls(t, Rotation._from_raw(np.ascontiguousarray(p[:, :4])))
             self._m = _natural_cubic(t, p[:, 4:])
         else:
-            phantom0 = _mul(_mul(p[:1], _inv(p[1:2])), p[:1])
-            phantom1 = _mul(_mul(p[-1:], _inv(p[-2:-1])), p[-1:])
-            c = np.concatenate([phantom0, p, phantom1])
-            self._omega = _log(_mul(_inv(c[:-1]), c[1:]))  # n + 1 relative screws
-            self._c = c
             self._delta = (t[-1] - t[0]) / (len(t) - 1)
+            self._controls(p)
+            if interpolating:
+                self._interpolate(p)
+        self.interpolating = bool(interpolating) and method == "bspline"
+
+    def _controls(self, p: np.ndarray) -> None:
+        """Control poses ``p`` with the phantom end poses, and the relative screws."""
+        phantom0 = _mul(_mul(p[:1], _inv(p[1:2])), p[:1])
+        phantom1 = _mul(_mul(p[-1:], _inv(p[-2:-1])), p[-1:])
+        c = np.concatenate([phantom0, p, phantom1])
+        self._omega = _log(_mul(_inv(c[:-1]), c[1:]))  # n + 1 relative screws
+        self._c = c
+
+    def _jacobian(self, times: np.ndarray, cur: np.ndarray) -> np.ndarray:
+        """d(body-frame pose at ``times``)/d(body-frame moves of the interior controls): the
+        uniform cubic B-spline weight of each control, transported by ``Ad(cur⁻¹·C_j)``; the
+        phantom end poses move as ``−Ad(cur⁻¹·C_end)`` of their neighbour's move."""
+        n = len(self.times)
+        u = (times - self.times[0]) / self._delta
+        span = np.clip(np.floor(u).astype(int), 0, n - 2)
+        u = u - span
+        w = [
+            (1 - u) ** 3 / 6,
+            (3 * u**3 - 6 * u**2 + 4) / 6,
+            (-3 * u**3 + 3 * u**2 + 3 * u + 1) / 6,
+            u**3 / 6,
+        ]
+        c = self._c
+        jac = np.zeros((len(times), 6, n - 2, 6))
+        for k in range(len(times)):
+            for j in range(4):
+                e = span[k] + j  # index into [phantom0, C_0 .. C_{n-1}, phantom1]
+                if 2 <= e <= n - 1:
+                    col, sign, frame = e - 2, 1.0, c[e]
+                elif e == 0:
+                    col, sign, frame = 0, -1.0, c[1]
+                elif e == n + 1:
+                    col, sign, frame = n - 3, -1.0, c[n]
+                else:
+                    continue
+                jac[k, :, col, :] += sign * w[j][k] * _adjoint(_mul(_inv(cur[k]), frame))
+        return jac.reshape(6 * len(times), 6 * (n - 2))
+
+    def _interpolate(self, keys: np.ndarray) -> None:
+        """Control poses through which the curve passes every key at its time: Gauss-Newton
+        steps on the body-frame errors with :meth:`_jacobian`, until the error is below
+        1e-14 of the data's scale (the end keys are exact by construction)."""
+        if len(keys) < 3:
+            return
+        ctrl = keys.copy()
+        scale = 1.0 + np.abs(keys[:, 4:]).max()
+        inner = self.times[1:-1]
+        for _ in range(60):
+            cur = self._bspline_state(inner, 0)[0]
+            err = _log(_mul(_inv(cur), keys[1:-1]))
+            worst = np.abs(err).max()
+            if worst <= 1e-14 * scale:
+                return
+            if not np.isfinite(worst) or worst > 1e6 * scale:
+                break
+            try:
+                step = np.linalg.solve(self._jacobian(inner, cur), err.reshape(-1))
+            except np.linalg.LinAlgError:
+                break
+            # backtracking: the Jacobian is first order, far keys can overshoot
+            for _ in range(12):
+                trial = ctrl.copy()
+                trial[1:-1] = _mul(ctrl[1:-1], _exp(step.reshape(-1, 6)))
+                self._controls(trial)
+                cur = self._bspline_state(inner, 0)[0]
+                if (_log(_mul(_inv(cur), keys[1:-1])) ** 2).sum() < (err**2).sum():
+                    break
+                step = step / 2
+            ctrl = trial
+        raise ValueError(
+            "RigidSpline(method='bspline', interpolating=True): the control poses did not "
+            "converge (keys too far apart or key times too uneven for uniform knots); use "
+            "interpolating=False or method='decoupled'."
+        )
 
     # -- evaluation -----------------------------------------------------------------------
 
