@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 import quatkit
-from quatkit import Quaternion, Rotation
+from quatkit import DualQuaternion, Quaternion, RigidTransform, Rotation
 from quatkit import interpolate as qi
 from quatkit import matrix as qm
 from quatkit.tracks import Track
@@ -32,6 +32,11 @@ M = Rotation.from_quat(Q).as_matrix()
 T = np.array([0.0, 0.5, 1.25, 2.0, 3.0, 4.5])
 R6 = Rotation.from_quat(Q)
 CURVE = qi.CatmullRom(T, R6)
+TF6 = RigidTransform.from_components(V, R6)
+M4 = TF6.as_matrix()
+DQ = TF6.as_dual_quat()
+XI = TF6.as_exp_coords()
+TF_B = RigidTransform.from_components(V[::-1], R6[::-1])
 
 
 def _result(x):
@@ -40,6 +45,10 @@ def _result(x):
         return x.as_quat()
     if isinstance(x, Quaternion):
         return x.to_array()
+    if isinstance(x, RigidTransform):
+        return x.as_matrix()
+    if isinstance(x, DualQuaternion):
+        return np.asarray(x)
     if hasattr(x, "Q") and hasattr(x, "S"):  # matrix.PolarResult
         return np.concatenate([np.ravel(x.Q), np.ravel(x.S)])
     if isinstance(x, Track):
@@ -87,6 +96,18 @@ ENTRY_POINTS = {
     "matrix.polar(m)": (qm.polar, M, 3, False),
     "matrix.nearest_rotation(m)": (qm.nearest_rotation, M, 3, True),
     "Track(name, times, rotations) — times": (lambda t: Track("x", t, R6), T, None, False),
+    "RigidTransform.from_matrix(matrix)": (RigidTransform.from_matrix, M4, 4, True),
+    "RigidTransform.from_components(translation, rotation) — translation": (
+        lambda t: RigidTransform.from_components(t, R6),
+        V,
+        3,
+        False,
+    ),
+    "RigidTransform.from_dual_quat(dual_quat)": (RigidTransform.from_dual_quat, DQ, 8, True),
+    "RigidTransform.from_exp_coords(exp_coords)": (RigidTransform.from_exp_coords, XI, 6, False),
+    "RigidTransform.apply(vector)": (TF6.apply, V, 3, False),
+    "DualQuaternion(components)": (DualQuaternion, DQ, 8, False),
+    "sclerp(a, b, t) — t": (lambda t: quatkit.sclerp(TF6, TF_B, t), T / 5, None, False),
 }
 
 COLUMNS = [
@@ -120,6 +141,12 @@ EXCEPTIONS = {
     ("slerp(q0, q1, t) — t", "wrong shape"): "ok",  # t of any shape broadcasts
     ("spline(t) (evaluation)", "wrong shape"): "ok",  # any shape of times is a batch
     ("spline.angular_velocity(t)", "wrong shape"): "ok",
+    # six rotations against zero translations/vectors/times do not broadcast (scipy: ValueError)
+    ("RigidTransform.from_components(translation, rotation) — translation", "empty"): "ValueError",
+    ("RigidTransform.apply(vector)", "empty"): "ValueError",
+    ("sclerp(a, b, t) — t", "empty"): "ValueError",
+    # scipy reads a zero real part as the identity (its own tests assert it)
+    ("RigidTransform.from_dual_quat(dual_quat)", "zero norm"): "ok",
 }
 
 
