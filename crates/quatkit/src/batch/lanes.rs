@@ -217,19 +217,41 @@ pub(crate) fn slerp_long_lanes(a: &[Lane; 4], b: &[Lane; 4], t: &Lane, scalar: &
         tl[l] = if bad { 0.0 } else { t[l] };
     }
     let half = atan_unit(&ratio);
-    let (mut theta, mut ut, mut tt) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    let mut theta = [0.0; LANES];
     for l in 0..LANES {
         theta[l] = if long[l] { core::f64::consts::PI - 2.0 * half[l] } else { 2.0 * half[l] };
-        ut[l] = (1.0 - tl[l]) * theta[l];
-        tt[l] = tl[l] * theta[l];
     }
-    let (s, su, st) = (sinc(&theta), sinc(&ut), sinc(&tt));
+    slerp_theta_lanes(a, b, &theta, &tl, scalar)
+}
+
+/// The slerp `a·sin((1 − t)θ)/sin θ + b·sin(tθ)/sin θ` (lerp where `θ = 0`) of ends whose
+/// arc angle `θ` is known (a segment's fixed control pairs keep theirs, which saves the atan
+/// and one sine per time). Lanes with `θ` NaN (the builder's mark for antipodal ends) or
+/// `|t|` beyond `FAR_T` get `scalar[l] = true` and a placeholder.
+#[inline(always)]
+pub(crate) fn slerp_theta_lanes(
+    a: &[Lane; 4],
+    b: &[Lane; 4],
+    theta: &Lane,
+    t: &Lane,
+    scalar: &mut [bool; LANES],
+) -> [Lane; 4] {
+    let (mut th, mut tl, mut ut, mut tt) = ([0.0; LANES], [0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        let bad = theta[l].is_nan() || !(t[l].abs() <= crate::quat::interpolation::FAR_T);
+        scalar[l] |= bad;
+        th[l] = if bad { 0.0 } else { theta[l] };
+        tl[l] = if bad { 0.0 } else { t[l] };
+        ut[l] = (1.0 - tl[l]) * th[l];
+        tt[l] = tl[l] * th[l];
+    }
+    let (s, su, st) = (sinc(&th), sinc(&ut), sinc(&tt));
     let mut out = [[0.0; LANES]; 4];
     for l in 0..LANES {
         let (w0, w1) = ((1.0 - tl[l]) * su[l] / s[l], tl[l] * st[l] / s[l]);
         for c in 0..4 {
             let lerp = a[c][l] + (b[c][l] - a[c][l]) * tl[l];
-            out[c][l] = if theta[l] == 0.0 { lerp } else { a[c][l] * w0 + b[c][l] * w1 };
+            out[c][l] = if th[l] == 0.0 { lerp } else { a[c][l] * w0 + b[c][l] * w1 };
         }
     }
     out

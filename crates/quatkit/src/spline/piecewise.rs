@@ -6,7 +6,7 @@
 
 use super::keys::{locate, validate_times, Extrapolate, SegmentIndex};
 use super::kinematics::{angular, Frame};
-use crate::batch::lanes::{exp_pure_lanes, mul_lanes, slerp_long_lanes, Lane, LANES};
+use crate::batch::lanes::{exp_pure_lanes, mul_lanes, slerp_long_lanes, slerp_theta_lanes, Lane, LANES};
 use crate::error::{Error, Result};
 use crate::jet::Jet;
 use crate::quat::Quat;
@@ -60,6 +60,25 @@ pub struct Piecewise<T> {
     /// evaluator's form: three exps and products instead of three logs per time); made by
     /// `validated()` with the scalar evaluator's own formula, empty for other kinds.
     pub(crate) logs: Vec<[Vec3<T>; 3]>,
+    /// For `Slerp`, `Squad` and `Bezier`: the arc angles of the segment's fixed control pairs
+    /// (`c0c1`; `c0c3, c1c2`; `c0c1, c1c2, c2c3`), NaN for antipodal pairs (the scalar
+    /// tie-break): the lane evaluator's slerps of those pairs skip the atan and one sine.
+    pub(crate) arcs: Vec<[f64; 3]>,
+}
+
+/// The arc angle `2·atan2(|b − a|, |b + a|)` of `slerp_long` in f64, NaN for antipodal ends.
+fn arc<T: Real>(a: Quat<T>, b: Quat<T>) -> f64 {
+    let (a, b) = (a.to_array().map(|x| x.to_f64()), b.to_array().map(|x| x.to_f64()));
+    let (mut m, mut p) = (0.0f64, 0.0f64);
+    for c in 0..4 {
+        m += (b[c] - a[c]) * (b[c] - a[c]);
+        p += (b[c] + a[c]) * (b[c] + a[c]);
+    }
+    if p == 0.0 {
+        f64::NAN
+    } else {
+        2.0 * m.sqrt().atan2(p.sqrt())
+    }
 }
 
 #[inline]
@@ -164,13 +183,24 @@ impl<T: Real> Piecewise<T> {
         controls: Vec<[Quat<T>; 4]>,
         local_knots: Vec<[T; 6]>,
     ) -> Result<Self> {
-        Piecewise { knots, kind, controls, local_knots, lookup: SegmentIndex::default(), logs: vec![] }.validated()
+        Piecewise { knots, kind, controls, local_knots, lookup: SegmentIndex::default(), logs: vec![], arcs: vec![] }
+            .validated()
     }
 
     /// `self` once [`Piecewise::validate`] passes, with its segment lookup table built.
     fn validated(mut self) -> Result<Self> {
         self.validate()?;
         self.lookup = SegmentIndex::new(&self.knots);
+        let pairs: &[(usize, usize)] = match self.kind {
+            SegmentKind::Slerp => &[(0, 1)],
+            SegmentKind::Squad => &[(0, 3), (1, 2)],
+            SegmentKind::Bezier => &[(0, 1), (1, 2), (2, 3)],
+            _ => &[],
+        };
+        if !pairs.is_empty() {
+            let arcs = |c: &[Quat<T>; 4]| core::array::from_fn(|k| pairs.get(k).map_or(0.0, |&(i, j)| arc(c[i], c[j])));
+            self.arcs = self.controls.iter().map(arcs).collect();
+        }
         if self.kind == SegmentKind::CumulativeBSpline {
             self.logs = self
                 .controls
@@ -301,23 +331,24 @@ impl<T: Real> Piecewise<T> {
             }
             c
         };
+        let arc = |k: usize| -> Lane { core::array::from_fn(|l| self.arcs[seg[l]][k]) };
         match self.kind {
-            SegmentKind::Slerp => slerp_long_lanes(&ctl(0), &ctl(1), u, scalar),
+            SegmentKind::Slerp => slerp_theta_lanes(&ctl(0), &ctl(1), &arc(0), u, scalar),
             SegmentKind::Squad => {
                 let mut h = [0.0; LANES];
                 for l in 0..LANES {
                     h[l] = 2.0 * u[l] * (1.0 - u[l]);
                 }
-                let outer = slerp_long_lanes(&ctl(0), &ctl(3), u, scalar);
-                let inner = slerp_long_lanes(&ctl(1), &ctl(2), u, scalar);
+                let outer = slerp_theta_lanes(&ctl(0), &ctl(3), &arc(0), u, scalar);
+                let inner = slerp_theta_lanes(&ctl(1), &ctl(2), &arc(1), u, scalar);
                 slerp_long_lanes(&outer, &inner, &h, scalar)
             }
             SegmentKind::Bezier => {
                 let (c0, c1, c2, c3) = (ctl(0), ctl(1), ctl(2), ctl(3));
                 let (b01, b12, b23) = (
-                    slerp_long_lanes(&c0, &c1, u, scalar),
-                    slerp_long_lanes(&c1, &c2, u, scalar),
-                    slerp_long_lanes(&c2, &c3, u, scalar),
+                    slerp_theta_lanes(&c0, &c1, &arc(0), u, scalar),
+                    slerp_theta_lanes(&c1, &c2, &arc(1), u, scalar),
+                    slerp_theta_lanes(&c2, &c3, &arc(2), u, scalar),
                 );
                 let (b012, b123) = (slerp_long_lanes(&b01, &b12, u, scalar), slerp_long_lanes(&b12, &b23, u, scalar));
                 slerp_long_lanes(&b012, &b123, u, scalar)
