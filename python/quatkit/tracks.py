@@ -36,6 +36,16 @@ def _step(times, rotations):
     return qi.GltfSampler(times, rotations.as_quat(), "STEP")
 
 
+def _needs_poses(name: str) -> Callable[[np.ndarray, Rotation], Any]:
+    def build(times, rotations):
+        raise ValueError(
+            f"method {name!r} interpolates poses (rotation + translation); these keys have no "
+            "translations"
+        )
+
+    return build
+
+
 #: Interpolation methods by their command-line name: ``(times, Rotation) -> curve`` with the
 #: ``quatkit.interpolate`` interface (call, ``angular_velocity``).
 METHODS: dict[str, Callable[[np.ndarray, Rotation], Any]] = {
@@ -47,7 +57,58 @@ METHODS: dict[str, Callable[[np.ndarray, Rotation], Any]] = {
     "bspline": lambda t, r: qi.CumulativeBSpline(t, r, interpolating=True),
     "min-accel": qi.MinimumAccelerationSpline,
     "rotation-spline": RotationSpline,
+    # Pose methods: registered here so that every name check and listing sees them; built by
+    # :func:`pose_curve` from rotations *and* translations (a rotation-only call says so).
+    "sclerp": _needs_poses("sclerp"),
+    "bspline-se3": _needs_poses("bspline-se3"),
 }
+
+#: The methods of :data:`METHODS` that interpolate poses: their
+#: :class:`~quatkit.interpolate.RigidSpline` keyword arguments. ``sclerp`` is screw motion
+#: between consecutive keys (passes through them, C0); ``bspline-se3`` the cumulative cubic
+#: B-spline on SE(3) with the keys as control poses: approximating (it starts and ends at the
+#: first and last key but passes *near* the others) and C2.
+POSE_METHODS: dict[str, dict] = {
+    "sclerp": {"method": "sclerp"},
+    "bspline-se3": {"method": "bspline"},
+}
+
+
+def is_pose_method(method: str) -> bool:
+    """True for the methods that interpolate rotation and translation together as poses.
+
+    Examples
+    --------
+    >>> from quatkit.tracks import is_pose_method
+    >>> is_pose_method("sclerp"), is_pose_method("squad")
+    (True, False)
+    """
+    return method in POSE_METHODS
+
+
+def pose_curve(times: Any, rotations: Rotation, translations: Any, method: str):
+    """The :class:`~quatkit.interpolate.RigidSpline` of pose method ``method`` (a key of
+    :data:`POSE_METHODS`) through the poses ``(rotations[k], translations[k])``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit import Rotation
+    >>> from quatkit.tracks import pose_curve
+    >>> r = Rotation.from_euler("z", [[0], [90]], degrees=True)
+    >>> c = pose_curve([0.0, 1.0], r, [[1, 0, 0], [0, 1, 0]], "sclerp")
+    >>> c(0.5).translation.round(12)   # a quarter turn about the z axis through the origin
+    array([0.70710678, 0.70710678, 0.        ])
+    """
+    from .rigid_spline import RigidSpline
+    from .rigid_transform import RigidTransform
+
+    check_method(method)
+    if method not in POSE_METHODS:
+        known = ", ".join(POSE_METHODS)
+        raise ValueError(f"method {method!r} does not interpolate poses; pose methods: {known}")
+    poses = RigidTransform.from_components(np.asarray(translations, dtype=np.float64), rotations)
+    return RigidSpline(np.asarray(times, dtype=np.float64), poses, **POSE_METHODS[method])
 
 
 def method_names() -> list[str]:
@@ -123,6 +184,44 @@ class Track:
     def duration(self) -> float:
         """Time from the first key to the last."""
         return float(self.times[-1] - self.times[0])
+
+    @property
+    def poses(self):
+        """The keys as a :class:`~quatkit.RigidTransform` (rotation then translation per key);
+        a ``ValueError`` for a track without translations.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> from quatkit.tracks import Track
+        >>> tr = Track("box", [0, 1], Rotation.identity(2), translations=[[0, 0, 0], [1, 2, 3]])
+        >>> tr.poses.translation[1].tolist()
+        [1.0, 2.0, 3.0]
+        """
+        from .rigid_transform import RigidTransform
+
+        if self.translations is None:
+            raise ValueError(f"track {self.name!r} has no translations, so no poses")
+        return RigidTransform.from_components(self.translations, self.rotations)
+
+    @classmethod
+    def from_poses(cls, name: str, times: Any, poses, **kw) -> Track:
+        """A track from a :class:`~quatkit.RigidTransform` of shape ``(n,)`` at ``times``
+        (``kw``: ``scales``, ``meta``).
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform
+        >>> from quatkit.tracks import Track
+        >>> tr = Track.from_poses("box", [0, 1], RigidTransform.from_translation([[0, 0, 0], [1, 0, 0]]))
+        >>> tr.translations.tolist()
+        [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]]
+        """
+        from .rigid_transform import RigidTransform
+
+        if not isinstance(poses, RigidTransform) or poses.single:
+            raise TypeError(f"track {name!r}: poses must be a RigidTransform of shape (n,)")
+        return cls(name, times, poses.rotation, np.array(poses.translation), **kw)
 
     def matrices(self) -> np.ndarray:
         """4×4 transforms ``T · R · S`` per key (translation and scale where present)."""
@@ -227,7 +326,7 @@ def _vector_curve(times: np.ndarray, values: np.ndarray, method: str, t: np.ndar
     h = np.diff(times)
     u = ((t - times[i]) / h[i])[:, None]
     p0, p1 = values[i], values[i + 1]
-    if method == "slerp":
+    if method in ("slerp", "sclerp"):  # scales beside screw motion: linear, like its speed
         return p0 + u * (p1 - p0)
     slope = np.diff(values, axis=0) / h[:, None]
     m = np.empty_like(values)
@@ -244,11 +343,47 @@ def _vector_curve(times: np.ndarray, values: np.ndarray, method: str, t: np.ndar
 
 
 def evaluate(track: Track, t: Any, method: str = "slerp") -> Track:
-    """The track interpolated with ``method`` at times ``t`` (inside the key range)."""
+    """The track interpolated with ``method`` at times ``t`` (inside the key range).
+
+    A pose method (:data:`POSE_METHODS`) interpolates rotation and translation together
+    (:attr:`Track.poses`, :func:`pose_curve`) and needs translations; the other methods
+    interpolate the rotations and move the translations on their own (linear for ``slerp``,
+    held for ``step``, else a C1 cubic through the keys). Scales are never part of a pose.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit import Rotation
+    >>> from quatkit.tracks import Track, evaluate
+    >>> r = Rotation.from_euler("z", [[0], [180]], degrees=True)
+    >>> tr = Track("door", [0, 1], r, translations=[[1, 0, 0], [-1, 0, 0]])
+    >>> evaluate(tr, [0.5], "sclerp").translations.round(12).tolist()  # swings round
+    [[0.0, 1.0, 0.0]]
+    >>> evaluate(tr, [0.5], "slerp").translations.round(12).tolist()   # cuts through
+    [[0.0, 0.0, 0.0]]
+    """
     tt = np.asarray(t, dtype=np.float64)
     if tt.ndim != 1:
         raise ValueError(f"evaluation times must be 1-D, got shape {tt.shape}")
     check_method(method)
+    if method in POSE_METHODS:
+        if track.translations is None:
+            raise ValueError(
+                f"track {track.name!r}: method {method!r} interpolates poses and needs "
+                "translations; this track has rotations only"
+            )
+        if len(track) == 1:
+            rot = Rotation.from_quat(np.repeat(track.rotations.as_quat(), len(tt), axis=0))
+            trans = np.repeat(track.translations, len(tt), axis=0)
+        else:
+            tf = pose_curve(track.times, track.rotations, track.translations, method)(
+                np.clip(tt, *track.times[[0, -1]])
+            )
+            rot, trans = tf.rotation, np.array(tf.translation)
+        extra = {"translations": trans}
+        if track.scales is not None:
+            extra["scales"] = _vector_curve(track.times, track.scales, method, tt)
+        return Track(track.name, tt, rot, meta=dict(track.meta), **extra)
     if len(track) == 1:
         rot = Rotation.from_quat(np.repeat(track.rotations.as_quat(), len(tt), axis=0))
     else:
