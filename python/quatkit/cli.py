@@ -29,6 +29,7 @@ EXAMPLES = """examples:
   quatkit convert 0 0 0.7071068 0.7071068 --to euler --seq ZYX --degrees
   quatkit convert keys.csv --to matrix -o keys-matrices.json
   quatkit resample walk.bvh --fps 120 --method catmull-rom -o walk-120.bvh
+  quatkit resample walk.bvh --fps 60 --method sclerp -o out.bvh   root moves by screw motion
   quatkit resample robot.glb --fps 30 -o robot-30.glb
   quatkit resample 'clips/*.bvh' --fps 60 -o out/ --workers 4   one task per file (dask)
   quatkit plot keys.json -o keys.png
@@ -53,7 +54,14 @@ def _add(sub, name: str, help_: str, description: str, example: str):
 def _method_arg(p, default: str, extra: tuple = ()) -> None:
     choices = ", ".join((*extra, *method_names()))
     p.add_argument(
-        "--method", default=default, help=f"interpolation method: {choices} (default {default})"
+        "--method",
+        default=default,
+        help=f"interpolation method: {choices} (default {default}). sclerp and bspline-se3 "
+        "move rotation and translation together as poses (needs translations): sclerp is "
+        "screw motion between keys (through them, C0), bspline-se3 the cubic B-spline on "
+        "SE(3), approximating (starts and ends at the keys, passes near the others) and C2; "
+        "the other methods interpolate rotations and move translations linearly (slerp) or "
+        "by a cubic through the keys",
     )
 
 

@@ -213,7 +213,8 @@ class Track:
         --------
         >>> from quatkit import RigidTransform
         >>> from quatkit.tracks import Track
-        >>> tr = Track.from_poses("box", [0, 1], RigidTransform.from_translation([[0, 0, 0], [1, 0, 0]]))
+        >>> poses = RigidTransform.from_translation([[0, 0, 0], [1, 0, 0]])
+        >>> tr = Track.from_poses("box", [0, 1], poses)
         >>> tr.translations.tolist()
         [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]]
         """

@@ -50,7 +50,15 @@ import numpy as np
 
 from .._progress import progress
 from ..rotation import Rotation
-from ..tracks import MAX_FRAMES, Track, _vector_curve, check_method, evaluate, sample_times
+from ..tracks import (
+    MAX_FRAMES,
+    Track,
+    _vector_curve,
+    check_method,
+    evaluate,
+    is_pose_method,
+    sample_times,
+)
 from ._common import FormatError, atomic_output, read_text, unwrap_degrees
 
 CHANNELS = ("Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation")
@@ -155,6 +163,8 @@ class Clip:
         gives 909 and resampling at the file's own rate gives the file back.
         """
         check_method(method)
+        if is_pose_method(method):
+            return self._resample_poses(fps, method, progress_bar, max_frames)
         t = sample_times(0.0, self.duration, fps, max_frames=max_frames, uniform=True)
         frames = np.empty((len(t), self.frames.shape[1]))
         items = list(zip(self.joints, self.channel_slices()))
@@ -175,6 +185,29 @@ class Clip:
                     out[:, pc] = _vector_curve(self.times, values[:, pc], method, t)
                 else:
                     out[:, pc] = values[:, pc]
+            frames[:, cols] = out
+        return Clip(self.joints, 1.0 / fps, frames, self.source)
+
+    def _resample_poses(self, fps, method, progress_bar, max_frames) -> Clip:
+        """:meth:`resample` with a pose method: each joint's (rotation, translation) keys,
+        as :meth:`tracks` reads them (root motion from the position channels, the offset
+        elsewhere), interpolated together as poses. A constant translation leaves the
+        rotation exactly the rotation-only curve of the same family."""
+        t = sample_times(0.0, self.duration, fps, max_frames=max_frames, uniform=True)
+        frames = np.empty((len(t), self.frames.shape[1]))
+        items = list(zip(self.joints, self.channel_slices(), self.tracks(progress_bar=False)))
+        for joint, cols, track in progress(
+            items, total=len(items), work=self.frames.size, desc="joints", enabled=progress_bar
+        ):
+            values = self.frames[:, cols]
+            out = np.empty((len(t), len(joint.channels)))
+            rc, pc = joint.rotation_channels, joint.position_channels
+            dense = evaluate(track, t, method)
+            if rc:
+                angles = euler_channels(dense.rotations, joint.sequence)
+                out[:, rc] = unwrap_degrees(angles, True, start=values[0, rc])
+            for i in pc:
+                out[:, i] = dense.translations[:, "XYZ".index(joint.channels[i][0])]
             frames[:, cols] = out
         return Clip(self.joints, 1.0 / fps, frames, self.source)
 

@@ -71,7 +71,15 @@ from .._progress import progress
 from ..continuity import sign_continuous
 from ..interpolate import GltfSampler
 from ..rotation import Rotation
-from ..tracks import Track, _vector_curve, check_method, curve, sample_times
+from ..tracks import (
+    Track,
+    _vector_curve,
+    check_method,
+    curve,
+    is_pose_method,
+    pose_curve,
+    sample_times,
+)
 from ._common import FormatError, atomic_output
 
 #: componentType -> (numpy dtype, divisor of the normalized form)
@@ -1385,6 +1393,9 @@ def resample(
             continue
         bound = {} if max_frames is None else {"max_frames": max_frames}
         t = storable_times(sample_times(*anim.span, fps, **bound))
+        if is_pose_method(method):
+            out.append(Animation(anim.name, _resample_poses(anim.channels, t, method)))
+            continue
         channels = list(
             progress(
                 (ch.resample(t, method) for ch in anim.channels),
@@ -1395,6 +1406,39 @@ def resample(
             )
         )
         out.append(Animation(anim.name, channels))
+    return out
+
+
+def _resample_poses(channels: list[Channel], t: np.ndarray, method: str) -> list[Channel]:
+    """The channels at ``t`` with a pose method: each node's rotation and translation
+    channels interpolated together as poses (TRS read as a pose). Keys are the union of the
+    two channels' key times, each channel evaluated there by its own sampler (so its keys are
+    kept); a node animating only one of the two holds the other constant (identity rotation
+    or zero translation), which leaves the animated part exactly the one-part curve. Scales
+    and weights are resampled on their own."""
+    groups: dict[int, dict[str, Channel]] = {}
+    for ch in channels:
+        if ch.path in ("rotation", "translation"):
+            groups.setdefault(ch.node, {})[ch.path] = ch
+    values: dict[tuple[int, str], np.ndarray] = {}
+    for node, group in groups.items():
+        keys = np.unique(np.concatenate([ch.times for ch in group.values()]))
+        rot = group.get("rotation")
+        q = rot.evaluate(keys) if rot is not None else np.tile([0.0, 0, 0, 1], (len(keys), 1))
+        tr = group.get("translation")
+        p = tr.evaluate(keys) if tr is not None else np.zeros((len(keys), 3))
+        if len(keys) == 1:
+            q_t, p_t = np.repeat(q, len(t), axis=0), np.repeat(p, len(t), axis=0)
+        else:
+            tf = pose_curve(keys, Rotation.from_quat(q), p, method)(np.clip(t, keys[0], keys[-1]))
+            q_t, p_t = tf.rotation.as_quat(), np.array(tf.translation)
+        values[node, "rotation"], values[node, "translation"] = q_t, p_t
+    out = []
+    for ch in channels:
+        if (ch.node, ch.path) in values:
+            out.append(Channel(ch.node, ch.path, t, values[ch.node, ch.path], "LINEAR"))
+        else:
+            out.append(ch.resample(t, method))
     return out
 
 
