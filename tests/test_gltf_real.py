@@ -15,6 +15,7 @@ import os
 import shutil
 import struct
 from pathlib import Path
+from urllib.parse import unquote
 
 import numpy as np
 import pytest
@@ -210,9 +211,12 @@ def test_sampling_follows_appendix_c(path):
 
 @pytest.mark.parametrize("path", FILES, ids=IDS)
 def test_rewriting_keeps_keys_and_mesh_bytes_and_does_not_grow(tmp_path, path):
-    doc = gltf.read(path)
+    # The first output goes beside a copy of the sample's own files: oaktree names its
+    # textures by relative URIs, which the first write re-targets at the output's folder and
+    # the second write (reading the first) must find inside that folder.
+    shutil.copytree(path.parent, tmp_path / "a")
+    doc = gltf.read(tmp_path / "a" / path.name)
     first, second = tmp_path / "a" / "one.gltf", tmp_path / "b" / "two.glb"
-    first.parent.mkdir()
     second.parent.mkdir()
     gltf.write(first, doc)
     assert validate(first) == []
@@ -237,6 +241,11 @@ def test_rewriting_keeps_keys_and_mesh_bytes_and_does_not_grow(tmp_path, path):
             if a is not None
         ]
         assert old_mesh == new_mesh
+        # Textures (oaktree's two) still open from where the output is.
+        for image in new.get("images", []):
+            if not image.get("uri", "data:").startswith("data:"):
+                assert (out.parent / unquote(image["uri"])).is_file(), image
+        assert len(new.get("images", [])) == len(src.get("images", []))
         for a, b in zip(ref_channels(path), ref_channels(out)):
             for (n0, p0, i0, t0, v0), (n1, p1, i1, t1, v1) in zip(a, b):
                 assert (n0, p0, i0, t0) == (n1, p1, i1, t1)
@@ -292,18 +301,113 @@ def test_output_in_another_folder_opens_there(tmp_path, path):
 
 
 def test_interpolation_kinds_are_covered():
-    """LINEAR on every path, skins with animated joints and morph weights. No registry
-    package found here ships STEP or CUBICSPLINE samples (tests/data/PROVENANCE.md): those
-    are covered by the generated files of tests/test_gltf.py."""
+    """Real files cover LINEAR on every path (and morph weights, skins with animated
+    joints), STEP on rotation, translation and scale (oaktree's "idle", one-key samplers) and
+    CUBICSPLINE on rotation and scale (castle_world). Not covered by any real file found in a
+    package (tests/data/PROVENANCE.md): STEP between two keys and CUBICSPLINE translation or
+    weights; those are covered by the generated files of tests/test_gltf.py."""
     kinds = {
         (c.path, c.interpolation)
         for f in FILES
         for a in gltf.read(f).animations
         for c in a.channels
     }
-    assert {("rotation", "LINEAR"), ("translation", "LINEAR"), ("scale", "LINEAR"),
-            ("weights", "LINEAR")} <= kinds  # fmt: skip
+    for path in ("rotation", "translation", "scale"):
+        assert (path, "LINEAR") in kinds and (path, "STEP") in kinds, path
+    assert ("weights", "LINEAR") in kinds
+    assert {("rotation", "CUBICSPLINE"), ("scale", "CUBICSPLINE")} <= kinds
+    assert ("translation", "CUBICSPLINE") not in kinds  # the docstring's gap, kept honest
     assert sum(1 for f in FILES if ref_load(f)[0].get("skins")) == 3
+
+
+OAK = CORPUS / "oak_tree" / "oaktree.gltf"
+WORLD = CORPUS / "castle_world" / "world.glb"
+
+
+def test_step_holds_the_key_in_oaktree_idle():
+    """Blender's exporter wrote the rest pose of "idle" as STEP samplers of one key (t =
+    0.04 s) on translation, rotation and scale. The specification: before the first key the
+    first value, after the last the last, and STEP holds the previous key — so the value is
+    that key at, between and outside the key times, bit for bit as stored."""
+    doc = gltf.read(OAK)
+    (idle, spawn) = doc.animations
+    assert (idle.name, spawn.name) == ("idle", "spawn")
+    refs = {p: (i, t, v) for _, p, i, t, v in ref_channels(OAK)[0]}
+    assert sorted(refs) == ["rotation", "scale", "translation"]
+    for ch in idle.channels:
+        interp, times, values = refs[ch.path]
+        assert ch.interpolation == interp == "STEP" and len(times) == 1
+        t = np.array([times[0], times[0] - 1.0, times[0] + 1e-6, times[0] + 0.3, 1e3, -1e3])
+        got = np.asarray(ch.evaluate(t))
+        expect = np.array([ref_sample(times, values, "STEP", ch.path, x) for x in t])
+        np.testing.assert_array_equal(got, np.repeat([values[0]], len(t), axis=0))
+        _assert_values(ch.path, got, expect, 0.0, f"STEP {ch.path}")
+
+
+def test_step_between_keys_holds_the_previous_one_in_the_spawn_keys():
+    """The same file's LINEAR "spawn" keys read as a STEP sampler (the channel re-made with
+    STEP, as the generated tests cannot give real keys): just before key k+1 the value is
+    key k, at key k+1 it is key k+1, as Appendix C says."""
+    doc = gltf.read(OAK)
+    for ch, (_, p, _, times, values) in zip(doc.animations[1].channels, ref_channels(OAK)[1]):
+        step = gltf.Channel(ch.node, ch.path, ch.times, ch.values, "STEP")
+        t = np.asarray(times)
+        before_next = np.nextafter(t[1:], -np.inf)
+        mids = 0.5 * (t[:-1] + t[1:])
+        for x, k in [(before_next, np.arange(len(t) - 1)), (mids, np.arange(len(t) - 1)),
+                     (t, np.arange(len(t)))]:  # fmt: skip
+            got = np.asarray(step.evaluate(x))
+            expect = [ref_sample(times, values, "STEP", p, float(y)) for y in x]
+            np.testing.assert_array_equal(got, expect)
+            np.testing.assert_array_equal(got, np.asarray(values)[k])
+
+
+def _hermite_unscaled(times, values, t):
+    """Appendix C's cubic without the key-interval factor on the tangents: the common
+    mistake, only to show the test below tells the two apart."""
+    k = max(i for i in range(len(times)) if times[i] <= t)
+    u = (t - times[k]) / (times[k + 1] - times[k])
+    vk, bk, vk1, ak1 = (values[3 * k + 1], values[3 * k + 2], values[3 * k + 4],
+                        values[3 * k + 3])  # fmt: skip
+    h = (2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u, -2 * u**3 + 3 * u**2, u**3 - u**2)
+    return [h[0] * a + h[1] * b + h[2] * c + h[3] * d for a, b, c, d in zip(vk, bk, vk1, ak1)]
+
+
+def test_cubicspline_in_castle_world_is_appendix_c_hermite():
+    """world.glb's "gear_rotate" (rotation, 5 keys, 90 degrees apart) and "squeeze" (scale,
+    3 keys, zero tangents), uneven key intervals of 0.21 to 0.42 s: quatkit's values at the
+    keys, a quarter into each interval, at random times and outside the range equal Appendix C's
+    Hermite form with tangents times the key interval (rotations normalized) — and differ
+    from the LINEAR reading (both) and the unscaled-tangent one (gear_rotate), so the
+    tangents and their scaling are really exercised."""
+    doc = gltf.read(WORLD)
+    assert [a.name for a in doc.animations] == ["gear_rotate", "squeeze"]
+    rng = np.random.default_rng(7)
+    for anim, ((_, p, interp, times, values),) in zip(doc.animations, ref_channels(WORLD)):
+        (ch,) = anim.channels
+        assert ch.interpolation == interp == "CUBICSPLINE" and ch.path == p
+        assert ch.values.shape == (len(times), 3, 4 if p == "rotation" else 3)
+        # gear_rotate: every used out-tangent non-zero (the last key's is zero and unused);
+        # squeeze: all tangents zero (an ease in and out, still not LINEAR).
+        used = np.any(np.asarray(values)[3 * np.arange(len(times) - 1) + 2] != 0, axis=1)
+        assert np.all(used) if p == "rotation" else not np.any(used)
+        t = np.asarray(times)
+        # A quarter into each interval (at the midpoint zero tangents match LINEAR).
+        mids = t[:-1] + 0.25 * (t[1:] - t[:-1])
+        x = np.concatenate([t, mids, rng.uniform(t[0], t[-1], 50), [t[0] - 0.5, t[-1] + 0.5]])
+        got = np.asarray(ch.evaluate(x))
+        expect = np.array([ref_sample(times, values, interp, p, float(y)) for y in x])
+        _assert_values(p, got, expect, 1e-9 if p == "rotation" else 1e-12, f"sample {p}")
+        if p == "rotation":
+            np.testing.assert_allclose(np.linalg.norm(got, axis=1), 1.0, rtol=0, atol=1e-12)
+        unscaled = np.array([_hermite_unscaled(times, values, float(y)) for y in mids])
+        linear = np.array([ref_sample(times, values[1::3], "LINEAR", p, float(y)) for y in mids])
+        at_mids = got[len(t) : 2 * len(t) - 1]
+        for other in (unscaled, linear) if p == "rotation" else (linear,):
+            if p == "rotation":
+                assert _same_rotation(at_mids, other) > 1e-2
+            else:
+                assert np.max(np.abs(at_mids - other)) > 1e-2
 
 
 def test_a_file_without_rotation_names_what_it_animates():
