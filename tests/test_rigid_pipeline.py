@@ -1,0 +1,275 @@
+"""The keyframe pipeline with poses: tracks with translations interpolated as rigid motion
+(``sclerp``, ``bspline-se3``) through tracks, the BVH and glTF readers and the CLI.
+
+References from outside the code under test: pytransform3d's dual_quaternion_sclerp, the
+closed form of a rotation about a fixed axis, and the uniform cubic B-spline's knot values
+(P[k-1] + 4 P[k] + P[k+1]) / 6 for pure translations.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import numpy as np
+import pytest
+import pytransform3d.transformations as pt
+
+from quatkit import RigidTransform, Rotation
+from quatkit.cli import main
+from quatkit.io import bvh, gltf, write_tracks
+from quatkit.tracks import METHODS, POSE_METHODS, Track, evaluate, resample
+
+
+def oracle_sclerp(times, quats, trans, t):
+    """Poses at times ``t`` by pytransform3d's ScLERP of the bracketing keys, the end
+    quaternion's sign taken the shorter way; returns (quats xyzw, translations)."""
+    out_q, out_p = [], []
+    for tt in t:
+        k = min(max(np.searchsorted(times, tt, side="right") - 1, 0), len(times) - 2)
+        s = (tt - times[k]) / (times[k + 1] - times[k])
+        q0, q1 = quats[k], quats[k + 1]
+        if np.dot(q0, q1) < 0:
+            q1 = -q1
+        a = pt.dual_quaternion_from_pq(np.r_[trans[k], q0[3], q0[:3]])
+        b = pt.dual_quaternion_from_pq(np.r_[trans[k + 1], q1[3], q1[:3]])
+        pq = pt.pq_from_dual_quaternion(pt.dual_quaternion_sclerp(a, b, s))
+        out_p.append(pq[:3])
+        out_q.append(np.r_[pq[4:], pq[3]])
+    return np.array(out_q), np.array(out_p)
+
+
+def same_rotation(q, r, tol):
+    d = np.abs(np.sum(np.asarray(q) * np.asarray(r), axis=-1))
+    assert np.all(1 - d < tol), (1 - d).max()
+
+
+def random_keys(seed, n=5):
+    rng = np.random.default_rng(seed)
+    times = np.cumsum(rng.uniform(0.3, 1.2, n))
+    rot = Rotation.from_rotvec(np.cumsum(rng.normal(0, 0.7, (n, 3)), axis=0))
+    trans = rng.normal(0, 2, (n, 3))
+    return times, rot, trans
+
+
+def test_pose_methods_live_in_the_one_registry():
+    assert set(POSE_METHODS) <= set(METHODS)
+    assert {"sclerp", "bspline-se3"} <= set(POSE_METHODS)
+
+
+def test_track_poses_round_trip():
+    times, rot, trans = random_keys(1)
+    tr = Track("box", times, rot, translations=trans)
+    poses = tr.poses
+    assert isinstance(poses, RigidTransform) and len(poses) == len(times)
+    np.testing.assert_allclose(poses.as_matrix()[:, :3, 3], trans, atol=1e-15)
+    np.testing.assert_allclose(poses.as_matrix()[:, :3, :3], rot.as_matrix(), atol=1e-15)
+    back = Track.from_poses("box", times, poses)
+    np.testing.assert_allclose(back.translations, trans, atol=1e-15)
+    with pytest.raises(ValueError, match="no translations"):
+        _ = Track("r", times, rot).poses
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_track_sclerp_matches_pytransform3d(seed):
+    times, rot, trans = random_keys(seed)
+    trans_in = trans.copy()
+    tr = Track("box", times, rot, translations=trans)
+    t = np.linspace(times[0], times[-1], 41)
+    out = evaluate(tr, t, "sclerp")
+    q_ref, p_ref = oracle_sclerp(times, rot.as_quat(), trans, t)
+    np.testing.assert_allclose(out.translations, p_ref, atol=1e-12)
+    same_rotation(out.rotations.as_quat(), q_ref, 1e-12)
+    np.testing.assert_array_equal(tr.translations, trans_in)  # input not mutated
+
+
+def test_sclerp_is_screw_motion_not_a_straight_line():
+    # a quarter turn about z through the origin: the point (1,0,0) travels on the unit circle
+    r = Rotation.from_euler("z", [[0], [90]], degrees=True)
+    tr = Track("door", [0.0, 1.0], r, translations=[[1, 0, 0], [0, 1, 0]])
+    s = np.linspace(0, 1, 9)
+    out = evaluate(tr, s, "sclerp")
+    ang = s * np.pi / 2
+    np.testing.assert_allclose(out.translations, np.c_[np.cos(ang), np.sin(ang), 0 * s], atol=1e-14)
+    np.testing.assert_allclose(out.rotations.as_euler("xyz")[:, 2], ang, atol=1e-14)
+    # rotation methods keep moving the translation on its own: a straight line
+    lin = evaluate(tr, s, "slerp")
+    np.testing.assert_allclose(lin.translations, np.c_[1 - s, s, 0 * s], atol=1e-15)
+
+
+def test_bspline_se3_pure_translation_is_the_cubic_b_spline():
+    p = np.array([[0, 0, 0], [1, 2, 0], [3, 2, 1], [4, 0, 1], [6, 1, 2]], float)
+    tr = Track("slide", np.arange(5.0), Rotation.identity(5), translations=p)
+    out = evaluate(tr, np.arange(5.0), "bspline-se3")
+    # phantom ends 2 P0 - P1 and 2 P4 - P3 make the ends pass through the first/last key
+    ext = np.concatenate([2 * p[:1] - p[1:2], p, 2 * p[-1:] - p[-2:-1]])
+    ref = (ext[:-2] + 4 * ext[1:-1] + ext[2:]) / 6
+    np.testing.assert_allclose(out.translations, ref, atol=1e-12)
+    assert np.abs(out.translations[2] - p[2]).max() > 0.1  # approximating, not through keys
+
+
+def test_bspline_se3_is_c2_across_knots():
+    times = np.arange(6.0)
+    _, rot, trans = random_keys(4, n=6)
+    tr = Track("box", times, rot, translations=trans)
+    # one-sided second differences centred at knot -/+ h differ by O(h * x'''), while a
+    # C1 curve's differ by its O(1) jump in x''
+    h = 1e-4
+    for knot in (1.0, 2.0, 3.0, 4.0):
+        t = knot + h * np.array([-2, -1, 0, 1, 2])
+        x = evaluate(tr, t, "bspline-se3").translations
+        left = (x[2] - 2 * x[1] + x[0]) / h**2
+        right = (x[4] - 2 * x[3] + x[2]) / h**2
+        np.testing.assert_allclose(left, right, atol=2e-3 * (1 + np.abs(left).max()))
+
+
+def test_pose_method_on_rotation_only_track_is_one_line():
+    tr = Track("r", [0.0, 1.0], Rotation.identity(2))
+    for m in POSE_METHODS:
+        with pytest.raises(ValueError) as err:
+            resample(tr, 10, m)
+        msg = str(err.value)
+        assert "\n" not in msg and "'r'" in msg and m in msg and "translations" in msg
+
+
+def test_resample_pose_scales_and_single_key():
+    tr = Track("s", [0.0], Rotation.identity(1), translations=[[1, 2, 3]])
+    out = resample(tr, 10, "sclerp")
+    np.testing.assert_array_equal(out.translations, [[1, 2, 3]])
+    tr = Track(
+        "s",
+        [0.0, 1.0],
+        Rotation.identity(2),
+        translations=[[0, 0, 0], [1, 0, 0]],
+        scales=[[1, 1, 1], [3, 3, 3]],
+    )
+    out = evaluate(tr, [0.5], "sclerp")
+    np.testing.assert_allclose(out.scales, [[2, 2, 2]])
+
+
+# -- BVH: root motion as poses ------------------------------------------------------------
+
+BVH = """HIERARCHY
+ROOT hips
+{
+  OFFSET 0 0 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  JOINT leg
+  {
+    OFFSET 0 -1 0
+    CHANNELS 3 Zrotation Xrotation Yrotation
+    End Site
+    {
+      OFFSET 0 -1 0
+    }
+  }
+}
+MOTION
+Frames: 2
+Frame Time: 1.0
+1 0 0 0 0 0 0 0 0
+0 0 -1 0 0 90 0 0 40
+"""
+
+
+def read_frames(path):
+    with open(path) as f:
+        text = f.read().split("MOTION")[1].splitlines()
+    return np.array([[float(v) for v in line.split()] for line in text[3:] if line.strip()])
+
+
+def test_cli_bvh_resample_sclerp_moves_root_by_screw_motion(tmp_path):
+    src, dst = tmp_path / "walk.bvh", tmp_path / "out.bvh"
+    src.write_text(BVH)
+    assert main(["resample", str(src), "--fps", "4", "--method", "sclerp", "-o", str(dst)]) == 0
+    f = read_frames(dst)
+    s = np.linspace(0, 1, 5)
+    # a quarter turn about +y through the origin carries (1,0,0) to (0,0,-1) on the circle
+    ang = s * np.pi / 2
+    np.testing.assert_allclose(f[:, :3], np.c_[np.cos(ang), 0 * s, -np.sin(ang)], atol=1e-5)
+    np.testing.assert_allclose(f[:, 5], 90 * s, atol=1e-5)  # Yrotation of the root
+    np.testing.assert_allclose(f[:, 8], 40 * s, atol=1e-5)  # the leg: plain slerp about y
+    # the default (slerp) keeps the straight line
+    assert main(["resample", str(src), "--fps", "4", "-o", str(dst)]) == 0
+    np.testing.assert_allclose(read_frames(dst)[2, :3], [0.5, 0, -0.5], atol=1e-5)
+
+
+def test_bvh_clip_resample_bspline_se3_ends_at_keys(tmp_path):
+    src = tmp_path / "walk.bvh"
+    src.write_text(BVH)
+    clip = bvh.read(src)
+    out = clip.resample(4, "bspline-se3")
+    np.testing.assert_allclose(out.frames[[0, -1]], clip.frames, atol=1e-9)
+
+
+# -- glTF: TRS as poses -------------------------------------------------------------------
+
+
+def test_gltf_sclerp_equals_sclerp_of_key_poses(tmp_path):
+    times, rot, trans = random_keys(7, n=4)
+    times = times - times[0]
+    path = tmp_path / "a.glb"
+    write_tracks(path, [Track("box", times, rot, translations=trans)])
+    doc = gltf.read(path)
+    chans = {c.path: c for c in doc.animations[0].channels}
+    assert {"rotation", "translation"} <= set(chans)
+    k_t, k_q, k_p = chans["rotation"].times, chans["rotation"].values, chans["translation"].values
+    (anim,) = gltf.resample(doc, 10, "sclerp")
+    out = {c.path: c for c in anim.channels}
+    t = out["rotation"].times
+    q_ref, p_ref = oracle_sclerp(k_t, k_q / np.linalg.norm(k_q, axis=1)[:, None], k_p, t)
+    np.testing.assert_allclose(out["translation"].values, p_ref, atol=1e-9)
+    same_rotation(out["rotation"].values, q_ref, 1e-12)
+    assert out["translation"].interpolation == "LINEAR"
+
+
+def test_cli_resample_gltf_bspline_se3_writes_a_file(tmp_path):
+    times, rot, trans = random_keys(8, n=5)
+    src, dst = tmp_path / "a.glb", tmp_path / "b.glb"
+    write_tracks(src, [Track("box", times - times[0], rot, translations=trans)])
+    assert (
+        main(["resample", str(src), "--fps", "8", "--method", "bspline-se3", "-o", str(dst)]) == 0
+    )
+    chans = {c.path: c for c in gltf.read(dst).animations[0].channels}
+    np.testing.assert_allclose(chans["translation"].values[0], trans[0], atol=1e-5)
+    np.testing.assert_allclose(chans["translation"].values[-1], trans[-1], atol=1e-5)
+
+
+# -- JSON / CSV tracks through `quatkit interpolate` ---------------------------------------
+
+
+@pytest.mark.parametrize("suffix", [".json", ".csv"])
+def test_cli_interpolate_translation_columns_as_poses(tmp_path, suffix):
+    times, rot, trans = random_keys(3, n=4)
+    src, dst = tmp_path / f"k{suffix}", tmp_path / "out.json"
+    write_tracks(src, [Track("box", times, rot, translations=trans)])
+    if suffix == ".json":
+        keys = json.loads(src.read_text())["tracks"][0]
+        k_t, k_q = np.array(keys["times"]), np.array(keys["rotation"]["values"])
+        k_p = np.array(keys["translation"])
+    else:
+        with open(src, newline="") as f:
+            rows = np.array([[float(v) for v in r] for r in list(csv.reader(f))[1:]])
+        k_t, k_q, k_p = rows[:, 0], rows[:, 1:5], rows[:, 5:8]
+    assert main(["interpolate", str(src), "--fps", "5", "--method", "sclerp", "-o", str(dst)]) == 0
+    (out,) = json.loads(dst.read_text())["tracks"]
+    t = np.array(out["times"])
+    q_ref, p_ref = oracle_sclerp(k_t, k_q, k_p, t)
+    np.testing.assert_allclose(np.array(out["translation"]), p_ref, atol=1e-9)
+    same_rotation(np.array(out["rotation"]["values"]), q_ref, 1e-9)
+
+
+def test_cli_pose_method_without_translations_is_an_error(tmp_path, capsys):
+    src = tmp_path / "k.json"
+    write_tracks(src, [Track("lid", [0.0, 1.0], Rotation.identity(2))])
+    code = main(["interpolate", str(src), "--fps", "5", "--method", "sclerp", "-o", "x.json"])
+    assert code != 0
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "translations" in err
+
+
+def test_cli_help_says_bspline_se3_approximates(capsys):
+    with pytest.raises(SystemExit):
+        main(["resample", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "bspline-se3" in text and "approximating" in text and "sclerp" in text
