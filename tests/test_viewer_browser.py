@@ -115,3 +115,34 @@ def test_viewer_plays_switches_methods_and_scrubs(browser, tmp_path):
     ARTIFACTS.mkdir(exist_ok=True)
     shot = ARTIFACTS / "viewer.png"
     assert browser.save_screenshot(str(shot)) and shot.stat().st_size > 10_000
+
+
+def test_viewer_moves_the_frame_of_a_rigid_track(browser, tmp_path):
+    """A track with translations: the box travels its path. With sclerp a quarter turn
+    about z through the origin carries the box from (2, 0, 0) round the circle of radius 2
+    (the closed form), and the drawn box sits elsewhere than at the start."""
+    from quatkit import Rotation
+    from quatkit.tracks import Track
+
+    r = Rotation.from_euler("z", [[0], [90], [180]], degrees=True)
+    track = Track("door", [0, 1, 2], r, translations=[[2, 0, 0], [0, 2, 0], [-2, 0, 0]])
+    page = write_page(tmp_path / "rigid.html", track, ["sclerp", "slerp"])
+    browser.get(page.resolve().as_uri())
+    _wait(lambda: browser.execute_script("return window.quatkitViewer.ready"))
+    browser.find_element("id", "play").click()
+    start = browser.execute_script("return window.quatkitSeek(0.0)")
+    p0, s0 = start["position"], start["screen"]
+    state = browser.execute_script("return window.quatkitSeek(0.5)")
+    a = np.pi / 4
+    np.testing.assert_allclose(state["position"], [2 * np.cos(a), 2 * np.sin(a), 0], atol=1e-4)
+    assert np.linalg.norm(np.subtract(state["screen"], s0)) > 20  # the box moved on screen
+    np.testing.assert_allclose(p0, [2, 0, 0], atol=1e-6)
+    from selenium.webdriver.support.ui import Select
+
+    Select(browser.find_element("id", "method")).select_by_value("slerp")
+    state = browser.execute_script("return window.quatkitSeek(0.5)")
+    np.testing.assert_allclose(state["position"], [1, 1, 0], atol=1e-4)  # a straight line
+    errors = [e for e in browser.get_log("browser") if e["level"] in ("SEVERE", "WARNING")]
+    assert errors == []
+    ARTIFACTS.mkdir(exist_ok=True)
+    assert browser.save_screenshot(str(ARTIFACTS / "viewer_rigid.png"))

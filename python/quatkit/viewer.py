@@ -1,9 +1,11 @@
 """The animated viewer: one self-contained HTML page (no network access; the data and the
 drawing code are inlined) that plays a track's motion with each interpolation method.
 
-For one track the page draws the object (a box with body axes) turning, the keyframes as a
-strip, the angular speed of every method over time (the current one highlighted, a cursor
-at the current time) and the path of the body's z axis on the sphere. For a
+For one track the page draws the object (a box with body axes) turning — and, for a track
+with translations (a rigid track), moving along its path, which is traced with the keys'
+positions as dots — the keyframes as a strip, the angular speed of every method over time
+(the current one highlighted, a cursor at the current time) and the path of the body's z
+axis on the sphere. For a
 :class:`~quatkit.tracks.Skeleton` it draws the figure instead (bones, joints, a ground
 grid, a camera framing the whole motion that the mouse orbits), computing forward
 kinematics in the page from the joints' local poses, and the panels show the selected
@@ -41,7 +43,16 @@ from typing import Optional, Sequence
 import numpy as np
 
 from .io._common import atomic_output
-from .tracks import Skeleton, Track, curve, method_names, sample_times
+from .tracks import (
+    Skeleton,
+    Track,
+    curve,
+    evaluate,
+    is_pose_method,
+    method_names,
+    pose_curve,
+    sample_times,
+)
 
 #: Methods shown when none are named.
 DEFAULT_METHODS = ("slerp", "catmull-rom", "squad", "min-accel")
@@ -65,25 +76,39 @@ def page_data(track: Track, methods: Sequence[str], fps: float = 60.0, duration:
     rate = min(max(fps, 2 * (len(track) - 1) / span), budget / span)
     t = sample_times(t0, t1, rate)
     data = {}
+    moving = track.translations is not None
     for name in methods:
-        c = curve(track.times, track.rotations, name)
-        q = c(t).as_quat()
+        if is_pose_method(name):
+            # the pose curve: rotation and position together; |ω| of the body twist
+            c = pose_curve(track.times, track.rotations, track.translations, name)
+            tf = c(t)
+            q, pos = tf.rotation.as_quat(), np.array(tf.translation)
+            speed = np.linalg.norm(c.velocity(t)[:, :3], axis=-1)
+        else:
+            c = curve(track.times, track.rotations, name)
+            q, speed = c(t).as_quat(), _speed(c, t)
+            pos = evaluate(track, t, name).translations if moving else None
         # Neighbouring samples in one hemisphere so the page's nlerp takes the short way.
         flip = np.cumsum(np.einsum("ij,ij->i", q[1:], q[:-1]) < 0) % 2
         q[1:][flip == 1] *= -1
         data[name] = {
             "times": np.round(t, 6).tolist(),
             "quats": np.round(q, 6).tolist(),
-            "speed": np.round(_speed(c, t), 5).tolist(),
+            "speed": np.round(speed, 5).tolist(),
         }
+        if moving:
+            data[name]["positions"] = np.round(pos, 6).tolist()
     playback = (t1 - t0) / duration if duration > 0 else 1.0
-    return {
-        "t0": t0,
-        "t1": t1,
-        "playback": playback,
-        "keys": {"times": track.times.tolist(), "quats": track.rotations.as_quat().tolist()},
-        "methods": data,
-    }
+    keys = {"times": track.times.tolist(), "quats": track.rotations.as_quat().tolist()}
+    if moving:
+        # a rigid track: the page moves the box along its path, drawn round the centre of
+        # the keys and scaled by their extent (``radius``, at least 1e-9)
+        keys["positions"] = track.translations.tolist()
+        every = np.concatenate([track.translations] + [d["positions"] for d in data.values()])
+        centre = (every.min(axis=0) + every.max(axis=0)) / 2
+        keys["centre"] = centre.tolist()
+        keys["radius"] = max(float(np.linalg.norm(every - centre, axis=1).max()), 1e-9)
+    return {"t0": t0, "t1": t1, "playback": playback, "keys": keys, "methods": data}
 
 
 #: Most key times a skeleton page stores; beyond it the poses are sampled evenly.
