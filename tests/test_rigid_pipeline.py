@@ -273,3 +273,58 @@ def test_cli_help_says_bspline_se3_approximates(capsys):
         main(["resample", "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert "bspline-se3" in text and "approximating" in text and "sclerp" in text
+
+
+def test_constant_translation_sclerp_rotation_is_scipy_slerp():
+    from scipy.spatial.transform import Rotation as SciRot
+    from scipy.spatial.transform import Slerp
+
+    q = SciRot.random(5, random_state=11).as_quat()
+    times = np.array([0.0, 0.4, 1.5, 2.0, 3.1])
+    tr = Track("j", times, Rotation.from_quat(q), translations=np.tile([3.0, -1, 2], (5, 1)))
+    t = np.linspace(0, 3.1, 37)
+    out = evaluate(tr, t, "sclerp")
+    same_rotation(out.rotations.as_quat(), Slerp(times, SciRot.from_quat(q))(t).as_quat(), 1e-12)
+    np.testing.assert_allclose(out.translations, np.tile([3.0, -1, 2], (37, 1)), atol=1e-14)
+
+
+def test_gltf_rotation_only_node_with_sclerp_is_slerp(tmp_path):
+    from scipy.spatial.transform import Rotation as SciRot
+    from scipy.spatial.transform import Slerp
+
+    path = tmp_path / "r.glb"
+    rot = Rotation.from_euler("zx", [[0, 0], [80, 10], [150, -30]], degrees=True)
+    write_tracks(path, [Track("lid", [0.0, 0.5, 1.0], rot)])
+    doc = gltf.read(path)
+    (key,) = doc.animations[0].channels
+    (anim,) = gltf.resample(doc, 20, "sclerp")
+    (ch,) = anim.channels
+    assert ch.path == "rotation"
+    ref = Slerp(key.times, SciRot.from_quat(key.values))(ch.times).as_quat()
+    same_rotation(ch.values, ref, 1e-12)
+
+
+def test_cli_plot_refuses_pose_methods_in_one_line(tmp_path, capsys):
+    src = tmp_path / "k.json"
+    write_tracks(src, [Track("box", [0.0, 1.0], Rotation.identity(2), [[0, 0, 0], [1, 0, 0]])])
+    assert main(["plot", str(src), "--methods", "sclerp", "-o", str(tmp_path / "p.png")]) != 0
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "quatkit view" in err
+
+
+def test_viewer_page_data_positions_follow_the_screw():
+    from quatkit.viewer import page_data
+
+    r = Rotation.from_euler("z", [[0], [90]], degrees=True)
+    tr = Track("door", [0.0, 1.0], r, translations=[[1, 0, 0], [0, 1, 0]])
+    data = page_data(tr, ["sclerp", "slerp"], fps=8)
+    s = np.array(data["methods"]["sclerp"]["times"])
+    p = np.array(data["methods"]["sclerp"]["positions"])
+    np.testing.assert_allclose(
+        p, np.c_[np.cos(s * np.pi / 2), np.sin(s * np.pi / 2), 0 * s], atol=1e-6
+    )
+    np.testing.assert_allclose(data["methods"]["sclerp"]["speed"], np.pi / 2, atol=1e-5)
+    lin = np.array(data["methods"]["slerp"]["positions"])
+    np.testing.assert_allclose(lin, np.c_[1 - s, s, 0 * s], atol=1e-6)
+    with pytest.raises(ValueError, match="translations"):
+        page_data(Track("r", [0.0, 1.0], r), ["sclerp"])

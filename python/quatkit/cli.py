@@ -647,7 +647,7 @@ def cmd_plot(args) -> None:
     import numpy as np
 
     from .plot import track_figure
-    from .tracks import curve
+    from .tracks import curve, is_pose_method
 
     if args.joints is not None:
         from .plot import skeleton_figure
@@ -662,6 +662,12 @@ def cmd_plot(args) -> None:
         print(f"{args.output}: {len(joints)} joint trajectories and poses of {skeleton.name}")
         return
     methods = _methods(args.methods)
+    poses = [m for m in methods if is_pose_method(m)]
+    if poses:  # the figure draws rotation curves only; the viewer shows the moving frame
+        raise ValueError(
+            f"plot draws rotation curves; {', '.join(poses)} interpolate(s) poses: use "
+            "'quatkit view' to see the moving frame"
+        )
     track = _one_track(args)
     if len(track) < 2:
         raise ValueError(f"track {track.name!r} has one key; nothing to interpolate")

@@ -39,8 +39,8 @@ def _step(times, rotations):
 def _needs_poses(name: str) -> Callable[[np.ndarray, Rotation], Any]:
     def build(times, rotations):
         raise ValueError(
-            f"method {name!r} interpolates poses (rotation + translation); these keys have no "
-            "translations"
+            f"method {name!r} interpolates poses (rotation + translation) and needs the keys' "
+            "translations, not rotations alone"
         )
 
     return build
@@ -107,6 +107,8 @@ def pose_curve(times: Any, rotations: Rotation, translations: Any, method: str):
     if method not in POSE_METHODS:
         known = ", ".join(POSE_METHODS)
         raise ValueError(f"method {method!r} does not interpolate poses; pose methods: {known}")
+    if translations is None:
+        raise ValueError(f"method {method!r} interpolates poses and needs translations")
     poses = RigidTransform.from_components(np.asarray(translations, dtype=np.float64), rotations)
     return RigidSpline(np.asarray(times, dtype=np.float64), poses, **POSE_METHODS[method])
 
