@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from quatkit.io import read_skeleton
-from quatkit.tracks import METHODS, Skeleton
+from quatkit.tracks import METHODS, POSE_METHODS, Skeleton
 
 DATA = Path(__file__).parent / "data"
 BVH_FILES = sorted(p.name for p in (DATA / "bvh").glob("*.bvh*"))
@@ -203,7 +203,7 @@ def test_bvh_slerp_between_frames_and_every_method_at_the_frames(tmp_path):
     assert np.max(np.abs(got - want)) <= 1e-9 * size
     # every interpolating method passes through the keys (bspline's interpolating solve
     # refuses 2752 keys: "Too many keys for the interpolating B-spline")
-    for method in [m for m in METHODS if m != "bspline"]:
+    for method in [m for m in METHODS if m != "bspline" and m not in POSE_METHODS]:
         got = sk.joint_positions(t[::50], method)
         assert np.max(np.abs(got - pos[::50])) <= 1e-9 * size, method
 
@@ -274,7 +274,10 @@ def _gltf_fk(path: Path, times):
     for a in use:
         for c in a["channels"]:
             s = a["samplers"][c["sampler"]]
-            assert s.get("interpolation", "LINEAR") == "LINEAR"
+            # A one-key sampler holds its key whatever its interpolation (oaktree's STEP
+            # rest pose); longer ones must be LINEAR for this reference.
+            one_key = doc["accessors"][s["input"]]["count"] == 1
+            assert one_key or s.get("interpolation", "LINEAR") == "LINEAR"
             channels[(c["target"]["node"], c["target"]["path"])] = (
                 _accessor(doc, path.parent, s["input"])[:, 0],
                 _accessor(doc, path.parent, s["output"]),
