@@ -386,9 +386,17 @@ class Skeleton:
 
     def method_names(self) -> list[str]:
         """The methods this skeleton evaluates with (``native`` first for glTF)."""
-        return (["native"] if self.has_native else []) + list(_tracks().METHODS)
+        tracks = _tracks()
+        rotation_methods = [m for m in tracks.METHODS if not tracks.is_pose_method(m)]
+        return (["native"] if self.has_native else []) + rotation_methods
 
     def _check_method(self, method: str) -> None:
+        if isinstance(method, str) and _tracks().is_pose_method(method):
+            # pose methods run through Track/Clip/glTF resampling, not through the skeleton
+            raise ValueError(
+                f"method {method!r} interpolates poses; skeletons evaluate rotation methods "
+                f"only (choose one of: {', '.join(self.method_names())})"
+            )
         if not isinstance(method, str) or method not in self.method_names():
             raise ValueError(
                 f"unknown method {method!r}; choose one of: {', '.join(self.method_names())}"
