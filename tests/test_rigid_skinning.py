@@ -126,3 +126,65 @@ def test_bad_input():
     r = RigidTransform.from_rotation(Rotation.from_rotvec([[0, 0, 0], [2 * np.pi - 1e-9, 0, 0]]))
     np.testing.assert_array_equal(w, keep)
     assert blend(r, [[0.5, 0.5]]).shape == (1,)
+
+
+def test_dlb_skin_kernel_agrees_with_blend_then_apply_and_the_paper():
+    """skin(..., "dlb") runs one fused kernel; it must match the paper's formula (written
+    above) and the two-step blend + apply, for sign flips (bones near antipodal quaternions),
+    tied weights (the first heaviest bone is the pivot, as argmax), float32 input and
+    non-contiguous arrays, without touching its inputs."""
+    rng = np.random.default_rng(11)
+    for n_bones, m in ((1, 7), (4, 1000), (9, 300)):
+        bones, w, v = _rig(rng, n_bones, m)
+        w[::5] = 1.0  # ties: every bone equally heavy
+        q = bones.rotation.as_quat()
+        q[::2] *= -1  # the same rotations with the other sign of quaternion
+        bones = RigidTransform.from_components(bones.translation, Rotation.from_quat(q))
+        keep_w, keep_v = w.copy(), v.copy()
+        ref = _dlb_reference(bones.as_dual_quat(), w, v)
+        out = skin(v, bones, w)
+        np.testing.assert_allclose(out, ref, atol=1e-13)
+        np.testing.assert_allclose(out, blend(bones, w).apply(v), atol=1e-13)
+        np.testing.assert_array_equal(w, keep_w)
+        np.testing.assert_array_equal(v, keep_v)
+        wide = np.zeros((m, 2 * n_bones))
+        wide[:, ::2] = w
+        out32 = skin(v.astype(np.float32), bones, wide[:, ::2].astype(np.float32))
+        ref32 = _dlb_reference(bones.as_dual_quat(), w.astype(np.float32), v.astype(np.float32))
+        np.testing.assert_allclose(out32, ref32, atol=1e-12)
+    # enough vertices for the threaded path: equal to the reference row by row
+    bones, w, v = _rig(rng, 4, 200_001)
+    np.testing.assert_allclose(
+        skin(v, bones, w), _dlb_reference(bones.as_dual_quat(), w, v), atol=1e-13
+    )
+
+
+def test_dlb_skin_kernel_errors_name_the_row():
+    rng = np.random.default_rng(12)
+    bones, w, v = _rig(rng, 3, 6)
+    for row, value, match in (
+        (4, -0.5, "non-negative. First at row 4"),
+        (2, np.inf, "non-finite.*row 2"),
+    ):
+        bad = w.copy()
+        bad[row, 1] = value
+        with pytest.raises(ValueError, match=match):
+            skin(v, bones, bad)
+    bad = w.copy()
+    bad[5] = 0
+    with pytest.raises(ValueError, match="positive sum. First at row 5"):
+        skin(v, bones, bad)
+    bad = v.copy()
+    bad[3, 2] = np.nan
+    with pytest.raises(ValueError, match="non-finite.*`vertices`.*row 3"):
+        skin(bad, bones, w)
+    with pytest.raises(ValueError, match=r"shape \(m, 3\)"):
+        skin(v[:, :2], bones, w)
+    with pytest.raises(ValueError, match=r"shape \(m, 3\)"):
+        skin(v, bones, w[:, :2])
+    # q and -q, equal weights: the same rotation, so the sign alignment keeps them from
+    # cancelling (the blend's real part is never zero with non-negative weights)
+    r = RigidTransform.from_components(
+        [[0, 0, 0], [0, 0, 0]], Rotation.from_quat([[0, 0, 0, 1], [0, 0, 0, -1]])
+    )
+    np.testing.assert_allclose(skin([[1, 2, 3]], r, [[0.5, 0.5]]), [[1, 2, 3]], atol=1e-15)

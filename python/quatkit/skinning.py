@@ -127,6 +127,27 @@ def skin(vertices: Any, transforms: RigidTransform, weights: Any, method: str = 
     array([[0., 0., 0.],
            [2., 1., 1.]])
     """
+    if method == "dlb" and isinstance(transforms, RigidTransform):
+        # One kernel checks the weights and vertices and blends and applies per vertex (no
+        # numpy passes over the (m, n) weights, no stored blends); only when it refuses the
+        # input does the code below run, to raise its error in its usual words and order.
+        v = as_float_array(vertices, "vertices").astype(F64, copy=False)
+        w = as_float_array(weights, "weights").astype(F64, copy=False)
+        p = transforms._pose
+        if v.ndim == 2 and w.ndim == 2 and p.ndim == 2 and w.shape == (len(v), len(p)):
+            try:
+                return _core.pose_skin(
+                    np.ascontiguousarray(p, dtype=F64),
+                    np.ascontiguousarray(w),
+                    np.ascontiguousarray(v),
+                )
+            except _core.KernelError as exc:
+                _skin_checked(vertices, transforms, weights, method)
+                raise kernel_error(exc, None, (len(v),)) from None
+    return _skin_checked(vertices, transforms, weights, method)
+
+
+def _skin_checked(vertices: Any, transforms: RigidTransform, weights: Any, method: str):
     v = as_float_array(vertices, "vertices").astype(F64, copy=False)
     if v.ndim != 2 or v.shape[1] != 3:
         raise ValueError(f"Expected `vertices` to have shape (m, 3), got {v.shape}.")

@@ -59,9 +59,26 @@ fn pose_blend(
 ) -> PyResult<()> {
     dispatch!(out, |T| {
         let ([b, w], [o]) = views::<T, _, _>([(bones, "bones"), (weights, "weights")], [out])?;
-        run(py, o.len() * (1 + iterations) * (w.len() / o.len().max(1) + 1), || {
-            batch::pose_blend(b, w, iterations, o)
-        })
+        run(py, o.len() * (1 + iterations) * (w.len() / o.len().max(1) + 1), || batch::pose_blend(b, w, iterations, o))
+    })
+}
+
+/// Dual-quaternion linear blend skinning of `vertices` (m, 3) by `bones` (n, 7) and
+/// `weights` (m, n) in one pass; a new (m, 3) array.
+#[pyfunction]
+fn pose_skin<'py>(
+    py: Python<'py>,
+    bones: &Bound<'py, PyAny>,
+    weights: &Bound<'py, PyAny>,
+    vertices: &Bound<'py, PyAny>,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    dispatch!(vertices, |T| {
+        let mut fresh = None;
+        let target = out_or_new::<T>(None, &mut fresh, vertices, &[3])?;
+        let ([b, w, v], [o]) =
+            views::<T, _, _>([(bones, "bones"), (weights, "weights"), (vertices, "vertices")], [target])?;
+        run(py, w.len(), || batch::pose_skin(b, w, v, o))?;
+        Ok(fresh)
     })
 }
 
@@ -79,6 +96,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pose_pow, m)?)?;
     m.add_function(wrap_pyfunction!(pose_sclerp, m)?)?;
     m.add_function(wrap_pyfunction!(pose_blend, m)?)?;
+    m.add_function(wrap_pyfunction!(pose_skin, m)?)?;
     m.add_function(wrap_pyfunction!(dq_mul, m)?)?;
     m.add_function(wrap_pyfunction!(dq_inverse, m)?)?;
     m.add_function(wrap_pyfunction!(dq_normalize, m)?)?;

@@ -82,6 +82,11 @@ fn run<T: Real>() {
             check("pose_blend", batch::pose_blend(&bones, &w, 5, &mut ob), &ob);
             let _ = batch::pose_blend(&bones, &w[..w.len().saturating_sub(1)], 0, &mut ob);
             let _ = batch::pose_blend(&[], &w, 0, &mut ob);
+            check("pose_skin", batch::pose_skin(&bones, &w, &v, &mut o3), &o3);
+            let _ = batch::pose_skin(&bones, &w[..w.len().saturating_sub(1)], &v, &mut o3);
+            let _ = batch::pose_skin(&bones, &w, &v[..v.len().saturating_sub(1)], &mut o3);
+            let _ = batch::pose_skin(&[], &w, &v, &mut o3);
+            let _ = batch::pose_skin(&bones, &w, &v, &mut o7);
         }
     }
     // DualQuat methods on every value combination of a few patterns

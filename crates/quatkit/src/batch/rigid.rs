@@ -11,7 +11,7 @@
 //!
 //! This file provides: `pose_compose`, `pose_apply`, `pose_inverse`, `pose_from_matrix`,
 //! `pose_to_matrix`, `pose_to_dual_quat`, `pose_from_dual_quat`, `pose_to_exp_coords`,
-//! `pose_from_exp_coords`, `pose_pow`, `pose_sclerp`, `pose_blend`; `dq_mul`, `dq_inverse`,
+//! `pose_from_exp_coords`, `pose_pow`, `pose_sclerp`, `pose_blend`, `pose_skin`; `dq_mul`, `dq_inverse`,
 //! `dq_normalize`, `dq_norm`, `dq_exp`, `dq_ln`, `dq_pow`.
 
 use super::{broadcast, check_finite, check_out, count, map, zip2};
@@ -440,6 +440,111 @@ pub fn pose_blend<T: Real>(bones: &[T], weights: &[T], iterations: usize, out: &
             }
             store_dq_pose(b, o);
             super::finite_row(i, &[w], o)?;
+        }
+        Ok(())
+    })
+}
+
+/// Dual-quaternion linear blend skinning in one pass: for each vertex `i` (row `i` of
+/// `vertices`, 3 scalars, and of `weights`, `n` scalars), the bones' dual quaternions summed
+/// by weight (signs agreeing with the heaviest bone), normalized, applied to the vertex.
+/// The same result as [`pose_blend`] (no iterations) then [`pose_apply`], without storing
+/// the blended poses; the weights are checked here (finite, non-negative, positive sum per
+/// row) so that the caller need not make extra passes.
+///
+/// ```
+/// // bone 0 at rest, bone 1 translated by x = 2: halfway moves by 1
+/// let bones = [0.0f64, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 0.0, 0.0];
+/// let mut out = [0.0; 3];
+/// quatkit::batch::pose_skin(&bones, &[0.5, 0.5], &[0.0, 1.0, 0.0], &mut out).unwrap();
+/// assert_eq!(out, [1.0, 1.0, 0.0]);
+/// ```
+pub fn pose_skin<T: Real>(bones: &[T], weights: &[T], vertices: &[T], out: &mut [T]) -> Result<()> {
+    let n = count("bones", bones.len(), 7)?;
+    check_finite("bones", bones, 7)?;
+    check_finite("weights", weights, n.max(1))?;
+    check_finite("vertices", vertices, 3)?;
+    let m = count("vertices", vertices.len(), 3)?;
+    if weights.len() != m * n {
+        return Err(Error::Length { what: "weights", expected: m * n, got: weights.len() });
+    }
+    check_out(out.len(), m, 3)?;
+    if n == 0 {
+        // no bones: a vertex has no weights to sum, so there is no blend for it
+        return match m {
+            0 => Ok(()),
+            _ => Err(Error::Domain { message: "each row of weights needs a positive sum", index: 0 }),
+        };
+    }
+    let dqs: Vec<[T; 8]> = bones.chunks_exact(7).map(|b| pose_dq(b).to_array()).collect();
+    // The sign of bone j relative to the pivot bone h depends only on (h, j): one n×n table
+    // instead of a 4-term dot product per bone and vertex.
+    let signs: Vec<T> = (0..n * n)
+        .map(|k| {
+            let (h, j) = (&dqs[k / n], &dqs[k % n]);
+            let dot = h[0] * j[0] + h[1] * j[1] + h[2] * j[2] + h[3] * j[3];
+            if dot < T::ZERO {
+                -T::ONE
+            } else {
+                T::ONE
+            }
+        })
+        .collect();
+    super::parallel_rows(out, 3, |start, rows| {
+        let verts = vertices[3 * start..].chunks_exact(3);
+        let ws = weights[n * start..].chunks_exact(n);
+        for (k, (o, (v, w))) in rows.chunks_exact_mut(3).zip(verts.zip(ws)).enumerate() {
+            let i = start + k;
+            let (mut heaviest, mut total, mut negative) = (0, T::ZERO, false);
+            for (j, &x) in w.iter().enumerate() {
+                negative |= x < T::ZERO;
+                total = total + x;
+                if x > w[heaviest] {
+                    heaviest = j;
+                }
+            }
+            if negative {
+                return Err(Error::Domain { message: "weights must be non-negative", index: i });
+            }
+            if !(total > T::ZERO) {
+                return Err(Error::Domain { message: "each row of weights needs a positive sum", index: i });
+            }
+            let sign = &signs[heaviest * n..(heaviest + 1) * n];
+            let mut b = [T::ZERO; 8];
+            for ((d, &x), &g) in dqs.iter().zip(w).zip(sign) {
+                let s = x * g;
+                for c in 0..8 {
+                    b[c] = b[c] + d[c] * s;
+                }
+            }
+            let [rx, ry, rz, rw, dx, dy, dz, dw] = b;
+            let n2 = rx * rx + ry * ry + rz * rz + rw * rw;
+            if !(n2 > T::MIN_POSITIVE) {
+                return Err(Error::Domain {
+                    message: "the weighted sum of the bones' dual quaternions has a zero real part",
+                    index: i,
+                });
+            }
+            // With b = (r, d) not normalized, the rotation is that of r/|r| and the
+            // translation 2·vec(d·r*)/|r|²: removing d's component along r (the
+            // normalization's second half) changes only the scalar part of d·r*, so
+            // neither needs the square root nor the projection.
+            let s = T::ONE / n2;
+            let two_s = s + s;
+            let (vx, vy, vz) = (v[0], v[1], v[2]);
+            // u = r_v × v + w·v, then v + 2/|r|²·(r_v × u)
+            let ux = ry * vz - rz * vy + rw * vx;
+            let uy = rz * vx - rx * vz + rw * vy;
+            let uz = rx * vy - ry * vx + rw * vz;
+            // vec(d·r*) = rw·d_v − dw·r_v − d_v × r_v  (= rw·d_v − dw·r_v + r_v × d_v)
+            let tx = rw * dx - dw * rx + (ry * dz - rz * dy);
+            let ty = rw * dy - dw * ry + (rz * dx - rx * dz);
+            let tz = rw * dz - dw * rz + (rx * dy - ry * dx);
+            o[0] = vx + two_s * ((ry * uz - rz * uy) + tx);
+            o[1] = vy + two_s * ((rz * ux - rx * uz) + ty);
+            o[2] = vz + two_s * ((rx * uy - ry * ux) + tz);
+            // the inputs were checked whole above: only an overflow can be left
+            super::finite_row(i, &[], o)?;
         }
         Ok(())
     })
