@@ -328,3 +328,24 @@ def test_viewer_page_data_positions_follow_the_screw():
     np.testing.assert_allclose(lin, np.c_[1 - s, s, 0 * s], atol=1e-6)
     with pytest.raises(ValueError, match="translations"):
         page_data(Track("r", [0.0, 1.0], r), ["sclerp"])
+
+
+def test_bvh_root_motion_and_gltf_trs_read_as_poses(tmp_path):
+    from scipy.spatial.transform import Rotation as SciRot
+
+    src = tmp_path / "walk.bvh"
+    src.write_text(BVH)
+    root = bvh.read(src).tracks()[0].poses
+    # frame 1: position (0, 0, -1), channels Zrotation Xrotation Yrotation = 0, 0, 90
+    m = np.eye(4)
+    m[:3, :3] = SciRot.from_euler("ZXY", [0, 0, 90], degrees=True).as_matrix()
+    m[:3, 3] = [0, 0, -1]
+    np.testing.assert_allclose(root[1].as_matrix(), m, atol=1e-12)
+
+    times, rot, trans = random_keys(5, n=3)
+    path = tmp_path / "a.glb"
+    write_tracks(path, [Track("box", times - times[0], rot, translations=trans)])
+    poses = gltf.read(path).tracks()[0].poses
+    want = np.tile(np.eye(4), (3, 1, 1))
+    want[:, :3, :3], want[:, :3, 3] = rot.as_matrix(), trans
+    np.testing.assert_allclose(poses.as_matrix(), want, atol=1e-6)  # float32 in the file
