@@ -299,3 +299,30 @@ def test_pickle_copy_and_float32():
     np.testing.assert_allclose(
         t32.apply(np.ones((4, 3), np.float32)), tf.apply(np.ones((4, 3))), atol=1e-5
     )
+
+
+def test_from_components_single_pose_fast_path_matches_the_matrix():
+    """One rotation and three numbers take a scalar path; it must give the pose the matrix
+    [R t; 0 1] describes (R from scipy) for lists, tuples, ints and arrays, and leave every
+    other input (non-finite, strings, wrong lengths, float32) to the checked path's errors."""
+    import scipy.spatial.transform as sst
+
+    q = np.array([0.1, -0.2, 0.3, 0.9]) / np.linalg.norm([0.1, -0.2, 0.3, 0.9])
+    r = Rotation.from_quat(q)
+    ref = np.eye(4)
+    ref[:3, :3] = sst.Rotation.from_quat(q).as_matrix()
+    ref[:3, 3] = [1, -2, 3]
+    for t in ([1.0, -2.0, 3.0], (1, -2, 3), np.array([1.0, -2.0, 3.0]), [1, -2.0, 3]):
+        tf = RigidTransform.from_components(t, r)
+        assert tf.single
+        np.testing.assert_allclose(tf.as_matrix(), ref, atol=1e-15)
+        np.testing.assert_allclose(tf.apply([0.5, 1, 2]), ref[:3, :3] @ [0.5, 1, 2] + ref[:3, 3])
+    t32 = RigidTransform.from_components(np.array([1, -2, 3], np.float32), r)
+    np.testing.assert_allclose(t32.as_matrix(), ref, atol=1e-6)
+    for bad in ([np.nan, 0.0, 0.0], (0, np.inf, 0), np.array([0, 0, -np.inf])):
+        with pytest.raises(ValueError, match="non-finite.*`translation`"):
+            RigidTransform.from_components(bad, r)
+    with pytest.raises(ValueError, match=r"shape \(\.\.\., 3\)"):
+        RigidTransform.from_components([1.0, 2.0], r)
+    with pytest.raises(TypeError):
+        RigidTransform.from_components(["1", "2", "3"], r)

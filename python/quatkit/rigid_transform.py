@@ -13,6 +13,7 @@ it afresh.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Iterator
 from typing import Any
 
@@ -35,6 +36,25 @@ _DUAL_MESSAGES = {
 }
 _EXP_MESSAGES = {"nonfinite": "Found non-finite (NaN or inf) values in `exp_coords`."}
 _VECTOR_MESSAGES = {"nonfinite": "Found non-finite (NaN or inf) values in `vector`."}
+
+
+def _three_finite(value: Any):
+    """``value`` as three finite Python floats when it is a list or tuple of three floats or
+    ints or a float64 array of shape (3,); ``None`` otherwise (the caller's checks decide)."""
+    if type(value) is np.ndarray:
+        if value.shape != (3,) or value.dtype is not F64:
+            return None
+        xyz = value.tolist()
+    elif type(value) in (list, tuple) and len(value) == 3:
+        if not all(type(c) is float or type(c) is int for c in value):
+            return None
+        try:
+            xyz = [float(c) for c in value]
+        except OverflowError:  # an int beyond float range
+            return None
+    else:
+        return None
+    return xyz if all(map(math.isfinite, xyz)) else None
 
 
 def _call(fn, messages, shape, *args):
@@ -202,12 +222,19 @@ class RigidTransform:
             raise TypeError(
                 f"Expected `rotation` to be a `Rotation` instance, got {type(rotation)}."
             )
+        q = rotation._quat
+        if q.ndim == 1 and q.dtype is F64:
+            # one pose from three numbers: Python scalars instead of numpy passes (the
+            # per-call cost of `from_components(t, r).apply(v)`); anything else, including
+            # every bad input, takes the general path and its errors
+            xyz = _three_finite(translation)
+            if xyz is not None:
+                return RigidTransform._from_pose(np.array((*q.tolist(), *xyz)))
         t = as_float_array(translation, "translation")
         if t.ndim == 0 or t.shape[-1] != 3:
             raise ValueError(f"Expected `translation` to have shape (..., 3), got {t.shape}.")
         if not np.isfinite(t).all():
             raise ValueError("Found non-finite (NaN or inf) values in `translation`.")
-        q = rotation._quat
         dtype = F32 if (q.dtype == F32 and t.dtype == F32) else F64
         if q.shape[:-1] == t.shape[:-1]:
             p = np.concatenate([q, t], axis=-1, dtype=dtype)
