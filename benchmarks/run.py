@@ -700,7 +700,7 @@ def curves_table(dtypes, quick: bool, only: list[str]) -> list[str]:
         "span. ns per evaluation time (build: ms per curve), medians of repeats; **x slerp**: "
         "over element-wise `quatkit.slerp` of as many (pairs, t) in the same run.",
         "",
-        "| dtype | method | keys | times | eval | x slerp | angular_velocity | x eval "
+        "| dtype | method | keys | times | eval (slerp) | x slerp | angular_velocity | x eval "
         "| build ms | scipy eval | scipy build ms |",
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
@@ -713,11 +713,13 @@ def curves_table(dtypes, quick: bool, only: list[str]) -> list[str]:
             for n in (1_000, 1_000_000):
                 t = np.random.default_rng(9).uniform(tk[0], tk[-1], n).astype(dt)
                 a, b, u = unit_quats(n, dt, 10), unit_quats(n, dt, 11), params(n, dt)
-                slerp = median_time(lambda a=a, b=b, u=u: quatkit.slerp(a, b, u), n, quick)
                 for name, make in curve_methods().items():
                     if only and not any(o in name for o in only):
                         continue
                     curve = make(tk, r)
+                    # the yardstick again beside each method: other load on the machine
+                    # moves both alike only when they are measured together
+                    slerp = median_time(lambda a=a, b=b, u=u: quatkit.slerp(a, b, u), n, quick)
                     ev = median_time(lambda c=curve, t=t: c(t), n, quick)
                     av = median_time(lambda c=curve, t=t: c.angular_velocity(t), n, quick)
                     build = (
@@ -734,7 +736,7 @@ def curves_table(dtypes, quick: bool, only: list[str]) -> list[str]:
                         if n == 1_000:
                             sc_build = median_time(lambda p=peer, tk=tk, sr=sr: p(tk, sr), 1, quick)
                     cells = [
-                        f"{ev / n * 1e9:.1f}",
+                        f"{ev / n * 1e9:.1f} ({slerp / n * 1e9:.0f})",
                         f"{ev / slerp:.2f}",
                         f"{av / n * 1e9:.1f}",
                         f"{av / ev:.2f}",
@@ -746,7 +748,6 @@ def curves_table(dtypes, quick: bool, only: list[str]) -> list[str]:
                         f"| {dtname} | {name} | {k:g} | {n:g} | " + " | ".join(cells) + " |"
                     )
                     print(lines[-1])
-                print(f"| {dtname} | slerp element-wise | | {n:g} | {slerp / n * 1e9:.1f} |")
     return lines
 
 

@@ -153,3 +153,52 @@ fn errors_name_the_first_bad_time_as_the_scalar_path_does() {
     let err = curve.eval(&t, Extrapolate::Error, &mut out).unwrap_err();
     assert_eq!(err, curve.eval_one(t[150], Extrapolate::Error, 150).unwrap_err());
 }
+
+/// `batch::from_euler` (lane sines and cosines) against `Quat::from_euler` (libm `sin_cos`)
+/// for every sequence, intrinsic and extrinsic, both dtypes, angles up to whole turns, huge
+/// angles (the scalar fallback) and signed zeros; and every row independent of its position.
+#[test]
+fn lane_from_euler_equals_the_scalar_formula() {
+    fn run<T: Real>(tol_eps: f64) {
+        let mut s = 31u64;
+        let n = 777;
+        let angles: Vec<T> = (0..3 * n)
+            .map(|i| match i % 97 {
+                5 => T::from_f64(-0.0),
+                6 => T::from_f64(3e6),
+                _ => T::from_f64((lcg(&mut s) - 0.5) * [0.01, 2.0, 7.0, 13.0][i % 4]),
+            })
+            .collect();
+        for name in ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"] {
+            for seq_name in [name.to_string(), name.to_uppercase()] {
+                let seq = quatkit::EulerSeq::parse(&seq_name).unwrap();
+                let mut out = vec![T::ZERO; 4 * n];
+                quatkit::batch::from_euler(&angles, seq, &mut out).unwrap();
+                for i in 0..n {
+                    let a = [angles[3 * i], angles[3 * i + 1], angles[3 * i + 2]];
+                    let want = Quat::from_euler(seq, a).to_array();
+                    for c in 0..4 {
+                        let (f, w) = (out[4 * i + c].to_f64(), want[c].to_f64());
+                        assert!(
+                            (f - w).abs() <= tol_eps * T::EPSILON.to_f64(),
+                            "{seq_name} row {i} comp {c}: {f} vs {w}"
+                        );
+                    }
+                }
+                for split in [1usize, 63, 65] {
+                    for (k, chunk) in angles.chunks(3 * split).enumerate() {
+                        let mut part = vec![T::ZERO; 4 * (chunk.len() / 3)];
+                        quatkit::batch::from_euler(chunk, seq, &mut part).unwrap();
+                        assert_eq!(
+                            &part[..],
+                            &out[4 * k * split..4 * k * split + part.len()],
+                            "{seq_name} split {split}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+    run::<f64>(6.0);
+    run::<f32>(3.0);
+}

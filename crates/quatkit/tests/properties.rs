@@ -223,7 +223,11 @@ macro_rules! properties {
                     batch::from_euler(&out3.clone(), seq, &mut out4).unwrap();
                     for i in 0..n {
                         let a = [out3[3 * i], out3[3 * i + 1], out3[3 * i + 2]];
-                        prop_assert_eq!(&out4[4 * i..4 * i + 4], &Quat::from_euler(seq, a).to_array()[..]);
+                        // lane sines and cosines (batch/euler_lanes.rs), not libm's: within eps
+                        let want = Quat::from_euler(seq, a).to_array();
+                        for c in 0..4 {
+                            prop_assert!((out4[4 * i + c] - want[c]).abs().to_f64() <= 6.0 * T::EPSILON.to_f64(), "from_euler row {} comp {}", i, c);
+                        }
                     }
                     for (kernel, scalar) in [
                         (batch::nlerp as fn(&[T], &[T], &[T], &mut [T]) -> quatkit::Result<()>, Quat::nlerp as fn(Quat<T>, Quat<T>, T) -> Quat<T>),

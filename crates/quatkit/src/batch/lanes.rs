@@ -140,6 +140,38 @@ pub(crate) fn sinc_cos(x: &Lane) -> (Lane, Lane) {
     (sinc_out, cos_out)
 }
 
+/// `(sin x, cos x)` for `|x| ≤ 1e5·π/2`, every lane: [`sinc_cos`]'s reduction and series
+/// without its small-argument branch (for `|x| ≤ π/4` the reduction is exact, `r = x`, so
+/// `sin x = r·series(r²)` is the same value) and without its division: half the work where
+/// the sine itself, not `sin x / x`, is wanted (Euler angles).
+#[inline(always)]
+pub(crate) fn sin_cos(x: &Lane) -> (Lane, Lane) {
+    let mut r = [0.0; LANES];
+    let mut k = [0.0; LANES];
+    let mut r2 = [0.0; LANES];
+    for l in 0..LANES {
+        k[l] = (x[l] * FRAC_2_PI).round();
+        r[l] = (x[l] - k[l] * PIO2_HI) - k[l] * PIO2_LO;
+        r2[l] = r[l] * r[l];
+    }
+    let (s, c) = sinc_cos_small(&r2);
+    let (mut sin_out, mut cos_out) = ([0.0; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        let quadrant = k[l] - 4.0 * (k[l] * 0.25).floor(); // 0, 1, 2 or 3
+        let sin_r = s[l] * r[l];
+        (sin_out[l], cos_out[l]) = if quadrant == 0.0 {
+            (sin_r, c[l])
+        } else if quadrant == 1.0 {
+            (c[l], -sin_r)
+        } else if quadrant == 2.0 {
+            (-sin_r, -c[l])
+        } else {
+            (-c[l], sin_r)
+        };
+    }
+    (sin_out, cos_out)
+}
+
 /// `sin x / x` (see [`sinc_cos`]).
 #[inline(always)]
 fn sinc(x: &Lane) -> Lane {
