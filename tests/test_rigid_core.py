@@ -326,3 +326,18 @@ def test_from_components_single_pose_fast_path_matches_the_matrix():
         RigidTransform.from_components([1.0, 2.0], r)
     with pytest.raises(TypeError):
         RigidTransform.from_components(["1", "2", "3"], r)
+
+
+def test_from_dual_quat_normalizes_scaled_and_non_orthogonal_input():
+    """A dual quaternion scaled by any s > 0 and with any multiple of the real part added to
+    its dual part (r, d + c·r) is the same motion after normalization (the real part unit,
+    the dual part orthogonal to it): the pose of the unit one, which scipy also gives. Scales
+    so small or large that |r|² leaves the float range take the scaled path."""
+    rng = np.random.default_rng(21)
+    ref = scipy_rt.RigidTransform.from_exp_coords(rng.normal(size=(200, 6)))
+    unit = ref.as_dual_quat()
+    for scale in (3.7, 1e-3, 1e-160, 1e160):
+        c = rng.normal(size=(200, 1))
+        dq = np.concatenate([unit[:, :4], unit[:, 4:] + c * unit[:, :4]], axis=1) * scale
+        got = RigidTransform.from_dual_quat(dq)
+        np.testing.assert_allclose(got.as_matrix(), ref.as_matrix(), atol=1e-14)

@@ -232,8 +232,28 @@ pub fn pose_to_dual_quat<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
 pub fn pose_from_dual_quat<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     // finiteness is checked per element by `try_normalize` (lowest index of either kind)
     map(d, 8, out, 7, |i, x, o| {
-        let u = DualQuat::load(x).try_normalize().map_err(|e| e.at(i))?;
-        store_dq_pose(u, o);
+        let [rx, ry, rz, rw, dx, dy, dz, dw] = [x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]];
+        let n2 = rx * rx + ry * ry + rz * rz + rw * rw;
+        let finite = x[..8].iter().fold(true, |a, v| a & v.is_finite());
+        if !(finite && n2 > T::MIN_POSITIVE && n2.is_finite()) {
+            // errors, and real parts too small or large to square: the scaled general path
+            let u = DualQuat::load(x).try_normalize().map_err(|e| e.at(i))?;
+            store_dq_pose(u, o);
+            return Ok(());
+        }
+        // q = r/|r|, t = 2·vec(d·r*)/|r|²: the dual part's component along r (which the
+        // normalization removes) only changes the scalar part of d·r*, so it needs no
+        // projection here, and one square root and one division serve the row
+        let s = T::ONE / n2;
+        let inv = s.sqrt();
+        o[0] = rx * inv;
+        o[1] = ry * inv;
+        o[2] = rz * inv;
+        o[3] = rw * inv;
+        let two_s = s + s;
+        o[4] = two_s * (rw * dx - dw * rx + (ry * dz - rz * dy));
+        o[5] = two_s * (rw * dy - dw * ry + (rz * dx - rx * dz));
+        o[6] = two_s * (rw * dz - dw * rz + (rx * dy - ry * dx));
         Ok(())
     })
 }
