@@ -341,3 +341,24 @@ def test_from_dual_quat_normalizes_scaled_and_non_orthogonal_input():
         dq = np.concatenate([unit[:, :4], unit[:, 4:] + c * unit[:, :4]], axis=1) * scale
         got = RigidTransform.from_dual_quat(dq)
         np.testing.assert_allclose(got.as_matrix(), ref.as_matrix(), atol=1e-14)
+
+
+def test_from_matrix_reports_a_bad_bottom_row_before_other_errors():
+    """A bad bottom row anywhere is reported (in scipy's sentence, with its position) before a
+    non-finite or reflected block at a lower index, as scipy checks it first; with no bad
+    bottom row the lowest other error is reported."""
+    m = np.tile(np.eye(4), (2, 3, 1, 1))
+    m[0, 0, 0, 0] = np.nan
+    m[0, 1, :3, :3] = np.diag([1.0, 1.0, -1.0])
+    m[1, 2, 3] = [0, 0, 1e-300, 1]
+    with pytest.raises(ValueError, match=r"last row of transformation matrix \(1, 2\)"):
+        RigidTransform.from_matrix(m)
+    m[1, 2, 3] = [0, 0, 0, 1]
+    with pytest.raises(ValueError, match=r"non-finite.*\(0, 0\)|\(0, 0\).*non-finite"):
+        RigidTransform.from_matrix(m)
+    m[0, 0, 0, 0] = 1.0
+    with pytest.raises(ValueError, match=r"\(0, 1\)"):
+        RigidTransform.from_matrix(m)
+    ok = np.tile(np.eye(4), (3, 1, 1))
+    ok[:, :3, 3] = [[1, 2, 3], [4, 5, 6], [7, 8, 9]]
+    np.testing.assert_array_equal(RigidTransform.from_matrix(ok).translation, ok[:, :3, 3])

@@ -67,17 +67,24 @@ def _call(fn, messages, shape, *args):
 def _poses_from_matrix(m: np.ndarray) -> np.ndarray:
     shape = m.shape[:-2]
     flat = contiguous(m).reshape(-1, 16)
-    bottom = flat[:, 12:]
-    ok = (bottom == np.array([0, 0, 0, 1], bottom.dtype)).all(axis=1)
-    if not ok.all():
-        # scipy's sentence, naming the first offending matrix
-        first = int(np.argmin(ok))
-        idx = tuple(int(i) for i in np.unravel_index(first, shape)) if shape else ()
-        raise ValueError(
-            f"Expected last row of transformation matrix {idx} to be exactly [0, 0, 0, 1], "
-            f"got {bottom[first]}"
-        )
-    p = _call(_core.pose_from_matrix, _MATRIX_MESSAGES, shape, flat)
+    # The kernel checks every matrix (bottom row included) in the pass that converts them;
+    # only when it refuses one is the bottom-row check made here over the whole array (a
+    # numpy pass that cost as much as the conversion), because a bad bottom row anywhere
+    # is reported first, in scipy's sentence, before other errors.
+    try:
+        p = _core.pose_from_matrix(flat)
+    except _core.KernelError as exc:
+        bottom = flat[:, 12:]
+        ok = (bottom == np.array([0, 0, 0, 1], bottom.dtype)).all(axis=1)
+        if not ok.all():
+            # scipy's sentence, naming the first offending matrix
+            first = int(np.argmin(ok))
+            idx = tuple(int(i) for i in np.unravel_index(first, shape)) if shape else ()
+            raise ValueError(
+                f"Expected last row of transformation matrix {idx} to be exactly [0, 0, 0, 1], "
+                f"got {bottom[first]}"
+            ) from None
+        raise kernel_error(exc, _MATRIX_MESSAGES, shape) from None
     return p.reshape(shape + (7,))
 
 
