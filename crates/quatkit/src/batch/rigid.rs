@@ -518,7 +518,7 @@ pub fn pose_skin<T: Real>(bones: &[T], weights: &[T], vertices: &[T], out: &mut 
             let (mut heaviest, mut total, mut negative) = (0, T::ZERO, false);
             for (j, &x) in w.iter().enumerate() {
                 negative |= x < T::ZERO;
-                total = total + x;
+                total += x;
                 if x > w[heaviest] {
                     heaviest = j;
                 }
@@ -534,7 +534,7 @@ pub fn pose_skin<T: Real>(bones: &[T], weights: &[T], vertices: &[T], out: &mut 
             for ((d, &x), &g) in dqs.iter().zip(w).zip(sign) {
                 let s = x * g;
                 for c in 0..8 {
-                    b[c] = b[c] + d[c] * s;
+                    b[c] += d[c] * s;
                 }
             }
             let [rx, ry, rz, rw, dx, dy, dz, dw] = b;
