@@ -130,6 +130,8 @@ pub(crate) fn to_euler_rows<T: Real>(q: &[T], seq: EulerSeq, start: usize, out: 
 /// row). In f64 for both float types. Returns the rows written: all of them. The last short
 /// block is padded with zero angles, and a row with a half angle beyond the reduction's range
 /// takes the scalar formula on its own, so a row's result does not depend on its position.
+// not dispatched yet: see batch::from_euler (accuracy near gimbal lock)
+#[allow(dead_code)]
 #[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
 pub(crate) fn from_euler_rows<T: Real>(angles: &[T], seq: EulerSeq, start: usize, out: &mut [T]) -> usize {
     let axes = seq.axes();
