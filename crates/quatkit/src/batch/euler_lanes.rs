@@ -155,10 +155,8 @@ pub(crate) fn from_euler_rows<T: Real>(angles: &[T], seq: EulerSeq, start: usize
                 h[l] = if bad { 0.0 } else { h[l] };
             }
             let (sin, cos) = sin_cos(&h);
-            for l in 0..LANES {
-                qe[axes[e]][l] = sin[l];
-                qe[3][l] = cos[l];
-            }
+            qe[axes[e]] = sin;
+            qe[3] = cos;
         }
         let r = if seq.extrinsic() {
             mul_lanes(&q[2], &mul_lanes(&q[1], &q[0]))
