@@ -100,9 +100,9 @@ pub fn from_mrp<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
 /// Unit quaternions of Euler angles (3 per element) for `seq`; errors on non-finite input.
 pub fn from_euler<T: Real>(angles: &[T], seq: EulerSeq, out: &mut [T]) -> Result<()> {
     check_finite("angles", angles, 3)?;
-    // libm's sin_cos, not euler_lanes::from_euler_rows (2.3x faster): the lane rounding
-    // took the near-gimbal-lock round trip of tests/test_accuracy.py to 1.67e-15 rad, over
-    // its 1e-15 bound
+    // libm's sin_cos: a lane version (the commit 'from_euler on lane blocks', 2.3x faster) took the
+    // near-gimbal-lock round trip of tests/test_accuracy.py to 1.67e-15 rad, over its
+    // 1e-15 bound, and was taken out
     map(angles, 3, out, 4, |_, x, o| {
         Quat::from_euler(seq, [x[0], x[1], x[2]]).store(o);
         Ok(())

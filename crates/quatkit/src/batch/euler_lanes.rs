@@ -13,9 +13,8 @@ use core::f64::consts::{FRAC_PI_2, PI};
 
 use multiversion::multiversion;
 
-use super::lanes::{atan_unit, load_rows, load_rows_padded, mul_lanes, sin_cos, Lane, LANES, T_LIMIT};
+use super::lanes::{atan_unit, load_rows, load_rows_padded, Lane, LANES};
 use crate::euler::EulerSeq;
-use crate::quat::Quat;
 use crate::real::Real;
 
 /// `atan2(y, x)` on every lane, with libm's signed-zero conventions (`atan2(±0, −0) = ±π`):
@@ -122,63 +121,6 @@ pub(crate) fn to_euler_rows<T: Real>(q: &[T], seq: EulerSeq, start: usize, out: 
         done += m;
     }
     (done, first_lock)
-}
-
-/// Unit quaternions of Euler angles on lane blocks: `Quat::from_euler`'s product of the three
-/// elementary rotations in its order, their half-angle sines and cosines from
-/// [`sin_cos`] (libm's `sin_cos`, which does not vectorize, was the whole cost: 29 ns per
-/// row). In f64 for both float types. Returns the rows written: all of them. The last short
-/// block is padded with zero angles, and a row with a half angle beyond the reduction's range
-/// takes the scalar formula on its own, so a row's result does not depend on its position.
-// not dispatched yet: see batch::from_euler (accuracy near gimbal lock)
-#[allow(dead_code)]
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
-pub(crate) fn from_euler_rows<T: Real>(angles: &[T], seq: EulerSeq, start: usize, out: &mut [T]) -> usize {
-    let axes = seq.axes();
-    let rows = out.len() / 4;
-    let mut done = 0;
-    while done < rows {
-        let m = (rows - done).min(LANES);
-        let a: [[T; LANES]; 3] = if m == LANES {
-            load_rows(angles, 1, start + done)
-        } else {
-            load_rows_padded(angles, start + done, m, [T::ZERO; 3])
-        };
-        let mut far = false;
-        let mut q = [[[0.0; LANES]; 4]; 3];
-        for (e, qe) in q.iter_mut().enumerate() {
-            let mut h: Lane = [0.0; LANES];
-            for l in 0..LANES {
-                h[l] = a[e][l].to_f64() * 0.5;
-                let bad = !(h[l].abs() <= T_LIMIT);
-                far |= bad;
-                h[l] = if bad { 0.0 } else { h[l] };
-            }
-            let (sin, cos) = sin_cos(&h);
-            qe[axes[e]] = sin;
-            qe[3] = cos;
-        }
-        let r = if seq.extrinsic() {
-            mul_lanes(&q[2], &mul_lanes(&q[1], &q[0]))
-        } else {
-            mul_lanes(&mul_lanes(&q[0], &q[1]), &q[2])
-        };
-        let rows_out = &mut out[4 * done..4 * (done + m)];
-        for (l, o) in rows_out.chunks_exact_mut(4).enumerate() {
-            for c in 0..4 {
-                o[c] = T::from_f64(r[c][l]);
-            }
-        }
-        if far {
-            for (l, o) in rows_out.chunks_exact_mut(4).enumerate() {
-                if (0..3).any(|e| !((a[e][l].to_f64() * 0.5).abs() <= T_LIMIT)) {
-                    Quat::from_euler(seq, [a[0][l], a[1][l], a[2][l]]).store(o);
-                }
-            }
-        }
-        done += m;
-    }
-    done
 }
 
 #[cfg(test)]

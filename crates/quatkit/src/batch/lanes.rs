@@ -140,58 +140,6 @@ pub(crate) fn sinc_cos(x: &Lane) -> (Lane, Lane) {
     (sinc_out, cos_out)
 }
 
-/// `(sin x, cos x)` for `|x| ≤ 1e5·π/2`, every lane: [`sinc_cos`]'s reduction, then the
-/// series in fdlibm's compensated form, `sin r = r + r·z·Q(z)` and
-/// `cos r = w + (((1 − w) − z/2) + z²·P(z))` with `w = 1 − z/2`, `z = r²` (the plain Horner
-/// form was 1 ulp off where libm is correctly rounded, e.g. cos 40°, and scipy's suite asks
-/// `from_euler` for that last bit).
-#[inline(always)]
-pub(crate) fn sin_cos(x: &Lane) -> (Lane, Lane) {
-    // Q: Σ_{k=1..9} (−1)^k z^{k−1}/(2k+1)!, P: Σ_{k=2..10} (−1)^k z^{k−2}/(2k)!
-    let (mut qc, mut pc) = ([0.0f64; 9], [0.0f64; 9]);
-    let mut fact = 1.0f64; // n!
-    for n in 1..=20u32 {
-        fact *= n as f64;
-        let sign = if (n / 2) % 2 == 0 { 1.0 } else { -1.0 };
-        if n % 2 == 1 && n >= 3 {
-            qc[(n as usize - 3) / 2] = sign / fact;
-        } else if n % 2 == 0 && n >= 4 {
-            pc[(n as usize - 4) / 2] = sign / fact;
-        }
-    }
-    let (mut r, mut k, mut z) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
-    for l in 0..LANES {
-        k[l] = (x[l] * FRAC_2_PI).round();
-        r[l] = (x[l] - k[l] * PIO2_HI) - k[l] * PIO2_LO;
-        z[l] = r[l] * r[l];
-    }
-    let (mut q, mut p) = ([0.0; LANES], [0.0; LANES]);
-    for j in (0..9).rev() {
-        for l in 0..LANES {
-            q[l] = q[l] * z[l] + qc[j];
-            p[l] = p[l] * z[l] + pc[j];
-        }
-    }
-    let (mut sin_out, mut cos_out) = ([0.0; LANES], [0.0; LANES]);
-    for l in 0..LANES {
-        let sin_r = r[l] + r[l] * z[l] * q[l];
-        let hz = 0.5 * z[l];
-        let w = 1.0 - hz;
-        let cos_r = w + (((1.0 - w) - hz) + z[l] * z[l] * p[l]);
-        let quadrant = k[l] - 4.0 * (k[l] * 0.25).floor(); // 0, 1, 2 or 3
-        (sin_out[l], cos_out[l]) = if quadrant == 0.0 {
-            (sin_r, cos_r)
-        } else if quadrant == 1.0 {
-            (cos_r, -sin_r)
-        } else if quadrant == 2.0 {
-            (-sin_r, -cos_r)
-        } else {
-            (-cos_r, sin_r)
-        };
-    }
-    (sin_out, cos_out)
-}
-
 /// `sin x / x` (see [`sinc_cos`]).
 #[inline(always)]
 fn sinc(x: &Lane) -> Lane {
