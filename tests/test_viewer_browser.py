@@ -7,8 +7,6 @@ Skipped, with the reason shown, where chromium, chromedriver or selenium is miss
 
 from __future__ import annotations
 
-import shutil
-import time
 from pathlib import Path
 
 import numpy as np
@@ -17,47 +15,21 @@ import pytest
 from quatkit.demo import demo_track
 from quatkit.viewer import write_page
 
-ARTIFACTS = Path(__file__).parent / "artifacts"
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-DRIVER = shutil.which("chromedriver")
+from headless_browser import require_browser, start_chromium, wait_for
 
-webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is not installed")
-if not (CHROMIUM and DRIVER):
-    pytest.skip(
-        "chromium and chromedriver are not installed (apt: chromium chromium-driver)",
-        allow_module_level=True,
-    )
+ARTIFACTS = Path(__file__).parent / "artifacts"
+webdriver = require_browser()
 
 
 @pytest.fixture(scope="module")
 def browser():
-    from selenium.webdriver.chrome.service import Service
-
-    options = webdriver.ChromeOptions()
-    options.binary_location = CHROMIUM
-    for arg in (
-        "--headless=new",
-        "--no-sandbox",
-        "--disable-gpu",
-        "--window-size=1280,900",
-        "--disable-dev-shm-usage",
-    ):
-        options.add_argument(arg)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    driver = webdriver.Chrome(service=Service(DRIVER), options=options)
+    driver = start_chromium(webdriver)
     yield driver
     driver.quit()
 
 
 def _wait(predicate, polls=200):
-    """Poll the page until ``predicate()`` holds: up to ``polls`` tries 50 ms apart (the
-    browser's own clock drives the page; the test reads no clock, it only waits)."""
-    for _ in range(polls):
-        value = predicate()
-        if value:
-            return value
-        time.sleep(0.05)
-    raise AssertionError("the page did not reach the expected state")
+    return wait_for(predicate, polls)
 
 
 def _pixels(driver, canvas):
