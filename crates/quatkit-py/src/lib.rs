@@ -233,25 +233,38 @@ fn bezier_nd(
     })
 }
 
-/// Rotates `v` by `q` into `out`; without `out`, into a new array shaped like `v` (so for
-/// `v` of the broadcast shape).
-#[pyfunction]
-#[pyo3(signature = (q, v, inverse, out = None))]
-fn rotate<'py>(
-    py: Python<'py>,
-    q: &Bound<'py, PyAny>,
-    v: &Bound<'py, PyAny>,
-    inverse: bool,
-    out: Option<&Bound<'py, PyAny>>,
-) -> PyResult<Option<Bound<'py, PyAny>>> {
-    dispatch!(v, |T| {
-        let mut fresh = None;
-        let target = out_or_new::<T>(out, &mut fresh, v, &[3])?;
-        let ([q, v], [o]) = views::<T, _, _>([(q, "q"), (v, "v")], [target])?;
-        run(py, o.len(), || batch::rotate(q, v, inverse, o))?;
-        Ok(fresh)
-    })
+/// A kernel applying a transform array (`q`: rotations, `p`: poses) to vectors `v`, or its
+/// inverse: into `out`, or without `out` into a new array shaped like `v` (so for `v` of the
+/// broadcast shape; operands of other shapes come with an `out`).
+macro_rules! apply_kernel {
+    ($(#[$doc:meta])* $name:ident, $kernel:path, $first:ident) => {
+        $(#[$doc])*
+        #[pyfunction]
+        #[pyo3(signature = ($first, v, inverse, out = None))]
+        fn $name<'py>(
+            py: Python<'py>,
+            $first: &Bound<'py, PyAny>,
+            v: &Bound<'py, PyAny>,
+            inverse: bool,
+            out: Option<&Bound<'py, PyAny>>,
+        ) -> PyResult<Option<Bound<'py, PyAny>>> {
+            dispatch!(v, |T| {
+                let mut fresh = None;
+                let target = out_or_new::<T>(out, &mut fresh, v, &[3])?;
+                let ([a, v], [o]) = views::<T, _, _>([($first, stringify!($first)), (v, "v")], [target])?;
+                run(py, o.len(), || $kernel(a, v, inverse, o))?;
+                Ok(fresh)
+            })
+        }
+    };
 }
+
+apply_kernel!(
+    /// Rotates `v` by `q` (or by its inverse).
+    rotate,
+    batch::rotate,
+    q
+);
 
 #[pyfunction]
 fn to_matrix4(py: Python<'_>, q: &Bound<'_, PyAny>, column_major: bool, out: &Bound<'_, PyAny>) -> PyResult<()> {

@@ -28,25 +28,12 @@ kernel!(dq_exp, batch::dq_exp, [d], tail = [8]);
 kernel!(dq_ln, batch::dq_ln, [d], tail = [8]);
 kernel!(dq_pow, batch::dq_pow, [d, t], tail = [8]);
 
-/// `R·v + t` (or the inverse) of poses `p` on vectors `v`; a new array shaped like `v`
-/// without `out` (operands of other shapes come with an `out` of the broadcast shape).
-#[pyfunction]
-#[pyo3(signature = (p, v, inverse, out = None))]
-fn pose_apply<'py>(
-    py: Python<'py>,
-    p: &Bound<'py, PyAny>,
-    v: &Bound<'py, PyAny>,
-    inverse: bool,
-    out: Option<&Bound<'py, PyAny>>,
-) -> PyResult<Option<Bound<'py, PyAny>>> {
-    dispatch!(v, |T| {
-        let mut fresh = None;
-        let target = out_or_new::<T>(out, &mut fresh, v, &[3])?;
-        let ([p, v], [o]) = views::<T, _, _>([(p, "p"), (v, "v")], [target])?;
-        run(py, o.len(), || batch::pose_apply(p, v, inverse, o))?;
-        Ok(fresh)
-    })
-}
+apply_kernel!(
+    /// `R·v + t` (or the inverse) of poses `p` on vectors `v`.
+    pose_apply,
+    batch::pose_apply,
+    p
+);
 
 /// Blended poses of `bones` (n, 7) by `weights` (m, n) into `out` (m, 7).
 #[pyfunction]
