@@ -74,23 +74,8 @@ def hat(w):
 
 
 def exp_mp(xi):
-    w = mp.matrix(mpf(xi[:3]))
-    v = mp.matrix(mpf(xi[3:]))
-    th = mp.sqrt(w[0] ** 2 + w[1] ** 2 + w[2] ** 2)
-    W = hat(w)
-    eye = mp.eye(3)
-    if th == 0:
-        R, J = eye, eye
-    else:
-        R = eye + mp.sin(th) / th * W + (1 - mp.cos(th)) / th**2 * W * W
-        J = eye + (1 - mp.cos(th)) / th**2 * W + (th - mp.sin(th)) / th**3 * W * W
-    m = mp.eye(4)
-    t = J * v
-    for i in range(3):
-        for j in range(3):
-            m[i, j] = R[i, j]
-        m[i, 3] = t[i]
-    return m
+    """The exact 4×4 matrix of float exponential coordinates."""
+    return exp_mp_mp(mpf(xi))
 
 
 def log_mp(m):

@@ -43,6 +43,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from .io._common import atomic_output
+from .rotation import Rotation
 from .tracks import (
     Skeleton,
     Track,
@@ -128,30 +129,6 @@ def _continuous(q: np.ndarray) -> np.ndarray:
     return out
 
 
-def _rotvec_of(q: np.ndarray) -> np.ndarray:
-    """Rotation vectors of unit quaternions (..., 4), short way (w >= 0)."""
-    q = np.where(q[..., 3:] < 0, -q, q)
-    v = q[..., :3]
-    s = np.linalg.norm(v, axis=-1)
-    angle = 2 * np.arctan2(s, q[..., 3])
-    scale = np.divide(angle, s, out=np.full_like(s, 2.0), where=s > 1e-300)
-    return v * scale[..., None]
-
-
-def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    ax, ay, az, aw = np.moveaxis(a, -1, 0)
-    bx, by, bz, bw = np.moveaxis(b, -1, 0)
-    return np.stack(
-        [
-            aw * bx + ax * bw + ay * bz - az * by,
-            aw * by - ax * bz + ay * bw + az * bx,
-            aw * bz + ax * by - ay * bx + az * bw,
-            aw * bw - ax * bx - ay * by - az * bz,
-        ],
-        axis=-1,
-    )
-
-
 def skeleton_page_data(
     skeleton: Skeleton,
     methods: Sequence[str],
@@ -220,7 +197,8 @@ def skeleton_page_data(
             * base_q[1:]
         )
         ref_q[1::2] = half / np.linalg.norm(half, axis=-1, keepdims=True)
-        delta = _rotvec_of(_quat_mul(q, ref_q * [-1, -1, -1, 1]))  # q = exp(delta) * slerp
+        # q = exp(delta) * slerp: the rotation kernels, not a second quaternion algebra here
+        delta = (Rotation.from_quat(q) * Rotation.from_quat(ref_q).inv()).as_rotvec()
         ref_t = np.empty_like(t)
         ref_t[0::2], ref_t[1::2] = base_t, (base_t[:-1] + base_t[1:]) / 2
         ref_s = np.empty_like(s)
