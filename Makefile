@@ -16,7 +16,7 @@ $(PY):
 
 $(STAMP): $(PY) constraints.txt pyproject.toml
 	$(PIP) maturin numpy scipy pytest hypothesis mpmath ruff matplotlib pygltflib tqdm selenium \
-	  'dask[array]' distributed zarr pytransform3d
+	  'dask[array]' distributed zarr pytransform3d mypy numpydoc
 	touch $@
 
 # Release build of the extension, installed into the venv (editable: python/ is used in place).

@@ -48,23 +48,6 @@ def test_cli_help_lists_commands(capsys):
     assert "demo" in capsys.readouterr().out
 
 
-def test_core_stub_lists_exactly_the_compiled_functions():
-    import pathlib
-    import re
-
-    import quatkit._core as core
-
-    stub = (pathlib.Path(core.__file__).parent / "_core.pyi").read_text()
-    stubbed = set(re.findall(r"^def (\w+)\(", stub, flags=re.M))
-    stubbed |= set(re.findall(r"^class (\w+)", stub, flags=re.M)) - {"KernelError"}
-    compiled = {
-        n
-        for n in dir(core)
-        if callable(getattr(core, n)) and not n.startswith("_") and n != "KernelError"
-    }
-    assert stubbed == compiled
-
-
 def test_spline_demo_table_ranks_the_methods(tmp_path):
     from quatkit.demo import run_splines
 

@@ -2,14 +2,86 @@
 # Every kernel takes C-contiguous float32 or float64 arrays of one dtype and writes `out`.
 # Kernels with `out: Optional[_F] = None` return a new array when `out` is omitted, shaped
 # as the first input's batch shape and the kernel's trailing shape (`rotate`: like `v`).
-from typing import Optional
+from typing import Any, Optional, final
 
 import numpy as np
 from numpy.typing import NDArray
 
-_F = NDArray[np.floating]
+_F = NDArray[np.floating[Any]]
 
 __version__: str
+
+# The compiled module's __all__, in its order (stubtest checks both lists agree).
+__all__ = [
+    "KernelError",
+    "__version__",
+    "Spline",
+    "compose",
+    "compose_normalized",
+    "conjugate",
+    "inverse",
+    "normalize",
+    "canonical",
+    "magnitude",
+    "angle_between",
+    "norm",
+    "exp",
+    "ln",
+    "powf",
+    "rotation_pow",
+    "rotate",
+    "to_matrix",
+    "to_matrix4",
+    "from_matrix",
+    "to_rotvec",
+    "from_rotvec",
+    "to_mrp",
+    "from_mrp",
+    "from_euler",
+    "to_euler",
+    "from_davenport",
+    "to_davenport",
+    "slerp",
+    "slerp_long",
+    "slerp_approx",
+    "nlerp",
+    "lerp",
+    "slerp_nd",
+    "slerp_at",
+    "slerp_long_at",
+    "slerp_approx_at",
+    "nlerp_at",
+    "lerp_at",
+    "bezier",
+    "bezier_nd",
+    "mean",
+    "reduce",
+    "align_vectors",
+    "polar",
+    "nearest_rotation",
+    "decompose_affine",
+    "compose_affine",
+    "pose_compose",
+    "pose_apply",
+    "pose_inverse",
+    "pose_from_matrix",
+    "pose_to_matrix",
+    "pose_to_dual_quat",
+    "pose_from_dual_quat",
+    "pose_to_exp_coords",
+    "pose_from_exp_coords",
+    "pose_pow",
+    "pose_sclerp",
+    "pose_blend",
+    "pose_skin",
+    "dq_mul",
+    "dq_inverse",
+    "dq_normalize",
+    "dq_norm",
+    "dq_exp",
+    "dq_ln",
+    "dq_pow",
+]
 
 class KernelError(ValueError):
     """args: (message, kind, flat_index or None)."""
@@ -65,6 +137,7 @@ def align_vectors(
 def bezier(controls: _F, t: _F, out: _F) -> None: ...
 def bezier_nd(controls: _F, t: _F, dim: int, out: _F) -> None: ...
 
+@final
 class Spline:
     """A built keyframe curve (crates/quatkit/src/spline), float64 or float32."""
 
@@ -91,6 +164,7 @@ class Spline:
         times: _F, values: _F, interpolation: str, in_tangents: _F, out_tangents: _F
     ) -> Spline: ...
     def eval(self, t: _F, extrapolate: str, out: _F) -> None: ...
+    def eval_one(self, t: float, extrapolate: str) -> _F: ...
     def eval_angular(self, t: _F, order: int, frame: str, extrapolate: str, out: _F) -> None: ...
     def knots(self) -> list[float]: ...
     def controls(self) -> list[float]: ...
