@@ -163,7 +163,7 @@ impl<T: Real> Quat<T> {
     /// Approximate slerp without trigonometry (Eberly 2011, "A Fast and Accurate Algorithm
     /// for Computing SLERP", J. Graphics, GPU & Game Tools 15(3)): the weights
     /// `sin(tθ)/sin θ` are the series `t·Σ aᵢ(t)·(cos θ − 1)ⁱ`, `a₀ = 1`,
-    /// `aᵢ = aᵢ₋₁·(t² − i²)/(i(2i + 1))`, truncated after [`SLERP_APPROX_TERMS`] terms (no
+    /// `aᵢ = aᵢ₋₁·(t² − i²)/(i(2i + 1))`, truncated after `SLERP_APPROX_TERMS` (16) terms (no
     /// coefficient correction; each 4 more terms cut the error ~18×). Shorter arc, exact at
     /// `t = 0` and `t = 1`. Max weight error 1.0e-6 over 4D angles up to π/2 and
     /// `t ∈ [0, 1]`; measured on quaternions: 8.8e-7 per component, 7.4e-7 rad of angle.
