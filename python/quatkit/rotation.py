@@ -270,6 +270,19 @@ class Rotation:
     like numpy. Create instances with the ``from_*`` constructors (``Rotation(...)`` takes
     quaternions like scipy's). Composition ``p * q`` applies ``q`` first.
 
+    Parameters
+    ----------
+    quat : array_like, shape (..., 4)
+        Quaternions, scalar last unless ``scalar_first``.
+    normalize : bool, optional
+        Normalize each quaternion (default). With False the quaternions are taken as
+        unit quaternions without a check.
+    copy : bool, optional
+        With ``normalize=False``, copy ``quat`` (default True); a C-contiguous writable
+        array is then used in place.
+    scalar_first : bool, optional
+        Whether the scalar component comes first. Default False.
+
     Examples
     --------
     >>> import numpy as np
@@ -380,6 +393,7 @@ class Rotation:
         Parameters
         ----------
         matrix : array_like, shape (..., 3, 3)
+            Rotation matrices (float32 stays float32).
         assume_valid : bool, optional
             Skip validation (finite entries, ``det > 0``, orthogonality): use only for
             matrices known to be rotations. Default False.
@@ -431,8 +445,19 @@ class Rotation:
         Parameters
         ----------
         rotvec : array_like, shape (..., 3)
+            Rotation axes scaled by the rotation angles.
         degrees : bool, optional
             Whether the magnitudes are in degrees. Default False.
+
+        Returns
+        -------
+        Rotation
+            Batch shape ``rotvec.shape[:-1]``.
+
+        Raises
+        ------
+        ValueError
+            For a trailing dimension other than 3 or non-finite entries.
 
         Examples
         --------
@@ -446,6 +471,16 @@ class Rotation:
     @staticmethod
     def from_mrp(mrp: Any) -> Rotation:
         """Initialize from Modified Rodrigues Parameters ``axis * tan(angle / 4)``.
+
+        Parameters
+        ----------
+        mrp : array_like, shape (..., 3)
+            Modified Rodrigues Parameters.
+
+        Returns
+        -------
+        Rotation
+            Batch shape ``mrp.shape[:-1]``.
 
         Examples
         --------
@@ -465,7 +500,20 @@ class Rotation:
             Up to 3 characters from ``xyz`` (extrinsic, about the fixed axes) or ``XYZ``
             (intrinsic, about the moving axes); consecutive axes must differ.
         angles : float or array_like, shape (..., len(seq))
+            The angles, in the order of ``seq``; a float for a one-axis ``seq``.
         degrees : bool, optional
+            Whether the angles are in degrees. Default False.
+
+        Returns
+        -------
+        Rotation
+            Batch shape ``angles.shape[:-1]`` (single for a float or 1-D ``angles``).
+
+        Raises
+        ------
+        ValueError
+            For an invalid ``seq``, a last dimension other than ``len(seq)`` or non-finite
+            angles.
 
         Examples
         --------
@@ -507,8 +555,22 @@ class Rotation:
         axes : array_like, shape (3,) or (k, 3)
             Rotation axes; consecutive ones must be orthogonal.
         order : {'e', 'extrinsic', 'i', 'intrinsic'}
+            Extrinsic (about the fixed axes) or intrinsic (about the moving axes).
         angles : float or array_like, shape (..., k)
+            One angle per axis.
         degrees : bool, optional
+            Whether the angles are in degrees. Default False.
+
+        Returns
+        -------
+        Rotation
+            Batch shape ``angles.shape[:-1]``.
+
+        Raises
+        ------
+        ValueError
+            For more than 3 axes, zero or non-orthogonal consecutive axes, or a mismatch
+            between the numbers of axes and angles.
 
         Examples
         --------
@@ -585,6 +647,17 @@ class Rotation:
     def identity(num: int | None = None, *, shape: Any = None) -> Rotation:
         """The identity rotation: single, ``num`` of them, or an array of ``shape``.
 
+        Parameters
+        ----------
+        num : int, optional
+            Number of identity rotations (a 1-D array); None for a single rotation.
+        shape : int or tuple of ints, optional
+            Batch shape of the result; only one of ``num`` and ``shape`` may be given.
+
+        Returns
+        -------
+        Rotation
+
         Examples
         --------
         >>> from quatkit import Rotation
@@ -613,6 +686,22 @@ class Rotation:
         legacy ``random_state=`` or none at all follows numpy's legacy seeding (``None`` is
         the global ``RandomState``, an int seeds a ``RandomState``).
 
+        Parameters
+        ----------
+        num : int, optional
+            Number of rotations; None for a single rotation.
+        rng : int, numpy.random.Generator or None, optional
+            Seed or generator.
+        shape : int or tuple of ints, optional
+            Batch shape of the result instead of ``num``.
+        random_state : int, numpy.random.RandomState or None, optional
+            The legacy name of the seed.
+
+        Returns
+        -------
+        Rotation
+            Uniformly distributed rotations.
+
         Examples
         --------
         >>> from quatkit import Rotation
@@ -635,6 +724,23 @@ class Rotation:
     @staticmethod
     def concatenate(rotations: Rotation | Iterable[Rotation]) -> Rotation:
         """Join rotations (single or 1-D) into one 1-D ``Rotation``.
+
+        Parameters
+        ----------
+        rotations : Rotation or iterable of Rotation
+            Single or 1-D rotations, of float32 or float64.
+
+        Returns
+        -------
+        Rotation
+            The rotations one after another, in the wider dtype of the inputs.
+
+        Raises
+        ------
+        TypeError
+            If an element is not a Rotation.
+        ValueError
+            For an empty iterable.
 
         Examples
         --------
@@ -663,6 +769,17 @@ class Rotation:
 
         Minimizes ``sum(weights * |a_i - R b_i|^2)`` by Davenport's q-method. One infinite
         weight (or a single vector pair) aligns that pair exactly.
+
+        Parameters
+        ----------
+        a : array_like, shape (3,) or (N, 3)
+            Vectors in the target frame.
+        b : array_like, shape (3,) or (N, 3)
+            The same vectors in the source frame.
+        weights : array_like, shape (N,), optional
+            Non-negative weight of each pair; at most one may be infinite.
+        return_sensitivity : bool, optional
+            Also return the sensitivity matrix. Default False.
 
         Returns
         -------
@@ -749,6 +866,19 @@ class Rotation:
     def create_group(cls, group: str, axis: str = "Z") -> Rotation:
         """A finite symmetry group: ``'I'``, ``'O'``, ``'T'``, ``'Dn'`` or ``'Cn'``.
 
+        Parameters
+        ----------
+        group : str
+            ``'I'`` (icosahedral, 60 rotations), ``'O'`` (octahedral, 24), ``'T'``
+            (tetrahedral, 12), ``'Dn'`` (dihedral, 2n) or ``'Cn'`` (cyclic, n).
+        axis : {'X', 'Y', 'Z'}, optional
+            The principal axis of the dihedral and cyclic groups. Default ``'Z'``.
+
+        Returns
+        -------
+        Rotation
+            The group's rotations, 1-D.
+
         Examples
         --------
         >>> from quatkit import Rotation
@@ -765,6 +895,18 @@ class Rotation:
         """Quaternions, shape (..., 4), scalar last unless ``scalar_first``.
 
         ``canonical`` picks ``w >= 0`` (ties broken on the first non-zero component).
+
+        Parameters
+        ----------
+        canonical : bool, optional
+            Return the representative with ``w >= 0``. Default False.
+        scalar_first : bool, optional
+            Put the scalar component first. Default False.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 4)
+            A new array in the rotations' dtype.
 
         Examples
         --------
@@ -783,6 +925,11 @@ class Rotation:
     def as_matrix(self) -> np.ndarray:
         """Rotation matrices, shape (..., 3, 3).
 
+        Returns
+        -------
+        numpy.ndarray, shape (..., 3, 3)
+            Orthogonal matrices with determinant 1, in the rotations' dtype.
+
         Examples
         --------
         >>> from quatkit import Rotation
@@ -800,6 +947,15 @@ class Rotation:
         With ``opengl=True`` returns shape (..., 16): each matrix in column-major order,
         the layout ``glUniformMatrix4fv(loc, n, GL_FALSE, data)`` expects.
 
+        Parameters
+        ----------
+        opengl : bool, optional
+            Flatten each matrix in column-major order. Default False.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 4, 4) or (..., 16)
+
         Examples
         --------
         >>> from quatkit import Rotation
@@ -812,6 +968,15 @@ class Rotation:
     def as_rotvec(self, degrees: bool = False) -> np.ndarray:
         """Rotation vectors (axis times angle, ``|r| <= pi``), shape (..., 3).
 
+        Parameters
+        ----------
+        degrees : bool, optional
+            Return magnitudes in degrees. Default False.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 3)
+
         Examples
         --------
         >>> from quatkit import Rotation
@@ -823,6 +988,11 @@ class Rotation:
 
     def as_mrp(self) -> np.ndarray:
         """Modified Rodrigues Parameters of the shortest rotation, shape (..., 3).
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 3)
+            Vectors of norm at most 1.
 
         Examples
         --------
@@ -838,6 +1008,29 @@ class Rotation:
         Angles follow scipy's ranges: first and third in ``[-pi, pi)``, the middle in
         ``[0, pi]`` (symmetric sequences such as ``zxz``) or ``[-pi/2, pi/2]``. At gimbal
         lock the third angle is set to zero and a ``UserWarning`` is issued.
+
+        Parameters
+        ----------
+        seq : str
+            Three axes from ``xyz`` (extrinsic) or ``XYZ`` (intrinsic).
+        degrees : bool, optional
+            Return angles in degrees. Default False.
+        suppress_warnings : bool, optional
+            Do not warn at gimbal lock. Default False.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 3)
+
+        Raises
+        ------
+        ValueError
+            For an invalid ``seq``.
+
+        Warns
+        -----
+        UserWarning
+            At gimbal lock, unless ``suppress_warnings``.
 
         Examples
         --------
@@ -857,6 +1050,26 @@ class Rotation:
         self, axes: Any, order: str, degrees: bool = False, *, suppress_warnings: bool = False
     ):
         """Davenport angles about three axes (consecutive ones orthogonal), shape (..., 3).
+
+        Parameters
+        ----------
+        axes : array_like, shape (3, 3) or (..., 3, 3)
+            The three axes (rows); an array of axes sets broadcasts against the rotations.
+        order : {'e', 'extrinsic', 'i', 'intrinsic'}
+            Extrinsic or intrinsic rotations.
+        degrees : bool, optional
+            Return angles in degrees. Default False.
+        suppress_warnings : bool, optional
+            Do not warn at gimbal lock. Default False.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 3)
+
+        Raises
+        ------
+        ValueError
+            For other than 3 axes, zero or non-orthogonal consecutive axes.
 
         Examples
         --------
@@ -909,6 +1122,11 @@ class Rotation:
     def as_quaternion(self):
         """These rotations as a :class:`quatkit.Quaternion` array (unit quaternions).
 
+        Returns
+        -------
+        Quaternion
+            A copy of the unit quaternions, same batch shape.
+
         Examples
         --------
         >>> from quatkit import Rotation
@@ -923,6 +1141,24 @@ class Rotation:
 
     def apply(self, vectors: Any, inverse: bool = False) -> np.ndarray:
         """Rotate vectors, shape (..., 3), broadcasting against the rotations.
+
+        Parameters
+        ----------
+        vectors : array_like, shape (..., 3)
+            Vectors; they broadcast against the rotations' batch shape.
+        inverse : bool, optional
+            Apply the inverse rotations. Default False.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 3)
+            The rotated vectors, in the wider dtype of rotations and vectors.
+
+        Raises
+        ------
+        ValueError
+            For a trailing dimension other than 3, shapes that do not broadcast or
+            non-finite vectors.
 
         Examples
         --------
@@ -1042,6 +1278,11 @@ class Rotation:
     def inv(self) -> Rotation:
         """The inverse rotations.
 
+        Returns
+        -------
+        Rotation
+            Same batch shape.
+
         Examples
         --------
         >>> from quatkit import Rotation
@@ -1054,6 +1295,11 @@ class Rotation:
     def magnitude(self):
         """Rotation angles in ``[0, pi]`` (``2*atan2(|v|, |w|)``, accurate for tiny angles).
 
+        Returns
+        -------
+        float or numpy.ndarray
+            A scalar for a single rotation, else an array of the batch shape.
+
         Examples
         --------
         >>> from quatkit import Rotation
@@ -1065,6 +1311,21 @@ class Rotation:
 
     def angle_to(self, other: Rotation):
         """Angle in ``[0, pi]`` of the rotation between ``self`` and ``other``.
+
+        Parameters
+        ----------
+        other : Rotation
+            Rotations broadcasting against ``self``.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            Angles of ``other * self.inv()`` in radians.
+
+        Raises
+        ------
+        TypeError
+            If ``other`` is not a Rotation.
 
         Examples
         --------
@@ -1090,6 +1351,19 @@ class Rotation:
 
     def approx_equal(self, other: Rotation, atol: float | None = None, degrees: bool = False):
         """Whether ``other`` is within ``atol`` (radians, default 1e-8) of ``self``.
+
+        Parameters
+        ----------
+        other : Rotation
+            Rotations broadcasting against ``self``.
+        atol : float, optional
+            Tolerance on the angle between the rotations. Default 1e-8 radians.
+        degrees : bool, optional
+            Whether ``atol`` is in degrees. Default False.
+
+        Returns
+        -------
+        bool or numpy.ndarray of bool
 
         Examples
         --------
@@ -1123,6 +1397,21 @@ class Rotation:
         Shortest arc, uniform angular velocity; ``t`` broadcasts against the rotations and
         may lie outside [0, 1] to extrapolate.
 
+        Parameters
+        ----------
+        other : Rotation
+            End rotations.
+        t : float or array_like
+            Interpolation parameters.
+
+        Returns
+        -------
+        Rotation
+
+        See Also
+        --------
+        quatkit.slerp : The same as a function, with the other interpolants beside it.
+
         Examples
         --------
         >>> from quatkit import Rotation
@@ -1140,6 +1429,23 @@ class Rotation:
 
     def mean(self, weights: Any = None, axis: Any = None) -> Rotation:
         """Weighted chordal mean (Markley et al. 2007), over ``axis`` (default all).
+
+        Parameters
+        ----------
+        weights : array_like, optional
+            Non-negative weights broadcasting against the batch shape.
+        axis : int or tuple of ints, optional
+            Batch axes to average over; None (default) averages over all.
+
+        Returns
+        -------
+        Rotation
+            The batch shape without the averaged axes.
+
+        Raises
+        ------
+        ValueError
+            For an empty set, negative or non-finite weights, or weights summing to zero.
 
         Examples
         --------
@@ -1216,6 +1522,22 @@ class Rotation:
 
         Returns the smallest-angle ``l * p * r`` over ``l`` in ``left`` and ``r`` in
         ``right`` (and, with ``return_indices``, the chosen indices).
+
+        Parameters
+        ----------
+        left : Rotation, optional
+            Symmetry group applied on the left; None for the identity.
+        right : Rotation, optional
+            Symmetry group applied on the right; None for the identity.
+        return_indices : bool, optional
+            Also return the indices of the chosen group elements. Default False.
+
+        Returns
+        -------
+        reduced : Rotation
+            Same batch shape as ``self``.
+        left_indices, right_indices : numpy.ndarray or None
+            Only with ``return_indices``; None for a group not given.
 
         Examples
         --------
