@@ -180,6 +180,28 @@ class Spline:
 
     Subclasses build the Rust curve (``self._core``) from keyframes; this class evaluates it
     at arrays of times of any shape.
+
+    Parameters
+    ----------
+    core : quatkit._core.Spline
+        The built curve.
+    times : numpy.ndarray, shape (n,)
+        The key times, in the curve's dtype.
+    keys : numpy.ndarray, shape (n, 4)
+        The key quaternions, scalar last.
+    extrapolate : {"clamp", "extrapolate", "error"}
+        What happens outside ``[times[0], times[-1]]``.
+    narrow : numpy.dtype, optional
+        float32 when float32 keys were built in float64: results are given in float32.
+
+    Examples
+    --------
+    Every curve of this module is a ``Spline``:
+
+    >>> from quatkit import Rotation
+    >>> from quatkit.interpolate import Spline, Squad
+    >>> isinstance(Squad([0, 1], Rotation.identity(2)), Spline)
+    True
     """
 
     #: float32 when the curve of float32 keys is built in float64 (see ``_keyframes``)
@@ -225,16 +247,86 @@ class Spline:
         return out if self._narrow is None else out.astype(self._narrow)
 
     def __call__(self, t: Any) -> Rotation:
-        """Rotations at times ``t`` (any shape)."""
+        """Rotations at times ``t`` (any shape).
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+
+        Returns
+        -------
+        Rotation
+            Batch shape ``numpy.shape(t)``.
+
+        Raises
+        ------
+        ValueError
+            For non-finite times, or times outside the keys with ``extrapolate="error"``.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> from quatkit.interpolate import PiecewiseSlerp
+        >>> s = PiecewiseSlerp([0, 2], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1]]))
+        >>> s([0.0, 1.0]).as_rotvec().round(12)
+        array([[0. , 0. , 0. ],
+               [0. , 0. , 0.5]])
+
+        """
         tt = self._times(t)
         return Rotation._from_raw(self._run(self._core.eval, tt, 4, self._extrapolate))
 
     def angular_velocity(self, t: Any, frame: str = "body") -> np.ndarray:
-        """Angular velocity at times ``t``, shape ``t.shape + (3,)``, in ``frame``."""
+        """Angular velocity at times ``t``, shape ``t.shape + (3,)``, in ``frame``.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+        frame : {"body", "world"}, optional
+            Express the velocity in the rotating (default) or the fixed frame.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 3)
+            Rad per unit time.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> from quatkit.interpolate import PiecewiseSlerp
+        >>> s = PiecewiseSlerp([0, 2], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1]]))
+        >>> s.angular_velocity(1.0).round(12)
+        array([0. , 0. , 0.5])
+
+        """
         return self._angular(t, 1, frame)
 
     def angular_acceleration(self, t: Any, frame: str = "body") -> np.ndarray:
-        """Angular acceleration at times ``t``, shape ``t.shape + (3,)``, in ``frame``."""
+        """Angular acceleration at times ``t``, shape ``t.shape + (3,)``, in ``frame``.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+        frame : {"body", "world"}, optional
+            Express the acceleration in the rotating (default) or the fixed frame.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 3)
+            Rad per unit time squared.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> from quatkit.interpolate import PiecewiseSlerp
+        >>> s = PiecewiseSlerp([0, 2], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1]]))
+        >>> s.angular_acceleration(1.0).round(12)     # slerp turns at constant speed
+        array([0., 0., 0.])
+
+        """
         return self._angular(t, 2, frame)
 
     def _angular(self, t: Any, order: int, frame: str) -> np.ndarray:
@@ -268,6 +360,20 @@ class Spline:
 class PiecewiseSlerp(Spline):
     """Slerp between consecutive keys: the lecture's piecewise geodesic (C0 at keys).
 
+    Parameters
+    ----------
+
+    times : array_like, shape (n,)
+        Strictly increasing finite key times.
+    rotations : Rotation or array_like, shape (n, 4)
+        Key rotations (quaternions scalar last when given as an array).
+
+    extrapolate : {"clamp", "extrapolate", "error"}, optional
+        What happens outside ``[times[0], times[-1]]`` (see the module docstring). Default
+        "clamp".
+    align : bool, optional
+        Put each key on the hemisphere of the previous one. Default True.
+
     Examples
     --------
     >>> import numpy as np
@@ -290,12 +396,20 @@ class CatmullRom(Spline):
 
     Parameters
     ----------
-    times, rotations : keyframes
+    times : array_like, shape (n,)
+        Strictly increasing finite key times (at least 2).
+    rotations : Rotation or array_like, shape (n, 4)
+        Key rotations (quaternions scalar last when given as an array).
     parameterization : {"time", "uniform", "centripetal", "chordal"}
         Knot spacing used for the tangents: the key times (default; C1 in time), equal,
         angle^0.5 (no cusps or overshoot, Yuksel et al. 2011) or the angle. With the last
         three the timing still follows the key times segment by segment, so the speed jumps
         at knots unless the spacing is proportional to time.
+    extrapolate : {"clamp", "extrapolate", "error"}, optional
+        What happens outside ``[times[0], times[-1]]`` (see the module docstring). Default
+        "clamp".
+    align : bool, optional
+        Put each key on the hemisphere of the previous one. Default True.
 
     Examples
     --------
@@ -336,6 +450,20 @@ class Squad(Spline):
     quarter turn), and the long segment then loops; prefer ``MinimumAccelerationSpline`` for
     such timing.
 
+    Parameters
+    ----------
+
+    times : array_like, shape (n,)
+        Strictly increasing finite key times.
+    rotations : Rotation or array_like, shape (n, 4)
+        Key rotations (quaternions scalar last when given as an array).
+
+    extrapolate : {"clamp", "extrapolate", "error"}, optional
+        What happens outside ``[times[0], times[-1]]`` (see the module docstring). Default
+        "clamp".
+    align : bool, optional
+        Put each key on the hemisphere of the previous one. Default True.
+
     Examples
     --------
     >>> from quatkit import Rotation
@@ -357,6 +485,23 @@ class KochanekBartels(Spline):
     ``tension`` > 0 tightens the curve at a key, ``continuity`` != 0 makes a corner (C1
     only when it is 0), ``bias`` > 0 leans the tangent towards the previous key. All zero
     gives the average of the neighbouring segment velocities.
+
+    Parameters
+    ----------
+
+    times : array_like, shape (n,)
+        Strictly increasing finite key times.
+    rotations : Rotation or array_like, shape (n, 4)
+        Key rotations (quaternions scalar last when given as an array).
+
+    tension, continuity, bias : float or array_like, shape (n,), optional
+        Per-key TCB parameters in [-1, 1]. Default 0.
+
+    extrapolate : {"clamp", "extrapolate", "error"}, optional
+        What happens outside ``[times[0], times[-1]]`` (see the module docstring). Default
+        "clamp".
+    align : bool, optional
+        Put each key on the hemisphere of the previous one. Default True.
 
     Examples
     --------
@@ -401,8 +546,20 @@ class Hermite(Spline):
 
     Parameters
     ----------
+    times : array_like, shape (n,)
+        Strictly increasing finite key times.
+    rotations : Rotation or array_like, shape (n, 4)
+        Key rotations (quaternions scalar last when given as an array).
     angular_velocities : array_like, shape (n, 3)
         Rad per unit time at each key, in ``frame`` ("body" or "world").
+    frame : {"body", "world"}, optional
+        The frame of ``angular_velocities``. Default "body".
+
+    extrapolate : {"clamp", "extrapolate", "error"}, optional
+        What happens outside ``[times[0], times[-1]]`` (see the module docstring). Default
+        "clamp".
+    align : bool, optional
+        Put each key on the hemisphere of the previous one. Default True.
 
     Examples
     --------
@@ -441,6 +598,23 @@ class CumulativeBSpline(Spline):
     the key times: the curve starts at the first key and ends at the last, and stays near
     (not through) the others. ``interpolating=True`` instead solves for control points so
     that the curve passes through every key at its time (needs at least 4 keys).
+
+    Parameters
+    ----------
+
+    times : array_like, shape (n,)
+        Strictly increasing finite key times.
+    rotations : Rotation or array_like, shape (n, 4)
+        Key rotations (quaternions scalar last when given as an array).
+
+    interpolating : bool, optional
+        Solve for control points so the curve passes through the keys. Default False.
+
+    extrapolate : {"clamp", "extrapolate", "error"}, optional
+        What happens outside ``[times[0], times[-1]]`` (see the module docstring). Default
+        "clamp".
+    align : bool, optional
+        Put each key on the hemisphere of the previous one. Default True.
 
     Examples
     --------
@@ -485,8 +659,17 @@ class MinimumAccelerationSpline(Spline):
 
     Parameters
     ----------
+    times : array_like, shape (n,)
+        Strictly increasing finite key times.
+    rotations : Rotation or array_like, shape (n, 4)
+        Key rotations (quaternions scalar last when given as an array).
     angular_velocities : array_like, shape (n, 3), optional
         Body-frame angular velocity to meet at each key; rows of NaN leave a key free.
+    extrapolate : {"clamp", "extrapolate", "error"}, optional
+        What happens outside ``[times[0], times[-1]]`` (see the module docstring). Default
+        "clamp".
+    align : bool, optional
+        Put each key on the hemisphere of the previous one. Default True.
 
     Examples
     --------
@@ -533,10 +716,12 @@ class GltfSampler(Spline):
         The output accessor: quaternions ``[x, y, z, w]``; for CUBICSPLINE each key holds
         ``(in-tangent, value, out-tangent)`` as glTF stores them.
     interpolation : {"STEP", "LINEAR", "CUBICSPLINE"}
-
-    Keys are used as stored (no hemisphere alignment). STEP holds each key until the next;
-    LINEAR slerps (shorter arc); CUBICSPLINE evaluates the cubic Hermite component-wise with
-    tangents scaled by the key interval, then normalizes.
+        The sampler's interpolation. Keys are used as stored (no hemisphere alignment).
+        STEP holds each key until the next; LINEAR slerps (shorter arc); CUBICSPLINE
+        evaluates the cubic Hermite component-wise with tangents scaled by the key
+        interval, then normalizes.
+    extrapolate : {"clamp", "extrapolate", "error"}, optional
+        What happens outside ``[times[0], times[-1]]``. Default "clamp".
 
     Examples
     --------
@@ -586,6 +771,11 @@ def bezier(control_points: Any, t: Any) -> Rotation:
     t : float or array_like
         Curve parameters (0 gives the first control point, 1 the last).
 
+    Returns
+    -------
+    Rotation
+        Batch shape ``numpy.shape(t)``.
+
     Examples
     --------
     >>> from quatkit import Rotation
@@ -619,6 +809,18 @@ def bezier(control_points: Any, t: Any) -> Rotation:
 
 def bezier_nd(control_points: Any, t: Any) -> np.ndarray:
     """Bézier curve on the unit sphere S^(d-1) by De Casteljau with slerp_nd.
+
+    Parameters
+    ----------
+    control_points : array_like, shape (k, d)
+        ``k >= 1`` unit vectors.
+    t : float or array_like
+        Curve parameters (0 gives the first control point, 1 the last).
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., d)
+        Unit vectors, batch shape ``numpy.shape(t)``.
 
     Examples
     --------
@@ -659,6 +861,30 @@ class ArcLengthSpline(Spline):
     over an interval.
 
     Use :func:`reparameterize_by_arc_length` to build one.
+
+    Parameters
+    ----------
+    spline : Spline
+        The curve to reparameterize (an ``ArcLengthSpline`` is unwrapped to its base).
+    subdivisions : int, optional
+        Quadrature pieces per segment. Default 16.
+
+    Raises
+    ------
+    TypeError
+        If ``spline`` is not a quatkit curve.
+    ValueError
+        If the curve does not move.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit import Rotation
+    >>> from quatkit.interpolate import ArcLengthSpline, Squad
+    >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 0, 3]])
+    >>> s = ArcLengthSpline(Squad([0, 1, 2], keys))
+    >>> s(1.0).as_rotvec().round(9)
+    array([0. , 0. , 1.5])
     """
 
     _GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(8)
@@ -708,7 +934,27 @@ class ArcLengthSpline(Spline):
 
     def warp(self, t: Any) -> np.ndarray:
         """The original curve's time ``tau(t)`` at which arc length ``speed * (t - t0)`` is
-        reached (clamped to the time range)."""
+        reached (clamped to the time range).
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times of the arc-length curve.
+
+        Returns
+        -------
+        numpy.ndarray
+            Times of the original curve, float64, shape of ``t``.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> from quatkit.interpolate import PiecewiseSlerp, reparameterize_by_arc_length
+        >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 0, 3]])
+        >>> s = reparameterize_by_arc_length(PiecewiseSlerp([0, 1, 2], keys))
+        >>> s.warp([0.0, 1.0, 2.0]).round(12)  # 1.5 rad: a quarter into the second interval
+        array([0.  , 1.25, 2.  ])
+        """
         t = np.asarray(t, dtype=np.float64)
         t0, t1 = self._edges[0], self._edges[-1]
         target = np.clip(t - t0, 0, t1 - t0) * self._speed
@@ -739,6 +985,32 @@ class ArcLengthSpline(Spline):
         return tt
 
     def __call__(self, t: Any) -> Rotation:
+        """Rotations at times ``t`` (any shape), at constant angular speed.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+
+        Returns
+        -------
+        Rotation
+            Batch shape ``numpy.shape(t)``.
+
+        Raises
+        ------
+        ValueError
+            For non-finite times, or times outside the keys with ``extrapolate="error"``.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> from quatkit.interpolate import PiecewiseSlerp, reparameterize_by_arc_length
+        >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 0, 3]])
+        >>> s = reparameterize_by_arc_length(PiecewiseSlerp([0, 1, 2], keys))
+        >>> s(1.0).as_rotvec().round(12)
+        array([0. , 0. , 1.5])
+        """
         tt = self._checked_times(t)
         return self.base(self.warp(tt).astype(self.times.dtype))
 
@@ -760,6 +1032,17 @@ class ArcLengthSpline(Spline):
 
 def reparameterize_by_arc_length(spline: Spline, *, subdivisions: int = 16) -> ArcLengthSpline:
     """The same curve traversed at constant angular speed over the same time range.
+
+    Parameters
+    ----------
+    spline : Spline
+        Any curve of this module.
+    subdivisions : int, optional
+        Gauss-Legendre pieces per segment for the arc-length table. Default 16.
+
+    Returns
+    -------
+    ArcLengthSpline
 
     Examples
     --------

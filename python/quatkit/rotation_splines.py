@@ -115,6 +115,7 @@ class Slerp(Spline):
     Parameters
     ----------
     times : array_like, shape (N,)
+        Strictly increasing key times.
     rotations : Rotation
         N >= 2 rotations.
     extrapolate : {"error", "clamp", "extrapolate"}, optional
@@ -144,7 +145,30 @@ class Slerp(Spline):
         return self._rotations[:-1]
 
     def __call__(self, times: Any) -> Rotation:
-        """Interpolated rotations at ``times`` (scalar or 1-D)."""
+        """Interpolated rotations at ``times`` (scalar or 1-D).
+
+        Parameters
+        ----------
+        times : float or array_like, shape (M,)
+            Times within ``[times[0], times[-1]]`` unless ``extrapolate`` allows others.
+
+        Returns
+        -------
+        Rotation
+            A single rotation for a scalar time, else M rotations.
+
+        Raises
+        ------
+        ValueError
+            For times out of range with ``extrapolate="error"``, or non-finite times.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation, Slerp
+        >>> s = Slerp([0, 2], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1]]))
+        >>> s(0.5).as_rotvec().round(12)
+        array([0.  , 0.  , 0.25])
+        """
         if type(times) is float or type(times) is int:
             return self._call_one(float(times))
         tt, single = _scipy_times(times, self.dtype)
@@ -182,6 +206,16 @@ class RotationSpline(Spline):
     mean rates. ``__call__(times, order)`` gives rotations (order 0), angular rate (1) or
     angular acceleration (2), body frame, as scipy does.
 
+    Parameters
+    ----------
+    times : array_like, shape (N,)
+        Strictly increasing key times.
+    rotations : Rotation
+        N >= 2 key rotations.
+    extrapolate : {"extrapolate", "clamp", "error"}, optional
+        Times outside ``[times[0], times[-1]]``: continue the end cubics (default, as
+        scipy), hold the ends, or raise.
+
     Examples
     --------
     >>> import numpy as np
@@ -203,7 +237,33 @@ class RotationSpline(Spline):
         self._keep(t, rotations, extrapolate=extrapolate)  # for pickling (Spline.__reduce__)
 
     def __call__(self, times: Any, order: int = 0):
-        """Rotations (order 0), angular rates (1) or accelerations (2) at ``times``."""
+        """Rotations (order 0), angular rates (1) or accelerations (2) at ``times``.
+
+        Parameters
+        ----------
+        times : float or array_like, shape (M,)
+            Times.
+        order : {0, 1, 2}, optional
+            Derivative order. Default 0.
+
+        Returns
+        -------
+        Rotation or numpy.ndarray
+            Rotations (order 0), or body-frame angular rates or accelerations of shape
+            (3,) or (M, 3).
+
+        Raises
+        ------
+        ValueError
+            For an order other than 0, 1 or 2.
+
+        Examples
+        --------
+        >>> from quatkit import Rotation, RotationSpline
+        >>> s = RotationSpline([0, 1], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1]]))
+        >>> s(0.5, 1).round(12)
+        array([0., 0., 1.])
+        """
         if order not in (0, 1, 2):
             raise ValueError("`order` must be 0, 1 or 2.")
         tt, single = _scipy_times(times, self.dtype)

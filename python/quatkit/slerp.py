@@ -205,6 +205,24 @@ def nlerp(q0: Any, q1: Any, t: Any, *, out: Any = None):
 
     Same path as :func:`slerp` but not at constant angular velocity.
 
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (..., 4), or Rotation
+        Quaternions (scalar last) at ``t = 0`` and ``t = 1``.
+    t : float or array_like
+        Broadcasts against the batch shapes of ``q0`` and ``q1``.
+    out : numpy.ndarray, optional
+        Where to write the result (C-contiguous, right shape and dtype).
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4), or Rotation
+        Unit quaternions; a ``Rotation`` for two ``Rotation`` ends.
+
+    See Also
+    --------
+    slerp : Constant angular velocity along the same arc.
+
     Examples
     --------
     >>> import numpy as np, quatkit
@@ -220,6 +238,24 @@ def lerp(q0: Any, q1: Any, t: Any, *, out: Any = None):
 
     The result leaves the unit sphere, so it is always the quaternion array, also for two
     ``Rotation`` ends (a ``Rotation`` holds unit quaternions only).
+
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (..., 4), or Rotation
+        Quaternions (scalar last) at ``t = 0`` and ``t = 1``.
+    t : float or array_like
+        Broadcasts against the batch shapes of ``q0`` and ``q1``.
+    out : numpy.ndarray, optional
+        Where to write the result (C-contiguous, right shape and dtype).
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4)
+        Quaternions, not of unit norm between the ends.
+
+    See Also
+    --------
+    nlerp : The same, normalized and along the shorter arc.
 
     Examples
     --------
@@ -241,6 +277,23 @@ def slerp_nd(a: Any, b: Any, t: Any, *, out: Any = None) -> np.ndarray:
     a, b : array_like, shape (..., d)
         Unit vectors.
     t : float or array_like
+        Broadcasts against the batch shapes of ``a`` and ``b``.
+    out : numpy.ndarray, optional
+        Where to write the result (C-contiguous, right shape and dtype).
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., d)
+
+    Raises
+    ------
+    ValueError
+        For antiparallel pairs, non-unit or non-finite vectors, or shapes that do not
+        broadcast.
+
+    See Also
+    --------
+    slerp : The same for quaternions, with the sign flip to the shorter arc.
 
     Examples
     --------
