@@ -1,5 +1,6 @@
-"""The edge-case corpus (tests/data/edge_cases.txt, exact answers from mpmath): every case
-through the public Python API. The Rust tests read the same file (tests/corpus.rs there)."""
+"""The edge-case corpus (crates/quatkit/tests/data/edge_cases.txt, exact answers from
+mpmath): every case through the public Python API. The Rust tests read the same file
+(tests/corpus.rs there)."""
 
 from __future__ import annotations
 
@@ -11,7 +12,8 @@ import pytest
 import quatkit
 from quatkit import Rotation
 
-CORPUS = Path(__file__).with_name("data") / "edge_cases.txt"
+# In the Rust crate, so that the published crate carries it for its own corpus test.
+CORPUS = Path(__file__).parents[1] / "crates" / "quatkit" / "tests" / "data" / "edge_cases.txt"
 EPS = np.finfo(np.float64).eps
 
 

@@ -1,7 +1,8 @@
-"""Writes edge_cases.txt: inputs at the edges (half turns about axes with zero components,
-angles from 1e-15 to pi - 1e-12, trace = -1 matrices, 90-degree turns, Euler angles next to
-gimbal lock) with their exact outputs, computed with mpmath at 160 bits from the exact binary
-inputs and rounded to float64. Read by tests/test_corpus.py and crates/quatkit/tests/corpus.rs.
+"""Writes crates/quatkit/tests/data/edge_cases.txt (in the crate, so that the published crate
+carries it): inputs at the edges (half turns about axes with zero components, angles from
+1e-15 to pi - 1e-12, trace = -1 matrices, 90-degree turns, Euler angles next to gimbal lock)
+with their exact outputs, computed with mpmath at 160 bits from the exact binary inputs and
+rounded to float64. Read by tests/test_corpus.py and crates/quatkit/tests/corpus.rs.
 
 Line format: ``op | inputs | expected | tolerance in ulps`` with numbers in ``repr`` form
 (exact round trip). Run: ``python tests/data/generate_corpus.py``.
@@ -126,7 +127,8 @@ def main():
                 angles = [0.7, mid, -2.1]
                 want = canonical(ref.from_euler(seq, angles))
                 lines.append(f"from_euler:{seq} | {fmt(angles)} | {fmt(want)} | 4")
-    Path(__file__).with_name("edge_cases.txt").write_text("\n".join(lines) + "\n")
+    out = Path(__file__).parents[2] / "crates" / "quatkit" / "tests" / "data" / "edge_cases.txt"
+    out.write_text("\n".join(lines) + "\n")
     print(f"{len(lines) - 2} cases")
 
 
