@@ -39,6 +39,13 @@ def _run(fn, shape, *args):
 class DualQuaternion:
     """Arrays of dual quaternions, shape ``(..., 8)`` in scipy's layout.
 
+    Parameters
+    ----------
+    dual_quat : array_like, shape (..., 8)
+        Real part then dual part, each ``[x, y, z, w]`` (copied).
+    scalar_first : bool, optional
+        Whether each part has its scalar first. Default False.
+
     Examples
     --------
     >>> import numpy as np
@@ -80,6 +87,16 @@ class DualQuaternion:
     def from_rigid_transform(tf) -> DualQuaternion:
         """The unit dual quaternions of rigid transforms.
 
+        Parameters
+        ----------
+        tf : RigidTransform
+            Poses of any batch shape.
+
+        Returns
+        -------
+        DualQuaternion
+            Unit dual quaternions, batch shape ``tf.shape``.
+
         Examples
         --------
         >>> from quatkit import DualQuaternion, RigidTransform
@@ -96,6 +113,15 @@ class DualQuaternion:
         """The rigid transforms of these dual quaternions, normalized first (unit real
         part, dual part orthogonal to it); a zero real part is an error.
 
+        Returns
+        -------
+        RigidTransform
+
+        Raises
+        ------
+        ValueError
+            For a zero real part.
+
         Examples
         --------
         >>> from quatkit import DualQuaternion
@@ -108,7 +134,26 @@ class DualQuaternion:
         return RigidTransform._from_pose(p)
 
     def as_array(self, *, scalar_first: bool = False) -> np.ndarray:
-        """A copy of the (..., 8) array."""
+        """A copy of the (..., 8) array.
+
+        Parameters
+        ----------
+        scalar_first : bool, optional
+            Put each part's scalar first. Default False.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 8)
+
+        Examples
+        --------
+        >>> from quatkit import DualQuaternion, RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1, 2, 3], Rotation.from_rotvec([0, 0, 1.0]))
+        >>> d = DualQuaternion.from_rigid_transform(tf)
+        >>> DualQuaternion([0, 0, 0, 1, 0, 0, 0, 0]).as_array(scalar_first=True)
+        array([1., 0., 0., 0., 0., 0., 0., 0.])
+
+        """
         return self._d[..., _SWAP_OUT] if scalar_first else self._d.copy()
 
     def __array__(self, dtype=None, copy=None):
@@ -213,38 +258,138 @@ class DualQuaternion:
         return DualQuaternion._raw(out)
 
     def conj(self) -> DualQuaternion:
-        """Quaternion conjugate of both parts ``r* + ε·d*`` (the inverse of a unit one)."""
+        """Quaternion conjugate of both parts ``r* + ε·d*`` (the inverse of a unit one).
+
+        Returns
+        -------
+        DualQuaternion
+
+        Examples
+        --------
+        >>> from quatkit import DualQuaternion, RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1, 2, 3], Rotation.from_rotvec([0, 0, 1.0]))
+        >>> d = DualQuaternion.from_rigid_transform(tf)
+        >>> (d * d.conj()).normalized().as_array().round(12)
+        array([0., 0., 0., 1., 0., 0., 0., 0.])
+
+        """
         d = self._d.copy()
         d[..., [0, 1, 2, 4, 5, 6]] *= -1
         return DualQuaternion._raw(d)
 
     def dual_conj(self) -> DualQuaternion:
-        """Dual conjugate ``r − ε·d``."""
+        """Dual conjugate ``r − ε·d``.
+
+        Returns
+        -------
+        DualQuaternion
+
+        Examples
+        --------
+        >>> from quatkit import DualQuaternion, RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1, 2, 3], Rotation.from_rotvec([0, 0, 1.0]))
+        >>> d = DualQuaternion.from_rigid_transform(tf)
+        >>> DualQuaternion([0, 0, 0, 1, 1, 0, 0, 0]).dual_conj().as_array()
+        array([ 0.,  0.,  0.,  1., -1., -0., -0., -0.])
+
+        """
         d = self._d.copy()
         d[..., 4:] *= -1
         return DualQuaternion._raw(d)
 
     def norm(self) -> np.ndarray:
-        """The norm as the dual number ``|r| + ε·(r·d)/|r|``, shape (..., 2)."""
+        """The norm as the dual number ``|r| + ε·(r·d)/|r|``, shape (..., 2).
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 2)
+            Real and dual parts of the norm.
+
+        Examples
+        --------
+        >>> from quatkit import DualQuaternion, RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1, 2, 3], Rotation.from_rotvec([0, 0, 1.0]))
+        >>> d = DualQuaternion.from_rigid_transform(tf)
+        >>> d.norm().round(12)
+        array([1., 0.])
+
+        """
         return _core.dq_norm(self._d)
 
     def normalized(self) -> DualQuaternion:
-        """Unit dual quaternions of the same motions (error on a zero real part)."""
+        """Unit dual quaternions of the same motions (error on a zero real part).
+
+        Returns
+        -------
+        DualQuaternion
+
+        Examples
+        --------
+        >>> from quatkit import DualQuaternion, RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1, 2, 3], Rotation.from_rotvec([0, 0, 1.0]))
+        >>> d = DualQuaternion.from_rigid_transform(tf)
+        >>> DualQuaternion(2 * d.as_array()).normalized().norm().round(12)
+        array([1., 0.])
+
+        """
         return DualQuaternion._raw(_run(_core.dq_normalize, self.shape, self._d))
 
     def inverse(self) -> DualQuaternion:
-        """``r⁻¹ − ε·r⁻¹·d·r⁻¹`` (error on a zero real part)."""
+        """``r⁻¹ − ε·r⁻¹·d·r⁻¹`` (error on a zero real part).
+
+        Returns
+        -------
+        DualQuaternion
+
+        Examples
+        --------
+        >>> from quatkit import DualQuaternion, RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1, 2, 3], Rotation.from_rotvec([0, 0, 1.0]))
+        >>> d = DualQuaternion.from_rigid_transform(tf)
+        >>> (d * d.inverse()).as_array().round(12) + 0.0
+        array([0., 0., 0., 1., 0., 0., 0., 0.])
+
+        """
         return DualQuaternion._raw(_run(_core.dq_inverse, self.shape, self._d))
 
     def exp(self) -> DualQuaternion:
-        """The exponential (of a pure one ``½(ω + ε·v)``: the screw motion ``(ω, v)``)."""
+        """The exponential (of a pure one ``½(ω + ε·v)``: the screw motion ``(ω, v)``).
+
+        Returns
+        -------
+        DualQuaternion
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatkit import DualQuaternion, RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1, 2, 3], Rotation.from_rotvec([0, 0, 1.0]))
+        >>> d = DualQuaternion.from_rigid_transform(tf)
+        >>> bool(np.allclose(d.log().exp().as_array(), d.as_array()))
+        True
+
+        """
         try:
             return DualQuaternion._raw(_core.dq_exp(self._d))
         except _core.KernelError as exc:
             raise kernel_error(exc, None, self.shape) from None
 
     def log(self) -> DualQuaternion:
-        """The principal logarithm (error on a zero real part)."""
+        """The principal logarithm (error on a zero real part).
+
+        Returns
+        -------
+        DualQuaternion
+
+        Examples
+        --------
+        >>> from quatkit import DualQuaternion, RigidTransform, Rotation
+        >>> tf = RigidTransform.from_components([1, 2, 3], Rotation.from_rotvec([0, 0, 1.0]))
+        >>> d = DualQuaternion.from_rigid_transform(tf)
+        >>> d.log().as_array()[:4].round(12)       # half the rotation vector, real part 0
+        array([0. , 0. , 0.5, 0. ])
+
+        """
         return DualQuaternion._raw(_run(_core.dq_ln, self.shape, self._d))
 
     @property

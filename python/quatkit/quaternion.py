@@ -55,6 +55,7 @@ class Quaternion:
     Parameters
     ----------
     components : array_like, shape (..., 4)
+        The components, scalar last unless ``scalar_first`` (copied).
     scalar_first : bool, optional
         Whether ``components`` are ordered ``[w, x, y, z]``.
 
@@ -135,7 +136,24 @@ class Quaternion:
         return self._q[..., :3]
 
     def to_array(self, *, scalar_first: bool = False) -> np.ndarray:
-        """A copy of the components, shape (..., 4)."""
+        """A copy of the components, shape (..., 4).
+
+        Parameters
+        ----------
+        scalar_first : bool, optional
+            Put the scalar component first. Default False.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 4)
+
+        Examples
+        --------
+        >>> from quatkit import Quaternion
+        >>> Quaternion([1.0, 2.0, 3.0, 4.0]).to_array(scalar_first=True)
+        array([4., 1., 2., 3.])
+
+        """
         return np.roll(self._q, 1, axis=-1) if scalar_first else self._q.copy()
 
     def __array__(self, dtype=None, copy=None):
@@ -279,6 +297,11 @@ class Quaternion:
     def conj(self) -> Quaternion:
         """Conjugates ``(-v, w)``.
 
+        Returns
+        -------
+        Quaternion
+            Same batch shape.
+
         Examples
         --------
         >>> from quatkit import Quaternion
@@ -289,6 +312,11 @@ class Quaternion:
 
     def inverse(self) -> Quaternion:
         """Multiplicative inverses ``conj(q) / |q|^2``; zero quaternions raise ValueError.
+
+        Returns
+        -------
+        Quaternion
+            Same batch shape.
 
         Examples
         --------
@@ -310,6 +338,11 @@ class Quaternion:
     def norm(self) -> np.ndarray:
         """Norms ``|q|`` (overflow-safe), shape ``self.shape``.
 
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``self.shape``.
+
         Examples
         --------
         >>> from quatkit import Quaternion
@@ -321,6 +354,11 @@ class Quaternion:
 
     def normalized(self) -> Quaternion:
         """Unit quaternions ``q / |q|``; zero or non-finite quaternions raise ValueError.
+
+        Returns
+        -------
+        Quaternion
+            Same batch shape.
 
         Examples
         --------
@@ -341,6 +379,16 @@ class Quaternion:
     def dot(self, other: Quaternion) -> np.ndarray:
         """Four-dimensional dot products, broadcasting.
 
+        Parameters
+        ----------
+        other : Quaternion
+            Quaternions broadcasting against ``self``.
+
+        Returns
+        -------
+        numpy.ndarray
+            The broadcast batch shape.
+
         Examples
         --------
         >>> from quatkit import Quaternion
@@ -352,6 +400,11 @@ class Quaternion:
 
     def exp(self) -> Quaternion:
         """Exponentials ``e^w (sinc|v| v, cos|v|)``.
+
+        Returns
+        -------
+        Quaternion
+            Same batch shape.
 
         Examples
         --------
@@ -366,6 +419,11 @@ class Quaternion:
 
     def log(self) -> Quaternion:
         """Principal logarithms ``(v/|v| atan2(|v|, w), ln|q|)``; zero raises ValueError.
+
+        Returns
+        -------
+        Quaternion
+            Same batch shape.
 
         Examples
         --------
@@ -385,6 +443,16 @@ class Quaternion:
 
     def to_rotation(self):
         """The rotations of these quaternions (normalized first).
+
+        Returns
+        -------
+        Rotation
+            Same batch shape.
+
+        Raises
+        ------
+        ValueError
+            For zero or non-finite quaternions.
 
         Examples
         --------

@@ -102,6 +102,16 @@ def _broadcast(a: np.ndarray, b: np.ndarray, message) -> tuple[np.ndarray, np.nd
 class RigidTransform:
     """Rigid transforms (rotation then translation) in 3 dimensions, scipy's API.
 
+    Parameters
+    ----------
+    matrix : array_like, shape (..., 4, 4)
+        Homogeneous matrices ``[[R, t], [0, 0, 0, 1]]``.
+    normalize : bool, optional
+        Map each ``R`` to its nearest rotation (default); with False the matrices are
+        taken as given.
+    copy : bool, optional
+        Copy ``matrix`` when it is not normalized. Default True.
+
     Examples
     --------
     >>> import numpy as np
@@ -163,6 +173,22 @@ class RigidTransform:
         scale or shear is dropped; :func:`quatkit.matrix.decompose_affine` keeps it); a
         bottom row other than ``[0, 0, 0, 1]``, non-finite values and ``det <= 0`` are errors.
 
+        Parameters
+        ----------
+        matrix : array_like, shape (..., 4, 4)
+            Homogeneous matrices; the rotation block is mapped to its nearest rotation.
+
+        Returns
+        -------
+        RigidTransform
+            Batch shape ``matrix.shape[:-2]``.
+
+        Raises
+        ------
+        ValueError
+            For a wrong shape, non-finite entries, a bottom row other than ``[0, 0, 0, 1]`` or
+            a rotation block of non-positive determinant.
+
         Examples
         --------
         >>> import numpy as np
@@ -177,6 +203,15 @@ class RigidTransform:
     @staticmethod
     def from_rotation(rotation: Rotation) -> RigidTransform:
         """A transform of rotations alone.
+
+        Parameters
+        ----------
+        rotation : Rotation
+            The rotations; the translations are zero.
+
+        Returns
+        -------
+        RigidTransform
 
         Examples
         --------
@@ -197,6 +232,15 @@ class RigidTransform:
     def from_translation(translation: Any) -> RigidTransform:
         """A transform of translations alone, shape (..., 3).
 
+        Parameters
+        ----------
+        translation : array_like, shape (..., 3)
+            The translations; the rotations are the identity.
+
+        Returns
+        -------
+        RigidTransform
+
         Examples
         --------
         >>> from quatkit import RigidTransform
@@ -216,6 +260,17 @@ class RigidTransform:
     @staticmethod
     def from_components(translation: Any, rotation: Rotation) -> RigidTransform:
         """Rotate by ``rotation``, then translate by ``translation`` (broadcast).
+
+        Parameters
+        ----------
+        translation : array_like, shape (..., 3)
+            Translations, applied after the rotations.
+        rotation : Rotation
+            Rotations; broadcasts against ``translation``.
+
+        Returns
+        -------
+        RigidTransform
 
         Examples
         --------
@@ -262,6 +317,15 @@ class RigidTransform:
         """From exponential coordinates ``(ω, v)``, shape (..., 6): ``R = exp(ω)``,
         ``t = J(ω)·v`` with ``J`` the left Jacobian of SO(3).
 
+        Parameters
+        ----------
+        exp_coords : array_like, shape (..., 6)
+            Rotation vectors ``ω`` then translational parts ``v``.
+
+        Returns
+        -------
+        RigidTransform
+
         Examples
         --------
         >>> from quatkit import RigidTransform
@@ -279,6 +343,17 @@ class RigidTransform:
     def from_dual_quat(dual_quat: Any, *, scalar_first: bool = False) -> RigidTransform:
         """From dual quaternions (real part then dual part, each ``[x, y, z, w]`` or with
         ``scalar_first`` ``[w, x, y, z]``), normalized first.
+
+        Parameters
+        ----------
+        dual_quat : array_like, shape (..., 8)
+            Dual quaternions (normalized first).
+        scalar_first : bool, optional
+            Whether each quaternion part has its scalar first. Default False.
+
+        Returns
+        -------
+        RigidTransform
 
         Examples
         --------
@@ -310,6 +385,17 @@ class RigidTransform:
     def identity(num: int | None = None, *, shape: Any = None) -> RigidTransform:
         """Identity transforms: one, ``num`` of them, or an array of ``shape``.
 
+        Parameters
+        ----------
+        num : int, optional
+            Number of transforms (a 1-D array); None for a single transform.
+        shape : int or tuple of ints, optional
+            Batch shape instead of ``num``.
+
+        Returns
+        -------
+        RigidTransform
+
         Examples
         --------
         >>> from quatkit import RigidTransform
@@ -334,6 +420,15 @@ class RigidTransform:
     ) -> RigidTransform:
         """Join transforms along the first axis (single ones count as one).
 
+        Parameters
+        ----------
+        transforms : RigidTransform or iterable of RigidTransform
+            Single or 1-D transforms.
+
+        Returns
+        -------
+        RigidTransform
+
         Examples
         --------
         >>> from quatkit import RigidTransform
@@ -354,6 +449,10 @@ class RigidTransform:
     def as_matrix(self) -> np.ndarray:
         """The 4×4 matrices, shape (..., 4, 4) (a new array).
 
+        Returns
+        -------
+        numpy.ndarray, shape (..., 4, 4)
+
         Examples
         --------
         >>> from quatkit import RigidTransform
@@ -367,6 +466,11 @@ class RigidTransform:
     def as_components(self) -> tuple[np.ndarray, Rotation]:
         """``(translation, rotation)``.
 
+        Returns
+        -------
+        translation : numpy.ndarray, shape (..., 3)
+        rotation : Rotation
+
         Examples
         --------
         >>> from quatkit import RigidTransform
@@ -379,6 +483,10 @@ class RigidTransform:
     def as_exp_coords(self) -> np.ndarray:
         """Exponential coordinates ``(ω, v)``, shape (..., 6), ``|ω| <= π``.
 
+        Returns
+        -------
+        numpy.ndarray, shape (..., 6)
+
         Examples
         --------
         >>> from quatkit import RigidTransform
@@ -389,6 +497,15 @@ class RigidTransform:
 
     def as_dual_quat(self, *, scalar_first: bool = False) -> np.ndarray:
         """Unit dual quaternions, shape (..., 8): real part then dual part.
+
+        Parameters
+        ----------
+        scalar_first : bool, optional
+            Put each quaternion part's scalar first. Default False.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 8)
 
         Examples
         --------
@@ -425,6 +542,23 @@ class RigidTransform:
 
     def apply(self, vector: Any, inverse: bool = False) -> np.ndarray:
         """``R·v + t`` (with ``inverse``: ``Rᵀ·(v − t)``), broadcasting.
+
+        Parameters
+        ----------
+        vector : array_like, shape (..., 3)
+            Points; they broadcast against the transforms.
+        inverse : bool, optional
+            Apply the inverse transforms. Default False.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 3)
+
+        Raises
+        ------
+        ValueError
+            For a trailing dimension other than 3, shapes that do not broadcast or
+            non-finite points.
 
         Examples
         --------
@@ -508,6 +642,10 @@ class RigidTransform:
     def inv(self) -> RigidTransform:
         """The inverse transforms ``(Rᵀ, −Rᵀ·t)``.
 
+        Returns
+        -------
+        RigidTransform
+
         Examples
         --------
         >>> from quatkit import RigidTransform
@@ -518,6 +656,17 @@ class RigidTransform:
 
     def sclerp(self, other: RigidTransform, t: Any) -> RigidTransform:
         """Screw linear interpolation to ``other`` at ``t`` (see :func:`quatkit.sclerp`).
+
+        Parameters
+        ----------
+        other : RigidTransform
+            The poses at ``t = 1``.
+        t : float or array_like
+            Interpolation parameters; they broadcast against the transforms.
+
+        Returns
+        -------
+        RigidTransform
 
         Examples
         --------
@@ -532,6 +681,17 @@ class RigidTransform:
 
     def mean(self, weights: Any = None, axis: Any = None) -> RigidTransform:
         """The chordal mean of the rotations with the (weighted) mean of the translations.
+
+        Parameters
+        ----------
+        weights : array_like, optional
+            Non-negative weights broadcasting against the batch shape.
+        axis : int or tuple of ints, optional
+            Batch axes to average over; None (default) averages over all.
+
+        Returns
+        -------
+        RigidTransform
 
         Examples
         --------
