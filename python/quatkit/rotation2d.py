@@ -20,6 +20,19 @@ __all__ = ["Rotation2D"]
 class Rotation2D:
     """An array of 2D rotations, stored as unit complex numbers ``cos φ + i sin φ``.
 
+    Parameters
+    ----------
+    z : array_like of complex
+        Non-zero complex numbers (or reals); each is divided by its modulus. complex64 and
+        float32 give complex64, everything else complex128.
+
+    Raises
+    ------
+    TypeError
+        For input that is not numeric.
+    ValueError
+        For non-finite or zero numbers.
+
     Examples
     --------
     >>> import numpy as np
@@ -47,7 +60,32 @@ class Rotation2D:
 
     @classmethod
     def from_angle(cls, angle: Any, degrees: bool = False) -> Rotation2D:
-        """Counter-clockwise rotation by ``angle`` (radians unless ``degrees``)."""
+        """Counter-clockwise rotation by ``angle`` (radians unless ``degrees``).
+
+        Parameters
+        ----------
+        angle : float or array_like
+            Angles; any shape (the batch shape).
+        degrees : bool, optional
+            Whether the angles are in degrees. Default False.
+
+        Returns
+        -------
+        Rotation2D
+
+        Raises
+        ------
+        ValueError
+            For non-finite angles.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatkit import Rotation2D
+        >>> Rotation2D.from_angle([90, 180], degrees=True).as_complex().round(12)
+        array([ 0.+1.j, -1.+0.j])
+
+        """
         a = as_float_array(angle, "angle")
         if not np.all(np.isfinite(a)):
             raise ValueError("Found non-finite values in `angle`.")
@@ -56,7 +94,25 @@ class Rotation2D:
 
     @classmethod
     def identity(cls, shape: Any = ()) -> Rotation2D:
-        """Identity rotations of the given batch shape."""
+        """Identity rotations of the given batch shape.
+
+        Parameters
+        ----------
+        shape : int or tuple of ints, optional
+            Batch shape. Default ``()``: a single rotation.
+
+        Returns
+        -------
+        Rotation2D
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatkit import Rotation2D
+        >>> Rotation2D.identity(3).angle()
+        array([0., 0., 0.])
+
+        """
         return cls(np.ones(shape, dtype=np.complex128))
 
     @property
@@ -65,21 +121,81 @@ class Rotation2D:
         return self._z.shape
 
     def angle(self, degrees: bool = False) -> np.ndarray:
-        """Angles in ``(-pi, pi]``."""
+        """Angles in ``(-pi, pi]``.
+
+        Parameters
+        ----------
+        degrees : bool, optional
+            Return degrees. Default False.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``self.shape``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatkit import Rotation2D
+        >>> float(Rotation2D(1j).angle(degrees=True))
+        90.0
+
+        """
         a = np.angle(self._z)
         return np.rad2deg(a) if degrees else a
 
     def as_complex(self) -> np.ndarray:
-        """The unit complex numbers."""
+        """The unit complex numbers.
+
+        Returns
+        -------
+        numpy.ndarray of complex
+            A copy, shape ``self.shape``.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatkit import Rotation2D
+        >>> Rotation2D([2.0, -3j]).as_complex()
+        array([ 1.+0.j, -0.-1.j])
+
+        """
         return self._z.copy()
 
     def as_matrix(self) -> np.ndarray:
-        """2x2 rotation matrices, shape (..., 2, 2)."""
+        """2x2 rotation matrices, shape (..., 2, 2).
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 2, 2)
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatkit import Rotation2D
+        >>> Rotation2D(1j).as_matrix().round(12)
+        array([[ 0., -1.],
+               [ 1.,  0.]])
+
+        """
         c, s = self._z.real, self._z.imag
         return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
 
     def inv(self) -> Rotation2D:
-        """Inverse rotations (complex conjugates)."""
+        """Inverse rotations (complex conjugates).
+
+        Returns
+        -------
+        Rotation2D
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatkit import Rotation2D
+        >>> float(Rotation2D.from_angle(0.3).inv().angle())
+        -0.3
+
+        """
         return Rotation2D(np.conj(self._z))
 
     def __mul__(self, other: Rotation2D) -> Rotation2D:
@@ -89,7 +205,32 @@ class Rotation2D:
         return Rotation2D(self._z * other._z)
 
     def apply(self, vectors: Any) -> np.ndarray:
-        """Rotate 2D vectors, shape (..., 2)."""
+        """Rotate 2D vectors, shape (..., 2).
+
+        Parameters
+        ----------
+        vectors : array_like, shape (..., 2)
+            Vectors; they broadcast against the rotations.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 2)
+            In the dtype of ``vectors``.
+
+        Raises
+        ------
+        ValueError
+            For a trailing dimension other than 2 or non-finite vectors.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatkit import Rotation2D
+        >>> Rotation2D(1j).apply([[1.0, 0.0], [0.0, 1.0]]).round(12)
+        array([[ 0.,  1.],
+               [-1.,  0.]])
+
+        """
         v = as_float_array(vectors, "vectors")
         if v.ndim == 0 or v.shape[-1] != 2:
             raise ValueError(f"Expected vectors of shape (..., 2), got {v.shape}.")
@@ -102,6 +243,22 @@ class Rotation2D:
         """Constant-speed interpolation along the shorter arc of the circle.
 
         ``z0 * (z1 / z0)^t``, with the angle difference from ``np.angle`` in ``(-pi, pi]``.
+
+        Parameters
+        ----------
+        other : Rotation2D
+            Rotations at ``t = 1``.
+        t : float or array_like
+            Interpolation parameters; they broadcast against the rotations.
+
+        Returns
+        -------
+        Rotation2D
+
+        Raises
+        ------
+        ValueError
+            For non-finite ``t``.
 
         Examples
         --------
