@@ -46,7 +46,26 @@ def _matrices3(m: Any, name: str = "M") -> np.ndarray:
 class PolarResult:
     """``M = Q @ S``: ``Q`` orthogonal (a rotation with ``rotation_only``), ``S`` symmetric;
     ``iterations`` counts the scaled Newton steps per matrix (0 where the SVD path for
-    singular or extremely ill-conditioned matrices was used)."""
+    singular or extremely ill-conditioned matrices was used).
+
+    Parameters
+    ----------
+    Q : numpy.ndarray, shape (..., 3, 3)
+        The orthogonal factor.
+    S : numpy.ndarray, shape (..., 3, 3)
+        The symmetric factor.
+    iterations : numpy.ndarray of int
+        Newton steps per matrix.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit.matrix import polar
+    >>> Q, S = polar(np.diag([1.0, 2.0, 3.0]))
+    >>> np.diag(S)
+    array([1., 2., 3.])
+
+    """
 
     Q: np.ndarray
     S: np.ndarray
@@ -77,7 +96,10 @@ def polar(M: Any, *, rotation_only: bool = False, method: str = "svd") -> PolarR
     Parameters
     ----------
     M : array_like, shape (..., 3, 3)
+        Finite matrices.
     rotation_only : bool, optional
+        Make ``Q`` a proper rotation (det +1) also for matrices with a reflection.
+        Default False.
     method : {"svd", "newton"}, optional
 
     Returns
@@ -123,6 +145,21 @@ def nearest_rotation(M: Any) -> np.ndarray:
     nearest proper rotation). Computed as the top eigenvector of Bar-Itzhack's symmetric 4x4
     matrix.
 
+    Parameters
+    ----------
+    M : array_like, shape (..., 3, 3)
+        Finite, non-zero matrices.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 3)
+        Rotation matrices in the dtype of ``M``.
+
+    Raises
+    ------
+    ValueError
+        For non-finite entries or a zero matrix.
+
     Examples
     --------
     >>> import numpy as np
@@ -150,7 +187,30 @@ def nearest_rotation(M: Any) -> np.ndarray:
 class AffineParts:
     """``A = T F R U K U^T`` for a batch of shape ``shape``: translations ``t`` (..., 3),
     signs ``f`` (...,) (-1 for a reflection), rotations ``r`` and stretch rotations ``u`` as
-    quaternions (..., 4) scalar last, scale factors ``k`` (..., 3)."""
+    quaternions (..., 4) scalar last, scale factors ``k`` (..., 3).
+
+    Parameters
+    ----------
+    t : numpy.ndarray, shape (..., 3)
+        Translations.
+    f : numpy.ndarray, shape (...,)
+        ``+1``, or ``-1`` for a reflection.
+    r : numpy.ndarray, shape (..., 4)
+        Rotations as quaternions, scalar last.
+    u : numpy.ndarray, shape (..., 4)
+        Stretch rotations as quaternions, scalar last.
+    k : numpy.ndarray, shape (..., 3)
+        Scale factors along the stretch axes.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit.matrix import decompose_affine
+    >>> parts = decompose_affine(np.diag([2.0, 3.0, 4.0, 1.0]))
+    >>> parts.k, parts.f
+    (array([2., 3., 4.]), array(1.))
+
+    """
 
     t: np.ndarray
     f: np.ndarray
@@ -211,6 +271,15 @@ def decompose_affine(A: Any) -> AffineParts:
     A : array_like, shape (..., 4, 4) or (..., 3, 4)
         Affine matrices (a 4x4 last row must be ``[0, 0, 0, 1]``).
 
+    Returns
+    -------
+    AffineParts
+        The parts, batch shape ``A.shape[:-2]``.
+
+    See Also
+    --------
+    compose_affine : The matrices of given parts.
+
     Examples
     --------
     >>> import numpy as np
@@ -254,7 +323,29 @@ def decompose_affine(A: Any) -> AffineParts:
 
 
 def compose_affine(parts: AffineParts) -> np.ndarray:
-    """4x4 affine matrices ``T F R U K U^T`` from their parts (inverse of decompose_affine)."""
+    """4x4 affine matrices ``T F R U K U^T`` from their parts (inverse of decompose_affine).
+
+    Parameters
+    ----------
+    parts : AffineParts
+        Parts of one batch shape (``r`` and ``u`` are normalized).
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 4, 4)
+
+    See Also
+    --------
+    decompose_affine : The parts of given matrices.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit.matrix import compose_affine, decompose_affine
+    >>> A = np.array([[0, -2, 0, 1], [1, 0, 0, 2], [0, 0, 3, 3], [0, 0, 0, 1.0]])
+    >>> bool(np.allclose(compose_affine(decompose_affine(A)), A))
+    True
+    """
     t = as_float_array(parts.t, "t")
     dtype = t.dtype
     batch = t.shape[:-1]
@@ -313,11 +404,14 @@ class AffineInterpolator:
     Parameters
     ----------
     times : array_like, shape (n,)
+        Strictly increasing key times.
     matrices : array_like, shape (n, 4, 4) or (n, 3, 4)
+        The affine keys.
     rotation : str, optional
         ``"slerp"`` (default), ``"catmull-rom"``, ``"squad"``, ``"kochanek-bartels"``,
         ``"min-accel"`` or ``"bspline"``.
     stretch : {"linear", "decomposed"}, optional
+        Interpolate the symmetric stretch matrix linearly (default) or through its parts.
     scale : {"linear", "log"}, optional
         How ``K`` is interpolated with ``stretch="decomposed"``.
 
@@ -384,7 +478,30 @@ class AffineInterpolator:
         self._s = parts.stretch
 
     def __call__(self, t: Any) -> np.ndarray:
-        """Interpolated 4x4 matrices at times ``t`` (any shape), clamped at the ends."""
+        """Interpolated 4x4 matrices at times ``t`` (any shape), clamped at the ends.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 4, 4)
+
+        Raises
+        ------
+        ValueError
+            For non-finite times.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatkit.matrix import AffineInterpolator
+        >>> A1 = np.diag([2.0, 2.0, 2.0, 1.0])
+        >>> AffineInterpolator([0, 1], [np.eye(4), A1])([0.5, 3.0])[:, 0, 0]
+        array([1.5, 2. ])
+        """
         tt = as_float_array(t, "t", dtype=self.times.dtype)
         if not np.all(np.isfinite(tt)):
             raise ValueError("Found non-finite values in `t`.")
@@ -411,6 +528,25 @@ class AffineInterpolator:
 def interpolate_direct(times: Any, matrices: Any, t: Any) -> np.ndarray:
     """Element-wise piecewise-linear interpolation of matrices: the naive method the
     decomposed interpolation is compared with (it distorts shape and volume in between).
+
+    Parameters
+    ----------
+    times : array_like, shape (n,)
+        Strictly increasing key times, ``n >= 2``.
+    matrices : array_like, shape (n, ...)
+        One matrix (any shape) per key.
+    t : float or array_like
+        Times; clamped to the key range.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``numpy.shape(t) + matrices.shape[1:]``.
+
+    Raises
+    ------
+    ValueError
+        For fewer than 2 keys, non-finite values or times not increasing.
 
     Examples
     --------

@@ -124,6 +124,7 @@ class RigidSpline:
     transforms : RigidTransform, shape (n,)
         The key poses.
     method : {"sclerp", "decoupled", "bspline"}
+        The curve (see the module docstring).
     rotation : class, optional
         For ``"decoupled"``: a rotation curve of :mod:`quatkit.interpolate` built as
         ``rotation(times, rotations)`` (default ``CatmullRom``).
@@ -305,7 +306,29 @@ class RigidSpline:
         return pose, w / self._delta, dw / self._delta**2
 
     def __call__(self, t: Any) -> RigidTransform:
-        """The poses at times ``t`` (any shape)."""
+        """The poses at times ``t`` (any shape).
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times; clamped to the key range.
+
+        Returns
+        -------
+        RigidTransform
+            Batch shape ``numpy.shape(t)``.
+
+        Examples
+        --------
+        >>> from quatkit import RigidTransform, Rotation
+        >>> from quatkit.interpolate import RigidSpline
+        >>> keys = RigidTransform.from_components([[0, 0, 0], [2, 0, 0]], Rotation.identity(2))
+        >>> s = RigidSpline([0, 1], keys, method="sclerp")
+        >>> s([0.25, 0.5]).translation
+        array([[0.5, 0. , 0. ],
+               [1. , 0. , 0. ]])
+
+        """
         tt = self._clamped(t)
         if self.method == "bspline":
             return _poses(self._bspline_state(tt, 0)[0])
@@ -361,11 +384,62 @@ class RigidSpline:
         return np.concatenate([dww, pddot - np.cross(dww, p) - np.cross(ww, pdot)], -1)
 
     def velocity(self, t: Any, frame: str = "body") -> np.ndarray:
-        """The twist at times ``t``, shape ``t.shape + (6,)`` (see the module docs)."""
+        """The twist at times ``t``, shape ``t.shape + (6,)`` (see the module docs).
+
+        Parameters
+        ----------
+            t : float or array_like
+                Times; clamped to the key range.
+            frame : {"body", "world"}, optional
+                The frame of the twist. Default "body".
+
+            Returns
+            -------
+            numpy.ndarray, shape (..., 6)
+                Angular part then linear part.
+
+            Raises
+            ------
+            ValueError
+                For a frame other than "body" or "world".
+
+            Examples
+            --------
+            >>> from quatkit import RigidTransform, Rotation
+            >>> from quatkit.interpolate import RigidSpline
+            >>> keys = RigidTransform.from_components([[0, 0, 0], [2, 0, 0]], Rotation.identity(2))
+            >>> s = RigidSpline([0, 1], keys, method="sclerp")
+            >>> s.velocity(0.5)
+            array([0., 0., 0., 2., 0., 0.])
+
+        """
         return self._twist(t, frame, 1)
 
     def acceleration(self, t: Any, frame: str = "body") -> np.ndarray:
-        """The time derivative of :meth:`velocity` in the same frame."""
+        """The time derivative of :meth:`velocity` in the same frame.
+
+        Parameters
+        ----------
+            t : float or array_like
+                Times; clamped to the key range.
+            frame : {"body", "world"}, optional
+                The frame of the twist. Default "body".
+
+            Returns
+            -------
+            numpy.ndarray, shape (..., 6)
+                Angular part then linear part.
+
+            Examples
+            --------
+            >>> from quatkit import RigidTransform, Rotation
+            >>> from quatkit.interpolate import RigidSpline
+            >>> keys = RigidTransform.from_components([[0, 0, 0], [2, 0, 0]], Rotation.identity(2))
+            >>> s = RigidSpline([0, 1], keys, method="sclerp")
+            >>> s.acceleration(0.5)          # a screw segment: constant twist
+            array([0., 0., 0., 0., 0., 0.])
+
+        """
         return self._twist(t, frame, 2)
 
     def __repr__(self) -> str:
