@@ -78,6 +78,15 @@ POSE_METHODS: dict[str, dict] = {
 def is_pose_method(method: str) -> bool:
     """True for the methods that interpolate rotation and translation together as poses.
 
+    Parameters
+    ----------
+    method : str
+        A method name.
+
+    Returns
+    -------
+    bool
+
     Examples
     --------
     >>> from quatkit.tracks import is_pose_method
@@ -90,6 +99,26 @@ def is_pose_method(method: str) -> bool:
 def pose_curve(times: Any, rotations: Rotation, translations: Any, method: str):
     """The :class:`~quatkit.interpolate.RigidSpline` of pose method ``method`` (a key of
     :data:`POSE_METHODS`) through the poses ``(rotations[k], translations[k])``.
+
+    Parameters
+    ----------
+    times : array_like, shape (n,)
+        Strictly increasing key times.
+    rotations : Rotation
+        The n key rotations.
+    translations : array_like, shape (n, 3)
+        The n key translations.
+    method : str
+        A key of :data:`POSE_METHODS`.
+
+    Returns
+    -------
+    RigidSpline
+
+    Raises
+    ------
+    ValueError
+        For a method that is not a pose method, or no translations.
 
     Examples
     --------
@@ -115,19 +144,78 @@ def pose_curve(times: Any, rotations: Rotation, translations: Any, method: str):
 
 
 def method_names() -> list[str]:
-    """The names :func:`curve` accepts, in a stable order."""
+    """The names :func:`curve` accepts, in a stable order.
+
+    Returns
+    -------
+    list of str
+
+    Examples
+    --------
+    >>> from quatkit.tracks import method_names
+    >>> method_names()[:3]
+    ['step', 'slerp', 'catmull-rom']
+    """
     return list(METHODS)
 
 
 def check_method(method: str) -> None:
-    """``ValueError`` naming an unknown method and listing the known ones."""
+    """``ValueError`` naming an unknown method and listing the known ones.
+
+    Parameters
+    ----------
+    method : str
+        The name to check.
+
+    Raises
+    ------
+    ValueError
+        If ``method`` is not a key of :data:`METHODS`.
+
+    Examples
+    --------
+    >>> from quatkit.tracks import check_method
+    >>> check_method("squad")
+    >>> check_method("sqad")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: unknown method 'sqad'; choose one of: step, slerp, catmull-rom, ...
+    """
     if method not in METHODS:
         known = ", ".join(METHODS)
         raise ValueError(f"unknown method {method!r}; choose one of: {known}")
 
 
 def curve(times: Any, rotations: Rotation, method: str):
-    """The interpolating curve of ``method`` through the keys (see :func:`check_method`)."""
+    """The interpolating curve of ``method`` through the keys (see :func:`check_method`).
+
+    Parameters
+    ----------
+    times : array_like, shape (n,)
+        Strictly increasing key times.
+    rotations : Rotation
+        The n key rotations.
+    method : str
+        A rotation method of :data:`METHODS` (the pose methods need :func:`pose_curve`).
+
+    Returns
+    -------
+    curve
+        A curve with the :mod:`quatkit.interpolate` interface (call, ``angular_velocity``).
+
+    Raises
+    ------
+    ValueError
+        For an unknown method or a pose method.
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.tracks import curve
+    >>> c = curve([0, 1], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1]]), "slerp")
+    >>> c(0.5).as_rotvec().round(12)
+    array([0. , 0. , 0.5])
+    """
     check_method(method)
     return METHODS[method](np.asarray(times), rotations)
 
@@ -138,6 +226,39 @@ class Track:
     ``translations`` and ``scales`` (shape ``(n, 3)``) at the same times.
 
     The constructor checks shapes, finiteness and ordering, and names the first bad key.
+
+    Parameters
+    ----------
+    name : str
+        The object's name (a node, joint or track name).
+    times : array_like, shape (n,)
+        Strictly increasing finite key times (stored as float64).
+    rotations : Rotation
+        n key rotations.
+    translations : array_like, shape (n, 3), optional
+        Key translations.
+    scales : array_like, shape (n, 3), optional
+        Key scale factors.
+    meta : dict, optional
+        Format details the writers carry over (such as glTF node indices).
+
+    Raises
+    ------
+    ValueError
+        For a shape that does not fit, non-finite values or times not increasing.
+    TypeError
+        If ``rotations`` is not a Rotation.
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.tracks import Track
+    >>> Track("lid", [0, 1], Rotation.identity(2)).duration
+    1.0
+    >>> Track("lid", [0, 1], Rotation.identity(3))
+    Traceback (most recent call last):
+    ...
+    ValueError: track 'lid': 2 times but 3 rotations
     """
 
     name: str
@@ -212,6 +333,26 @@ class Track:
         """A track from a :class:`~quatkit.RigidTransform` of shape ``(n,)`` at ``times``
         (``kw``: ``scales``, ``meta``).
 
+        Parameters
+        ----------
+        name : str
+            The track's name.
+        times : array_like, shape (n,)
+            Strictly increasing key times.
+        poses : RigidTransform
+            n poses.
+        **kw
+            ``scales`` and ``meta`` for :class:`Track`.
+
+        Returns
+        -------
+        Track
+
+        Raises
+        ------
+        TypeError
+            If ``poses`` is not a 1-D RigidTransform.
+
         Examples
         --------
         >>> from quatkit import RigidTransform
@@ -228,7 +369,23 @@ class Track:
         return cls(name, times, poses.rotation, np.array(poses.translation), **kw)
 
     def matrices(self) -> np.ndarray:
-        """4×4 transforms ``T · R · S`` per key (translation and scale where present)."""
+        """4×4 transforms ``T · R · S`` per key (translation and scale where present).
+
+        Returns
+        -------
+        numpy.ndarray, shape (n, 4, 4)
+
+        Examples
+        --------
+        >>> from quatkit import Rotation
+        >>> from quatkit.tracks import Track
+        >>> tr = Track("box", [0], Rotation.identity(1), [[1, 2, 3]], scales=[[2, 2, 2]])
+        >>> tr.matrices()[0]
+        array([[2., 0., 0., 1.],
+               [0., 2., 0., 2.],
+               [0., 0., 2., 3.],
+               [0., 0., 0., 1.]])
+        """
         m = np.zeros((len(self), 4, 4))
         r = self.rotations.as_matrix()
         s = self.scales if self.scales is not None else np.ones((len(self), 3))
@@ -257,6 +414,29 @@ def frame_count(span: float, fps: float, max_frames: int = MAX_FRAMES) -> tuple[
     nearest when within :data:`END_TOLERANCE`, ``whole`` is then True; else the floor), after
     checking that ``fps`` is a positive finite number and that the output stays within
     ``max_frames`` frames.
+
+    Parameters
+    ----------
+    span : float
+        The time span.
+    fps : float
+        Frames per unit time.
+    max_frames : int, optional
+        The largest number of frames allowed. Default :data:`MAX_FRAMES`.
+
+    Returns
+    -------
+    n : int
+        Frame steps.
+    whole : bool
+        Whether the span is a whole number of frames (within the tolerance).
+
+    Raises
+    ------
+    TypeError
+        If ``fps`` is not a number.
+    ValueError
+        If ``fps`` is not positive and finite, or for more than ``max_frames`` frames.
 
     Examples
     --------
@@ -295,6 +475,22 @@ def sample_times(
     frame time). Otherwise ``t1`` is appended after the last whole frame so the clip keeps its
     full length, unless ``uniform`` (formats whose frames are evenly spaced, BVH), which stops
     at the last whole frame. More than ``max_frames`` frames is a ``ValueError``.
+
+    Parameters
+    ----------
+    t0, t1 : float
+        First and last time.
+    fps : float
+        Frames per unit time.
+    max_frames : int, optional
+        The largest number of frames allowed. Default :data:`MAX_FRAMES`.
+    uniform : bool, optional
+        Stop at the last whole frame instead of appending ``t1``. Default False.
+
+    Returns
+    -------
+    numpy.ndarray
+        Increasing float64 times.
 
     Examples
     --------
@@ -354,6 +550,26 @@ def evaluate(track: Track, t: Any, method: str = "slerp") -> Track:
     interpolate the rotations and move the translations on their own (linear for ``slerp``,
     held for ``step``, else a C1 cubic through the keys). Scales are never part of a pose.
 
+    Parameters
+    ----------
+    track : Track
+        The keys.
+    t : array_like, shape (m,)
+        Times; clamped to the key range.
+    method : str, optional
+        A name of :data:`METHODS`. Default "slerp".
+
+    Returns
+    -------
+    Track
+        m frames, with the name and ``meta`` of ``track``.
+
+    Raises
+    ------
+    ValueError
+        For times that are not 1-D, an unknown method, or a pose method on a track
+        without translations.
+
     Examples
     --------
     >>> import numpy as np
@@ -404,7 +620,37 @@ def resample(
     track: Track, fps: float, method: str = "slerp", max_frames: int = MAX_FRAMES
 ) -> Track:
     """The track at ``fps`` frames per unit time over its key range (see
-    :func:`sample_times`: first and last key kept), interpolated with ``method``."""
+    :func:`sample_times`: first and last key kept), interpolated with ``method``.
+
+    Parameters
+    ----------
+    track : Track
+        The keys.
+    fps : float
+        Frames per unit time, positive.
+    method : str, optional
+        A name of :data:`METHODS`. Default "slerp".
+    max_frames : int, optional
+        Refuse to produce more frames than this. Default :data:`MAX_FRAMES`.
+
+    Returns
+    -------
+    Track
+        The frames, with the name and ``meta`` of ``track``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown method, a bad ``fps`` or too many frames.
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.tracks import Track, resample
+    >>> tr = Track("arm", [0, 1], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1]]))
+    >>> resample(tr, fps=2).rotations.as_rotvec()[:, 2].round(12)
+    array([0. , 0.5, 1. ])
+    """
     check_method(method)
     t = sample_times(track.times[0], track.times[-1], fps, max_frames=max_frames)
     return evaluate(track, t, method)
