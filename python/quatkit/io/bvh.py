@@ -68,7 +68,30 @@ _CANONICAL = {c.lower(): c for c in CHANNELS}
 @dataclass
 class Joint:
     """One joint: its name, offset from the parent, channels, parent index (-1 for the
-    root) and the offset of its ``End Site`` if it has one."""
+    root) and the offset of its ``End Site`` if it has one.
+
+    Parameters
+    ----------
+    name : str
+        The joint's name.
+    offset : numpy.ndarray, shape (3,)
+        Offset from the parent joint.
+    channels : list of str
+        Channel names such as ``"Zrotation"``, in file order.
+    parent : int
+        Index of the parent joint in the clip, -1 for the root.
+    end_site : numpy.ndarray, shape (3,), optional
+        Offset of the joint's ``End Site``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit.io.bvh import Joint
+    >>> j = Joint("hip", np.zeros(3), ["Xposition", "Zrotation", "Xrotation"], -1)
+    >>> j.sequence, j.rotation_channels, j.position_channels
+    ('ZX', [1, 2], [0])
+
+    """
 
     name: str
     offset: np.ndarray
@@ -83,17 +106,42 @@ class Joint:
 
     @property
     def rotation_channels(self) -> list[int]:
+        """Indices into ``channels`` of the rotation channels, in file order."""
         return [i for i, c in enumerate(self.channels) if c.endswith("rotation")]
 
     @property
     def position_channels(self) -> list[int]:
+        """Indices into ``channels`` of the position channels, in file order."""
         return [i for i, c in enumerate(self.channels) if c.endswith("position")]
 
 
 @dataclass
 class Clip:
     """A BVH file in memory: joints in file order, the frame time and the frame values
-    (``(frames, channels)``, in joints' order)."""
+    (``(frames, channels)``, in joints' order).
+
+    Parameters
+    ----------
+    joints : list of Joint
+        The hierarchy, parents before children.
+    frame_time : float
+        Seconds between frames.
+    frames : numpy.ndarray, shape (frames, channels)
+        Channel values, in the joints' order.
+    source : str, optional
+        Where the clip came from, for messages.
+    fixes : list of str, optional
+        What lenient reading fixed.
+
+    Examples
+    --------
+    >>> from quatkit.io.bvh import loads
+    >>> clip = loads("HIERARCHY ROOT a { OFFSET 0 0 0 CHANNELS 2 Xposition Zrotation } "
+    ...              "MOTION\\nFrames: 2\\nFrame Time: 0.5\\n0 0\\n2 90\\n")
+    >>> clip.frame_count, clip.duration, clip.times.tolist()
+    (2, 0.5, [0.0, 0.5])
+
+    """
 
     joints: list[Joint]
     frame_time: float
@@ -104,18 +152,36 @@ class Clip:
 
     @property
     def frame_count(self) -> int:
+        """The number of frames."""
         return len(self.frames)
 
     @property
     def duration(self) -> float:
+        """Time from the first frame to the last: ``(frame_count - 1) * frame_time``."""
         return (self.frame_count - 1) * self.frame_time
 
     @property
     def times(self) -> np.ndarray:
+        """The frame times ``0, frame_time, 2 * frame_time, ...``."""
         return np.arange(self.frame_count) * self.frame_time
 
     def channel_slices(self) -> list[slice]:
-        """The columns of ``frames`` that belong to each joint."""
+        """The columns of ``frames`` that belong to each joint.
+
+        Returns
+        -------
+        list of slice
+            One per joint.
+
+        Examples
+        --------
+        >>> from quatkit.io.bvh import loads
+        >>> clip = loads("HIERARCHY ROOT a { OFFSET 0 0 0 CHANNELS 2 Xposition Zrotation } "
+        ...              "MOTION\\nFrames: 2\\nFrame Time: 0.5\\n0 0\\n2 90\\n")
+        >>> clip.channel_slices()
+        [slice(0, 2, None)]
+
+        """
         out, at = [], 0
         for j in self.joints:
             out.append(slice(at, at + len(j.channels)))
@@ -124,7 +190,31 @@ class Clip:
 
     def tracks(self, progress_bar: Optional[bool] = None) -> list[Track]:
         """One :class:`Track` per joint: rotations from the Euler channels (identity when a
-        joint has none), translations from the position channels (else the offset)."""
+        joint has none), translations from the position channels (else the offset).
+
+        Parameters
+        ----------
+        progress_bar : bool, optional
+            Show a progress bar (None: only for large clips on a terminal).
+
+        Returns
+        -------
+        list of Track
+            Tracks at the frame times, with ``meta`` holding the joint's Euler sequence and
+            parent index.
+
+        Examples
+        --------
+        >>> from quatkit.io.bvh import loads
+        >>> clip = loads("HIERARCHY ROOT a { OFFSET 0 0 0 CHANNELS 2 Xposition Zrotation } "
+        ...              "MOTION\\nFrames: 2\\nFrame Time: 0.5\\n0 0\\n2 90\\n")
+        >>> track = clip.tracks()[0]
+        >>> track.translations[1].tolist()
+        [2.0, 0.0, 0.0]
+        >>> track.rotations[1].as_euler("ZYX", degrees=True).round(9)
+        array([90.,  0.,  0.])
+
+        """
         out = []
         n = self.frame_count
         for joint, cols in progress(
@@ -161,6 +251,35 @@ class Clip:
         printed frame time (``0.0333333`` for 1/30 s), the last output frame is the last
         input frame (:func:`quatkit.tracks.sample_times`), so 30 -> 60 fps of 455 frames
         gives 909 and resampling at the file's own rate gives the file back.
+
+        Parameters
+        ----------
+        fps : float
+            Output frames per second.
+        method : str, optional
+            A method of :data:`quatkit.tracks.METHODS`. Default "slerp".
+        progress_bar : bool, optional
+            Show a progress bar (None: only for large clips on a terminal).
+        max_frames : int, optional
+            Refuse to produce more frames than this.
+
+        Returns
+        -------
+        Clip
+            The same joints at frame time ``1 / fps``.
+
+        Raises
+        ------
+        ValueError
+            For an unknown method, a bad ``fps`` or too many frames.
+
+        Examples
+        --------
+        >>> from quatkit.io.bvh import loads
+        >>> clip = loads("HIERARCHY ROOT a { OFFSET 0 0 0 CHANNELS 2 Xposition Zrotation } "
+        ...              "MOTION\\nFrames: 2\\nFrame Time: 0.5\\n0 0\\n2 90\\n")
+        >>> clip.resample(4).frames.tolist()
+        [[0.0, 0.0], [1.0, 45.0], [2.0, 90.0]]
         """
         check_method(method)
         if is_pose_method(method):
@@ -217,7 +336,27 @@ def euler_channels(rotations: Rotation, sequence: str) -> np.ndarray:
 
     Fewer than 3 channels: the sequence is completed with the unused axes and the first
     angles kept — exact when the rotations stay in the channels' span (as interpolating
-    between such keys with slerp does); otherwise the dropped angles are what is lost."""
+    between such keys with slerp does); otherwise the dropped angles are what is lost.
+
+    Parameters
+    ----------
+    rotations : Rotation
+        1-D rotations.
+    sequence : str
+        The joint's intrinsic sequence (1 to 3 of ``XYZ``).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, len(sequence))
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.io.bvh import euler_channels
+    >>> euler_channels(Rotation.from_euler("Z", [[30]], degrees=True), "Z").round(9)
+    array([[30.]])
+
+    """
     full = sequence + "".join(a for a in "XYZ" if a not in sequence)[: 3 - len(sequence)]
     return rotations.as_euler(full, degrees=True)[:, : len(sequence)]
 
@@ -335,7 +474,17 @@ def _lines(n: int) -> str:
 
 
 class LenientWarning(UserWarning):
-    """What lenient reading (``strict=False``) fixed in a file, one warning per fix."""
+    """What lenient reading (``strict=False``) fixed in a file, one warning per fix.
+
+    Examples
+    --------
+    See :func:`loads`.
+
+    >>> from quatkit.io.bvh import LenientWarning
+    >>> issubclass(LenientWarning, UserWarning)
+    True
+
+    """
 
 
 def loads(text: str, source: str = "<string>", strict: bool = True) -> Clip:
@@ -347,6 +496,26 @@ def loads(text: str, source: str = "<string>", strict: bool = True) -> Clip:
     (assimp's ``Boxing_Toes.bvh`` says 3069 and has 3070) and an incomplete last frame line
     (dropped). Each fix is reported as a :class:`LenientWarning` and listed in
     ``clip.fixes``; everything else is still an error.
+
+    Parameters
+    ----------
+    text : str
+        The file's contents.
+    source : str, optional
+        The name used in error messages.
+    strict : bool, optional
+        Refuse the self-contradictions described above (default True).
+
+    Returns
+    -------
+    Clip
+
+    Raises
+    ------
+    FormatError
+        For malformed text, with file, line and token.
+    TypeError
+        If ``text`` is not a str.
 
     Examples
     --------
@@ -452,7 +621,37 @@ def loads(text: str, source: str = "<string>", strict: bool = True) -> Clip:
 
 
 def read(path: str | os.PathLike, strict: bool = True) -> Clip:
-    """A :class:`Clip` from a BVH file (``strict=False``: see :func:`loads`)."""
+    """A :class:`Clip` from a BVH file (``strict=False``: see :func:`loads`).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The BVH file.
+    strict : bool, optional
+        See :func:`loads`. Default True.
+
+    Returns
+    -------
+    Clip
+
+    Raises
+    ------
+    FormatError
+        For a malformed file.
+    OSError
+        If the file cannot be read.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from quatkit.io.bvh import read
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "a.bvh"
+    >>> _ = path.write_text("HIERARCHY ROOT a { OFFSET 0 0 0 CHANNELS 1 Zrotation } "
+    ...                     "MOTION\\nFrames: 1\\nFrame Time: 0.1\\n45\\n")
+    >>> read(path).frames.tolist()
+    [[45.0]]
+
+    """
     return loads(read_text(path), str(path), strict=strict)
 
 
@@ -461,7 +660,36 @@ def _fmt(x: float) -> str:
 
 
 def dumps(clip: Clip) -> str:
-    """BVH text for ``clip`` (tabs for indentation, values written exactly)."""
+    """BVH text for ``clip`` (tabs for indentation, values written exactly).
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip to write.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> from quatkit.io.bvh import loads
+    >>> clip = loads("HIERARCHY ROOT a { OFFSET 0 0 0 CHANNELS 2 Xposition Zrotation } "
+    ...              "MOTION\\nFrames: 2\\nFrame Time: 0.5\\n0 0\\n2 90\\n")
+    >>> print(dumps(clip).replace("\\t", "  "), end="")
+    HIERARCHY
+    ROOT a
+    {
+      OFFSET 0 0 0
+      CHANNELS 2 Xposition Zrotation
+    }
+    MOTION
+    Frames: 2
+    Frame Time: 0.5
+    0 0
+    2 90
+
+    """
     lines = ["HIERARCHY"]
     children: dict[int, list[int]] = {}
     for i, j in enumerate(clip.joints):
@@ -488,7 +716,27 @@ def dumps(clip: Clip) -> str:
 
 
 def write(path: str | os.PathLike, clip: Clip) -> None:
-    """Write ``clip`` as BVH (atomically)."""
+    """Write ``clip`` as BVH (atomically).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file to write; written to a temporary file and renamed.
+    clip : Clip
+        The clip.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from quatkit.io.bvh import loads, read, write
+    >>> clip = loads("HIERARCHY ROOT a { OFFSET 0 0 0 CHANNELS 2 Xposition Zrotation } "
+    ...              "MOTION\\nFrames: 2\\nFrame Time: 0.5\\n0 0\\n2 90\\n")
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "out.bvh"
+    >>> write(path, clip)
+    >>> read(path).frames.tolist()
+    [[0.0, 0.0], [2.0, 90.0]]
+
+    """
     text = dumps(clip)
     with atomic_output(path) as handle:
         handle.write(text)
