@@ -84,7 +84,6 @@ class Rotation2D:
         >>> from quatkit import Rotation2D
         >>> Rotation2D.from_angle([90, 180], degrees=True).as_complex().round(12)
         array([ 0.+1.j, -1.+0.j])
-
         """
         a = as_float_array(angle, "angle")
         if not np.all(np.isfinite(a)):
@@ -111,7 +110,6 @@ class Rotation2D:
         >>> from quatkit import Rotation2D
         >>> Rotation2D.identity(3).angle()
         array([0., 0., 0.])
-
         """
         return cls(np.ones(shape, dtype=np.complex128))
 
@@ -139,7 +137,6 @@ class Rotation2D:
         >>> from quatkit import Rotation2D
         >>> float(Rotation2D(1j).angle(degrees=True))
         90.0
-
         """
         a = np.angle(self._z)
         return np.rad2deg(a) if degrees else a
@@ -158,7 +155,6 @@ class Rotation2D:
         >>> from quatkit import Rotation2D
         >>> Rotation2D([2.0, -3j]).as_complex()
         array([ 1.+0.j, -0.-1.j])
-
         """
         return self._z.copy()
 
@@ -176,7 +172,6 @@ class Rotation2D:
         >>> Rotation2D(1j).as_matrix().round(12)
         array([[ 0., -1.],
                [ 1.,  0.]])
-
         """
         c, s = self._z.real, self._z.imag
         return np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
@@ -194,7 +189,6 @@ class Rotation2D:
         >>> from quatkit import Rotation2D
         >>> float(Rotation2D.from_angle(0.3).inv().angle())
         -0.3
-
         """
         return Rotation2D(np.conj(self._z))
 
@@ -229,7 +223,6 @@ class Rotation2D:
         >>> Rotation2D(1j).apply([[1.0, 0.0], [0.0, 1.0]]).round(12)
         array([[ 0.,  1.],
                [-1.,  0.]])
-
         """
         v = as_float_array(vectors, "vectors")
         if v.ndim == 0 or v.shape[-1] != 2:

@@ -48,7 +48,28 @@ KINDS = {".json": "json", ".csv": "csv", ".gltf": "gltf", ".glb": "gltf", ".bvh"
 
 
 def kind_of(path: str | os.PathLike) -> str:
-    """``json``, ``csv``, ``gltf`` or ``bvh`` from the suffix; ``ValueError`` otherwise."""
+    """``json``, ``csv``, ``gltf`` or ``bvh`` from the suffix; ``ValueError`` otherwise.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A file name.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    ValueError
+        For any other suffix.
+
+    Examples
+    --------
+    >>> from quatkit.io import kind_of
+    >>> kind_of("walk.GLB"), kind_of("keys.csv")
+    ('gltf', 'csv')
+    """
     suffix = Path(path).suffix.lower()
     if suffix not in KINDS:
         raise ValueError(
@@ -66,7 +87,38 @@ def read_tracks(
 
     ``animation`` picks a glTF animation by index or name (default: the first with a
     rotation channel); ``strict=False`` reads a BVH file leniently (see
-    :func:`quatkit.io.bvh.loads`). Both are ignored for the other formats."""
+    :func:`quatkit.io.bvh.loads`). Both are ignored for the other formats.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A ``.json``, ``.csv``, ``.gltf``, ``.glb`` or ``.bvh`` file.
+    animation : int or str, optional
+        The glTF animation.
+    strict : bool, optional
+        Refuse a self-contradictory BVH file (default True).
+
+    Returns
+    -------
+    list of Track
+
+    Raises
+    ------
+    FormatError
+        For a malformed file.
+    ValueError
+        For an unknown suffix.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from quatkit.io import read_tracks
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "keys.csv"
+    >>> _ = path.write_text("time,rx,ry,rz\\n0,0,0,0\\n2,0,0,1\\n")
+    >>> (track,) = read_tracks(path)
+    >>> track.duration
+    2.0
+    """
     kind = kind_of(path)
     if kind == "json":
         from . import keyframes_json
@@ -97,6 +149,26 @@ def read_skeleton(
     index, a name, or None: the first, or all of them together when no two animate the
     same property, as files with one animation per joint have) animates, depth-first.
     Other formats hold no hierarchy: ``ValueError``.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A ``.bvh``, ``.gltf`` or ``.glb`` file.
+    animation : int or str, optional
+        The glTF animation.
+    strict : bool, optional
+        Refuse a self-contradictory BVH file (default True).
+
+    Returns
+    -------
+    Skeleton
+
+    Raises
+    ------
+    FormatError
+        For a malformed file.
+    ValueError
+        For a format without a hierarchy.
 
     Examples
     --------
@@ -147,7 +219,38 @@ def write_tracks(
     degrees: bool = False,
 ) -> None:
     """Write ``tracks`` to ``path`` as JSON, CSV or glTF (by suffix; BVH needs a skeleton,
-    see :mod:`quatkit.io.bvh`). ``rotation`` is one of :data:`REPRESENTATIONS` (JSON/CSV)."""
+    see :mod:`quatkit.io.bvh`). ``rotation`` is one of :data:`REPRESENTATIONS` (JSON/CSV).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A ``.json``, ``.csv``, ``.gltf`` or ``.glb`` file.
+    tracks : list of Track
+        The tracks.
+    rotation : str, optional
+        The representation for JSON and CSV. Default "quat".
+    sequence : str, optional
+        The Euler sequence for ``rotation="euler"``.
+    degrees : bool, optional
+        Euler angles (and JSON rotation vectors) in degrees. Default False.
+
+    Raises
+    ------
+    ValueError
+        For an unknown representation or suffix, or a BVH path.
+
+    Examples
+    --------
+    See the module docstring; a ``.bvh`` path is refused:
+
+    >>> from quatkit import Rotation
+    >>> from quatkit.io import write_tracks
+    >>> from quatkit.tracks import Track
+    >>> write_tracks("out.bvh", [Track("a", [0], Rotation.identity(1))])
+    Traceback (most recent call last):
+    ...
+    ValueError: out.bvh: BVH output needs a skeleton; resample a BVH file instead
+    """
     kind = kind_of(path)
     if rotation not in REPRESENTATIONS:
         raise ValueError(

@@ -17,7 +17,18 @@ from ..rotation import Rotation
 
 
 class FormatError(ValueError):
-    """A malformed input file; the message starts with the file (and line or accessor)."""
+    """A malformed input file; the message starts with the file (and line or accessor).
+
+    Examples
+    --------
+    >>> from quatkit.io import FormatError
+    >>> from quatkit.io.keyframes_csv import loads
+    >>> try:
+    ...     loads("time,qx,qy,qz,qw\\n0,0,0,0,x\\n", "keys.csv")
+    ... except FormatError as exc:
+    ...     print(isinstance(exc, ValueError), str(exc).startswith("keys.csv, line 2"))
+    True True
+    """
 
 
 #: Rotation representations a keyframe file or the ``convert`` command can use.

@@ -90,7 +90,6 @@ class Joint:
     >>> j = Joint("hip", np.zeros(3), ["Xposition", "Zrotation", "Xrotation"], -1)
     >>> j.sequence, j.rotation_channels, j.position_channels
     ('ZX', [1, 2], [0])
-
     """
 
     name: str
@@ -140,7 +139,6 @@ class Clip:
     ...              "MOTION\\nFrames: 2\\nFrame Time: 0.5\\n0 0\\n2 90\\n")
     >>> clip.frame_count, clip.duration, clip.times.tolist()
     (2, 0.5, [0.0, 0.5])
-
     """
 
     joints: list[Joint]
@@ -180,7 +178,6 @@ class Clip:
         ...              "MOTION\\nFrames: 2\\nFrame Time: 0.5\\n0 0\\n2 90\\n")
         >>> clip.channel_slices()
         [slice(0, 2, None)]
-
         """
         out, at = [], 0
         for j in self.joints:
@@ -213,7 +210,6 @@ class Clip:
         [2.0, 0.0, 0.0]
         >>> track.rotations[1].as_euler("ZYX", degrees=True).round(9)
         array([90.,  0.,  0.])
-
         """
         out = []
         n = self.frame_count
@@ -355,7 +351,6 @@ def euler_channels(rotations: Rotation, sequence: str) -> np.ndarray:
     >>> from quatkit.io.bvh import euler_channels
     >>> euler_channels(Rotation.from_euler("Z", [[30]], degrees=True), "Z").round(9)
     array([[30.]])
-
     """
     full = sequence + "".join(a for a in "XYZ" if a not in sequence)[: 3 - len(sequence)]
     return rotations.as_euler(full, degrees=True)[:, : len(sequence)]
@@ -483,7 +478,6 @@ class LenientWarning(UserWarning):
     >>> from quatkit.io.bvh import LenientWarning
     >>> issubclass(LenientWarning, UserWarning)
     True
-
     """
 
 
@@ -650,7 +644,6 @@ def read(path: str | os.PathLike, strict: bool = True) -> Clip:
     ...                     "MOTION\\nFrames: 1\\nFrame Time: 0.1\\n45\\n")
     >>> read(path).frames.tolist()
     [[45.0]]
-
     """
     return loads(read_text(path), str(path), strict=strict)
 
@@ -688,7 +681,6 @@ def dumps(clip: Clip) -> str:
     Frame Time: 0.5
     0 0
     2 90
-
     """
     lines = ["HIERARCHY"]
     children: dict[int, list[int]] = {}
@@ -735,7 +727,6 @@ def write(path: str | os.PathLike, clip: Clip) -> None:
     >>> write(path, clip)
     >>> read(path).frames.tolist()
     [[0.0, 0.0], [2.0, 90.0]]
-
     """
     text = dumps(clip)
     with atomic_output(path) as handle:

@@ -163,6 +163,28 @@ class Channel:
 
     ``values`` has shape ``(n, width)``; for CUBICSPLINE ``(n, 3, width)`` holding
     (in-tangent, value, out-tangent) per key as glTF stores them.
+
+    Parameters
+    ----------
+    node : int
+        The animated node's index.
+    path : {"rotation", "translation", "scale", "weights"}
+        The animated property.
+    times : numpy.ndarray, shape (n,)
+        Key times.
+    values : numpy.ndarray
+        Key values as described above.
+    interpolation : {"STEP", "LINEAR", "CUBICSPLINE"}, optional
+        The sampler's interpolation. Default "LINEAR".
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit.io.gltf import Channel
+    >>> c = Channel(0, "translation", np.array([0.0, 2.0]), np.array([[0, 0, 0], [2, 4, 6.0]]))
+    >>> c.evaluate([0.5, 5.0])
+    array([[0.5, 1. , 1.5],
+           [2. , 4. , 6. ]])
     """
 
     node: int
@@ -177,7 +199,27 @@ class Channel:
         return self.values[:, 1] if self.interpolation == "CUBICSPLINE" else self.values
 
     def evaluate(self, t: Any) -> np.ndarray:
-        """Values at times ``t`` (clamped to the key range) by the specification's rules."""
+        """Values at times ``t`` (clamped to the key range) by the specification's rules.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., width)
+            Unit quaternions for rotations.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatkit.io.gltf import Channel
+        >>> scales = np.array([[1, 1, 1], [3, 3, 3.0]])
+        >>> c = Channel(0, "scale", np.array([0.0, 1.0]), scales, "STEP")
+        >>> c.evaluate(0.5)
+        array([1., 1., 1.])
+        """
         t = np.clip(np.asarray(t, dtype=np.float64), self.times[0], self.times[-1])
         if len(self.times) == 1:
             return np.repeat(self.key_values, len(t), axis=0)
@@ -201,7 +243,27 @@ class Channel:
 
     def resample(self, t: Any, method: str = "native") -> Channel:
         """This channel sampled at times ``t``: by its own sampler (``"native"``) or by
-        re-interpolating its keys with ``method``; the result is LINEAR (STEP for ``step``)."""
+        re-interpolating its keys with ``method``; the result is LINEAR (STEP for ``step``).
+
+        Parameters
+        ----------
+        t : array_like, shape (m,)
+            The new key times.
+        method : str, optional
+            ``"native"`` (default) or a name of :data:`quatkit.tracks.METHODS`.
+
+        Returns
+        -------
+        Channel
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from quatkit.io.gltf import Channel
+        >>> c = Channel(0, "translation", np.array([0.0, 2.0]), np.array([[0, 0, 0], [2, 4, 6.0]]))
+        >>> c.resample([0.0, 1.0, 2.0]).values[1]
+        array([1., 2., 3.])
+        """
         t = np.asarray(t, dtype=np.float64)
         if method == "native":
             values = self.evaluate(t)
@@ -220,7 +282,29 @@ class Channel:
 
 @dataclass
 class Animation:
-    """A named set of channels (one glTF animation)."""
+    """A named set of channels (one glTF animation).
+
+    Parameters
+    ----------
+    name : str
+        The animation's name (may be empty).
+    channels : list of Channel, optional
+        Its channels.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from quatkit import Rotation
+    >>> from quatkit.io import gltf
+    >>> from quatkit.tracks import Track
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "a.glb"
+    >>> keys = Rotation.from_euler("z", [[0], [90]], degrees=True)
+    >>> gltf.write_tracks(path, [Track("lid", [0, 1], keys)])
+    >>> doc = gltf.read(path)
+    >>> anim = doc.animations[0]
+    >>> [(c.node, c.path) for c in anim.channels]
+    [(0, 'rotation')]
+    """
 
     name: str
     channels: list[Channel] = field(default_factory=list)
@@ -262,6 +346,30 @@ class Document:
     ``gltf`` (pygltflib) is for reading the scene (node names, hierarchy); :func:`write`
     starts from the file's own JSON kept in ``source``, so edits to ``gltf`` are not
     written. Replace animations by passing them to :func:`write`.
+
+    Parameters
+    ----------
+    gltf : pygltflib.GLTF2
+        The parsed file.
+    path : str
+        Where it was read from.
+    animations : list of Animation
+        The decoded animations.
+    source : optional
+        The file's own JSON and binary data, for :func:`write`.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from quatkit import Rotation
+    >>> from quatkit.io import gltf
+    >>> from quatkit.tracks import Track
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "a.glb"
+    >>> keys = Rotation.from_euler("z", [[0], [90]], degrees=True)
+    >>> gltf.write_tracks(path, [Track("lid", [0, 1], keys)])
+    >>> doc = gltf.read(path)
+    >>> len(doc.animations), doc.node_name(0)
+    (1, 'lid')
     """
 
     gltf: object
@@ -270,12 +378,66 @@ class Document:
     source: Optional[_Source] = field(default=None, repr=False)
 
     def node_name(self, index: int) -> str:
+        """The name of node ``index``, or ``node<index>`` for a node without one.
+
+        Parameters
+        ----------
+        index : int
+            A node index.
+
+        Returns
+        -------
+        str
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> from quatkit import Rotation
+        >>> from quatkit.io import gltf
+        >>> from quatkit.tracks import Track
+        >>> path = pathlib.Path(tempfile.mkdtemp()) / "a.glb"
+        >>> keys = Rotation.from_euler("z", [[0], [90]], degrees=True)
+        >>> gltf.write_tracks(path, [Track("lid", [0, 1], keys)])
+        >>> doc = gltf.read(path)
+        >>> doc.node_name(0)
+        'lid'
+        """
         name = self.gltf.nodes[index].name
         return name if name else f"node{index}"
 
     def animation_index(self, animation: AnimationKey = None, need: str = "rotation") -> int:
         """The index of ``animation``: an index, a name, or None for the first animation
-        with a ``need`` channel (None: the first animation)."""
+        with a ``need`` channel (None: the first animation).
+
+        Parameters
+        ----------
+        animation : int, str or None, optional
+            The animation.
+        need : str or None, optional
+            The channel path the default animation must have. Default "rotation".
+
+        Returns
+        -------
+        int
+
+        Raises
+        ------
+        ValueError
+            For an index out of range, an unknown name or no animation that fits.
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> from quatkit import Rotation
+        >>> from quatkit.io import gltf
+        >>> from quatkit.tracks import Track
+        >>> path = pathlib.Path(tempfile.mkdtemp()) / "a.glb"
+        >>> keys = Rotation.from_euler("z", [[0], [90]], degrees=True)
+        >>> gltf.write_tracks(path, [Track("lid", [0, 1], keys)])
+        >>> doc = gltf.read(path)
+        >>> doc.animation_index(), doc.animation_index(0)
+        (0, 0)
+        """
         where = self.path
         if not self.animations:
             raise FormatError(f"{where}: the file has no animations")
@@ -310,7 +472,31 @@ class Document:
     def tracks(self, animation: AnimationKey = None) -> list[Track]:
         """One :class:`Track` per rotation channel of ``animation`` (an index, a name, or None
         for the first animation that has a rotation channel): the key rotations, plus the
-        node's translation and scale channels when they share the rotation's times."""
+        node's translation and scale channels when they share the rotation's times.
+
+        Parameters
+        ----------
+        animation : int, str or None, optional
+            The animation.
+
+        Returns
+        -------
+        list of Track
+            Named after the nodes, with the node index in ``meta``.
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> from quatkit import Rotation
+        >>> from quatkit.io import gltf
+        >>> from quatkit.tracks import Track
+        >>> path = pathlib.Path(tempfile.mkdtemp()) / "a.glb"
+        >>> keys = Rotation.from_euler("z", [[0], [90]], degrees=True)
+        >>> gltf.write_tracks(path, [Track("lid", [0, 1], keys)])
+        >>> doc = gltf.read(path)
+        >>> doc.tracks()[0].rotations[1].as_euler("zyx", degrees=True).round(5)
+        array([90.,  0.,  0.])
+        """
         a = self.animation_index(animation)
         anim = self.animations[a]
         out = []
@@ -498,7 +684,26 @@ def check_structure(doc: dict, glb_bin: Optional[int] = None) -> list[str]:
     """Problems with the types, indices and byte ranges of ``doc``'s buffers, buffer views,
     accessors, nodes, scenes and animations (an empty list: every byte range an accessor
     names lies inside its buffer view and buffer). ``glb_bin`` is the length of a GLB
-    binary chunk."""
+    binary chunk.
+
+    Parameters
+    ----------
+    doc : dict
+        The glTF JSON.
+    glb_bin : int, optional
+        The length of the GLB binary chunk, if any.
+
+    Returns
+    -------
+    list of str
+        One line per problem.
+
+    Examples
+    --------
+    >>> from quatkit.io.gltf import check_structure
+    >>> check_structure({"asset": {"version": "2.0"}, "accessors": [{"count": 1}]})[:1]
+    ['accessors[0]: componentType null is not a glTF component type']
+    """
     c = _Checker(doc)
     asset = doc.get("asset")
     if not isinstance(asset, dict) or not isinstance(asset.get("version"), str):
@@ -804,7 +1009,39 @@ class _Buffers:
 def decode_accessor(doc: dict, buffers: _Buffers, index: int, source: str) -> np.ndarray:
     """Accessor ``index`` of a structurally checked ``doc`` as a float64 array
     ``(count, width)``; normalized integers are mapped to [-1, 1] / [0, 1] as the
-    specification says. Bounds are checked once more against the bytes really loaded."""
+    specification says. Bounds are checked once more against the bytes really loaded.
+
+    Parameters
+    ----------
+    doc : dict
+        The glTF JSON, checked by :func:`check_structure`.
+    buffers : list of bytes
+        The loaded buffers.
+    index : int
+        The accessor.
+    source : str
+        The file's name for messages.
+
+    Returns
+    -------
+    numpy.ndarray, shape (count, width)
+
+    Raises
+    ------
+    FormatError
+        If the accessor's bytes are not all present.
+
+    Examples
+    --------
+    >>> import struct
+    >>> from quatkit.io.gltf import decode_accessor
+    >>> doc = {"buffers": [{"byteLength": 8}], "bufferViews": [{"buffer": 0, "byteLength": 8}],
+    ...        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 2,
+    ...                       "type": "SCALAR"}]}
+    >>> decode_accessor(doc, [struct.pack("<2f", 0.5, 2.0)], 0, "mem")
+    array([[0.5],
+           [2. ]])
+    """
     where = f"{source}: accessors[{index}]"
     accessors = doc.get("accessors", [])
     if not _is_int(index) or not 0 <= index < len(accessors):
@@ -1035,6 +1272,16 @@ def _stored_times(times: np.ndarray, where: str) -> np.ndarray:
 def storable_times(times: np.ndarray) -> np.ndarray:
     """``times`` rounded to float32 with coincident values merged (keeping the last), so
     they can be stored as glTF sampler input; float64 of the float32 values.
+
+    Parameters
+    ----------
+    times : numpy.ndarray, shape (n,)
+        Increasing times.
+
+    Returns
+    -------
+    numpy.ndarray
+        Strictly increasing float64 values of float32 numbers.
 
     Examples
     --------
@@ -1324,6 +1571,23 @@ def write(
     sign-continuous for STEP/LINEAR (CUBICSPLINE tangents as they are). The output is
     written to a temporary file and renamed.
 
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A ``.glb`` or ``.gltf`` file.
+    doc : Document
+        The document read (or built by :func:`from_tracks`).
+    animations : list of Animation, optional
+        The animations to write instead of the document's own.
+    embed_images : bool, optional
+        Embed the images as ``data:`` URIs. Default False.
+
+    Raises
+    ------
+    ValueError
+        For sampler times that are not increasing once stored as float32, or a suffix
+        other than ``.glb`` or ``.gltf``.
+
     Examples
     --------
     >>> import tempfile, pathlib
@@ -1371,6 +1635,32 @@ def resample(
     ``ValueError``. Frame times are
     rounded to float32 (as they will be stored; coincident frames merged, the last key time
     kept) and the values evaluated at those stored times.
+
+    Parameters
+    ----------
+    doc : Document
+        The document.
+    fps : float
+        Frames per second.
+    method : str, optional
+        ``"native"`` (each channel's own sampler, default) or a name of
+        :data:`quatkit.tracks.METHODS`.
+    progress_bar : bool, optional
+        Show a progress bar (None: only for large documents on a terminal).
+    animation : int, str or None, optional
+        Resample only this animation.
+    max_frames : int, optional
+        The largest number of frames per animation.
+
+    Returns
+    -------
+    list of Animation
+        Every animation of ``doc``, in order.
+
+    Raises
+    ------
+    ValueError
+        For a bad ``fps``, an unknown method or animation, or too many frames.
 
     Examples
     --------
@@ -1503,6 +1793,28 @@ def from_tracks(
     root; parents before children) makes a node hierarchy, as a BVH skeleton has; by
     default every node is a root.
 
+    Parameters
+    ----------
+    tracks : list of Track
+        The tracks, one node each.
+    name : str, optional
+        The animation's name. Default "quatkit".
+    interpolation : {"STEP", "LINEAR", "CUBICSPLINE"}, optional
+        The samplers' interpolation. Default "LINEAR".
+    parents : list of int, optional
+        Parent index of each track (-1 for a root).
+    method : str, optional
+        The curve whose derivatives give the CUBICSPLINE tangents. Default "catmull-rom".
+
+    Returns
+    -------
+    Document
+
+    Raises
+    ------
+    ValueError
+        For an unknown interpolation or method, or parents that do not form a tree.
+
     Examples
     --------
     >>> from quatkit import Rotation
@@ -1571,6 +1883,19 @@ def write_tracks(
     method: str = "catmull-rom",
 ) -> None:
     """Write ``tracks`` as a new glTF document (see :func:`from_tracks` for the arguments).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A ``.glb`` or ``.gltf`` file.
+    tracks : list of Track
+        The tracks, one node each.
+    interpolation : {"STEP", "LINEAR", "CUBICSPLINE"}, optional
+        The samplers' interpolation. Default "LINEAR".
+    parents : list of int, optional
+        Parent index of each track (-1 for a root).
+    method : str, optional
+        The curve for CUBICSPLINE tangents. Default "catmull-rom".
 
     Examples
     --------

@@ -202,6 +202,15 @@ def validate(path: str | os.PathLike) -> list[str]:
     list of str
         One line per problem, naming the object (``accessors[3]``,
         ``animations[0].samplers[1]``...); empty when the file is valid.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from quatkit.io.gltf_checks import validate
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "bad.gltf"
+    >>> _ = path.write_text('{"asset": {"version": "2.0"}, "nodes": [{"children": [5]}]}')
+    >>> validate(path)
+    ['nodes[0]: child 5 does not exist']
     """
     try:
         doc, blob = _load_document(path)

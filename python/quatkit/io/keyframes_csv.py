@@ -68,7 +68,32 @@ def _rotation_columns(header: dict[str, int], where: str):
 
 
 def loads(text: str, source: str = "<string>") -> list[Track]:
-    """Tracks from CSV text (columns in the module docstring)."""
+    """Tracks from CSV text (columns in the module docstring).
+
+    Parameters
+    ----------
+    text : str
+        The file's contents.
+    source : str, optional
+        The name used in error messages.
+
+    Returns
+    -------
+    list of Track
+        In file order.
+
+    Raises
+    ------
+    FormatError
+        For malformed text, naming ``source`` and the place.
+
+    Examples
+    --------
+    >>> from quatkit.io.keyframes_csv import loads
+    >>> tracks = loads("time,rx,ry,rz\\n0,0,0,0\\n1,0,0,1\\n")
+    >>> tracks[0].times.tolist()
+    [0.0, 1.0]
+    """
     if not isinstance(text, str):
         raise TypeError(f"{source}: CSV text must be a str, got {type(text).__name__}")
     reader = csv.reader(_io.StringIO(text, newline=""))
@@ -160,7 +185,36 @@ def loads(text: str, source: str = "<string>") -> list[Track]:
 
 
 def read(path: str | os.PathLike) -> list[Track]:
-    """Tracks from a CSV keyframe file."""
+    """Tracks from a CSV keyframe file.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The CSV file.
+
+    Returns
+    -------
+    list of Track
+
+    Raises
+    ------
+    FormatError
+        For a malformed file, naming the file and the place.
+    OSError
+        If the file cannot be read.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from quatkit.io.keyframes_csv import read, write
+    >>> from quatkit import Rotation
+    >>> from quatkit.tracks import Track
+    >>> tracks = [Track("lid", [0.0, 1.0], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1.0]]))]
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "lid.csv"
+    >>> write(path, tracks)
+    >>> [t.name for t in read(path)]
+    ['lid']
+    """
     return loads(read_text(path), str(path))
 
 
@@ -184,7 +238,38 @@ def _rotation_header(rotation: str, sequence: Optional[str], degrees: bool) -> l
 
 
 def dumps(tracks: list[Track], rotation: str = "quat", sequence: str = "", degrees=False) -> str:
-    """CSV text for ``tracks`` (a ``track`` column when there is more than one)."""
+    """CSV text for ``tracks`` (a ``track`` column when there is more than one).
+
+    Parameters
+    ----------
+        tracks : list of Track
+            The tracks to write.
+        rotation : str, optional
+            One of :data:`quatkit.io.REPRESENTATIONS`. Default "quat".
+        sequence : str, optional
+            The Euler sequence (such as "ZYX") for ``rotation="euler"``.
+        degrees : bool, optional
+            Write Euler angles (and, in JSON, rotation vectors) in degrees. Default False.
+
+        Returns
+        -------
+        str
+
+        Raises
+        ------
+        ValueError
+            For an unknown representation or an Euler output without a sequence.
+
+        Examples
+        --------
+        >>> from quatkit.io.keyframes_csv import dumps, loads
+        >>> from quatkit import Rotation
+        >>> from quatkit.tracks import Track
+        >>> tracks = [Track("lid", [0.0, 1.0], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1.0]]))]
+        >>> text = dumps(tracks, rotation="euler", sequence="ZYX", degrees=True)
+        >>> loads(text)[0].rotations[1].as_rotvec().round(12)
+        array([0., 0., 1.])
+    """
     rot_header = _rotation_header(rotation, sequence, degrees)
     with_t = any(tr.translations is not None for tr in tracks)
     with_s = any(tr.scales is not None for tr in tracks)
@@ -214,7 +299,29 @@ def dumps(tracks: list[Track], rotation: str = "quat", sequence: str = "", degre
 
 
 def write(path: str | os.PathLike, tracks: list[Track], **options) -> None:
-    """Write ``tracks`` as CSV (atomically); ``options`` as for :func:`dumps`."""
+    """Write ``tracks`` as CSV (atomically); ``options`` as for :func:`dumps`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file to write; written to a temporary file and renamed.
+    tracks : list of Track
+        The tracks to write.
+    **options
+        ``rotation``, ``sequence`` and ``degrees`` of :func:`dumps`.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from quatkit.io.keyframes_csv import read, write
+    >>> from quatkit import Rotation
+    >>> from quatkit.tracks import Track
+    >>> tracks = [Track("lid", [0.0, 1.0], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1.0]]))]
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "lid.csv"
+    >>> write(path, tracks, rotation="rotvec")
+    >>> read(path)[0].rotations.as_rotvec()[1].round(12)
+    array([0., 0., 1.])
+    """
     text = dumps(tracks, **options)
     with atomic_output(path) as handle:
         handle.write(text)

@@ -218,6 +218,23 @@ def loads(text: str, source: str = "<string>") -> list[Track]:
 
     Every field is type-checked (``"degrees": "false"`` is an error, not true).
 
+    Parameters
+    ----------
+    text : str
+        The file's contents.
+    source : str, optional
+        The name used in error messages.
+
+    Returns
+    -------
+    list of Track
+        In file order.
+
+    Raises
+    ------
+    FormatError
+        For malformed text, naming ``source`` and the place.
+
     Examples
     --------
     >>> from quatkit.io.keyframes_json import loads
@@ -257,12 +274,72 @@ got the string "false"
 
 
 def read(path: str | os.PathLike) -> list[Track]:
-    """Tracks from a JSON keyframe file (schema in the module docstring)."""
+    """Tracks from a JSON keyframe file (schema in the module docstring).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The JSON file.
+
+    Returns
+    -------
+    list of Track
+
+    Raises
+    ------
+    FormatError
+        For a malformed file, naming the file and the place.
+    OSError
+        If the file cannot be read.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from quatkit.io.keyframes_json import read, write
+    >>> from quatkit import Rotation
+    >>> from quatkit.tracks import Track
+    >>> tracks = [Track("lid", [0.0, 1.0], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1.0]]))]
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "lid.json"
+    >>> write(path, tracks)
+    >>> [t.name for t in read(path)]
+    ['lid']
+    """
     return loads(read_text(path), str(path))
 
 
 def dumps(tracks: list[Track], rotation: str = "quat", sequence: str = "", degrees=False) -> str:
-    """JSON text for ``tracks`` with rotations written as ``rotation``."""
+    """JSON text for ``tracks`` with rotations written as ``rotation``.
+
+    Parameters
+    ----------
+        tracks : list of Track
+            The tracks to write.
+        rotation : str, optional
+            One of :data:`quatkit.io.REPRESENTATIONS`. Default "quat".
+        sequence : str, optional
+            The Euler sequence (such as "ZYX") for ``rotation="euler"``.
+        degrees : bool, optional
+            Write Euler angles (and, in JSON, rotation vectors) in degrees. Default False.
+
+        Returns
+        -------
+        str
+
+        Raises
+        ------
+        ValueError
+            For an unknown representation or an Euler output without a sequence.
+
+        Examples
+        --------
+        >>> from quatkit.io.keyframes_json import dumps, loads
+        >>> from quatkit import Rotation
+        >>> from quatkit.tracks import Track
+        >>> tracks = [Track("lid", [0.0, 1.0], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1.0]]))]
+        >>> text = dumps(tracks, rotation="euler", sequence="ZYX", degrees=True)
+        >>> loads(text)[0].rotations[1].as_rotvec().round(12)
+        array([0., 0., 1.])
+    """
     out = []
     for tr in tracks:
         spec: dict[str, Any] = {"type": rotation}
@@ -298,7 +375,29 @@ def _pretty(obj: Any, indent: str = "") -> str:
 
 
 def write(path: str | os.PathLike, tracks: list[Track], **options) -> None:
-    """Write ``tracks`` as JSON (atomically); ``options`` as for :func:`dumps`."""
+    """Write ``tracks`` as JSON (atomically); ``options`` as for :func:`dumps`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file to write; written to a temporary file and renamed.
+    tracks : list of Track
+        The tracks to write.
+    **options
+        ``rotation``, ``sequence`` and ``degrees`` of :func:`dumps`.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from quatkit.io.keyframes_json import read, write
+    >>> from quatkit import Rotation
+    >>> from quatkit.tracks import Track
+    >>> tracks = [Track("lid", [0.0, 1.0], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1.0]]))]
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "lid.json"
+    >>> write(path, tracks, rotation="rotvec")
+    >>> read(path)[0].rotations.as_rotvec()[1].round(12)
+    array([0., 0., 1.])
+    """
     text = dumps(tracks, **options)
     with atomic_output(path) as handle:
         handle.write(text)
