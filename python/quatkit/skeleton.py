@@ -84,7 +84,25 @@ def _tracks():
 class Keys:
     """One animated property of a joint: ``values`` (``(n, 4)`` quaternions or ``(n, 3)``
     vectors) at strictly increasing ``times``; ``native`` is the glTF channel whose own
-    sampler ``method="native"`` uses (None for BVH)."""
+    sampler ``method="native"`` uses (None for BVH).
+
+    Parameters
+    ----------
+    times : numpy.ndarray, shape (n,)
+        Strictly increasing key times.
+    values : numpy.ndarray, shape (n, 4) or (n, 3)
+        Quaternions (scalar last) or translations/scales.
+    native : quatkit.io.gltf.Channel, optional
+        The glTF channel these keys came from.
+
+    Examples
+    --------
+    >>> from quatkit.skeleton import Keys, Skeleton
+    >>> move = Keys([0.0, 1.0], [[0, 0, 0], [0, 0, 5.0]])
+    >>> Skeleton(["a"], [-1], translations=[move]).joint_positions(0.5).tolist()
+    [[0.0, 0.0, 2.5]]
+
+    """
 
     times: np.ndarray
     values: np.ndarray
@@ -236,7 +254,28 @@ class Skeleton:
     # ----------------------------------------------------------------------------------
     @classmethod
     def from_bvh(cls, clip) -> Skeleton:
-        """The skeleton of a :class:`quatkit.io.bvh.Clip` (frames at ``clip.times``)."""
+        """The skeleton of a :class:`quatkit.io.bvh.Clip` (frames at ``clip.times``).
+
+        Parameters
+        ----------
+        clip : quatkit.io.bvh.Clip
+            A BVH clip.
+
+        Returns
+        -------
+        Skeleton
+
+        Examples
+        --------
+        >>> from quatkit.io.bvh import loads
+        >>> from quatkit.skeleton import Skeleton
+        >>> clip = loads("HIERARCHY ROOT a { OFFSET 0 0 0 CHANNELS 1 Zrotation "
+        ...              "JOINT b { OFFSET 1 0 0 CHANNELS 0 } } "
+        ...              "MOTION\\nFrames: 2\\nFrame Time: 1\\n0\\n90\\n")
+        >>> sk = Skeleton.from_bvh(clip)
+        >>> sk.joint_names, sk.joint_positions(1.0)[1].round(12).tolist()
+        (['a', 'b'], [0.0, 1.0, 0.0])
+        """
         times = clip.times
         rotations, translations, rests = [], [], []
         for joint, cols in zip(clip.joints, clip.channel_slices()):
@@ -270,7 +309,38 @@ class Skeleton:
     def from_gltf(cls, doc, animation=None) -> Skeleton:
         """The nodes of the scene that ``animation`` (index, name, or None: the first one)
         of a :class:`quatkit.io.gltf.Document` animates, depth-first, with that
-        animation's channels (weights channels are not poses and are left out)."""
+        animation's channels (weights channels are not poses and are left out).
+
+        Parameters
+        ----------
+        doc : quatkit.io.gltf.Document
+            A glTF document.
+        animation : int, str or None, optional
+            The animation.
+
+        Returns
+        -------
+        Skeleton
+
+        Raises
+        ------
+        ValueError
+            For an unknown animation.
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> from quatkit import Rotation
+        >>> from quatkit.io import gltf
+        >>> from quatkit.skeleton import Skeleton
+        >>> from quatkit.tracks import Track
+        >>> path = pathlib.Path(tempfile.mkdtemp()) / "arm.glb"
+        >>> keys = Rotation.from_euler("z", [[0], [90]], degrees=True)
+        >>> gltf.write_tracks(path, [Track("arm", [0, 1], keys)])
+        >>> Skeleton.from_gltf(gltf.read(path)).joint_names
+        ['arm']
+
+        """
         from .io._common import FormatError
 
         a = doc.animation_index(animation, need=None)
@@ -355,6 +425,7 @@ class Skeleton:
     # ----------------------------------------------------------------------------------
     @property
     def joint_count(self) -> int:
+        """The number of joints."""
         return len(self.joint_names)
 
     def _all_keys(self):
@@ -385,7 +456,22 @@ class Skeleton:
         return any(k.native is not None for k in self._all_keys())
 
     def method_names(self) -> list[str]:
-        """The methods this skeleton evaluates with (``native`` first for glTF)."""
+        """The methods this skeleton evaluates with (``native`` first for glTF).
+
+        Returns
+        -------
+        list of str
+
+        Examples
+        --------
+        >>> from quatkit.io.bvh import loads
+        >>> from quatkit.skeleton import Skeleton
+        >>> clip = loads("HIERARCHY ROOT a { OFFSET 0 0 0 CHANNELS 1 Zrotation "
+        ...              "JOINT b { OFFSET 1 0 0 CHANNELS 0 } } "
+        ...              "MOTION\\nFrames: 2\\nFrame Time: 1\\n0\\n90\\n")
+        >>> Skeleton.from_bvh(clip).method_names()[:3]
+        ['step', 'slerp', 'catmull-rom']
+        """
         tracks = _tracks()
         rotation_methods = [m for m in tracks.METHODS if not tracks.is_pose_method(m)]
         return (["native"] if self.has_native else []) + rotation_methods
@@ -486,6 +572,22 @@ class Skeleton:
         """Each joint's pose relative to its parent at times ``t``: ``(*t.shape, J, 4, 4)``
         matrices ``T · R · S`` (with the scales :meth:`local_poses` cannot hold).
 
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+        method : str, optional
+            A rotation method of :meth:`method_names`. Default "slerp".
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., J, 4, 4)
+
+        Raises
+        ------
+        ValueError
+            For an unknown or pose method, or non-finite times.
+
         Examples
         --------
         >>> from quatkit.skeleton import Keys, Skeleton
@@ -499,6 +601,17 @@ class Skeleton:
     def world_matrices(self, t, method: str = "slerp") -> np.ndarray:
         """Each joint's pose in the world at times ``t``: ``(*t.shape, J, 4, 4)`` matrices,
         the product of the local matrices from the root down.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+        method : str, optional
+            A rotation method of :meth:`method_names`. Default "slerp".
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., J, 4, 4)
 
         Examples
         --------
@@ -533,6 +646,18 @@ class Skeleton:
         :class:`quatkit.RigidTransform` of shape ``(*t.shape, J)`` (a scaled glTF node is a
         ``ValueError``; :meth:`local_matrices` holds scales).
 
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+        method : str, optional
+            A rotation method of :meth:`method_names`. Default "slerp".
+
+        Returns
+        -------
+        RigidTransform
+            Shape ``(*t.shape, J)``.
+
         Examples
         --------
         >>> from quatkit.skeleton import Keys, Skeleton
@@ -548,6 +673,18 @@ class Skeleton:
         of shape ``(*t.shape, J)``, the product of the local poses from the root down (a
         scaled glTF node is a ``ValueError``; :meth:`world_matrices` holds scales).
 
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+        method : str, optional
+            A rotation method of :meth:`method_names`. Default "slerp".
+
+        Returns
+        -------
+        RigidTransform
+            Shape ``(*t.shape, J)``.
+
         Examples
         --------
         >>> from quatkit.skeleton import Skeleton
@@ -561,6 +698,17 @@ class Skeleton:
 
     def joint_positions(self, t, method: str = "slerp") -> np.ndarray:
         """The joints' world positions at times ``t``: ``(*t.shape, J, 3)``.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+        method : str, optional
+            A rotation method of :meth:`method_names`. Default "slerp".
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., J, 3)
 
         Examples
         --------
@@ -576,6 +724,17 @@ class Skeleton:
         """The BVH ``End Site`` points in the world at times ``t``: ``(*t.shape, E, 3)``, in
         the order of :attr:`end_site_names` (a glTF skeleton has none: ``E = 0``).
 
+        Parameters
+        ----------
+        t : float or array_like
+            Times.
+        method : str, optional
+            A rotation method of :meth:`method_names`. Default "slerp".
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., E, 3)
+
         Examples
         --------
         >>> from quatkit.skeleton import Skeleton
@@ -590,7 +749,23 @@ class Skeleton:
 
     def size(self) -> float:
         """The diagonal of the box around the joints (and end sites) at the first key, a
-        length scale for tolerances and cameras."""
+        length scale for tolerances and cameras.
+
+        Returns
+        -------
+        float
+
+        Examples
+        --------
+        >>> from quatkit.io.bvh import loads
+        >>> from quatkit.skeleton import Skeleton
+        >>> clip = loads("HIERARCHY ROOT a { OFFSET 0 0 0 CHANNELS 1 Zrotation "
+        ...              "JOINT b { OFFSET 1 0 0 CHANNELS 0 } } "
+        ...              "MOTION\\nFrames: 2\\nFrame Time: 1\\n0\\n90\\n")
+        >>> Skeleton.from_bvh(clip).size()
+        1.0
+
+        """
         t0 = self.span[0]
         pts = np.concatenate([self.joint_positions(t0), self.end_site_positions(t0)])
         return float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
