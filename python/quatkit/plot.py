@@ -51,6 +51,34 @@ def angular_speed_figure(
 
     ``curves`` maps a label to an object with ``angular_velocity(t)`` (the
     ``quatkit.interpolate`` curves). Returns ``path``.
+
+    Parameters
+        ----------
+        curves : dict of str to curve
+            Label to a :mod:`quatkit.interpolate` curve.
+        key_times : numpy.ndarray
+            Key times, marked on the time axis.
+        path : str
+            The PNG to write.
+        samples : int, optional
+            Evaluation times per curve.
+
+        Returns
+        -------
+        str
+            ``path``, where the PNG was written.
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> from quatkit import Rotation
+        >>> from quatkit.interpolate import PiecewiseSlerp, Squad
+        >>> from quatkit.plot import angular_speed_figure
+        >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 1, 1]])
+        >>> curves = {"slerp": PiecewiseSlerp([0, 1, 2], keys), "squad": Squad([0, 1, 2], keys)}
+        >>> out = str(pathlib.Path(tempfile.mkdtemp()) / "figure.png")
+        >>> angular_speed_figure(curves, [0, 1, 2], out) == out
+        True
     """
     plt = _pyplot()
     t = np.linspace(key_times[0], key_times[-1], _samples(key_times, samples))
@@ -77,7 +105,39 @@ def squares_figure(
     methods: dict[str, np.ndarray], t: np.ndarray, path: str, frames: int = 9
 ) -> str:
     """The unit square carried by each method's interpolated matrices (xy block), drawn at
-    ``frames`` times side by side per method (one row each). Returns ``path``."""
+    ``frames`` times side by side per method (one row each). Returns ``path``.
+
+    Parameters
+    ----------
+    methods : dict of str to numpy.ndarray
+        Label to interpolated matrices, shape (len(t), 4, 4) or (len(t), 3, 3).
+    t : numpy.ndarray
+        The times of the matrices.
+    path : str
+        The PNG to write.
+    frames : int, optional
+        Squares per row. Default 9.
+
+    Returns
+    -------
+    str
+        ``path``, where the PNG was written.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> import numpy as np
+    >>> from quatkit.matrix import AffineInterpolator, interpolate_direct
+    >>> from quatkit.plot import squares_figure
+    >>> keys = [np.eye(4), np.diag([2.0, 0.5, 1.0, 1.0])]
+    >>> t = np.linspace(0, 1, 9)
+    >>> methods = {"direct": interpolate_direct([0, 1], keys, t),
+    ...            "decomposed": AffineInterpolator([0, 1], keys)(t)}
+    >>> out = str(pathlib.Path(tempfile.mkdtemp()) / "squares.png")
+    >>> squares_figure(methods, t, out) == out
+    True
+
+    """
     plt = _pyplot()
     square = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], dtype=float).T
     picks = np.linspace(0, len(t) - 1, frames).round().astype(int)
@@ -214,7 +274,39 @@ def _euler_panel(ax, curves, t, sequence):
 
 def sphere_path_figure(curves, keys, path: str, axis=(0.0, 0.0, 1.0), samples: int = 800) -> str:
     """The path of body ``axis`` on the unit sphere per curve, the keys as dots. ``keys`` is
-    a :class:`~quatkit.Rotation` of the key orientations; curves need ``times``."""
+    a :class:`~quatkit.Rotation` of the key orientations; curves need ``times``.
+
+    Parameters
+        ----------
+        curves : dict of str to curve
+            Label to a :mod:`quatkit.interpolate` curve.
+        keys : Rotation
+            The key orientations.
+        path : str
+            The PNG to write.
+        axis : sequence of 3 floats, optional
+            The body axis whose path is drawn. Default z.
+        samples : int, optional
+            Evaluation times per curve.
+
+        Returns
+        -------
+        str
+            ``path``, where the PNG was written.
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> from quatkit import Rotation
+        >>> from quatkit.interpolate import PiecewiseSlerp, Squad
+        >>> from quatkit.plot import sphere_path_figure
+        >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 1, 1]])
+        >>> curves = {"slerp": PiecewiseSlerp([0, 1, 2], keys), "squad": Squad([0, 1, 2], keys)}
+        >>> out = str(pathlib.Path(tempfile.mkdtemp()) / "figure.png")
+        >>> sphere_path_figure(curves, keys, out) == out
+        True
+
+    """
     plt = _pyplot()
     first = next(iter(curves.values()))
     t = np.linspace(first.times[0], first.times[-1], samples)
@@ -229,7 +321,36 @@ def sphere_path_figure(curves, keys, path: str, axis=(0.0, 0.0, 1.0), samples: i
 
 
 def euler_figure(curves, path: str, sequence: str = "ZYX", samples: int = 1200) -> str:
-    """Euler angle curves (degrees, unwrapped) over time per curve."""
+    """Euler angle curves (degrees, unwrapped) over time per curve.
+
+    Parameters
+        ----------
+        curves : dict of str to curve
+            Label to a :mod:`quatkit.interpolate` curve.
+        path : str
+            The PNG to write.
+        sequence : str, optional
+            The Euler sequence. Default "ZYX".
+        samples : int, optional
+            Evaluation times per curve.
+
+        Returns
+        -------
+        str
+            ``path``, where the PNG was written.
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> from quatkit import Rotation
+        >>> from quatkit.interpolate import PiecewiseSlerp, Squad
+        >>> from quatkit.plot import euler_figure
+        >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 1, 1]])
+        >>> curves = {"slerp": PiecewiseSlerp([0, 1, 2], keys), "squad": Squad([0, 1, 2], keys)}
+        >>> out = str(pathlib.Path(tempfile.mkdtemp()) / "figure.png")
+        >>> euler_figure(curves, out) == out
+        True
+    """
     plt = _pyplot()
     first = next(iter(curves.values()))
     t = np.linspace(first.times[0], first.times[-1], samples)
@@ -254,7 +375,45 @@ def track_figure(
     samples: int = 1200,
 ) -> str:
     """One figure with angular speed, the sphere path of a body axis and Euler curves of
-    every curve through the same keys (what ``quatkit plot`` draws). Returns ``path``."""
+    every curve through the same keys (what ``quatkit plot`` draws). Returns ``path``.
+
+    Parameters
+        ----------
+        curves : dict of str to curve
+            Label to a :mod:`quatkit.interpolate` curve.
+        keys : Rotation
+            The key orientations.
+        key_times : numpy.ndarray
+            The key times.
+        path : str
+            The PNG to write.
+        title : str, optional
+            The figure's title.
+        sequence : str, optional
+            The Euler sequence. Default "ZYX".
+        axis : sequence of 3 floats, optional
+            The body axis whose path is drawn. Default z.
+        samples : int, optional
+            Evaluation times per curve.
+
+        Returns
+        -------
+        str
+            ``path``, where the PNG was written.
+
+        Examples
+        --------
+        >>> import pathlib, tempfile
+        >>> from quatkit import Rotation
+        >>> from quatkit.interpolate import PiecewiseSlerp, Squad
+        >>> from quatkit.plot import track_figure
+        >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 1, 1]])
+        >>> curves = {"slerp": PiecewiseSlerp([0, 1, 2], keys), "squad": Squad([0, 1, 2], keys)}
+        >>> out = str(pathlib.Path(tempfile.mkdtemp()) / "figure.png")
+        >>> track_figure(curves, keys, [0, 1, 2], out) == out
+        True
+
+    """
     plt = _pyplot()
     samples = _samples(key_times, samples)
     t = np.linspace(key_times[0], key_times[-1], samples)
@@ -300,6 +459,28 @@ def skeleton_figure(
     (each drawn about its root, so a walk that turns back does not pile up), and the
     trajectories of the named ``joints`` from above and
     as height over time. ``skeleton`` is a :class:`quatkit.tracks.Skeleton`. Returns ``path``.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton.
+    joints : list of str
+        The joints whose trajectories are drawn.
+    path : str
+        The PNG to write.
+    method : str, optional
+        The interpolation method. Default "slerp".
+    poses : int, optional
+        Poses in the strip. Default 8.
+    title : str, optional
+        The figure's title.
+    samples : int, optional
+        Evaluation times of the trajectories.
+
+    Returns
+    -------
+    str
+        ``path``, where the PNG was written.
 
     Examples
     --------

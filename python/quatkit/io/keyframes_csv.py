@@ -212,8 +212,8 @@ def read(path: str | os.PathLike) -> list[Track]:
     >>> tracks = [Track("lid", [0.0, 1.0], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1.0]]))]
     >>> path = pathlib.Path(tempfile.mkdtemp()) / "lid.csv"
     >>> write(path, tracks)
-    >>> [t.name for t in read(path)]
-    ['lid']
+    >>> read(path)[0].times.tolist()
+    [0.0, 1.0]
     """
     return loads(read_text(path), str(path))
 
