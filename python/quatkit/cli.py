@@ -305,6 +305,37 @@ def _check_method(method: str, allow_native: bool = False) -> None:
 
 
 def cmd_interpolate(args) -> None:
+    """Resample a keyframe file's tracks with one method and write them.
+
+    The handler ``main`` calls for ``quatkit interpolate`` (options:
+    ``quatkit interpolate --help``).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line.
+
+    Raises
+    ------
+    ValueError
+        For bad options or input files (``main`` prints it as one line, status 2).
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from quatkit import Rotation
+    >>> from quatkit.cli import main
+    >>> from quatkit.io import write_tracks
+    >>> from quatkit.tracks import Track
+    >>> here = os.getcwd()
+    >>> os.chdir(tempfile.mkdtemp())
+    >>> keys = Rotation.from_euler("x", [[0], [90], [0]], degrees=True)
+    >>> write_tracks("keys.json", [Track("lid", [0, 1, 2], keys)])
+    >>> main(["interpolate", "keys.json", "--method", "squad", "--fps", "4", "-o", "dense.csv"])
+    dense.csv: 1 track(s), 9 frames (squad at 4 fps)
+    0
+    >>> os.chdir(here)
+    """
     from .io import kind_of, write_tracks
     from .tracks import resample
 
@@ -339,6 +370,33 @@ def _numbers(words: list[str]) -> list[float]:
 
 
 def cmd_convert(args) -> None:
+    """Convert rotations between representations (numbers on the command line or a file).
+
+    The handler ``main`` calls for ``quatkit convert`` (options: ``quatkit convert --help``).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line.
+
+    Returns
+    -------
+    int or None
+        The status of a collection run (1 when a file failed), None for one input.
+
+    Raises
+    ------
+    ValueError
+        For bad options or input files (``main`` prints it as one line, status 2).
+
+    Examples
+    --------
+    >>> from quatkit.cli import main
+    >>> main(["convert", "90", "0", "0", "--from", "euler", "--seq", "ZYX", "--degrees",
+    ...       "--to", "quat"])
+    0 0 0.70710678118654746 0.70710678118654757
+    0
+    """
     import numpy as np
 
     from .io import REPRESENTATIONS, kind_of, write_tracks
@@ -383,6 +441,41 @@ def _looks_numeric(text: str) -> bool:
 
 
 def cmd_resample(args) -> None:
+    """Resample a glTF or BVH file (or a collection of them) at a new frame rate.
+
+    The handler ``main`` calls for ``quatkit resample`` (options: ``quatkit resample --help``).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line.
+
+    Returns
+    -------
+    int or None
+        The status of a collection run (1 when a file failed), None for one input.
+
+    Raises
+    ------
+    ValueError
+        For bad options or input files (``main`` prints it as one line, status 2).
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from quatkit import Rotation
+    >>> from quatkit.cli import main
+    >>> from quatkit.io import write_tracks
+    >>> from quatkit.tracks import Track
+    >>> here = os.getcwd()
+    >>> os.chdir(tempfile.mkdtemp())
+    >>> keys = Rotation.from_euler("x", [[0], [90], [0]], degrees=True)
+    >>> write_tracks("keys.glb", [Track("lid", [0, 1, 2], keys)])
+    >>> main(["resample", "keys.glb", "--fps", "2", "-o", "half.glb"])
+    half.glb: 1 animation(s), 5 frames at 2 fps
+    0
+    >>> os.chdir(here)
+    """
     from .io import kind_of, write_tracks
 
     if isinstance(args.input, list):
@@ -644,6 +737,36 @@ def _one_track(args):
 
 
 def cmd_plot(args) -> None:
+    """Draw a track's methods (or a skeleton's motion) as a PNG.
+
+    The handler ``main`` calls for ``quatkit plot`` (options: ``quatkit plot --help``).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line.
+
+    Raises
+    ------
+    ValueError
+        For bad options or input files (``main`` prints it as one line, status 2).
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from quatkit import Rotation
+    >>> from quatkit.cli import main
+    >>> from quatkit.io import write_tracks
+    >>> from quatkit.tracks import Track
+    >>> here = os.getcwd()
+    >>> os.chdir(tempfile.mkdtemp())
+    >>> keys = Rotation.from_euler("x", [[0], [90], [0]], degrees=True)
+    >>> write_tracks("keys.json", [Track("lid", [0, 1, 2], keys)])
+    >>> main(["plot", "keys.json", "--methods", "slerp,squad", "-o", "keys.png"])
+    keys.png: 2 methods through 3 keys of 'lid'
+    0
+    >>> os.chdir(here)
+    """
     import numpy as np
 
     from .plot import track_figure
@@ -709,6 +832,36 @@ def _skeleton(args, need: bool = False):
 
 
 def cmd_view(args) -> None:
+    """Write the animated HTML viewer of a track or skeleton.
+
+    The handler ``main`` calls for ``quatkit view`` (options: ``quatkit view --help``).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line.
+
+    Raises
+    ------
+    ValueError
+        For bad options or input files (``main`` prints it as one line, status 2).
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from quatkit import Rotation
+    >>> from quatkit.cli import main
+    >>> from quatkit.io import write_tracks
+    >>> from quatkit.tracks import Track
+    >>> here = os.getcwd()
+    >>> os.chdir(tempfile.mkdtemp())
+    >>> keys = Rotation.from_euler("x", [[0], [90], [0]], degrees=True)
+    >>> write_tracks("keys.json", [Track("lid", [0, 1, 2], keys)])
+    >>> main(["view", "keys.json", "-o", "keys.html"])
+    keys.html: viewer for 'lid' (3 keys, 4 methods)
+    0
+    >>> os.chdir(here)
+    """
     from .viewer import write_page
 
     skeleton = _skeleton(args)
@@ -730,6 +883,29 @@ def cmd_view(args) -> None:
 
 
 def cmd_demo(args) -> None:
+    """Print the lecture's tables and write the demo report (figures and viewer).
+
+    The handler ``main`` calls for ``quatkit demo`` (options: ``quatkit demo --help``).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line.
+
+    Raises
+    ------
+    ValueError
+        For bad options or input files (``main`` prints it as one line, status 2).
+
+    Examples
+    --------
+    >>> import contextlib, io, tempfile
+    >>> from quatkit.cli import main
+    >>> with contextlib.redirect_stdout(io.StringIO()) as out:
+    ...     status = main(["demo", "--samples", "5", "--out-dir", tempfile.mkdtemp()])
+    >>> status, "slerp keeps |q| = 1" in out.getvalue()
+    (0, True)
+    """
     if args.samples < 3:
         raise ValueError("--samples must be at least 3")
     from .demo import run_all
@@ -765,7 +941,28 @@ def _report_lenient_fixes(command: str) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point; returns the exit status."""
+    """Entry point; returns the exit status.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments after the program name (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        0 on success, 1 when a file of a collection run failed, 2 for an error (printed as
+        one line on stderr), 130 when interrupted.
+
+    Examples
+    --------
+    >>> from quatkit.cli import main
+    >>> main(["convert", "0", "0", "1", "--from", "rotvec", "--to", "quat"])
+    0 0 0.47942553860420301 0.87758256189037276
+    0
+    >>> main(["demo", "--samples", "1"])
+    2
+    """
     parser = _parser()
     args = parser.parse_args(argv)
     if args.command is None:
