@@ -47,7 +47,7 @@ def _save(fig, path) -> None:
 def angular_speed_figure(
     curves: dict[str, Any], key_times: np.ndarray, path: str, samples: int = 1200
 ) -> str:
-    """Plot |angular velocity| over time for each curve and save a PNG at ``path``.
+    """Plot ``|angular velocity|`` over time for each curve and save a PNG at ``path``.
 
     ``curves`` maps a label to an object with ``angular_velocity(t)`` (the
     ``quatkit.interpolate`` curves). Returns ``path``.

@@ -722,7 +722,7 @@ class Skeleton:
 
     def end_site_positions(self, t, method: str = "slerp") -> np.ndarray:
         """The BVH ``End Site`` points in the world at times ``t``: ``(*t.shape, E, 3)``, in
-        the order of :attr:`end_site_names` (a glTF skeleton has none: ``E = 0``).
+        the order of ``end_site_names`` (a glTF skeleton has none: ``E = 0``).
 
         Parameters
         ----------
