@@ -24,6 +24,7 @@ version = release
 
 extensions = [
     "sphinx.ext.autodoc",
+    "sphinx.ext.autosummary",
     "sphinx.ext.mathjax",
     "sphinx.ext.intersphinx",
     "numpydoc",
@@ -44,10 +45,13 @@ myst_enable_extensions = ["dollarmath"]
 autodoc_member_order = "bysource"
 # numpydoc's Parameters sections carry the types; signatures stay readable without them.
 autodoc_typehints = "none"
-autodoc_default_options = {"members": True, "show-inheritance": False}
-numpydoc_show_class_members = False
-numpydoc_xref_param_type = False
+autodoc_default_options = {"members": True}
+# A table of each class's methods and properties (one line each, linking to the entries
+# below it on the same page), as scipy's reference has.
+numpydoc_show_class_members = True
+numpydoc_show_inherited_class_members = False
 numpydoc_class_members_toctree = False
+numpydoc_xref_param_type = False
 
 # No network at build time: intersphinx has no inventories, so external names (numpy,
 # scipy, dask, the standard library) are rendered as text and listed in nitpick_ignore below.
@@ -87,6 +91,7 @@ html_css_files = ["quatkit.css"]
 html_theme_options = {
     "navbar_end": ["navbar-icon-links"],
     "show_toc_level": 2,
+    "navbar_align": "left",
     "navigation_with_keys": False,
     "footer_start": ["copyright"],
     "footer_end": [],
