@@ -81,6 +81,7 @@ fn new_output<'py, T: numpy::Element>(like: &Bound<'py, PyAny>, tail: &[usize]) 
 /// A new uninitialized C-contiguous array of `dims`, or the `MemoryError` numpy raised.
 /// (`PyArray::new` turns numpy's NULL into a panic, "PyObject pointer is null", which
 /// Python sees as a `PanicException` that `except Exception` does not catch.)
+#[allow(unsafe_code)] // numpy's C API (PyArray_NewFromDescr); see views.rs for the rest
 pub(crate) fn new_array<'py, T: numpy::Element>(py: Python<'py>, dims: &[usize]) -> PyResult<Bound<'py, PyAny>> {
     use numpy::npyffi::{self, npy_intp, PY_ARRAY_API};
     use numpy::PyArrayDescrMethods;

@@ -11,6 +11,10 @@
 //! refuses to resize an array that other references point to). Like numpy's own ufuncs, a
 //! kernel that runs with the GIL released does not guard against another Python thread
 //! writing the same memory at the same time.
+//!
+//! This module and [`crate::new_array`] are the bindings' only unsafe code (the workspace
+//! denies it elsewhere): numpy's array headers and buffers are reached through its C API.
+#![allow(unsafe_code)]
 
 use numpy::npyffi::{self, NPY_ARRAY_WRITEABLE};
 use numpy::{Element, PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};

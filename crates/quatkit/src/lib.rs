@@ -67,3 +67,8 @@ pub use real::Real;
 pub use rotation2::Rotation2;
 pub use sphere::slerp_nd;
 pub use vec3::Vec3;
+
+/// The crate README's example, compiled and run as a doctest (`cargo test --doc`).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -35,7 +35,7 @@ pub fn bezier<T: Real>(controls: &[Quat<T>], u: T) -> Result<Quat<T>> {
 /// De Casteljau on unit vectors of dimension `dim`: `controls` holds `k ≥ 1` points
 /// (`k·dim` scalars); writes the point at `u` to `out`.
 pub fn bezier_nd<T: Real>(controls: &[T], dim: usize, u: T, out: &mut [T]) -> Result<()> {
-    if dim == 0 || controls.is_empty() || controls.len() % dim != 0 {
+    if dim == 0 || controls.is_empty() || !controls.len().is_multiple_of(dim) {
         return Err(Error::Length { what: "controls", expected: dim.max(1), got: controls.len() });
     }
     if out.len() != dim {
