@@ -28,7 +28,19 @@ KEY_ANGLE_DEG = 160.0
 
 
 def keyframes() -> tuple[np.ndarray, np.ndarray]:
-    """The demo's two keyframe quaternions (scalar last)."""
+    """The demo's two keyframe quaternions (scalar last).
+
+    Returns
+    -------
+    q0, q1 : numpy.ndarray, shape (4,)
+
+    Examples
+    --------
+    >>> from quatkit.demo import keyframes
+    >>> q0, q1 = keyframes()
+    >>> q0.tolist(), round(float(q1[3]), 6)     # cos(80 deg)
+    ([0.0, 0.0, 0.0, 1.0], 0.173648)
+    """
     q0 = Rotation.identity().as_quat()
     q1 = Rotation.from_rotvec(KEY_AXIS * np.deg2rad(KEY_ANGLE_DEG)).as_quat()
     return q0, q1
@@ -38,13 +50,53 @@ def angular_speeds(samples: np.ndarray, t: np.ndarray) -> np.ndarray:
     """Angular speed (rad per unit t) between consecutive samples of a path.
 
     Samples off the unit sphere (lerp) are read as the rotations they stand for, q/|q|.
+
+    Parameters
+    ----------
+    samples : numpy.ndarray, shape (n, 4)
+        Quaternions along a path.
+    t : numpy.ndarray, shape (n,)
+        Their parameters.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n - 1,)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit import slerp
+    >>> from quatkit.demo import angular_speeds
+    >>> t = np.linspace(0, 1, 5)
+    >>> angular_speeds(slerp([0, 0, 0, 1.0], [0, 0, 1.0, 0], t), t).round(12)   # pi per unit t
+    array([3.14159265, 3.14159265, 3.14159265, 3.14159265])
     """
     rot = Rotation.from_quat(samples)
     return rot[1:].angle_to(rot[:-1]) / np.diff(t)
 
 
 def run(samples: int = 101, echo=print) -> dict[str, dict[str, float]]:
-    """Interpolate the keyframes with each method, print the table, return the figures."""
+    """Interpolate the keyframes with each method, print the table, return the figures.
+
+    Parameters
+    ----------
+    samples : int, optional
+        Samples of each path. Default 101.
+    echo : callable, optional
+        Called with each line of the table (default ``print``).
+
+    Returns
+    -------
+    dict of str to dict
+        Per method, the figures of the table by column name.
+
+    Examples
+    --------
+    >>> from quatkit.demo import run
+    >>> figures = run(samples=11, echo=lambda line: None)
+    >>> figures["slerp"]["ratio"] < 1 + 1e-12 < figures["nlerp"]["ratio"]
+    True
+    """
     q0, q1 = keyframes()
     t = np.linspace(0.0, 1.0, samples)
     paths = {"lerp": lerp(q0, q1, t), "nlerp": nlerp(q0, q1, t), "slerp": slerp(q0, q1, t)}
@@ -98,7 +150,29 @@ SPLINE_KEY_ROTVECS = np.array(
 
 
 def spline_methods(times: np.ndarray, keys: Rotation) -> dict[str, qi.Spline]:
-    """Every interpolating method of the family on the same keys."""
+    """Every interpolating method of the family on the same keys.
+
+    Parameters
+    ----------
+    times : numpy.ndarray, shape (n,)
+        Key times.
+    keys : Rotation
+        n key rotations.
+
+    Returns
+    -------
+    dict of str to Spline
+        Curves by the name the demo's table shows.
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.demo import spline_methods
+    >>> curves = spline_methods([0, 1, 2, 3], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1],
+    ...                                                            [0, 1, 1], [1, 1, 1]]))
+    >>> len(curves), "squad" in curves
+    (7, True)
+    """
     return {
         "slerp (piecewise)": qi.PiecewiseSlerp(times, keys),
         "Catmull-Rom": qi.CatmullRom(times, keys),
@@ -113,7 +187,32 @@ def spline_methods(times: np.ndarray, keys: Rotation) -> dict[str, qi.Spline]:
 def knot_jump(curve: qi.Spline, times: np.ndarray) -> float:
     """Largest |angular velocity| jump across the interior knots: the value at the knot
     against the left limit, taken from just before the knot and carried to it with the
-    acceleration there (first-order Taylor, so the step size does not show up as a jump)."""
+    acceleration there (first-order Taylor, so the step size does not show up as a jump).
+
+    Parameters
+    ----------
+    curve : Spline
+        A curve of :mod:`quatkit.interpolate`.
+    times : numpy.ndarray
+        Its key times.
+
+    Returns
+    -------
+    float
+        In rad per unit time.
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.demo import knot_jump
+    >>> from quatkit.interpolate import CatmullRom, PiecewiseSlerp
+    >>> keys = Rotation.from_rotvec([[0, 0, 0], [0, 0, 1], [0, 1, 1]])
+    >>> knot_jump(PiecewiseSlerp([0, 1, 2], keys), [0, 1, 2]) > 0.5    # C0 at the knot
+    True
+    >>> knot_jump(CatmullRom([0, 1, 2], keys), [0, 1, 2]) < 1e-6       # C1
+    True
+
+    """
     inner = times[1:-1]
     h = 1e-6 * np.maximum(1, np.abs(inner))
     before = inner - h
@@ -123,7 +222,27 @@ def knot_jump(curve: qi.Spline, times: np.ndarray) -> float:
 
 
 def run_splines(echo=print, png: str | None = None) -> dict[str, dict[str, float]]:
-    """The spline comparison table (and PNG when ``png`` is given and matplotlib exists)."""
+    """The spline comparison table (and PNG when ``png`` is given and matplotlib exists).
+
+    Parameters
+        ----------
+        echo : callable, optional
+            Called with each line of the table (default ``print``).
+        png : str, optional
+            Where to save the figure (needs matplotlib); None for no figure.
+
+        Returns
+        -------
+        dict of str to dict
+            Per method, the figures of the table by column name.
+
+        Examples
+        --------
+        >>> from quatkit.demo import run_splines
+        >>> figures = run_splines(echo=lambda line: None)
+        >>> figures["slerp (piecewise)"]["knot_jump"] > 0.5 > figures["squad"]["knot_jump"]
+        True
+    """
     times, keys = SPLINE_KEY_TIMES, Rotation.from_rotvec(SPLINE_KEY_ROTVECS)
     curves = spline_methods(times, keys)
     t = np.linspace(times[0], times[-1], 6001)
@@ -157,7 +276,20 @@ def run_splines(echo=print, png: str | None = None) -> dict[str, dict[str, float
 
 def shear_keys() -> np.ndarray:
     """The shear example's two keys: the identity, and a turn of 150 degrees about z after a
-    shear and an anisotropic scale (the lecture's "direct shear interpolation" figure)."""
+    shear and an anisotropic scale (the lecture's "direct shear interpolation" figure).
+
+    Returns
+    -------
+    numpy.ndarray, shape (2, 4, 4)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit.demo import shear_keys
+    >>> round(float(np.linalg.det(shear_keys()[1])), 12)     # 1.3 * 0.8
+    1.04
+
+    """
     a1 = np.eye(4)
     shear = np.array([[1.0, 0.8, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
     turn = Rotation.from_euler("z", 150, degrees=True).as_matrix()
@@ -167,14 +299,55 @@ def shear_keys() -> np.ndarray:
 
 def distortion(m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per matrix: the area scale of the xy-square (det of the 2x2 block) and its anisotropy
-    (ratio of its singular values): how far the shape is from the keys' in between."""
+    (ratio of its singular values): how far the shape is from the keys' in between.
+
+    Parameters
+    ----------
+    m : numpy.ndarray, shape (..., 4, 4) or (..., 3, 3)
+        Matrices.
+
+    Returns
+    -------
+    area : numpy.ndarray
+        Determinants of the xy blocks.
+    anisotropy : numpy.ndarray
+        Ratios of their largest to smallest singular value.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit.demo import distortion
+    >>> distortion(np.diag([2.0, 0.5, 1.0]))
+    (np.float64(1.0), np.float64(4.0))
+
+    """
     block = m[..., :2, :2]
     sv = np.linalg.svd(block, compute_uv=False)
     return np.linalg.det(block), sv[..., 0] / np.maximum(sv[..., 1], 1e-300)
 
 
 def run_shear(echo=print, png: str | None = None) -> dict[str, dict[str, float]]:
-    """Direct versus decomposed interpolation of the shear example (table and figure)."""
+    """Direct versus decomposed interpolation of the shear example (table and figure).
+
+    Parameters
+        ----------
+        echo : callable, optional
+            Called with each line of the table (default ``print``).
+        png : str, optional
+            Where to save the figure (needs matplotlib); None for no figure.
+
+        Returns
+        -------
+        dict of str to dict
+            Per method, the figures of the table by column name.
+
+        Examples
+        --------
+        >>> from quatkit.demo import run_shear
+        >>> figures = run_shear(echo=lambda line: None)
+        >>> round(figures["direct (element-wise)"]["min_area"], 4)
+        0.1352
+    """
     from .matrix import AffineInterpolator, interpolate_direct
 
     keys = shear_keys()
@@ -215,7 +388,18 @@ def run_shear(echo=print, png: str | None = None) -> dict[str, dict[str, float]]
 
 
 def demo_track():
-    """The spline demo's keys as a :class:`~quatkit.tracks.Track` (for the viewer and plots)."""
+    """The spline demo's keys as a :class:`~quatkit.tracks.Track` (for the viewer and plots).
+
+    Returns
+    -------
+    Track
+
+    Examples
+    --------
+    >>> from quatkit.demo import demo_track
+    >>> len(demo_track())
+    7
+    """
     from .tracks import Track
 
     return Track("demo keys", SPLINE_KEY_TIMES, Rotation.from_rotvec(SPLINE_KEY_ROTVECS))
@@ -224,7 +408,30 @@ def demo_track():
 def run_all(samples: int = 101, out_dir: str | None = "demo-report", echo=print) -> dict:
     """The whole demo: the three tables, and with ``out_dir`` the report files — angular speed
     per method, the shear squares, the per-method panels of ``quatkit plot`` and the viewer
-    page — whose paths are printed at the end. Returns the tables' figures and the paths."""
+    page — whose paths are printed at the end. Returns the tables' figures and the paths.
+
+    Parameters
+    ----------
+    samples : int, optional
+        Samples of each lerp/nlerp/slerp path. Default 101.
+    out_dir : str, optional
+        The folder for the report files; None for the tables alone.
+    echo : callable, optional
+        Called with each line of the table (default ``print``).
+
+    Returns
+    -------
+    dict
+        The figures of each table and the written paths.
+
+    Examples
+    --------
+    >>> from quatkit.demo import run_all
+    >>> report = run_all(samples=5, out_dir=None, echo=lambda line: None)
+    >>> "lerp_slerp" in report and "shear" in report
+    True
+
+    """
     from pathlib import Path
 
     figures: dict = {"lerp_slerp": run(samples=samples, echo=echo)}
