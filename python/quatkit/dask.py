@@ -164,6 +164,12 @@ class Rotation:
     batch chunks, or lazy Rotations; ``compute()`` gives a :class:`quatkit.Rotation`.
     Pickles (only the graph travels).
 
+    Parameters
+    ----------
+    quat : dask.array.Array, shape (..., 4)
+        Unit quaternions, taken as they are (the ``from_*`` constructors normalize and
+        check; this is their common last step).
+
     Examples
     --------
     >>> import dask.array as da
@@ -188,6 +194,18 @@ class Rotation:
     @staticmethod
     def from_quat(quat: Any, *, scalar_first: bool = False) -> Rotation:
         """Lazy ``quatkit.Rotation.from_quat`` (normalized chunk by chunk).
+
+        Parameters
+        ----------
+        quat : dask or numpy array, shape (..., 4)
+            Quaternions; normalized chunk by chunk.
+        scalar_first : bool, optional
+            Whether the scalar component comes first. Default False.
+
+        Returns
+        -------
+        quatkit.dask.Rotation
+            Lazy rotations, chunked like the input's batch axes.
 
         Examples
         --------
@@ -215,6 +233,18 @@ class Rotation:
     def from_matrix(matrix: Any, *, assume_valid: bool = False) -> Rotation:
         """Lazy ``quatkit.Rotation.from_matrix`` of ``(..., 3, 3)`` matrices.
 
+        Parameters
+        ----------
+        matrix : dask or numpy array, shape (..., 3, 3)
+            Rotation matrices.
+        assume_valid : bool, optional
+            Skip the validity checks (see ``quatkit.Rotation.from_matrix``). Default False.
+
+        Returns
+        -------
+        quatkit.dask.Rotation
+            Lazy rotations, chunked like the input's batch axes.
+
         Examples
         --------
         >>> import dask.array as da
@@ -234,7 +264,29 @@ class Rotation:
 
     @staticmethod
     def from_rotvec(rotvec: Any, degrees: bool = False) -> Rotation:
-        """Lazy ``quatkit.Rotation.from_rotvec`` of ``(..., 3)`` rotation vectors."""
+        """Lazy ``quatkit.Rotation.from_rotvec`` of ``(..., 3)`` rotation vectors.
+
+        Parameters
+        ----------
+        rotvec : dask or numpy array, shape (..., 3)
+            Rotation vectors.
+        degrees : bool, optional
+            Whether their magnitudes are in degrees. Default False.
+
+        Returns
+        -------
+        quatkit.dask.Rotation
+            Lazy rotations, chunked like the input's batch axes.
+
+        Examples
+        --------
+        >>> import dask.array as da
+        >>> import numpy as np
+        >>> from quatkit.dask import Rotation
+        >>> r = Rotation.from_rotvec(da.from_array(np.array([[0, 0, np.pi / 2]] * 3), chunks=2))
+        >>> r.magnitude().compute().round(12)
+        array([1.57079633, 1.57079633, 1.57079633])
+        """
         v = _vectors(rotvec, "rotvec")
         return Rotation(
             _core_map(
@@ -249,7 +301,25 @@ class Rotation:
 
     @staticmethod
     def from_mrp(mrp: Any) -> Rotation:
-        """Lazy ``quatkit.Rotation.from_mrp`` of ``(..., 3)`` modified Rodrigues parameters."""
+        """Lazy ``quatkit.Rotation.from_mrp`` of ``(..., 3)`` modified Rodrigues parameters.
+
+        Parameters
+        ----------
+        mrp : dask or numpy array, shape (..., 3)
+            Modified Rodrigues parameters.
+
+        Returns
+        -------
+        quatkit.dask.Rotation
+            Lazy rotations, chunked like the input's batch axes.
+
+        Examples
+        --------
+        >>> import dask.array as da
+        >>> from quatkit.dask import Rotation
+        >>> Rotation.from_mrp(da.from_array([[0, 0, 1.0]])).as_rotvec().compute().round(12)
+        array([[0.        , 0.        , 3.14159265]])
+        """
         v = _vectors(mrp, "mrp")
         dtype = _float_dtype(v.dtype, "mrp")
         return Rotation(
@@ -260,6 +330,25 @@ class Rotation:
     def from_euler(seq: str, angles: Any, degrees: bool = False) -> Rotation:
         """Lazy ``quatkit.Rotation.from_euler`` of ``(..., 3)`` angles for a three-axis
         ``seq`` (the sequence is checked now, the angles chunk by chunk).
+
+        Parameters
+        ----------
+        seq : str
+            Three axes, ``xyz`` (extrinsic) or ``XYZ`` (intrinsic).
+        angles : dask or numpy array, shape (..., 3)
+            The angles.
+        degrees : bool, optional
+            Whether the angles are in degrees. Default False.
+
+        Returns
+        -------
+        quatkit.dask.Rotation
+            Lazy rotations, chunked like the input's batch axes.
+
+        Raises
+        ------
+        ValueError
+            For an invalid ``seq`` (at once; bad angles raise when computed).
 
         Examples
         --------
@@ -282,6 +371,18 @@ class Rotation:
     @staticmethod
     def from_rotation(rotation: _Rotation, chunks: Any = "auto") -> Rotation:
         """A lazy Rotation over an in-memory :class:`quatkit.Rotation` (no renormalization).
+
+        Parameters
+        ----------
+        rotation : quatkit.Rotation
+            In-memory rotations.
+        chunks : int, tuple or "auto", optional
+            Chunks of the batch axes. Default "auto".
+
+        Returns
+        -------
+        quatkit.dask.Rotation
+            Lazy rotations, chunked like the input's batch axes.
 
         Examples
         --------
@@ -313,10 +414,12 @@ class Rotation:
 
     @property
     def dtype(self) -> np.dtype:
+        """float32 or float64, that of the quaternions."""
         return self._q.dtype
 
     @property
     def single(self) -> bool:
+        """Whether this is a single rotation (no batch axes)."""
         return self._q.ndim == 1
 
     def __len__(self) -> int:
@@ -335,11 +438,49 @@ class Rotation:
         return Rotation(self._q[key + (slice(None),)])
 
     def compute(self, **kwargs: Any) -> _Rotation:
-        """Compute into an in-memory :class:`quatkit.Rotation` (``kwargs`` go to dask)."""
+        """Compute into an in-memory :class:`quatkit.Rotation` (``kwargs`` go to dask).
+
+        Parameters
+        ----------
+        **kwargs
+            Options of ``dask.compute`` (``scheduler=``, ...).
+
+        Returns
+        -------
+        quatkit.Rotation
+
+        Examples
+        --------
+        >>> import dask.array as da
+        >>> import numpy as np
+        >>> from quatkit.dask import Rotation
+        >>> r = Rotation.from_rotvec(da.from_array(np.array([[0, 0, np.pi / 2]] * 3), chunks=2))
+        >>> r.compute().shape
+        (3,)
+        """
         return _raw(self._q.compute(**kwargs))
 
     def persist(self, **kwargs: Any) -> Rotation:
-        """Compute the chunks and keep them in (cluster) memory; still a lazy Rotation."""
+        """Compute the chunks and keep them in (cluster) memory; still a lazy Rotation.
+
+        Parameters
+        ----------
+        **kwargs
+            Options of ``dask.persist``.
+
+        Returns
+        -------
+        quatkit.dask.Rotation
+
+        Examples
+        --------
+        >>> import dask.array as da
+        >>> import numpy as np
+        >>> from quatkit.dask import Rotation
+        >>> r = Rotation.from_rotvec(da.from_array(np.array([[0, 0, np.pi / 2]] * 3), chunks=2))
+        >>> r.persist().shape
+        (3,)
+        """
         return Rotation(self._q.persist(**kwargs))
 
     # -- conversions -----------------------------------------------------------------------
@@ -348,7 +489,28 @@ class Rotation:
         return _core_map(lambda b: fn(_raw(b)), self._q, 1, width, self.dtype, name)
 
     def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> da.Array:
-        """Quaternions ``(..., 4)`` (see ``quatkit.Rotation.as_quat``)."""
+        """Quaternions ``(..., 4)`` (see ``quatkit.Rotation.as_quat``).
+
+        Parameters
+        ----------
+        canonical : bool, optional
+            The representative with ``w >= 0``. Default False.
+        scalar_first : bool, optional
+            Put the scalar first. Default False.
+
+        Returns
+        -------
+        dask.array.Array, shape (..., 4)
+
+        Examples
+        --------
+        >>> import dask.array as da
+        >>> import numpy as np
+        >>> from quatkit.dask import Rotation
+        >>> r = Rotation.from_rotvec(da.from_array(np.array([[0, 0, np.pi / 2]] * 3), chunks=2))
+        >>> r.as_quat(canonical=True).compute()[0].round(12)
+        array([0.        , 0.        , 0.70710678, 0.70710678])
+        """
         q = self._q
         if not canonical and not scalar_first:
             return q
@@ -356,20 +518,93 @@ class Rotation:
         return self._unary(fn, (4,), "rotation")
 
     def as_matrix(self) -> da.Array:
-        """Rotation matrices ``(..., 3, 3)``."""
+        """Rotation matrices ``(..., 3, 3)``.
+
+        Returns
+        -------
+        dask.array.Array, shape (..., 3, 3)
+
+        Examples
+        --------
+        >>> import dask.array as da
+        >>> import numpy as np
+        >>> from quatkit.dask import Rotation
+        >>> r = Rotation.from_rotvec(da.from_array(np.array([[0, 0, np.pi / 2]] * 3), chunks=2))
+        >>> r.as_matrix().compute()[0].round(12)
+        array([[ 0., -1.,  0.],
+               [ 1.,  0.,  0.],
+               [ 0.,  0.,  1.]])
+        """
         return self._unary(lambda r: r.as_matrix(), (3, 3), "rotation")
 
     def as_rotvec(self, degrees: bool = False) -> da.Array:
-        """Rotation vectors ``(..., 3)``."""
+        """Rotation vectors ``(..., 3)``.
+
+        Parameters
+        ----------
+        degrees : bool, optional
+            Magnitudes in degrees. Default False.
+
+        Returns
+        -------
+        dask.array.Array, shape (..., 3)
+
+        Examples
+        --------
+        >>> import dask.array as da
+        >>> import numpy as np
+        >>> from quatkit.dask import Rotation
+        >>> r = Rotation.from_rotvec(da.from_array(np.array([[0, 0, np.pi / 2]] * 3), chunks=2))
+        >>> r.as_rotvec(degrees=True).compute()[0].round(12)
+        array([ 0.,  0., 90.])
+        """
         return self._unary(lambda r: r.as_rotvec(degrees=degrees), (3,), "rotation")
 
     def as_mrp(self) -> da.Array:
-        """Modified Rodrigues parameters ``(..., 3)``."""
+        """Modified Rodrigues parameters ``(..., 3)``.
+
+        Returns
+        -------
+        dask.array.Array, shape (..., 3)
+
+        Examples
+        --------
+        >>> import dask.array as da
+        >>> import numpy as np
+        >>> from quatkit.dask import Rotation
+        >>> r = Rotation.from_rotvec(da.from_array(np.array([[0, 0, np.pi / 2]] * 3), chunks=2))
+        >>> r.as_mrp().compute()[0].round(12)
+        array([0.        , 0.        , 0.41421356])
+        """
         return self._unary(lambda r: r.as_mrp(), (3,), "rotation")
 
     def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = True):
         """Euler angles ``(..., 3)`` (gimbal-lock warnings are off by default: they would be
-        raised on the workers, once per chunk)."""
+        raised on the workers, once per chunk).
+
+        Parameters
+        ----------
+        seq : str
+            Three axes, ``xyz`` (extrinsic) or ``XYZ`` (intrinsic).
+        degrees : bool, optional
+            Angles in degrees. Default False.
+        suppress_warnings : bool, optional
+            Keep the gimbal-lock warning off. Default True.
+
+        Returns
+        -------
+        dask.array.Array, shape (..., 3)
+
+        Examples
+        --------
+        >>> import dask.array as da
+        >>> import numpy as np
+        >>> from quatkit.dask import Rotation
+        >>> r = Rotation.from_rotvec(da.from_array(np.array([[0, 0, np.pi / 2]] * 3), chunks=2))
+        >>> r.as_euler("zyx", degrees=True).compute()[0].round(12)
+        array([90.,  0.,  0.])
+
+        """
         _Rotation.identity().as_euler(seq, suppress_warnings=True)  # the sequence's error now
 
         def fn(r):
@@ -378,13 +613,42 @@ class Rotation:
         return self._unary(fn, (3,), "rotation")
 
     def magnitude(self) -> da.Array:
-        """Rotation angles in radians, batch shape."""
+        """Rotation angles in radians, batch shape.
+
+        Returns
+        -------
+        dask.array.Array
+            The batch shape.
+
+        Examples
+        --------
+        >>> import dask.array as da
+        >>> import numpy as np
+        >>> from quatkit.dask import Rotation
+        >>> r = Rotation.from_rotvec(da.from_array(np.array([[0, 0, np.pi / 2]] * 3), chunks=2))
+        >>> float(r.magnitude().sum().compute().round(12))
+        4.71238898
+        """
         return self._unary(lambda r: r.magnitude(), (), "rotation")
 
     # -- algebra ---------------------------------------------------------------------------
 
     def inv(self) -> Rotation:
-        """Inverse rotations (lazy)."""
+        """Inverse rotations (lazy).
+
+        Returns
+        -------
+        quatkit.dask.Rotation
+
+        Examples
+        --------
+        >>> import dask.array as da
+        >>> import numpy as np
+        >>> from quatkit.dask import Rotation
+        >>> r = Rotation.from_rotvec(da.from_array(np.array([[0, 0, np.pi / 2]] * 3), chunks=2))
+        >>> r.inv().as_rotvec().compute()[0, 2].round(12)
+        np.float64(-1.570796326795)
+        """
         return Rotation(self._unary(lambda r: r.inv().as_quat(), (4,), "rotation"))
 
     def __pow__(self, n: Any, modulus: None = None) -> Rotation:
@@ -419,7 +683,31 @@ class Rotation:
 
     def apply(self, vectors: Any, inverse: bool = False) -> da.Array:
         """Rotate ``(..., 3)`` vectors (a dask array, chunks aligned with the rotations';
-        a single rotation or a single vector broadcasts)."""
+        a single rotation or a single vector broadcasts).
+
+        Parameters
+        ----------
+        vectors : dask or numpy array, shape (..., 3)
+            The vectors.
+        inverse : bool, optional
+            Apply the inverse rotations. Default False.
+
+        Returns
+        -------
+        dask.array.Array, shape (..., 3)
+
+        Examples
+        --------
+        >>> import dask.array as da
+        >>> import numpy as np
+        >>> from quatkit.dask import Rotation
+        >>> r = Rotation.from_rotvec(da.from_array(np.array([[0, 0, np.pi / 2]] * 3), chunks=2))
+        >>> r.apply(da.from_array(np.eye(3), chunks=2)).compute().round(12)
+        array([[ 0.,  1.,  0.],
+               [-1.,  0.,  0.],
+               [ 0.,  0.,  1.]])
+
+        """
         v = _vectors(vectors, "vectors")
         a, b = _broadcast_batch(self._q, 1, v, 1, "apply")
         dtype = np.result_type(a.dtype, _float_dtype(b.dtype, "vectors"))
@@ -431,6 +719,16 @@ class Rotation:
 
     def mean(self, weights: Any = None) -> _Rotation:
         """See :func:`mean`: computes and returns an in-memory single ``quatkit.Rotation``.
+
+        Parameters
+        ----------
+        weights : dask or numpy array of the batch shape, optional
+            Non-negative weights.
+
+        Returns
+        -------
+        quatkit.Rotation
+            A single rotation.
 
         Examples
         --------
@@ -484,6 +782,7 @@ def mean(rotations: Rotation, weights: Any = None) -> _Rotation:
     Parameters
     ----------
     rotations : quatkit.dask.Rotation
+        The lazy rotations to average.
     weights : dask or numpy array of the batch shape, optional
         Non-negative; checked on the workers (a negative or non-finite weight is a
         ``ValueError`` naming its chunk).
@@ -569,6 +868,17 @@ def mean(rotations: Rotation, weights: Any = None) -> _Rotation:
 def slerp(q0: Any, q1: Any, t: Any) -> Rotation:
     """Element-wise slerp between lazy rotations at ``t`` (dask array, numpy or scalar,
     broadcast against the batch), as ``quatkit.slerp`` of two Rotations.
+
+    Parameters
+    ----------
+    q0, q1 : quatkit.dask.Rotation or quatkit.Rotation
+        Rotations at ``t = 0`` and ``t = 1``.
+    t : dask or numpy array, or float
+        Interpolation parameters.
+
+    Returns
+    -------
+    quatkit.dask.Rotation
 
     Examples
     --------
@@ -695,8 +1005,11 @@ def resample(
     Parameters
     ----------
     times : dask or numpy array, shape (n,)
+        Key times, strictly increasing.
     rotations : quatkit.dask.Rotation, shape (n,)
+        Key rotations, chunked along time.
     new_times : dask or numpy array, any shape
+        Where to evaluate; any order.
     method : str
         One of :data:`LOCAL_METHODS` (``slerp``, ``catmull-rom``, ``squad``,
         ``kochanek-bartels``, ``hermite``, ``cumulative-bspline``, the approximating
