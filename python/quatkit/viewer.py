@@ -64,7 +64,34 @@ def _speed(c, t: np.ndarray) -> np.ndarray:
 
 
 def page_data(track: Track, methods: Sequence[str], fps: float = 60.0, duration: float = 0.0):
-    """The JSON the page embeds: keys, and per method dense samples and angular speed."""
+    """The JSON the page embeds: keys, and per method dense samples and angular speed.
+
+    Parameters
+    ----------
+    track : Track
+        The keys.
+    methods : sequence of str
+        Methods to sample.
+    fps : float, optional
+        Samples per unit time. Default 60.
+    duration : float, optional
+        Playback length in seconds (0: the track's own).
+
+    Returns
+    -------
+    dict
+        JSON-ready data.
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.tracks import Track
+    >>> keys = Track("box", [0, 1, 2], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1.5], [1, 0, 1]]))
+    >>> from quatkit.viewer import page_data
+    >>> data = page_data(keys, ["slerp", "squad"], fps=10)
+    >>> sorted(data["methods"])
+    ['slerp', 'squad']
+    """
     if len(track) < 2:
         raise ValueError(f"track {track.name!r} has one key; the viewer needs at least 2")
     if not methods:
@@ -138,7 +165,37 @@ def skeleton_page_data(
 ) -> dict:
     """The JSON a skeleton page embeds (see the module docstring for the layout): the
     hierarchy, rest poses, the slerp local poses at the key times, each other method's
-    quantized difference from slerp, the box the motion spans and the selected joint."""
+    quantized difference from slerp, the box the motion spans and the selected joint.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton.
+    methods : sequence of str
+        Methods of the menu.
+    joint : str, optional
+        The joint whose panels show first (default: the root).
+    duration : float, optional
+        Playback length in seconds (0: the motion's own).
+    **_ignored
+        Options of :func:`page_data` that a skeleton page has no use for.
+
+    Returns
+    -------
+    dict
+        JSON-ready data.
+
+    Examples
+    --------
+    >>> from quatkit.skeleton import Keys, Skeleton
+    >>> from quatkit.viewer import skeleton_page_data
+    >>> arm = Skeleton(["a", "b"], [-1, 0], rest_translations=[[0, 1, 0], [0, 1, 0]],
+    ...                translations=[Keys([0, 1], [[0, 1, 0], [2, 1, 0]]), None])
+    >>> data = skeleton_page_data(arm, ["slerp"])
+    >>> data["t0"], data["t1"], sorted(data["methods"])
+    (0.0, 1.0, ['slerp'])
+
+    """
     if not methods:
         raise ValueError("name at least one method")
     for name in methods:
@@ -315,7 +372,40 @@ def page(
     """The HTML text of the viewer for ``track`` — a :class:`~quatkit.tracks.Track`, or a
     :class:`~quatkit.tracks.Skeleton` drawn as a figure (``joint=`` picks the joint whose
     panels show first) — with ``methods`` (default :data:`DEFAULT_METHODS`; ``kw`` as for
-    :func:`page_data` / :func:`skeleton_page_data`)."""
+    :func:`page_data` / :func:`skeleton_page_data`).
+
+    Parameters
+    ----------
+    track : Track or Skeleton
+        What to show.
+    methods : sequence of str, optional
+        Interpolation methods of the menu.
+    title : str, optional
+        The page title (default names the track).
+    **kw
+        Passed to :func:`page_data` or :func:`skeleton_page_data`.
+
+    Returns
+    -------
+    str
+        A complete HTML document.
+
+    Raises
+    ------
+    ValueError
+        For an unknown method.
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.tracks import Track
+    >>> keys = Track("box", [0, 1, 2], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1.5], [1, 0, 1]]))
+    >>> from quatkit.viewer import page
+    >>> html = page(keys, ["slerp"], title="box")
+    >>> html.startswith("<!DOCTYPE html>"), "<title>box — quatkit viewer</title>" in html
+    (True, True)
+
+    """
     methods = list(methods or DEFAULT_METHODS)
     if isinstance(track, Skeleton):
         payload = skeleton_page_data(track, methods, **kw)
@@ -335,7 +425,34 @@ def page(
 
 
 def write_page(path: str | os.PathLike, track: Track, methods=None, **kw) -> Path:
-    """Write the viewer page to ``path`` (atomically) and return the path."""
+    """Write the viewer page to ``path`` (atomically) and return the path.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The HTML file to write.
+    track : Track or Skeleton
+        What to show.
+    methods : sequence of str, optional
+        Interpolation methods of the menu.
+    **kw
+        Passed to :func:`page`.
+
+    Returns
+    -------
+    pathlib.Path
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.tracks import Track
+    >>> keys = Track("box", [0, 1, 2], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1.5], [1, 0, 1]]))
+    >>> import pathlib, tempfile
+    >>> from quatkit.viewer import write_page
+    >>> out = write_page(pathlib.Path(tempfile.mkdtemp()) / "box.html", keys)
+    >>> out.suffix
+    '.html'
+    """
     text = page(track, methods, **kw)
     with atomic_output(path) as handle:
         handle.write(text)
