@@ -55,52 +55,57 @@ fn horner<T: Real>(c: &[f64], x: T) -> T {
     c.iter().rev().fold(T::ZERO, |acc, &k| acc * x + T::from_f64(k))
 }
 
+/// `(θ − sin θ)/θ³ = Σ (−1)ᵏ θ²ᵏ/(2k + 3)!`: the coefficients in `θ²` (the lane kernels
+/// share them).
+pub(crate) const JAC_C2_SERIES: [f64; 10] = [
+    1.0 / 6.0,
+    -1.0 / 120.0,
+    1.0 / 5040.0,
+    -1.0 / 362_880.0,
+    1.0 / 39_916_800.0,
+    -1.0 / 6_227_020_800.0,
+    1.0 / 1_307_674_368_000.0,
+    -1.0 / 355_687_428_096_000.0,
+    1.0 / 121_645_100_408_832_000.0,
+    -1.0 / 51_090_942_171_709_440_000.0,
+];
+
 /// `(θ − sin θ)/θ³` from `θ`; the series below 1 (the closed form cancels for small θ).
 pub(crate) fn jac_c2<T: Real>(theta: T) -> T {
-    const S: [f64; 10] = [
-        1.0 / 6.0,
-        -1.0 / 120.0,
-        1.0 / 5040.0,
-        -1.0 / 362_880.0,
-        1.0 / 39_916_800.0,
-        -1.0 / 6_227_020_800.0,
-        1.0 / 1_307_674_368_000.0,
-        -1.0 / 355_687_428_096_000.0,
-        1.0 / 121_645_100_408_832_000.0,
-        -1.0 / 51_090_942_171_709_440_000.0,
-    ];
     if theta < T::ONE {
-        horner(&S, theta * theta)
+        horner(&JAC_C2_SERIES, theta * theta)
     } else {
         (theta - theta.sin()) / (theta * theta * theta)
     }
 }
 
+/// `(1 − h·cot h)/h² = Σ b_k h²ᵏ`: 1/3, 1/45, 2/945, 1/4725, ... (Bernoulli numbers), the
+/// coefficients in `h²` (the lane kernels share them).
+pub(crate) const INV_JAC_B_SERIES: [f64; 18] = [
+    0.333_333_333_333_333_3,
+    0.022_222_222_222_222_223,
+    0.002_116_402_116_402_116_5,
+    0.000_211_640_211_640_211_65,
+    2.137_779_915_557_693_5e-5,
+    2.164_404_280_806_397_2e-6,
+    2.192_594_785_187_377_8e-7,
+    2.221_460_878_997_967_8e-8,
+    2.250_784_651_680_899_4e-9,
+    2.280_515_120_459_218_3e-10,
+    2.310_643_259_900_262_4e-11,
+    2.341_170_681_982_488_2e-12,
+    2.372_101_740_023_365_3e-13,
+    2.403_441_533_330_770_5e-14,
+    2.435_195_402_918_336_7e-15,
+    2.467_368_804_517_207_5e-16,
+    2.499_967_277_122_081e-17,
+    2.532_996_435_740_635e-18,
+];
+
 /// `(1 − h·cot h)/h²` from `h`, `sin h` and `cos h` (`h ∈ [0, π)`); the series below 1.
 pub(crate) fn inv_jac_b<T: Real>(h: T, s: T, c: T) -> T {
-    // (1 - h cot h)/h^2 = sum_k b_k h^(2k): 1/3, 1/45, 2/945, 1/4725, ... (Bernoulli numbers)
-    const B: [f64; 18] = [
-        0.333_333_333_333_333_3,
-        0.022_222_222_222_222_223,
-        0.002_116_402_116_402_116_5,
-        0.000_211_640_211_640_211_65,
-        2.137_779_915_557_693_5e-5,
-        2.164_404_280_806_397_2e-6,
-        2.192_594_785_187_377_8e-7,
-        2.221_460_878_997_967_8e-8,
-        2.250_784_651_680_899_4e-9,
-        2.280_515_120_459_218_3e-10,
-        2.310_643_259_900_262_4e-11,
-        2.341_170_681_982_488_2e-12,
-        2.372_101_740_023_365_3e-13,
-        2.403_441_533_330_770_5e-14,
-        2.435_195_402_918_336_7e-15,
-        2.467_368_804_517_207_5e-16,
-        2.499_967_277_122_081e-17,
-        2.532_996_435_740_635e-18,
-    ];
     if h < T::ONE {
-        horner(&B, h * h)
+        horner(&INV_JAC_B_SERIES, h * h)
     } else {
         (T::ONE - h * c / s) / (h * h)
     }
@@ -408,6 +413,10 @@ impl<T: Real> DualQuat<T> {
     /// linear velocity, exact for pure translations, identical poses and half turns.
     #[must_use]
     pub fn sclerp(self, b: Self, tau: T) -> Self {
+        // from the nearer end, `b·(b⁻¹·a)^(1−τ)` above ½: half the step to round
+        if tau > T::HALF {
+            return b.sclerp(self, T::ONE - tau);
+        }
         let d = self.conjugate() * b;
         let d = if d.real.w < T::ZERO { Self { real: -d.real, dual: -d.dual } } else { d };
         let (w, v) = d.to_exp_coords();

@@ -25,6 +25,7 @@
 //! - `stats.rs`: chordal mean, reduction by symmetry groups, vector alignment (Wahba);
 //! - `matrix.rs`: polar decomposition, nearest rotations, affine decomposition;
 //! - `rigid.rs`: rigid motions (poses, dual quaternions, exp coordinates, sclerp, blending);
+//! - `rigid_lanes.rs`: exponential coordinates both ways and sclerp on lane blocks;
 //! - `streaming.rs`: the block loops of renormalized compose, rotate and to_matrix;
 //! - `lanes.rs`: slerp on lane blocks (polynomial atan and sinc);
 //! - `euler_lanes.rs`: Euler angles on lane blocks (polynomial atan2).
@@ -36,6 +37,7 @@ mod interp;
 pub(crate) mod lanes;
 mod matrix;
 mod rigid;
+mod rigid_lanes;
 mod rotate;
 mod stats;
 mod streaming;
@@ -55,7 +57,7 @@ use crate::error::{Error, Result};
 /// Number of elements of `width` scalars in `s`, or a length error.
 #[inline]
 pub(crate) fn count(what: &'static str, s: usize, width: usize) -> Result<usize> {
-    if s.is_multiple_of(width) {
+    if s % width == 0 {
         Ok(s / width)
     } else {
         Err(Error::Length { what, expected: (s / width + 1) * width, got: s })

@@ -260,26 +260,42 @@ pub fn pose_from_dual_quat<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
 
 /// Exponential coordinates `(ω, v)` of poses, `|ω| ≤ π`.
 pub fn pose_to_exp_coords<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
-    map(p, 7, out, 6, |_, x, o| {
-        let (q, t) = load_pose(x);
-        let q = if q.w < T::ZERO { -q } else { q };
-        let (w, v) = inv_left_jacobian_mul(q, t);
-        w.store(o);
-        v.store(&mut o[3..]);
-        Ok(())
-    })
+    super::map_blocks(
+        p,
+        7,
+        out,
+        6,
+        |_, x, o| {
+            let (q, t) = load_pose(x);
+            let q = if q.w < T::ZERO { -q } else { q };
+            let (w, v) = inv_left_jacobian_mul(q, t);
+            w.store(o);
+            v.store(&mut o[3..]);
+            Ok(())
+        },
+        // polynomial atan on lane blocks (libm's atan2 was most of the time)
+        super::rigid_lanes::to_exp_coords_rows,
+    )
 }
 
 /// Poses of exponential coordinates; errors on non-finite input.
 pub fn pose_from_exp_coords<T: Real>(e: &[T], out: &mut [T]) -> Result<()> {
     check_finite("exp_coords", e, 6)?;
-    map(e, 6, out, 7, |_, x, o| {
-        let w = Vec3::load(x);
-        let v = Vec3::load(&x[3..]);
-        let (q, t) = exp_coords_pose(w, v);
-        store_pose(q, t, o);
-        Ok(())
-    })
+    super::map_blocks(
+        e,
+        6,
+        out,
+        7,
+        |_, x, o| {
+            let w = Vec3::load(x);
+            let v = Vec3::load(&x[3..]);
+            let (q, t) = exp_coords_pose(w, v);
+            store_pose(q, t, o);
+            Ok(())
+        },
+        // polynomial sinc/cos of the half angle on lane blocks
+        super::rigid_lanes::from_exp_coords_rows,
+    )
 }
 
 /// Three operands `(a: width wa, b: width wb, t: width 1)`, each of one element or `n`.
@@ -320,21 +336,20 @@ pub fn pose_pow<T: Real>(p: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Screw linear interpolation `a·(a⁻¹·b)^t` of poses (see [`DualQuat::sclerp`]); each of
-/// `a`, `b`, `t` broadcast when of one element. Errors on non-finite `t` (the poses are
-/// the library's own, trusted unit rotations).
+/// `a`, `b`, `t` broadcast when of one element. Computed from the nearer end (`b·(b⁻¹·a)^(1−t)`
+/// for `t > ½`), on lane blocks (polynomial atan, sinc and cos). Errors on non-finite `t`
+/// (the poses are the library's own, trusted unit rotations).
 pub fn pose_sclerp<T: Real>(a: &[T], b: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_finite("t", t, 1)?;
-    zip3((a, 7), (b, 7), t, out, 7, |x, y, s, o| {
-        let (qa, ta) = load_pose(x);
-        let (qb, tb) = load_pose(y);
-        // relative pose a⁻¹·b, the shorter way
-        let qai = qa.conjugate();
-        let qd = qai * qb;
-        let qd = if qd.w < T::ZERO { -qd } else { qd };
-        let td = qai.mul_vec3(tb - ta);
-        let (w, v) = inv_left_jacobian_mul(qd, td);
-        let (qs, ts) = exp_coords_pose(w * s, v * s);
-        store_pose((qa * qs).renormalize(), ta + qa.mul_vec3(ts), o);
+    let (n, [sa, sb, st]) = broadcast([count("a", a.len(), 7)?, count("b", b.len(), 7)?, t.len()])?;
+    check_out(out.len(), n, 7)?;
+    super::parallel_rows(out, 7, |start, rows| {
+        super::rigid_lanes::sclerp_rows(a, b, t, (sa, sb, st), start, rows);
+        for (k, o) in rows.chunks_exact(7).enumerate() {
+            let i = start + k;
+            super::finite_row(i, &[&[t[st * i]]], o)?;
+        }
+        Ok(())
     })
 }
 

@@ -1,0 +1,468 @@
+//! Rigid-motion kernels on lane blocks: exponential coordinates both ways and sclerp, whose
+//! scalar rows spend their time in libm's `atan2`, `sin` and `cos` (which do not vectorize).
+//!
+//! The formulas are those of `dual_quat.rs` (`inv_left_jacobian_mul`, `exp_coords_pose`)
+//! with the lane primitives of [`super::lanes`]: the half angle of the log by `atan_unit`
+//! (reflected above π/4, `atan2(s, c) = π/2 − atan(c/s)`), the half-angle `sinc` and `cos` of
+//! the exp by `sinc_cos`, and the same power series below 1 (`JAC_C2_SERIES`,
+//! `INV_JAC_B_SERIES`). Arithmetic is in f64 for both float types. As in `lanes.rs`, the
+//! last short block is padded (identity rows) and a row outside the reduction's range
+//! (`|θ/2| > T_LIMIT`) takes the scalar formula on its own, so a row's result never depends
+//! on its position in the batch.
+//!
+//! This file provides: `to_exp_coords_rows`, `from_exp_coords_rows`, `sclerp_rows` (and the
+//! lane `log_lanes` / `exp_lanes` they share).
+
+use multiversion::multiversion;
+
+use super::lanes::{atan_unit, load_rows, load_rows_padded, sinc_cos, Lane, LANES, T_LIMIT};
+use super::matrix_entries;
+use crate::dual_quat::{exp_coords_pose, INV_JAC_B_SERIES, JAC_C2_SERIES};
+use crate::quat::Quat;
+use crate::real::Real;
+use crate::vec3::Vec3;
+
+type V3 = [Lane; 3];
+type Q4 = [Lane; 4];
+
+const IDENTITY_POSE: [f64; 7] = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
+
+/// `Σ c_k x^k` on every lane.
+#[inline(always)]
+fn horner_lanes(c: &[f64], x: &Lane) -> Lane {
+    let mut acc = [0.0; LANES];
+    for &k in c.iter().rev() {
+        for l in 0..LANES {
+            acc[l] = acc[l] * x[l] + k;
+        }
+    }
+    acc
+}
+
+#[inline(always)]
+fn cross(a: &V3, b: &V3) -> V3 {
+    let mut o = [[0.0; LANES]; 3];
+    for l in 0..LANES {
+        o[0][l] = a[1][l] * b[2][l] - a[2][l] * b[1][l];
+        o[1][l] = a[2][l] * b[0][l] - a[0][l] * b[2][l];
+        o[2][l] = a[0][l] * b[1][l] - a[1][l] * b[0][l];
+    }
+    o
+}
+
+/// `inv_left_jacobian_mul` on lanes: the exponential coordinates `(ω, J(ω)⁻¹·t)` of poses
+/// with unit rotations `q`, `q_w ≥ 0` (the angle `2·atan2(|q_v|, q_w)` in `[0, π]`).
+#[inline(always)]
+fn log_lanes(q: &Q4, t: &V3) -> (V3, V3) {
+    let (mut s, mut ratio, mut reflect) = ([0.0; LANES], [0.0; LANES], [false; LANES]);
+    for l in 0..LANES {
+        s[l] = (q[0][l] * q[0][l] + q[1][l] * q[1][l] + q[2][l] * q[2][l]).sqrt();
+        let c = q[3][l];
+        reflect[l] = s[l] > c;
+        ratio[l] = if reflect[l] {
+            c / s[l]
+        } else if c > 0.0 {
+            s[l] / c
+        } else {
+            0.0
+        };
+    }
+    let a = atan_unit(&ratio);
+    let (mut h, mut h2) = ([0.0; LANES], [0.0; LANES]);
+    let mut w = [[0.0; LANES]; 3];
+    for l in 0..LANES {
+        h[l] = if reflect[l] { core::f64::consts::FRAC_PI_2 - a[l] } else { a[l] };
+        h2[l] = h[l] * h[l];
+        // ω = 2h/sin h · vector part (2 at h = 0)
+        let k = if s[l] > 0.0 { 2.0 * h[l] / s[l] } else { 2.0 };
+        for c in 0..3 {
+            w[c][l] = q[c][l] * k;
+        }
+    }
+    let series = horner_lanes(&INV_JAC_B_SERIES, &h2);
+    let mut b = [0.0; LANES];
+    for l in 0..LANES {
+        let closed = (1.0 - h[l] * q[3][l] / s[l]) / h2[l];
+        b[l] = 0.25 * if h[l] < 1.0 { series[l] } else { closed };
+    }
+    let wt = cross(&w, t);
+    let wwt = cross(&w, &wt);
+    let mut v = [[0.0; LANES]; 3];
+    for c in 0..3 {
+        for l in 0..LANES {
+            v[c][l] = t[c][l] - wt[c][l] * 0.5 + wwt[c][l] * b[l];
+        }
+    }
+    (w, v)
+}
+
+/// `exp_coords_pose` on lanes: the pose `(exp(ω), J(ω)·v)`. Lanes whose half angle is beyond
+/// the reduction's range (or NaN) get `scalar[l] = true` and a placeholder.
+#[inline(always)]
+fn exp_lanes(w: &V3, v: &V3, scalar: &mut [bool; LANES]) -> (Q4, V3) {
+    let (mut th2, mut half) = ([0.0; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        th2[l] = w[0][l] * w[0][l] + w[1][l] * w[1][l] + w[2][l] * w[2][l];
+        let x = th2[l].sqrt() * 0.5;
+        let bad = !(x <= T_LIMIT);
+        scalar[l] |= bad;
+        half[l] = if bad { 0.0 } else { x };
+    }
+    let (s, c) = sinc_cos(&half);
+    let series = horner_lanes(&JAC_C2_SERIES, &th2);
+    let mut q = [[0.0; LANES]; 4];
+    let (mut a, mut b) = ([0.0; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        for k in 0..3 {
+            q[k][l] = w[k][l] * (0.5 * s[l]);
+        }
+        q[3][l] = c[l];
+        // (1 − cos θ)/θ² = ½·sinc²(θ/2); (θ − sin θ)/θ³ = (1 − sinc·cos)/θ² above θ = 1
+        a[l] = 0.5 * s[l] * s[l];
+        b[l] = if th2[l] < 1.0 { series[l] } else { (1.0 - s[l] * c[l]) / th2[l] };
+    }
+    let wv = cross(w, v);
+    let wwv = cross(w, &wv);
+    let mut t = [[0.0; LANES]; 3];
+    for k in 0..3 {
+        for l in 0..LANES {
+            t[k][l] = v[k][l] + wv[k][l] * a[l] + wwv[k][l] * b[l];
+        }
+    }
+    (q, t)
+}
+
+/// Widened lanes of a block of `W`-scalar rows `base..base + m` (padded with `pad`).
+#[inline(always)]
+fn widen<T: Real, const W: usize>(x: &[T], base: usize, m: usize, pad: [f64; W]) -> [Lane; W] {
+    let rows: [[T; LANES]; W] =
+        if m == LANES { load_rows(x, 1, base) } else { load_rows_padded(x, base, m, pad.map(T::from_f64)) };
+    let mut out = [[0.0; LANES]; W];
+    for c in 0..W {
+        for l in 0..LANES {
+            out[c][l] = rows[c][l].to_f64();
+        }
+    }
+    out
+}
+
+/// Exponential coordinates of the poses `start..start + out.len()/6` (rows of 7 scalars);
+/// returns the rows written: all of them.
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
+pub(crate) fn to_exp_coords_rows<T: Real>(p: &[T], start: usize, out: &mut [T]) -> usize {
+    let rows = out.len() / 6;
+    let mut done = 0;
+    while done < rows {
+        let m = (rows - done).min(LANES);
+        let x = widen::<T, 7>(p, start + done, m, IDENTITY_POSE);
+        let mut q = [[0.0; LANES]; 4];
+        for l in 0..LANES {
+            let sign = if x[3][l] < 0.0 { -1.0 } else { 1.0 };
+            for c in 0..4 {
+                q[c][l] = x[c][l] * sign;
+            }
+        }
+        let (w, v) = log_lanes(&q, &[x[4], x[5], x[6]]);
+        let block = &mut out[6 * done..6 * (done + m)];
+        for l in 0..m {
+            for c in 0..3 {
+                block[6 * l + c] = T::from_f64(w[c][l]);
+                block[6 * l + 3 + c] = T::from_f64(v[c][l]);
+            }
+        }
+        done += m;
+    }
+    done
+}
+
+/// Poses of the exponential coordinates `start..start + out.len()/7` (rows of 6 scalars);
+/// returns the rows written: all of them (rows beyond the lanes' range by the scalar formula).
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
+pub(crate) fn from_exp_coords_rows<T: Real>(e: &[T], start: usize, out: &mut [T]) -> usize {
+    let rows = out.len() / 7;
+    let mut done = 0;
+    while done < rows {
+        let m = (rows - done).min(LANES);
+        let x = widen::<T, 6>(e, start + done, m, [0.0; 6]);
+        let mut scalar = [false; LANES];
+        let (q, t) = exp_lanes(&[x[0], x[1], x[2]], &[x[3], x[4], x[5]], &mut scalar);
+        let block = &mut out[7 * done..7 * (done + m)];
+        for l in 0..m {
+            let o = &mut block[7 * l..7 * l + 7];
+            if scalar[l] {
+                let row = &e[6 * (start + done + l)..];
+                let (q, t) = exp_coords_pose(Vec3::load(row), Vec3::load(&row[3..]));
+                q.store(o);
+                t.store(&mut o[4..]);
+                continue;
+            }
+            for c in 0..4 {
+                o[c] = T::from_f64(q[c][l]);
+            }
+            for c in 0..3 {
+                o[4 + c] = T::from_f64(t[c][l]);
+            }
+        }
+        done += m;
+    }
+    done
+}
+
+/// The scalar sclerp of one pair of poses at `s` (the lane formula, row by row): from the
+/// nearer end, `a·(a⁻¹·b)^s` for `s ≤ ½` and `b·(b⁻¹·a)^(1−s)` otherwise (the step, and the
+/// rounding of everything scaled by it, at most half the relative motion; `1 − s` is exact
+/// there), the relative rotation taken with `w ≥ 0` (the shorter screw).
+pub(crate) fn sclerp_row<T: Real>(x: &[T], y: &[T], s: T, o: &mut [T]) {
+    let (x, y, s) = if s > T::HALF { (y, x, T::ONE - s) } else { (x, y, s) };
+    let (qa, ta) = (Quat::load(x), Vec3::load(&x[4..]));
+    let (qb, tb) = (Quat::load(y), Vec3::load(&y[4..]));
+    let qai = qa.conjugate();
+    let qd = qai * qb;
+    let qd = if qd.w < T::ZERO { -qd } else { qd };
+    let td = qai.mul_vec3(tb - ta);
+    let (w, v) = crate::dual_quat::inv_left_jacobian_mul(qd, td);
+    let (qs, ts) = exp_coords_pose(w * s, v * s);
+    (qa * qs).renormalize().store(o);
+    (ta + qa.mul_vec3(ts)).store(&mut o[4..]);
+}
+
+/// Sclerps the broadcast batch's elements `start..start + out.len()/7` (`sa`, `sb`, `st`:
+/// 0 for an operand given once, 1 otherwise) on lane blocks (see [`sclerp_row`], whose
+/// formula it follows); rows with `|t|` beyond `T_LIMIT` by [`sclerp_row`] itself.
+#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
+pub(crate) fn sclerp_rows<T: Real>(
+    a: &[T],
+    b: &[T],
+    t: &[T],
+    (sa, sb, st): (usize, usize, usize),
+    start: usize,
+    out: &mut [T],
+) {
+    let rows = out.len() / 7;
+    let mut done = 0;
+    while done < rows {
+        let base = start + done;
+        let m = (rows - done).min(LANES);
+        let (mut pa, mut pb) = ([[0.0; LANES]; 7], [[0.0; LANES]; 7]);
+        let mut s = [0.0; LANES];
+        for c in 0..7 {
+            pa[c] = [IDENTITY_POSE[c]; LANES];
+            pb[c] = [IDENTITY_POSE[c]; LANES];
+        }
+        for l in 0..m {
+            let i = base + l;
+            let (x, y) = (&a[7 * sa * i..7 * sa * i + 7], &b[7 * sb * i..7 * sb * i + 7]);
+            for c in 0..7 {
+                pa[c][l] = x[c].to_f64();
+                pb[c][l] = y[c].to_f64();
+            }
+            s[l] = t[st * i].to_f64();
+        }
+        let mut scalar = [false; LANES];
+        // from the nearer end (see `sclerp_row`)
+        for l in 0..LANES {
+            let swap = s[l] > 0.5;
+            if swap {
+                for c in 0..7 {
+                    core::mem::swap(&mut pa[c][l], &mut pb[c][l]);
+                }
+                s[l] = 1.0 - s[l];
+            }
+            let far = !(s[l].abs() <= T_LIMIT);
+            scalar[l] |= far;
+            if far {
+                s[l] = 0.0;
+            }
+        }
+        let (mut qd, mut td) = ([[0.0; LANES]; 4], [[0.0; LANES]; 3]);
+        let mut rot = [[0.0; LANES]; 9];
+        for l in 0..LANES {
+            let (ax, ay, az, aw) = (pa[0][l], pa[1][l], pa[2][l], pa[3][l]);
+            let (bx, by, bz, bw) = (pb[0][l], pb[1][l], pb[2][l], pb[3][l]);
+            // conj(a)·b, the order of operations of `Quat`'s product
+            let d = [
+                aw * bx + -ax * bw + (-ay * bz - -az * by),
+                aw * by + -ay * bw + (-az * bx - -ax * bz),
+                aw * bz + -az * bw + (-ax * by - -ay * bx),
+                aw * bw - (-ax * bx + -ay * by + -az * bz),
+            ];
+            let sign = if d[3] < 0.0 { -1.0 } else { 1.0 };
+            for c in 0..4 {
+                qd[c][l] = d[c] * sign;
+            }
+            let r = matrix_entries(ax, ay, az, aw);
+            for k in 0..9 {
+                rot[k][l] = r[k];
+            }
+            let dt = [pb[4][l] - pa[4][l], pb[5][l] - pa[5][l], pb[6][l] - pa[6][l]];
+            for c in 0..3 {
+                td[c][l] = r[c] * dt[0] + r[3 + c] * dt[1] + r[6 + c] * dt[2];
+            }
+        }
+        let (mut w, mut v) = log_lanes(&qd, &td);
+        for c in 0..3 {
+            for l in 0..LANES {
+                w[c][l] *= s[l];
+                v[c][l] *= s[l];
+            }
+        }
+        let (qs, ts) = exp_lanes(&w, &v, &mut scalar);
+        let block = &mut out[7 * done..7 * (done + m)];
+        for l in 0..m {
+            let o = &mut block[7 * l..7 * l + 7];
+            if scalar[l] {
+                let i = base + l;
+                sclerp_row(&a[7 * sa * i..], &b[7 * sb * i..], t[st * i], o);
+                continue;
+            }
+            let (px, py, pz, pw) = (pa[0][l], pa[1][l], pa[2][l], pa[3][l]);
+            let (rx, ry, rz, rw) = (qs[0][l], qs[1][l], qs[2][l], qs[3][l]);
+            let q = [
+                pw * rx + px * rw + (py * rz - pz * ry),
+                pw * ry + py * rw + (pz * rx - px * rz),
+                pw * rz + pz * rw + (px * ry - py * rx),
+                pw * rw - (px * rx + py * ry + pz * rz),
+            ];
+            let q = Quat::from_array(q).renormalize();
+            for c in 0..4 {
+                o[c] = T::from_f64(q.to_array()[c]);
+            }
+            let r = |k: usize| rot[k][l];
+            let (sx, sy, sz) = (ts[0][l], ts[1][l], ts[2][l]);
+            o[4] = T::from_f64(pa[4][l] + (r(0) * sx + r(1) * sy + r(2) * sz));
+            o[5] = T::from_f64(pa[5][l] + (r(3) * sx + r(4) * sy + r(5) * sz));
+            o[6] = T::from_f64(pa[6][l] + (r(6) * sx + r(7) * sy + r(8) * sz));
+        }
+        done += m;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dual_quat::inv_left_jacobian_mul;
+
+    fn lcg(state: &mut u64) -> f64 {
+        *state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        (*state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+
+    /// Poses whose rotation angles sweep the branch points: 0, tiny, the series switches
+    /// (θ = 1 for the exp, half angle 1 for the log), near and at π, random.
+    fn poses(n: usize) -> Vec<f64> {
+        let mut st = 7u64;
+        let special = [
+            0.0,
+            1e-12,
+            1e-6,
+            0.999_999_999,
+            1.0,
+            1.000_000_001,
+            1.999_999,
+            2.0,
+            2.000_001,
+            core::f64::consts::PI - 2.6e-6,
+            core::f64::consts::PI,
+        ];
+        let mut out = Vec::with_capacity(7 * n);
+        for i in 0..n {
+            let axis = Vec3::new(lcg(&mut st), lcg(&mut st), lcg(&mut st)).try_normalize().unwrap_or(Vec3::X);
+            let angle = if i < special.len() { special[i] } else { (lcg(&mut st) + 1.0) * core::f64::consts::PI };
+            let q = Quat::from_axis_angle(axis, angle);
+            let q = if i % 3 == 0 { -q } else { q };
+            out.extend_from_slice(&q.to_array());
+            out.extend_from_slice(&[3.0 * lcg(&mut st), 3.0 * lcg(&mut st), 3.0 * lcg(&mut st)]);
+        }
+        out
+    }
+
+    fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
+        a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol * (1.0 + y.abs()))
+    }
+
+    #[test]
+    fn exp_coords_lanes_match_the_scalar_formulas() {
+        let n = 300;
+        let p = poses(n);
+        let mut e = vec![0.0; 6 * n];
+        assert_eq!(to_exp_coords_rows(&p, 0, &mut e), n);
+        for i in 0..n {
+            let (q, t) = (Quat::load(&p[7 * i..]), Vec3::load(&p[7 * i + 4..]));
+            let q = if q.w < 0.0 { -q } else { q };
+            let (w, v) = inv_left_jacobian_mul(q, t);
+            let want = [w.x, w.y, w.z, v.x, v.y, v.z];
+            assert!(
+                close(&e[6 * i..6 * i + 6], &want, 8.0 * f64::EPSILON),
+                "row {i}: {:?} {want:?}",
+                &e[6 * i..6 * i + 6]
+            );
+        }
+        let mut back = vec![0.0; 7 * n];
+        assert_eq!(from_exp_coords_rows(&e, 0, &mut back), n);
+        for i in 0..n {
+            let x = &e[6 * i..];
+            let (q, t) = exp_coords_pose(Vec3::load(x), Vec3::load(&x[3..]));
+            let want = [q.x, q.y, q.z, q.w, t.x, t.y, t.z];
+            assert!(close(&back[7 * i..7 * i + 7], &want, 8.0 * f64::EPSILON), "row {i}");
+        }
+    }
+
+    #[test]
+    fn a_row_does_not_depend_on_its_position_and_far_rows_take_the_scalar_formula() {
+        let n = 150;
+        let mut e: Vec<f64> = (0..6 * n).map(|k| ((k * 37 % 101) as f64 - 50.0) / 9.0).collect();
+        e[6 * 70] = 1e7; // half angle beyond T_LIMIT
+        let mut whole = vec![0.0; 7 * n];
+        from_exp_coords_rows(&e, 0, &mut whole);
+        for i in [0, 63, 64, 70, 149] {
+            let mut one = [0.0; 7];
+            from_exp_coords_rows(&e[6 * i..6 * i + 6], 0, &mut one);
+            assert_eq!(&whole[7 * i..7 * i + 7], &one, "row {i}");
+        }
+        let (q, t) = exp_coords_pose(Vec3::load(&e[420..]), Vec3::load(&e[423..]));
+        assert_eq!(&whole[490..497], &[q.x, q.y, q.z, q.w, t.x, t.y, t.z]);
+    }
+
+    #[test]
+    fn sclerp_lanes_match_the_row_formula_and_broadcast() {
+        let n = 200;
+        let (a, b) = (poses(n), poses(n + 5)[35..].to_vec());
+        let mut st = 3u64;
+        let mut t: Vec<f64> = (0..n).map(|_| 0.75 * lcg(&mut st) + 0.5).collect();
+        t[0] = 0.0;
+        t[1] = 1.0;
+        t[2] = 0.5;
+        t[3] = 2e5; // beyond T_LIMIT: the row formula
+        let mut out = vec![0.0; 7 * n];
+        sclerp_rows(&a, &b, &t, (1, 1, 1), 0, &mut out);
+        for i in 0..n {
+            let mut want = [0.0; 7];
+            sclerp_row(&a[7 * i..], &b[7 * i..], t[i], &mut want);
+            let tol = 16.0 * f64::EPSILON * (1.0 + t[i].abs());
+            assert!(close(&out[7 * i..7 * i + 7], &want, tol), "row {i}: {:?} {want:?}", &out[7 * i..7 * i + 7]);
+        }
+        // the ends: a at 0, b at 1 (translation exact, rotation to its renormalization)
+        assert_eq!(&out[4..7], &a[4..7]);
+        assert_eq!(&out[11..14], &b[11..14]);
+        assert!(close(&out[7..11], &b[7..11], f64::EPSILON));
+        // one pose against many and one t
+        let mut bc = vec![0.0; 7 * n];
+        sclerp_rows(&a[..7], &b, &[0.25], (0, 1, 0), 0, &mut bc);
+        let mut want = [0.0; 7];
+        sclerp_row(&a[..7], &b[7 * 9..], 0.25, &mut want);
+        assert!(close(&bc[63..70], &want, 16.0 * f64::EPSILON));
+    }
+
+    #[test]
+    fn float32_rows_are_the_f64_formula_rounded() {
+        let n = 70;
+        let p = poses(n);
+        let p32: Vec<f32> = p.iter().map(|&x| x as f32).collect();
+        let mut e32 = vec![0.0f32; 6 * n];
+        to_exp_coords_rows(&p32, 0, &mut e32);
+        let wide: Vec<f64> = p32.iter().map(|&x| f64::from(x)).collect();
+        let mut e64 = vec![0.0; 6 * n];
+        to_exp_coords_rows(&wide, 0, &mut e64);
+        assert!(e32.iter().zip(&e64).all(|(&x, &y)| x == y as f32));
+    }
+}
