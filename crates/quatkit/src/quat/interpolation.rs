@@ -13,6 +13,18 @@ use crate::real::{sinc, Real};
 /// Terms of the series in [`Quat::slerp_approx`] after the constant one.
 pub const SLERP_APPROX_TERMS: usize = 16;
 
+/// `1/(i(2i + 1))` for `i = 1..=SLERP_APPROX_TERMS`: the factors of Eberly's series.
+const SLERP_APPROX_COEFFICIENTS: [f64; SLERP_APPROX_TERMS] = {
+    let mut c = [0.0; SLERP_APPROX_TERMS];
+    let mut i = 0;
+    while i < SLERP_APPROX_TERMS {
+        let f = (i + 1) as f64;
+        c[i] = 1.0 / (f * (2.0 * f + 1.0));
+        i += 1;
+    }
+    c
+};
+
 /// The two slerp weights for arc angle `theta` (4D angle between the unit inputs).
 #[inline]
 pub(crate) fn slerp_weights<T: Real>(theta: T, t: T) -> (T, T) {
@@ -166,25 +178,28 @@ impl<T: Real> Quat<T> {
     /// `aᵢ = aᵢ₋₁·(t² − i²)/(i(2i + 1))`, truncated after `SLERP_APPROX_TERMS` (16) terms (no
     /// coefficient correction; each 4 more terms cut the error ~18×). Shorter arc, exact at
     /// `t = 0` and `t = 1`. Max weight error 1.0e-6 over 4D angles up to π/2 and
-    /// `t ∈ [0, 1]`; measured on quaternions: 8.8e-7 per component, 7.4e-7 rad of angle.
+    /// `t ∈ [0, 1]`; measured on quaternions: up to 1.05e-6 per component (4000 random pairs,
+    /// tests/scalar_forms.rs), 7.4e-7 rad of angle. Faster than [`Quat::slerp`] (benchmarks/RESULTS.md).
     #[inline]
     #[must_use]
     pub fn slerp_approx(self, end: Self, t: T) -> Self {
         let d = self.dot(end);
         let (e, x) = if d < T::ZERO { (-end, -d) } else { (end, d) };
         let xm1 = x - T::ONE;
-        let weight = |s: T| {
-            let s2 = s * s;
-            let mut term = T::ONE;
-            let mut sum = T::ONE;
-            for i in 1..=SLERP_APPROX_TERMS {
-                let fi = T::from_f64(i as f64);
-                term = term * (s2 - fi * fi) / (fi * (fi + fi + T::ONE)) * xm1;
-                sum += term;
-            }
-            s * sum
-        };
-        self * weight(T::ONE - t) + e * weight(t)
+        // Both weights' series side by side (two independent chains), each term by the
+        // precomputed 1/(i(2i + 1)): no division in the loop (the 32 divisions of the
+        // term-by-term form made this slower than the exact slerp, 300 vs 200 ns)
+        let (s0, s1) = (T::ONE - t, t);
+        let (q0, q1) = (s0 * s0, s1 * s1);
+        let (mut term0, mut term1, mut sum0, mut sum1) = (T::ONE, T::ONE, T::ONE, T::ONE);
+        for (i, c) in SLERP_APPROX_COEFFICIENTS.iter().enumerate() {
+            let (ii, k) = (T::from_f64(((i + 1) * (i + 1)) as f64), T::from_f64(*c) * xm1);
+            term0 = term0 * ((q0 - ii) * k);
+            term1 = term1 * ((q1 - ii) * k);
+            sum0 += term0;
+            sum1 += term1;
+        }
+        self * (s0 * sum0) + e * (s1 * sum1)
     }
 
     #[inline]
