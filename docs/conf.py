@@ -60,10 +60,19 @@ intersphinx_mapping: dict = {}
 nitpicky = True
 nitpick_ignore_regex = [
     # Types of other libraries (no intersphinx inventory without network access).
-    ("py:class", r"(numpy|np|npt|dask|da|scipy|pathlib|os|collections\.abc|typing)\..*"),
-    ("py:class", r"(ndarray|array_like|ArrayLike|NDArray|Path|PathLike|Any|Callable)"),
+    (
+        "py:class",
+        r"(numpy|np|npt|dask|da|scipy|pathlib|os|collections\.abc|typing)\..*",
+    ),
+    (
+        "py:class",
+        r"(ndarray|array_like|ArrayLike|NDArray|Path|PathLike|Any|Callable)",
+    ),
     # Builtins named in docstrings' prose roles.
-    ("py:(class|exc|func|obj)", r"(float|int|str|bool|list|tuple|dict|ValueError|TypeError)"),
+    (
+        "py:(class|exc|func|obj)",
+        r"(float|int|str|bool|list|tuple|dict|ValueError|TypeError)",
+    ),
 ]
 
 # -- gallery -------------------------------------------------------------------------------------
@@ -95,8 +104,18 @@ html_theme_options = {
     "navigation_with_keys": False,
     "footer_start": ["copyright"],
     "footer_end": [],
-    "secondary_sidebar_items": ["page-toc"],
+    # Pages of wide content (the gallery's code and figures, the measured tables, the
+    # command-line help) give the right-hand contents column to the content.
+    "secondary_sidebar_items": {
+        "**": ["page-toc"],
+        "auto_examples/*": [],
+        "guide/accuracy": [],
+        "api/cli": [],
+    },
 }
 html_show_sourcelink = False
+# The theme follows the reader's light/dark preference (without a default its script logs
+# "invalid theme mode" to the console on a first visit).
+html_context = {"default_mode": "auto"}
 html_last_updated_fmt = None
 os.environ.setdefault("MPLBACKEND", "Agg")

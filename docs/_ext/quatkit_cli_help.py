@@ -16,7 +16,7 @@ import os
 from docutils import nodes
 from docutils.parsers.rst import Directive
 
-HELP_COLUMNS = "100"
+HELP_COLUMNS = "80"
 
 
 def help_text(command: str | None) -> str:
@@ -31,9 +31,13 @@ def help_text(command: str | None) -> str:
         with contextlib.redirect_stdout(out):
             try:
                 main(argv)
-            except SystemExit as stop:  # argparse exits after printing the help
+            except (
+                SystemExit
+            ) as stop:  # argparse exits after printing the help
                 if stop.code not in (0, None):
-                    raise RuntimeError(f"quatkit {' '.join(argv)} exited {stop.code}") from None
+                    raise RuntimeError(
+                        f"quatkit {' '.join(argv)} exited {stop.code}"
+                    ) from None
     finally:
         if old is None:
             del os.environ["COLUMNS"]
@@ -53,7 +57,9 @@ class CliHelp(Directive):
     has_content = False
 
     def run(self):
-        return [_literal(help_text(self.arguments[0] if self.arguments else None))]
+        return [
+            _literal(help_text(self.arguments[0] if self.arguments else None))
+        ]
 
 
 class CliCommands(Directive):
@@ -64,7 +70,9 @@ class CliCommands(Directive):
 
         out = []
         for name in COMMANDS:
-            section = nodes.section(ids=[nodes.make_id(f"quatkit-{name}")], names=[])
+            section = nodes.section(
+                ids=[nodes.make_id(f"quatkit-{name}")], names=[]
+            )
             section += nodes.title(text=f"quatkit {name}")
             section += _literal(help_text(name))
             self.state.document.note_implicit_target(section)

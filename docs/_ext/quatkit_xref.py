@@ -34,7 +34,10 @@ def _lookup(path: str):
 
 
 def _canonical(obj) -> str | None:
-    module, qualname = getattr(obj, "__module__", None), getattr(obj, "__qualname__", None)
+    module, qualname = (
+        getattr(obj, "__module__", None),
+        getattr(obj, "__qualname__", None),
+    )
     if isinstance(module, str) and isinstance(qualname, str):
         return f"{module}.{qualname}"
     if isinstance(obj, property) and obj.fget is not None:
@@ -70,7 +73,12 @@ def resolve(app, env, node, contnode):
                 continue
         entry = objects[name]
         return make_refnode(
-            app.builder, node["refdoc"], entry.docname, entry.node_id, contnode, name
+            app.builder,
+            node["refdoc"],
+            entry.docname,
+            entry.node_id,
+            contnode,
+            name,
         )
     return None
 

@@ -31,7 +31,9 @@ paths = {
 # for, ``q/|q|``) over the step in ``t``.
 
 mid = 0.5 * (t[1:] + t[:-1])
-fig, (speed_ax, norm_ax) = plt.subplots(1, 2, figsize=(10, 4), layout="constrained")
+fig, (speed_ax, norm_ax) = plt.subplots(
+    1, 2, figsize=(10, 4), layout="constrained"
+)
 for name, path in paths.items():
     rotations = Rotation.from_quat(path)
     speed = rotations[1:].angle_to(rotations[:-1]) / np.diff(t)
@@ -41,7 +43,9 @@ for name, path in paths.items():
         f"{name:5}  speed {speed.min():.4f} .. {speed.max():.4f} rad per unit t,"
         f"  max/min {speed.max() / speed.min():.3f}"
     )
-speed_ax.set(xlabel="t", ylabel="angular speed (rad per unit t)", title="angular speed")
+speed_ax.set(
+    xlabel="t", ylabel="angular speed (rad per unit t)", title="angular speed"
+)
 norm_ax.set(xlabel="t", ylabel="|q|", title="distance from the unit sphere")
 speed_ax.legend()
 norm_ax.legend()

@@ -32,8 +32,10 @@ curves = {
     "slerp (piecewise)": qi.PiecewiseSlerp(times, keys),
     "Catmull-Rom": qi.CatmullRom(times, keys),
     "squad": qi.Squad(times, keys),
-    "Kochanek-Bartels, tension 0.3": qi.KochanekBartels(times, keys, tension=0.3),
-    "B-spline (interpolating)": qi.CumulativeBSpline(times, keys, interpolating=True),
+    "Kochanek-Bartels T=0.3": qi.KochanekBartels(times, keys, tension=0.3),
+    "B-spline (interpolating)": qi.CumulativeBSpline(
+        times, keys, interpolating=True
+    ),
     "RotationSpline": RotationSpline(times, keys),
     "minimum acceleration": qi.MinimumAccelerationSpline(times, keys),
 }
@@ -47,9 +49,20 @@ fig, ax = plt.subplots(figsize=(10, 4.8), layout="constrained")
 for k in times:
     ax.axvline(k, color="0.85", linewidth=0.8, zorder=0)
 for name, curve in curves.items():
-    ax.plot(t, np.linalg.norm(curve.angular_velocity(t), axis=-1), label=name, linewidth=1.6)
-ax.set(xlabel="time", ylabel="angular speed (rad per unit time)", xlim=(t[0], t[-1]))
-ax.set_title("Angular speed of each interpolation of the same keys (grey: key times)")
+    ax.plot(
+        t,
+        np.linalg.norm(curve.angular_velocity(t), axis=-1),
+        label=name,
+        linewidth=1.6,
+    )
+ax.set(
+    xlabel="time",
+    ylabel="angular speed (rad per unit time)",
+    xlim=(t[0], t[-1]),
+)
+ax.set_title(
+    "Angular speed of each interpolation of the same keys (grey: key times)"
+)
 ax.legend(ncol=2, fontsize=9, frameon=False)
 plt.show()
 
@@ -62,9 +75,9 @@ plt.show()
 
 for name, curve in curves.items():
     alpha = np.linalg.norm(curve.angular_acceleration(t), axis=-1)
+    integral = np.trapezoid(alpha**2, t)
     print(
-        f"{name:30}  max |alpha| {alpha.max():7.3f}   "
-        f"integral |alpha|^2 {np.trapezoid(alpha**2, t):8.3f}"
+        f"{name:24} max |alpha| {alpha.max():6.3f}   integral |alpha|^2 {integral:7.3f}"
     )
 
 # %%
@@ -80,6 +93,8 @@ for name, curve in curves.items():
     ax.plot(z[:, 0], z[:, 1], label=name, linewidth=1.2)
 zk = keys.apply([0.0, 0.0, 1.0])
 ax.plot(zk[:, 0], zk[:, 1], "ko", label="keys")
-ax.set(aspect="equal", xlabel="x", ylabel="y", title="body z axis, seen from +z")
+ax.set(
+    aspect="equal", xlabel="x", ylabel="y", title="body z axis, seen from +z"
+)
 ax.legend(fontsize=8, frameon=False)
 plt.show()

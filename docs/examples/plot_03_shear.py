@@ -46,7 +46,9 @@ methods = {
 square = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], dtype=float).T
 frames = np.linspace(0, len(t) - 1, 9).round().astype(int)
 colors = plt.cm.viridis(np.linspace(0, 1, len(frames)))
-fig, axes = plt.subplots(len(methods), 1, figsize=(11, 7.5), layout="constrained")
+fig, axes = plt.subplots(
+    len(methods), 1, figsize=(11, 7.5), layout="constrained"
+)
 for ax, (name, matrices) in zip(axes, methods.items()):
     for j, (i, color) in enumerate(zip(frames, colors)):
         corners = matrices[i, :2, :2] @ square + np.array([[3.2 * j], [0.0]])
@@ -66,7 +68,9 @@ plt.show()
 # keys have areas 1 and 1.04 and anisotropies 1 and 2.17; direct interpolation dips far
 # below both.
 
-fig, (area_ax, aniso_ax) = plt.subplots(1, 2, figsize=(10, 3.8), layout="constrained")
+fig, (area_ax, aniso_ax) = plt.subplots(
+    1, 2, figsize=(10, 3.8), layout="constrained"
+)
 for name, matrices in methods.items():
     block = matrices[:, :2, :2]
     singular = np.linalg.svd(block, compute_uv=False)

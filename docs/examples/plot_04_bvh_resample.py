@@ -22,18 +22,27 @@ from quatkit.tracks import evaluate
 
 try:
     here = Path(__file__).resolve().parent
-except NameError:  # sphinx-gallery runs each example in its own folder, without __file__
+except (
+    NameError
+):  # sphinx-gallery runs each example in its own folder, without __file__
     here = Path.cwd()
 source = here.parents[1] / "tests" / "data" / "bvh" / "cmu_01_01.bvh.xz"
-clip = bvh.loads(lzma.decompress(source.read_bytes()).decode("ascii"), source=source.name)
+clip = bvh.loads(
+    lzma.decompress(source.read_bytes()).decode("ascii"), source=source.name
+)
 print(
     f"{clip.frame_count} frames, {1 / clip.frame_time:.0f} fps, {clip.duration:.2f} s, "
     f"{len(clip.joints)} joints"
 )
 
-resampled = {method: clip.resample(24, method=method) for method in ("slerp", "catmull-rom")}
+resampled = {
+    method: clip.resample(24, method=method)
+    for method in ("slerp", "catmull-rom")
+}
 for method, out in resampled.items():
-    print(f"{method:12} {out.frame_count} frames at {1 / out.frame_time:.0f} fps")
+    print(
+        f"{method:12} {out.frame_count} frames at {1 / out.frame_time:.0f} fps"
+    )
 
 # %%
 # One joint over time
@@ -80,13 +89,22 @@ times = np.linspace(0.0, 20.0, 6)
 positions = skeleton.joint_positions(times, method="catmull-rom")
 fig, ax = plt.subplots(figsize=(11, 3.6), layout="constrained")
 for k, frame in enumerate(positions):
-    x = frame[:, 0] - frame[0, 0] + 40.0 * k  # each pose placed beside the previous one
+    x = (
+        frame[:, 0] - frame[0, 0] + 40.0 * k
+    )  # each pose placed beside the previous one
     y = frame[:, 1]
     for child, parent in enumerate(skeleton.parents):
         if parent >= 0:
-            ax.plot([x[parent], x[child]], [y[parent], y[child]], color="C0", linewidth=2)
+            ax.plot(
+                [x[parent], x[child]],
+                [y[parent], y[child]],
+                color="C0",
+                linewidth=2,
+            )
     ax.plot(x, y, "o", color="C1", markersize=3)
-    ax.text(40.0 * k, y.min() - 4, f"t = {times[k]:.0f} s", ha="center", fontsize=9)
+    ax.text(
+        40.0 * k, y.min() - 4, f"t = {times[k]:.0f} s", ha="center", fontsize=9
+    )
 ax.set(aspect="equal")
 ax.axis("off")
 plt.show()

@@ -25,7 +25,9 @@ from quatkit.viewer import write_page
 
 try:
     here = Path(__file__).resolve().parent
-except NameError:  # sphinx-gallery runs each example in its own folder, without __file__
+except (
+    NameError
+):  # sphinx-gallery runs each example in its own folder, without __file__
     here = Path.cwd()
 out = here.parent / "_static" / "generated"
 out.mkdir(parents=True, exist_ok=True)
@@ -72,7 +74,9 @@ print(f"{page.name}: {page.stat().st_size / 1024:.0f} KiB")
 # frames per second and drawn by forward kinematics.
 
 source = here.parents[1] / "tests" / "data" / "bvh" / "cmu_01_01.bvh.xz"
-clip = bvh.loads(lzma.decompress(source.read_bytes()).decode("ascii"), source=source.name)
+clip = bvh.loads(
+    lzma.decompress(source.read_bytes()).decode("ascii"), source=source.name
+)
 skeleton = Skeleton.from_bvh(clip.resample(30, method="slerp"))
 page = write_page(
     out / "viewer-mocap.html",
