@@ -5,26 +5,24 @@ booleans, float16, longdouble) becomes float64. Complex and non-numeric input is
 ``TypeError``. Arrays handed to a kernel are C-contiguous; a copy is made only when the
 input is not already contiguous in the target dtype, and inputs are never written to.
 
-Kernel errors (``_core.KernelError``, carrying ``(message, kind, flat_index)``) are turned
-into ``ValueError`` messages that say what was wrong and, for batches, the N-D position.
+Kernel errors (``_core.KernelError``) become ``ValueError`` through
+:func:`quatkit._messages.kernel_error`, which words them from the one message table.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from typing import Any, Callable
 
 import numpy as np
 
 from . import _core
+from ._messages import kernel_error, position
 
 __all__ = [
     "as_float_array",
     "result_dtype",
     "contiguous",
     "kernel",
-    "kernel_error",
-    "position",
     "batch_index",
     "F32",
     "F64",
@@ -71,6 +69,8 @@ def as_float_array(value: Any, name: str, dtype: np.dtype | None = None) -> np.n
     if kind == "O":
         try:
             arr = arr.astype(np.float64)
+        except OverflowError:  # an integer beyond the float range: scipy's non-finite sentence
+            raise ValueError(f"Found non-finite (NaN or inf) values in `{name}`.") from None
         except (ValueError, TypeError):
             raise TypeError(f"`{name}` must contain real numbers, got dtype object") from None
     elif kind == "c":
@@ -117,13 +117,6 @@ def contiguous(arr: np.ndarray) -> np.ndarray:
     return arr if arr.flags.c_contiguous else np.ascontiguousarray(arr)
 
 
-def position(index: int, batch_shape: tuple[int, ...]) -> Any:
-    """The batch position of flat element ``index``: an int for 1-D, a tuple for N-D."""
-    if len(batch_shape) <= 1:
-        return int(index)
-    return tuple(int(i) for i in np.unravel_index(index, batch_shape))
-
-
 def batch_index(indexer: Any, batch_shape: tuple[int, ...]) -> Any:
     """``indexer`` extended to index the batch axes of a ``batch_shape + (4,)`` array, never
     the component axis (for ``Rotation[...]`` and ``Quaternion[...]``).
@@ -157,38 +150,16 @@ def kernel(
     fn: Callable[..., Any],
     *args: Any,
     batch_shape: tuple[int, ...] = (),
-    messages: Mapping[str, str] | None = None,
+    subject: str | None = None,
+    **fields: Any,
 ) -> Any:
     """Call a ``_core`` kernel, translating its errors into ``ValueError``.
 
-    ``messages`` maps an error kind (``"zeronorm"``, ``"nonfinite"``, ``"determinant"``,
-    ...) to the sentence to use (scipy's wording where scipy has one); the position of the
-    offending element is appended for batches.
+    ``subject`` names the argument (or operation) for the message table
+    (:func:`quatkit._messages.kernel_error`); the position of the offending element is
+    appended for batches; ``fields`` fill the message template's other fields.
     """
     try:
         return fn(*args)
     except _core.KernelError as exc:
-        raise kernel_error(exc, messages, batch_shape) from None
-
-
-# Sentences for error kinds whose Rust message names the kernel's own slices rather than
-# the caller's argument; calls that know the argument pass their own ``messages``.
-_GENERIC = {
-    "overflow": "the result leaves the floating-point range, although the inputs are finite",
-}
-
-
-def kernel_error(
-    exc: Exception, messages: Mapping[str, str] | None = None, batch_shape: tuple[int, ...] = ()
-) -> ValueError:
-    """The ``ValueError`` for a ``_core.KernelError`` (see :func:`kernel`); per-call fast paths
-    that call ``_core`` directly raise it from their own ``except`` clause."""
-    message, kind, index = exc.args
-    # The Rust message names the flat index; the N-D position is appended below instead.
-    default = message.split(" at index ")[0]
-    if kind in _GENERIC:  # the Rust wording names kernel internals (`kernel`, `input`)
-        default = _GENERIC[kind]
-    text = (messages or {}).get(kind, default[0].upper() + default[1:] + ".")
-    if index is not None and batch_shape:
-        text = f"{text} First at index {position(index, batch_shape)}."
-    return ValueError(text)
+        raise kernel_error(exc, subject, batch_shape, **fields) from None

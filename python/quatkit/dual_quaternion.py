@@ -17,23 +17,20 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import F32, F64, as_float_array, batch_index, contiguous, kernel_error
+from ._arrays import F32, F64, as_float_array, batch_index, contiguous
+from ._messages import kernel_error
 
 __all__ = ["DualQuaternion"]
 
 _SWAP_IN = [1, 2, 3, 0, 5, 6, 7, 4]
 _SWAP_OUT = [3, 0, 1, 2, 7, 4, 5, 6]
-_MESSAGES = {
-    "zeronorm": "Found dual quaternions with a zero real part in `dual_quat`.",
-    "nonfinite": "Found non-finite (NaN or inf) values in `dual_quat`.",
-}
 
 
 def _run(fn, shape, *args):
     try:
         return fn(*args)
     except _core.KernelError as exc:
-        raise kernel_error(exc, _MESSAGES, shape) from None
+        raise kernel_error(exc, "dual_quat", shape) from None
 
 
 class DualQuaternion:
@@ -254,7 +251,7 @@ class DualQuaternion:
         try:
             _core.dq_pow(contiguous(np.asarray(d)), np.ascontiguousarray(t2).reshape(-1), out)
         except _core.KernelError as exc:
-            raise kernel_error(exc, _MESSAGES, shape) from None
+            raise kernel_error(exc, "dual_quat", shape) from None
         return DualQuaternion._raw(out)
 
     def conj(self) -> DualQuaternion:

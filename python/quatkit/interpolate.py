@@ -46,7 +46,8 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, contiguous, kernel, kernel_error, position
+from ._arrays import as_float_array, contiguous, kernel
+from ._messages import TEXTS, check_option, kernel_error, position
 from .rigid_spline import RigidSpline  # noqa: F401  (poses: quatkit.interpolate.RigidSpline)
 from .rotation import Rotation
 
@@ -65,9 +66,6 @@ __all__ = [
     "ArcLengthSpline",
     "reparameterize_by_arc_length",
 ]
-
-_EXTRAPOLATE = ("clamp", "extrapolate", "error")
-_FRAMES = ("body", "world")
 
 
 def _keyframes(times: Any, rotations: Any, minimum: int, name: str):
@@ -90,19 +88,10 @@ def _keyframes(times: Any, rotations: Any, minimum: int, name: str):
         )
     if len(t) < minimum:
         raise ValueError(f"{name} needs at least {minimum} keyframes, got {len(t)}.")
-    bad = np.flatnonzero(~np.isfinite(t))
-    if bad.size:
-        raise ValueError(f"Times must be finite; times[{bad[0]}] = {t[bad[0]]}.")
+    check_times(t, "times")  # finite, strictly increasing, a span inside the float range
     bad = np.flatnonzero(~np.all(np.isfinite(q), axis=1))
     if bad.size:
         raise ValueError(f"Found non-finite values in keyframe rotation {bad[0]}.")
-    bad = np.flatnonzero(np.diff(t) <= 0)
-    if bad.size:
-        i = bad[0] + 1
-        raise ValueError(
-            f"Times must be in strictly increasing order; times[{i}] = {t[i]} does not "
-            f"exceed times[{i - 1}] = {t[i - 1]}."
-        )
     bad = np.flatnonzero(~np.any(q != 0, axis=1))  # (a norm would overflow at 1e300)
     if bad.size:
         raise ValueError(f"Found zero norm quaternion in keyframe rotation {bad[0]}.")
@@ -129,20 +118,31 @@ def _build(builder: Any, t: np.ndarray, *args: Any) -> Any:
     try:
         return builder(t, *args)
     except _core.KernelError as exc:
-        message, kind, index = exc.args
-        if kind == "nonfinite" and "controls" in message and index is not None:
-            i = min(int(index), len(t) - 2)
-            raise ValueError(
-                f"The curve overflows between keys {i} and {i + 1} (times[{i}] = {t[i]}, "
-                f"times[{i + 1}] = {t[i + 1]}): keys this close in time need rotations closer "
-                "together, or `times` in a larger unit."
-            ) from None
-        if kind == "domain" and "span" in message:
-            raise ValueError(
-                f"`times` span more than the float range ({t[0]} to {t[-1]}): shift or "
-                "rescale them."
-            ) from None
-        raise kernel_error(exc) from None
+        if exc.kind == "nonfinite" and exc.argument == "controls" and exc.index is not None:
+            i = min(int(exc.index), len(t) - 2)
+            raise kernel_error(exc, "controls", i=i, j=i + 1, ti=t[i], tj=t[i + 1]) from None
+        raise kernel_error(exc, exc.argument, data=t, first=t[0], last=t[-1]) from None
+
+
+def check_times(times: np.ndarray, subject: str, **fields: Any) -> None:
+    """Checks key times (finite, strictly increasing, a span inside the float range) by the
+    Rust curves' own rule, the one implementation of it; the message is the table's entry
+    for ``subject`` (``"times"``, ``"track times"``, ...) with ``fields`` filled in.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> try:
+    ...     check_times(np.array([0.0, 2.0, 1.0]), "times")
+    ... except ValueError as exc:
+    ...     print(exc)
+    Times must be in strictly increasing order; times[2] = 1.0 does not exceed times[1] = 2.0.
+    """
+    try:
+        _core.check_times(contiguous(times))
+    except _core.KernelError as exc:
+        ends = {"first": times[0], "last": times[-1]} if times.size else {}
+        raise kernel_error(exc, subject, data=times, **ends, **fields) from None
 
 
 def _velocities(value: Any, times: np.ndarray, free_rows: bool) -> np.ndarray:
@@ -163,16 +163,6 @@ def _velocities(value: Any, times: np.ndarray, free_rows: bool) -> np.ndarray:
 def _rebuild(cls: type, args: tuple, kwargs: dict) -> Any:
     """Unpickling: build the curve again from its validated constructor inputs."""
     return cls(*args, **kwargs)
-
-
-def _messages(times: np.ndarray) -> dict[str, str]:
-    """Error wording for evaluating a curve on ``times`` (built once per curve)."""
-    lo, hi = times[0], times[-1]
-    return {
-        "domain": f"Interpolation time outside the key range [{lo}, {hi}] "
-        "with extrapolate='error'.",
-        "nonfinite": "Found non-finite (NaN or inf) values in the evaluation times.",
-    }
 
 
 class Spline:
@@ -210,26 +200,16 @@ class Spline:
     def __init__(
         self, core: Any, times: np.ndarray, keys: np.ndarray, extrapolate: str, narrow: Any = None
     ):
-        if extrapolate not in _EXTRAPOLATE:
-            raise ValueError(f"`extrapolate` must be one of {_EXTRAPOLATE}, got {extrapolate!r}")
         self._core = core
-        self._extrapolate = extrapolate
+        self._extrapolate = check_option("extrapolate", extrapolate)
         self.times = times
         self._keys = keys
         self._narrow = narrow
-        # Built on first use: a curve made for one evaluation should not pay for it.
-        self._message_cache = None
 
     @property
     def keys(self) -> Rotation:
         """The key rotations (normalized)."""
         return Rotation.from_quat(_as_given(self._keys, self._narrow))
-
-    @property
-    def _messages(self) -> dict[str, str]:
-        if self._message_cache is None:
-            self._message_cache = _messages(self.times)
-        return self._message_cache
 
     @property
     def dtype(self) -> np.dtype:
@@ -242,7 +222,9 @@ class Spline:
     def _run(self, fn, t: np.ndarray, width: int, *args):
         flat = contiguous(t).reshape(-1)
         out = np.empty((flat.size, width), self.times.dtype)
-        kernel(fn, flat, *args, out, batch_shape=t.shape or (1,), messages=self._messages)
+        lo, hi = self.times[0], self.times[-1]
+        subject = "evaluation times"
+        kernel(fn, flat, *args, out, batch_shape=t.shape or (1,), subject=subject, lo=lo, hi=hi)
         out = out.reshape(t.shape + (width,))
         return out if self._narrow is None else out.astype(self._narrow)
 
@@ -330,8 +312,7 @@ class Spline:
         return self._angular(t, 2, frame)
 
     def _angular(self, t: Any, order: int, frame: str) -> np.ndarray:
-        if frame not in _FRAMES:
-            raise ValueError(f"`frame` must be 'body' or 'world', got {frame!r}")
+        check_option("frame", frame)  # (before any work on `t`)
         tt = self._times(t)
         return self._run(self._core.eval_angular, tt, 3, order, frame, self._extrapolate)
 
@@ -584,8 +565,6 @@ class Hermite(Spline):
     ):
         t, q, narrow = _keyframes(times, rotations, 2, "Hermite")
         w = _velocities(angular_velocities, t, free_rows=False)
-        if frame not in _FRAMES:
-            raise ValueError(f"`frame` must be 'body' or 'world', got {frame!r}")
         core = _build(_core.Spline.hermite, t, q, align, contiguous(w), frame)
         super().__init__(core, t, q, extrapolate, narrow)
         self._keep(t, _as_given(q, narrow), w, frame=frame, extrapolate=extrapolate, align=align)
@@ -799,10 +778,7 @@ def bezier(control_points: Any, t: Any) -> Rotation:
         contiguous(tt).reshape(-1),
         out.reshape(-1, 4),
         batch_shape=tt.shape,
-        messages={
-            "nonfinite": "Found non-finite values in the control points or `t`.",
-            "domain": "Control points must be unit quaternions; normalize them first.",
-        },
+        subject="bezier",
     )
     return Rotation._from_raw(out)
 
@@ -841,11 +817,7 @@ def bezier_nd(control_points: Any, t: Any) -> np.ndarray:
         d,
         out.reshape(-1, d),
         batch_shape=tt.shape,
-        messages={
-            "antiparallel": "Antiparallel neighbouring control points: the arc is not unique.",
-            "nonfinite": "Found non-finite values in the control points or `t`.",
-            "domain": "Control points must be unit vectors; normalize them first.",
-        },
+        subject="bezier_nd",
     )
     return out
 
@@ -981,7 +953,8 @@ class ArcLengthSpline(Spline):
         if bad.any():
             first = int(np.flatnonzero(bad.reshape(-1))[0])
             where = f" First at index {position(first, tt.shape)}." if tt.ndim else ""
-            raise ValueError(self._messages[kind] + where)
+            lo, hi = self.times[0], self.times[-1]
+            raise ValueError(TEXTS[(kind, "evaluation times")].format(lo=lo, hi=hi) + where)
         return tt
 
     def __call__(self, t: Any) -> Rotation:

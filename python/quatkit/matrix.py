@@ -132,7 +132,7 @@ def polar(M: Any, *, rotation_only: bool = False, method: str = "svd") -> PolarR
         s.reshape(-1, 9),
         it.reshape(-1),
         batch_shape=batch,
-        messages={"nonfinite": "Found non-finite (NaN or inf) values in `M`."},
+        subject="M",
     )
     return PolarResult(q, s, it.astype(np.intp))
 
@@ -175,10 +175,7 @@ def nearest_rotation(M: Any) -> np.ndarray:
         contiguous(m).reshape(-1, 9),
         out.reshape(-1, 9),
         batch_shape=m.shape[:-2],
-        messages={
-            "nonfinite": "Found non-finite (NaN or inf) values in `M`.",
-            "domain": "The zero matrix has no nearest rotation.",
-        },
+        subject="M",
     )
     return out
 
@@ -307,10 +304,7 @@ def decompose_affine(A: Any) -> AffineParts:
         t,
         outs,
         batch_shape=batch or (1,),
-        messages={
-            "nonfinite": "Found non-finite (NaN or inf) values in `A`.",
-            "domain": "The zero matrix has no rotation or stretch axes.",
-        },
+        subject="A",
     )
     tt, f, r, u, k = outs
     return AffineParts(
@@ -365,10 +359,7 @@ def compose_affine(parts: AffineParts) -> np.ndarray:
         tuple(arrays),
         out.reshape(-1, 16),
         batch_shape=batch or (1,),
-        messages={
-            "nonfinite": "Found non-finite values in the affine parts.",
-            "zeronorm": "Found a zero quaternion in the affine parts.",
-        },
+        subject="affine parts",
     )
     return out
 

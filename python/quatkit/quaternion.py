@@ -240,7 +240,8 @@ class Quaternion:
                 b,
                 out.reshape(-1, 4),
                 batch_shape=shape,
-                messages={"overflow": f"The product overflows the {dtype} range."},
+                subject="product",
+                dtype=dtype,
             )
             return Quaternion._wrap(out)
         with np.errstate(over="ignore", invalid="ignore"):
@@ -273,24 +274,20 @@ class Quaternion:
             b,
             out.reshape(-1, 4),
             batch_shape=shape,
-            messages={
-                "zeronorm": "Zero quaternion raised to a non-positive power.",
-                "nonfinite": "Found non-finite (NaN or inf) values in the quaternion or exponent.",
-                "overflow": "The power overflows the floating-point range.",
-            },
+            subject="power",
         )
         return Quaternion._wrap(out)
 
     # -- algebra ---------------------------------------------------------------------------
 
-    def _unary(self, fn, width: int = 4, messages=None) -> np.ndarray:
+    def _unary(self, fn, width: int = 4, subject: str | None = None) -> np.ndarray:
         out = np.empty(self.shape + ((width,) if width else ()), self._q.dtype)
         kernel(
             fn,
             contiguous(self._q).reshape(-1, 4),
             out.reshape(-1, max(width, 1)),
             batch_shape=self.shape,
-            messages=messages,
+            subject=subject,
         )
         return out
 
@@ -328,10 +325,7 @@ class Quaternion:
         return Quaternion._wrap(
             self._unary(
                 _core.inverse,
-                messages={
-                    "zeronorm": "Zero quaternion has no inverse.",
-                    "nonfinite": "Non-finite quaternion.",
-                },
+                subject="inverse",
             )
         )
 
@@ -369,10 +363,7 @@ class Quaternion:
         return Quaternion._wrap(
             self._unary(
                 _core.normalize,
-                messages={
-                    "zeronorm": "Zero quaternion cannot be normalized.",
-                    "nonfinite": "Non-finite quaternion.",
-                },
+                subject="normalized",
             )
         )
 
@@ -413,9 +404,7 @@ class Quaternion:
         >>> Quaternion([0, 0, np.pi / 2, 0]).exp().to_array().round(12)
         array([0., 0., 1., 0.])
         """
-        return Quaternion._wrap(
-            self._unary(_core.exp, messages={"nonfinite": "Non-finite quaternion."})
-        )
+        return Quaternion._wrap(self._unary(_core.exp, subject="exp"))
 
     def log(self) -> Quaternion:
         """Principal logarithms ``(v/|v| atan2(|v|, w), ln|q|)``; zero raises ValueError.
@@ -434,10 +423,7 @@ class Quaternion:
         return Quaternion._wrap(
             self._unary(
                 _core.ln,
-                messages={
-                    "zeronorm": "Logarithm of a zero quaternion.",
-                    "nonfinite": "Non-finite quaternion.",
-                },
+                subject="log",
             )
         )
 

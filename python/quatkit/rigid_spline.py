@@ -27,12 +27,12 @@ from typing import Any
 import numpy as np
 
 from ._arrays import F64, as_float_array
+from ._messages import check_option
 from .rigid_transform import RigidTransform
 
 __all__ = ["RigidSpline"]
 
 _METHODS = ("sclerp", "decoupled", "bspline")
-_FRAMES = ("body", "world")
 
 
 def _poses(p: np.ndarray) -> RigidTransform:
@@ -369,8 +369,7 @@ class RigidSpline:
         return pose, np.concatenate([wb, vb], -1), np.concatenate([dwb, dvb], -1)
 
     def _twist(self, t: Any, frame: str, order: int) -> np.ndarray:
-        if frame not in _FRAMES:
-            raise ValueError(f"`frame` must be 'body' or 'world', got {frame!r}.")
+        check_option("frame", frame)
         pose, w, dw = self._body(self._clamped(t))
         if frame == "body":
             return w if order == 1 else dw

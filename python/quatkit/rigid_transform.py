@@ -20,22 +20,11 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import F32, F64, as_float_array, batch_index, contiguous, kernel_error
+from ._arrays import F32, F64, as_float_array, batch_index, contiguous
+from ._messages import kernel_error
 from .rotation import Rotation, _batch_shape
 
 __all__ = ["RigidTransform"]
-
-_MATRIX_MESSAGES = {
-    "nonfinite": "Found non-finite (NaN or inf) values in `matrix`.",
-    "determinant": "Non-positive determinant (left-handed or null coordinate frame) in "
-    "rotation matrix.",
-}
-_DUAL_MESSAGES = {
-    "nonfinite": "Found non-finite (NaN or inf) values in `dual_quat`.",
-    "zeronorm": "Found dual quaternions with a zero real part in `dual_quat`.",
-}
-_EXP_MESSAGES = {"nonfinite": "Found non-finite (NaN or inf) values in `exp_coords`."}
-_VECTOR_MESSAGES = {"nonfinite": "Found non-finite (NaN or inf) values in `vector`."}
 
 
 def _three_finite(value: Any):
@@ -57,11 +46,11 @@ def _three_finite(value: Any):
     return xyz if all(map(math.isfinite, xyz)) else None
 
 
-def _call(fn, messages, shape, *args):
+def _call(fn, subject, shape, *args):
     try:
         return fn(*args)
     except _core.KernelError as exc:
-        raise kernel_error(exc, messages, shape) from None
+        raise kernel_error(exc, subject, shape) from None
 
 
 def _poses_from_matrix(m: np.ndarray) -> np.ndarray:
@@ -84,7 +73,7 @@ def _poses_from_matrix(m: np.ndarray) -> np.ndarray:
                 f"Expected last row of transformation matrix {idx} to be exactly [0, 0, 0, 1], "
                 f"got {bottom[first]}"
             ) from None
-        raise kernel_error(exc, _MATRIX_MESSAGES, shape) from None
+        raise kernel_error(exc, "transform matrix", shape) from None
     return p.reshape(shape + (7,))
 
 
@@ -336,7 +325,7 @@ class RigidTransform:
         if e.ndim == 0 or e.shape[-1] != 6:
             raise ValueError(f"Expected `exp_coords` to have shape (..., 6), got {e.shape}.")
         return RigidTransform._from_pose(
-            _call(_core.pose_from_exp_coords, _EXP_MESSAGES, e.shape[:-1], contiguous(e))
+            _call(_core.pose_from_exp_coords, "exp_coords", e.shape[:-1], contiguous(e))
         )
 
     @staticmethod
@@ -370,15 +359,15 @@ class RigidTransform:
         try:
             return RigidTransform._from_pose(_core.pose_from_dual_quat(d))
         except _core.KernelError as exc:
-            if exc.args[1] != "zeronorm":
-                raise kernel_error(exc, _DUAL_MESSAGES, d.shape[:-1]) from None
+            if exc.kind != "zeronorm":
+                raise kernel_error(exc, "dual_quat", d.shape[:-1]) from None
         # scipy's rule (its tests assert it): a zero real part is taken as the identity
         # rotation, the dual part kept. `quatkit.DualQuaternion` raises instead.
         d = d.copy()
         zero = ~(d[..., :4] != 0).any(axis=-1)
         d[zero, :4] = np.array([0, 0, 0, 1], d.dtype)
         return RigidTransform._from_pose(
-            _call(_core.pose_from_dual_quat, _DUAL_MESSAGES, d.shape[:-1], d)
+            _call(_core.pose_from_dual_quat, "dual_quat", d.shape[:-1], d)
         )
 
     @staticmethod
@@ -575,9 +564,7 @@ class RigidTransform:
         if v.dtype is not p.dtype:
             v = v.astype(p.dtype)
         if p.ndim == 1 or p.shape[:-1] == v.shape[:-1]:
-            return _call(
-                _core.pose_apply, _VECTOR_MESSAGES, v.shape[:-1], p, contiguous(v), bool(inverse)
-            )
+            return _call(_core.pose_apply, "vector", v.shape[:-1], p, contiguous(v), bool(inverse))
 
         def message():
             return (
@@ -586,7 +573,26 @@ class RigidTransform:
             )
 
         p2, v2 = _broadcast(p, v, message)
-        return _call(_core.pose_apply, _VECTOR_MESSAGES, v2.shape[:-1], p2, v2, bool(inverse))
+        return _call(_core.pose_apply, "vector", v2.shape[:-1], p2, v2, bool(inverse))
+
+    def _apply_raw(self, vector: Any, inverse: bool) -> np.ndarray:
+        """``apply`` with the kept matrices, as scipy: ``M·[v, 1]``, or ``Bᵀ·(v − t)``."""
+        m = self._raw
+        v = as_float_array(vector, "vector")
+        if v.ndim == 0 or v.shape[-1] != 3:
+            raise ValueError(f"Expected vector to have shape (..., 3), got {v.shape}.")
+        if not np.isfinite(v).all():
+            raise ValueError("Found non-finite (NaN or inf) values in `vector`.")
+        block, t = m[..., :3, :3], m[..., :3, 3]
+        try:
+            if inverse:
+                return np.einsum("...ji,...j->...i", block, v - t)
+            return np.einsum("...ij,...j->...i", block, v) + t
+        except ValueError:
+            raise ValueError(
+                f"operands could not be broadcast together with shapes {m.shape[:-2]} and "
+                f"{v.shape[:-1]}"
+            ) from None
 
     def __mul__(self, other: Any):
         """Composition: ``(p * q).apply(v) == p.apply(q.apply(v))``."""

@@ -40,14 +40,11 @@ from ._arrays import (
     batch_index,
     contiguous,
     kernel,
-    kernel_error,
-    position,
     result_dtype,
 )
+from ._messages import kernel_error
 
 __all__ = ["Rotation"]
-
-_VECTOR_MESSAGES = {"nonfinite": "Found non-finite (NaN or inf) values in `vectors`."}
 
 _GIMBAL_WARNING = (
     "Gimbal lock detected. Setting third angle to zero since it is not possible to "
@@ -133,7 +130,7 @@ def _per_axes_set(
     batch: tuple[int, ...],
     width: int,
     call: Callable[[np.ndarray, np.ndarray, np.ndarray], Any],
-    messages: dict[str, str],
+    subject: str | None,
 ) -> tuple[np.ndarray, list[Any]]:
     """Davenport angles with a different axes set per element (axes of shape (..., k, 3)).
 
@@ -158,9 +155,8 @@ def _per_axes_set(
         try:
             results.append(call(np.ascontiguousarray(axes_set), contiguous(rw[members]), part))
         except _core.KernelError as exc:
-            message, kind, index = exc.args
-            flat = None if index is None else int(members[index])
-            raise kernel_error(Exception(message, kind, flat), messages, batch) from None
+            flat = None if exc.index is None else int(members[exc.index])
+            raise kernel_error(exc, subject, batch, index=flat) from None
         out[members] = part
     return out.reshape(batch + (width,)), results
 
@@ -183,7 +179,7 @@ def _from_vectors3(fn, v: np.ndarray, name: str) -> Rotation:
         contiguous(v),
         out,
         batch_shape=v.shape[:-1],
-        messages={"nonfinite": f"Found non-finite (NaN or inf) values in `{name}`."},
+        subject=name,
     )
     return Rotation._from_raw(out)
 
@@ -239,11 +235,6 @@ def _random_args(args: tuple, kwargs: dict) -> tuple[Any, Any, Any]:
 
 _F32_MAX = float(np.finfo(np.float32).max)
 
-_QUAT_MESSAGES = {
-    "zeronorm": "Found zero norm quaternions in `quat`.",
-    "nonfinite": "Found non-finite (NaN or inf) values in `quat`.",
-}
-
 
 def _normalized(quat: Any, scalar_first: bool) -> np.ndarray | None:
     """The fast path for quaternions given as an array already in a kernel dtype, shape
@@ -258,7 +249,7 @@ def _normalized(quat: Any, scalar_first: bool) -> np.ndarray | None:
     try:
         return _core.normalize(quat)
     except _core.KernelError as exc:
-        raise kernel_error(exc, _QUAT_MESSAGES, quat.shape[:-1]) from None
+        raise kernel_error(exc, "quat", quat.shape[:-1]) from None
     except ValueError:  # not C-contiguous (the only other refusal for such an array)
         return None
 
@@ -319,7 +310,7 @@ class Rotation:
             try:  # the kernel allocates the result
                 q = _core.normalize(contiguous(q))
             except _core.KernelError as exc:
-                raise kernel_error(exc, _QUAT_MESSAGES, q.shape[:-1]) from None
+                raise kernel_error(exc, "quat", q.shape[:-1]) from None
         elif copy or not q.flags.c_contiguous or not q.flags.writeable:
             q = np.array(q, order="C", copy=True)
         self._quat = q
@@ -415,27 +406,10 @@ class Rotation:
         out = np.empty(batch + (4,), m.dtype)
         m2 = contiguous(m).reshape(-1, 9)
         try:
-            kernel(
-                _core.from_matrix,
-                m2,
-                bool(assume_valid),
-                out,
-                batch_shape=batch or (1,),
-                messages={"nonfinite": "Found non-finite (NaN or inf) values in `matrix`."},
-            )
-        except ValueError as exc:
-            if "determinant" not in str(exc).lower():
-                raise
-            # the sign of det, on each matrix scaled by its largest entry (no overflow)
-            m3 = m2.reshape(-1, 3, 3).astype(np.float64)
-            scale = np.max(np.abs(m3), axis=(1, 2), keepdims=True)
-            det = np.linalg.det(m3 / np.where(scale > 0, scale, 1.0))
-            ind = int(np.flatnonzero(~(det > 0))[0])
-            pos = position(ind, batch)
-            raise ValueError(
-                "Non-positive determinant (left-handed or null coordinate frame) in "
-                f"rotation matrix {pos}: {m2[ind].reshape(3, 3)}."
-            ) from None
+            _core.from_matrix(m2, bool(assume_valid), out)
+        except _core.KernelError as exc:
+            # the kernel names the first offending matrix; scipy's sentence shows it
+            raise kernel_error(exc, "matrix", batch or (1,), data=m2.reshape(-1, 3, 3)) from None
         return Rotation._from_raw(out)
 
     @staticmethod
@@ -542,7 +516,7 @@ class Rotation:
             _pad_seq(seq),
             out,
             batch_shape=a.shape[:-1],
-            messages={"nonfinite": "Found non-finite (NaN or inf) values in `angles`."},
+            subject="angles",
         )
         return Rotation._from_raw(out)
 
@@ -600,7 +574,6 @@ class Rotation:
         dtype = result_dtype(ax, a)
         if degrees:
             a = np.deg2rad(a)
-        messages = {"nonfinite": "Found non-finite (NaN or inf) values in `angles`."}
         if ax.ndim > 2:  # an axes set per element, broadcast against the angles like scipy
             try:
                 batch = np.broadcast_shapes(ax.shape[:-2], a.shape[:-1])
@@ -621,7 +594,7 @@ class Rotation:
                     _core.from_rotvec,
                     contiguous(flat[:, i]),
                     batch_shape=batch,
-                    messages=messages,
+                    subject="angles",
                 )
                 if quat is None:
                     quat = step
@@ -639,7 +612,7 @@ class Rotation:
             extrinsic,
             out,
             batch_shape=a.shape[:-1],
-            messages=messages,
+            subject="angles",
         )
         return Rotation._from_raw(out)
 
@@ -843,10 +816,7 @@ class Rotation:
             contiguous(b2.astype(dtype, copy=False)),
             w,
             batch_shape=(n,),
-            messages={
-                "zeronorm": "Cannot align zero length primary vectors",
-                "nonfinite": "Found non-finite (NaN or inf) values in the vectors.",
-            },
+            subject="align_vectors",
         )
         quat = np.asarray(quat, dtype=dtype)
         if n_inf == 0:
@@ -1102,7 +1072,7 @@ class Rotation:
                 batch,
                 3,
                 lambda axes_set, rows, part: _core.to_davenport(rows, axes_set, extrinsic, part),
-                {},
+                None,
             )
             if any(lock is not None for lock in locks) and not suppress_warnings:
                 warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
@@ -1178,7 +1148,7 @@ class Rotation:
             try:
                 return _core.rotate(q, contiguous(v), bool(inverse))
             except _core.KernelError as exc:
-                raise kernel_error(exc, _VECTOR_MESSAGES, v.shape[:-1]) from None
+                raise kernel_error(exc, "vectors", v.shape[:-1]) from None
         dtype = result_dtype(self._quat, v)
         q = self._quat.astype(dtype, copy=False)
         v = v.astype(dtype, copy=False)
@@ -1197,7 +1167,7 @@ class Rotation:
             bool(inverse),
             out,
             batch_shape=shape,
-            messages=_VECTOR_MESSAGES,
+            subject="vectors",
         )
         return out
 
@@ -1508,7 +1478,7 @@ class Rotation:
             groups,
             out,
             batch_shape=keep_shape,
-            messages={"domain": "Weights sum to zero: the mean is undefined."},
+            subject="mean",
         )
         return Rotation._from_raw(out)
 

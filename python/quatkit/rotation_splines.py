@@ -17,7 +17,8 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, contiguous, kernel_error
+from ._arrays import as_float_array, contiguous
+from ._messages import kernel_error
 from .interpolate import Spline
 from .rotation import Rotation
 
@@ -90,16 +91,9 @@ def _build(builder, t: np.ndarray, q: np.ndarray, cls: str, *args: Any):
     try:
         return builder(t, q, *args)
     except _core.KernelError as exc:
-        message, kind, index = exc.args
-        bad_time = "increasing" in message or (kind == "nonfinite" and "`times`" in message)
-        if not bad_time or index is None or not 0 <= index < len(t):
-            raise kernel_error(exc, None, t.shape) from None
-        where = f" (times[{index}] = {t[index]})"
-        if cls == "Slerp":
-            raise ValueError(f"Times must be in strictly increasing order.{where}") from None
-        raise ValueError(
-            f"Values in `times` must be in a strictly increasing order.{where}"
-        ) from None
+        if exc.argument == "times" and exc.index is not None:  # scipy's sentence for `cls`
+            raise kernel_error(exc, f"{cls} times", data=t) from None
+        raise kernel_error(exc, None, t.shape) from None
 
 
 def _scipy_times(t: Any, dtype) -> tuple[np.ndarray, bool]:
@@ -186,12 +180,9 @@ class Slerp(Spline):
         try:
             q = self._core.eval_one(t, self._extrapolate)
         except _core.KernelError as exc:
-            if exc.args[1] == "domain":
-                lo, hi = self.times[0], self.times[-1]
-                raise ValueError(
-                    f"Interpolation times must be within the range [{lo}, {hi}], both inclusive."
-                ) from None
-            raise kernel_error(exc, self._messages) from None
+            lo, hi = self.times[0], self.times[-1]
+            subject = "scipy evaluation times" if exc.kind == "domain" else "evaluation times"
+            raise kernel_error(exc, subject, lo=lo, hi=hi) from None
         rot = Rotation.__new__(Rotation)
         rot._quat = q.astype(np.float32) if self._wide else q
         rot._single = True

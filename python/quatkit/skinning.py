@@ -19,7 +19,8 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import F64, as_float_array, kernel_error
+from ._arrays import F64, as_float_array
+from ._messages import kernel_error
 from .rigid_transform import RigidTransform
 
 __all__ = ["blend", "skin"]

@@ -16,7 +16,8 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import F32, F64, as_float_array, contiguous, kernel, kernel_error, result_dtype
+from ._arrays import F32, F64, as_float_array, contiguous, kernel, result_dtype
+from ._messages import kernel_error
 from .rotation import Rotation
 
 __all__ = ["slerp", "nlerp", "lerp", "slerp_nd"]
@@ -33,17 +34,6 @@ def _flatten(arrays, trailing, shape):
             x = np.broadcast_to(x, shape + tr)
         flat.append(contiguous(x))  # kernels read flat slices: no reshape needed
     return flat
-
-
-_MESSAGES = {
-    what: {
-        "nonfinite": f"Found non-finite (NaN or inf) values in `{a}`, `{b}` or `t`.",
-        "antiparallel": "Antiparallel vectors: the arc between them is not unique.",
-        "domain": f"`{a}` and `{b}` must hold unit {what} (| |q|^2 - 1 | <= 2e-6); "
-        "normalize them first.",
-    }
-    for what, a, b in (("quaternions", "q0", "q1"), ("vectors", "a", "b"))
-}
 
 
 # the `_core` kernel at one Python-number `t`, for each array kernel
@@ -71,7 +61,7 @@ def _single(fn_at, q0, q1, t):
         try:
             return fn_at(q0, q1, t)
         except _core.KernelError as exc:
-            raise kernel_error(exc, _MESSAGES["quaternions"]) from None
+            raise kernel_error(exc, "slerp quaternions") from None
         except ValueError:  # a strided view: the general path copies it
             return None
     return None
@@ -124,7 +114,7 @@ def _run(fn, q0, q1, t, width, out):
         try:
             q = fn(contiguous(a), contiguous(b), contiguous(tt))
         except _core.KernelError as exc:
-            raise kernel_error(exc, _MESSAGES["quaternions"], sa) from None
+            raise kernel_error(exc, "slerp quaternions", sa) from None
         return Rotation._from_raw(q) if rotations and fn is not _core.lerp else q
     if sa == sb and (tt.ndim == 0 or tt.shape == sa):
         shape = sa
@@ -148,8 +138,8 @@ def _run(fn, q0, q1, t, width, out):
             f"{out.dtype} {out.shape}."
         )
     extra = () if width else (w,)
-    messages = _MESSAGES["quaternions" if width else "vectors"]
-    kernel(fn, a2, b2, t2, *extra, out, batch_shape=shape, messages=messages)
+    subject = "slerp quaternions" if width else "slerp vectors"
+    kernel(fn, a2, b2, t2, *extra, out, batch_shape=shape, subject=subject)
     if rotations and fn is not _core.lerp:
         # a Rotation owns its quaternions: not the caller's `out`, which stays theirs
         return Rotation._from_raw(out if out_is_ours else out.copy())

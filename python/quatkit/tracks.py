@@ -273,16 +273,7 @@ class Track:
         t = np.array(as_float_array(self.times, f"{where}: times"), dtype=np.float64)
         if t.ndim != 1 or t.size == 0:
             raise ValueError(f"{where}: times must be a non-empty 1-D list, got shape {t.shape}")
-        bad = np.flatnonzero(~np.isfinite(t))
-        if bad.size:
-            raise ValueError(f"{where}: time {bad[0]} is not finite ({t[bad[0]]})")
-        bad = np.flatnonzero(np.diff(t) <= 0)
-        if bad.size:
-            i = bad[0] + 1
-            raise ValueError(
-                f"{where}: times must increase strictly; key {i} (t = {t[i]}) does not come "
-                f"after key {i - 1} (t = {t[i - 1]})"
-            )
+        qi.check_times(t, "track times", track=where)
         if not isinstance(self.rotations, Rotation):
             raise TypeError(f"{where}: rotations must be a quatkit.Rotation")
         if self.rotations.single or len(self.rotations) != len(t):

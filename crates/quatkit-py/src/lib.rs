@@ -4,8 +4,8 @@
 //! guarantees dtype agreement and contiguity), borrows them as slices, runs one batch
 //! kernel with the GIL released for large inputs, and writes into a caller-allocated
 //! output array. Errors from the kernels become `KernelError` (a `ValueError` subclass)
-//! carrying `(message, kind, index)` so that the Python layer can phrase them in scipy's
-//! words and name the N-D position. The kernels never panic; there is no unwrap on data.
+//! carrying the error's fields (`kind`, `argument`, `index`, `values`; see [`kernel_error`])
+//! so that the Python layer can phrase them in scipy's words and name the N-D position. The kernels never panic; there is no unwrap on data.
 
 use numpy::{PyArrayDyn, PyUntypedArrayMethods};
 use pyo3::create_exception;
@@ -24,18 +24,54 @@ create_exception!(_core, KernelError, PyValueError, "A quatkit kernel rejected i
 /// saves for a handful of rotations.
 const RELEASE_GIL_ABOVE: usize = 4096;
 
+/// The one conversion of a crate [`Error`] into Python: a `KernelError` whose attributes
+/// are the error's fields — `kind` ([`Error::kind`]), `argument` (the kernel's name for the
+/// argument, or None), `index` (flat element index, or None), `values` (a dict of the
+/// numbers it carries) and `reason` (the Rust text without the position). The Python layer
+/// words the message from these fields (`quatkit._messages`); nothing parses the text.
 pub(crate) fn kernel_error(e: Error) -> PyErr {
-    let kind = match &e {
-        Error::Length { .. } => "length",
-        Error::Broadcast { .. } => "broadcast",
-        Error::NonFinite { .. } => "nonfinite",
-        Error::ZeroNorm { .. } => "zeronorm",
-        Error::NonPositiveDeterminant { .. } => "determinant",
-        Error::Antiparallel { .. } => "antiparallel",
-        Error::Domain { .. } => "domain",
-        Error::Overflow { .. } => "overflow",
-    };
-    KernelError::new_err((e.to_string(), kind, e.index()))
+    structured_error(e.to_string(), e.kind(), e.argument(), e.index(), e.reason(), |d| {
+        e.values().into_iter().try_for_each(|(k, n)| d.set_item(k, n))
+    })
+}
+
+/// A `KernelError` of kind `"choice"` for a string option outside its valid values: the
+/// option's `argument`, and in `values` the string given (`got`) and the `allowed` ones.
+pub(crate) fn choice_error(argument: &'static str, value: &str, allowed: &[&str]) -> PyErr {
+    let reason = format!("`{argument}` must be one of {allowed:?}, got {value:?}");
+    structured_error(reason.clone(), "choice", Some(argument), None, reason, |d| {
+        d.set_item("got", value)?;
+        d.set_item("allowed", allowed.to_vec())
+    })
+}
+
+/// A `KernelError` with message `text` and the structured fields set as attributes;
+/// `fill` adds the error's numbers to the `values` dict.
+fn structured_error(
+    text: String,
+    kind: &str,
+    argument: Option<&str>,
+    index: Option<usize>,
+    reason: String,
+    fill: impl FnOnce(&Bound<'_, pyo3::types::PyDict>) -> PyResult<()>,
+) -> PyErr {
+    Python::attach(|py| {
+        let err = KernelError::new_err(text);
+        let set = || -> PyResult<()> {
+            let v = err.value(py);
+            v.setattr("kind", kind)?;
+            v.setattr("argument", argument)?;
+            v.setattr("index", index)?;
+            let values = pyo3::types::PyDict::new(py);
+            fill(&values)?;
+            v.setattr("values", values)?;
+            v.setattr("reason", reason)
+        };
+        match set() {
+            Ok(()) => err,
+            Err(other) => other,
+        }
+    })
 }
 
 /// Runs `f`, releasing the GIL when the work (`size` scalars) is large.
@@ -462,6 +498,16 @@ fn align_vectors(
     })
 }
 
+/// Checks key times for every Python caller with the crate's own rule (finite, strictly
+/// increasing, a span inside the float range): the one implementation of that check.
+#[pyfunction]
+fn check_times(times: &Bound<'_, PyAny>) -> PyResult<()> {
+    dispatch!(times, |T| {
+        let t = views::input::<T>(times, "times")?;
+        quatkit::spline::validate_times(t, 0).map_err(kernel_error)
+    })
+}
+
 // after the macros: rigid.rs uses `dispatch!` and `kernel!`
 mod rigid;
 
@@ -471,6 +517,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("KernelError", m.py().get_type::<KernelError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<spline::Spline>()?;
+    m.add_function(wrap_pyfunction!(spline::check_option, m)?)?;
+    m.add_function(wrap_pyfunction!(check_times, m)?)?;
     m.add_function(wrap_pyfunction!(compose, m)?)?;
     m.add_function(wrap_pyfunction!(compose_normalized, m)?)?;
     m.add_function(wrap_pyfunction!(conjugate, m)?)?;

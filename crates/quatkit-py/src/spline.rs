@@ -2,9 +2,9 @@
 //! Python, in f64 or f32, with constructors for every method and vectorized evaluation.
 
 use crate::views::{input, views};
-use crate::{detach_if_large, kernel_error};
+use crate::{choice_error, detach_if_large, kernel_error};
 use numpy::PyArrayDyn;
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use quatkit::spline::{
     self, c2::Boundary, catmull_rom::Parameterization, gltf::Interpolation, Extrapolate, Frame, Piecewise,
@@ -41,20 +41,49 @@ fn vecs<T: Real>(flat: &[T]) -> PyResult<Vec<Vec3<T>>> {
     Ok(v)
 }
 
-fn parse_extrapolate(s: &str) -> PyResult<Extrapolate> {
-    match s {
-        "clamp" => Ok(Extrapolate::Clamp),
-        "extrapolate" => Ok(Extrapolate::Extrapolate),
-        "error" => Ok(Extrapolate::Error),
-        _ => Err(PyValueError::new_err(format!("extrapolate must be 'clamp', 'extrapolate' or 'error', got {s:?}"))),
+/// The valid values of each string option of the curves, in the order messages list them:
+/// the one place they are defined (`check_option` exposes them to Python's constructors).
+const EXTRAPOLATE: &[(&str, Extrapolate)] =
+    &[("clamp", Extrapolate::Clamp), ("extrapolate", Extrapolate::Extrapolate), ("error", Extrapolate::Error)];
+const FRAME: &[(&str, Frame)] = &[("body", Frame::Body), ("world", Frame::World)];
+const PARAMETERIZATION: &[(&str, Parameterization)] = &[
+    ("time", Parameterization::Time),
+    ("uniform", Parameterization::Uniform),
+    ("centripetal", Parameterization::Centripetal),
+    ("chordal", Parameterization::Chordal),
+];
+const BOUNDARY: &[(&str, Boundary)] = &[("chord", Boundary::ChordRates), ("natural", Boundary::Natural)];
+const INTERPOLATION: &[(&str, Interpolation)] =
+    &[("STEP", Interpolation::Step), ("LINEAR", Interpolation::Linear), ("CUBICSPLINE", Interpolation::CubicSpline)];
+
+/// The option of `options` named `value`, or the structured `"choice"` error for `argument`.
+fn choose<V: Copy>(argument: &'static str, value: &str, options: &[(&str, V)]) -> PyResult<V> {
+    match options.iter().find(|(name, _)| *name == value) {
+        Some(&(_, v)) => Ok(v),
+        None => Err(choice_error(argument, value, &options.iter().map(|(name, _)| *name).collect::<Vec<_>>())),
     }
 }
 
+fn parse_extrapolate(s: &str) -> PyResult<Extrapolate> {
+    choose("extrapolate", s, EXTRAPOLATE)
+}
+
 fn parse_frame(s: &str) -> PyResult<Frame> {
-    match s {
-        "body" => Ok(Frame::Body),
-        "world" => Ok(Frame::World),
-        _ => Err(PyValueError::new_err(format!("frame must be 'body' or 'world', got {s:?}"))),
+    choose("frame", s, FRAME)
+}
+
+/// Checks a curve option given to a Python constructor (`argument` one of "extrapolate",
+/// "frame", "parameterization", "boundary", "interpolation") against the values the curves
+/// accept, raising the same `"choice"` error evaluation would.
+#[pyfunction]
+pub(crate) fn check_option(argument: &str, value: &str) -> PyResult<()> {
+    match argument {
+        "extrapolate" => parse_extrapolate(value).map(drop),
+        "frame" => parse_frame(value).map(drop),
+        "parameterization" => choose("parameterization", value, PARAMETERIZATION).map(drop),
+        "boundary" => choose("boundary", value, BOUNDARY).map(drop),
+        "interpolation" => choose("interpolation", value, INTERPOLATION).map(drop),
+        _ => Err(pyo3::exceptions::PyValueError::new_err(format!("no curve option named {argument:?}"))),
     }
 }
 
@@ -101,13 +130,7 @@ impl Spline {
         align: bool,
         parameterization: &str,
     ) -> PyResult<Self> {
-        let p = match parameterization {
-            "time" => Parameterization::Time,
-            "uniform" => Parameterization::Uniform,
-            "centripetal" => Parameterization::Centripetal,
-            "chordal" => Parameterization::Chordal,
-            _ => return Err(PyValueError::new_err(format!("unknown parameterization {parameterization:?}"))),
-        };
+        let p = choose("parameterization", parameterization, PARAMETERIZATION)?;
         build_from_keys!(times, keys, align, |t, k, T| spline::catmull_rom::build(t, &k, p))
     }
 
@@ -173,11 +196,7 @@ impl Spline {
         boundary: &str,
         omega: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
-        let boundary = match boundary {
-            "chord" => Boundary::ChordRates,
-            "natural" => Boundary::Natural,
-            _ => return Err(PyValueError::new_err(format!("unknown boundary {boundary:?}"))),
-        };
+        let boundary = choose("boundary", boundary, BOUNDARY)?;
         build_from_keys!(times, keys, align, |t, k, T| {
             let w = omega.map(|o| input::<T>(o, "angular_velocities")).transpose()?;
             let fixed: Option<Vec<Option<Vec3<T>>>> = w
@@ -196,12 +215,7 @@ impl Spline {
         in_tangents: &Bound<'_, PyAny>,
         out_tangents: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
-        let interp = match interpolation {
-            "STEP" => Interpolation::Step,
-            "LINEAR" => Interpolation::Linear,
-            "CUBICSPLINE" => Interpolation::CubicSpline,
-            _ => return Err(PyValueError::new_err(format!("unknown glTF interpolation {interpolation:?}"))),
-        };
+        let interp = choose("interpolation", interpolation, INTERPOLATION)?;
         macro_rules! go {
             ($T:ty, $variant:ident) => {{
                 let ([tr, vr, ir, or], []) = views::<$T, _, _>(

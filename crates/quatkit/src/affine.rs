@@ -72,10 +72,10 @@ pub fn snuggle<T: Real>(u: &Mat3<T>, k: Vec3<T>, reference: Quat<T>) -> (Quat<T>
 /// towards (the previous key's `U`; the identity for a single matrix).
 pub fn decompose_affine<T: Real>(m: &Mat3<T>, t: Vec3<T>, reference: Quat<T>) -> Result<AffineParts<T>> {
     if !m.is_finite() || !t.is_finite() {
-        return Err(Error::NonFinite { what: "matrix", index: 0 });
+        return Err(Error::NonFinite { what: "matrix", index: None });
     }
     if m.m.iter().flatten().all(|&v| v == T::ZERO) {
-        return Err(Error::Domain { message: "the zero matrix has no rotation or stretch axes", index: 0 });
+        return Err(Error::Domain { message: "the zero matrix has no rotation or stretch axes", index: None });
     }
     let p = polar(m, false, Method::Svd)?;
     let (f, q) = if p.q.determinant() < T::ZERO {

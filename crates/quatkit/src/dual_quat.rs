@@ -244,11 +244,11 @@ impl<T: Real> DualQuat<T> {
     /// non-finite input and a zero real part.
     pub fn try_normalize(self) -> Result<Self> {
         if !(self.real.is_finite() && self.dual.is_finite()) {
-            return Err(Error::NonFinite { what: "dual_quat", index: 0 });
+            return Err(Error::NonFinite { what: "dual_quat", index: None });
         }
         let n = self.real.length();
         if !(n > T::ZERO) {
-            return Err(Error::ZeroNorm { what: "dual_quat", index: 0 });
+            return Err(Error::ZeroNorm { what: "dual_quat", index: None });
         }
         let r = self.real * (T::ONE / n);
         let d = self.dual * (T::ONE / n);
@@ -359,10 +359,13 @@ impl<T: Real> DualQuat<T> {
     /// The validated rotation of a 4×4 matrix (the checks of [`DualQuat::try_from_mat4`]).
     pub(crate) fn try_rotation_of_mat4(m: &[T; 16]) -> Result<Quat<T>> {
         if !m.iter().all(|x| x.is_finite()) {
-            return Err(Error::NonFinite { what: "matrix", index: 0 });
+            return Err(Error::NonFinite { what: "matrix", index: None });
         }
         if m[12] != T::ZERO || m[13] != T::ZERO || m[14] != T::ZERO || m[15] != T::ONE {
-            return Err(Error::Domain { message: "last row of transformation matrix is not [0, 0, 0, 1]", index: 0 });
+            return Err(Error::Domain {
+                message: "last row of transformation matrix is not [0, 0, 0, 1]",
+                index: None,
+            });
         }
         let block = Mat3::from_rows([[m[0], m[1], m[2]], [m[4], m[5], m[6]], [m[8], m[9], m[10]]]);
         Quat::try_from_mat3(&block)

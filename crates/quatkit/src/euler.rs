@@ -48,7 +48,7 @@ impl EulerSeq {
     /// ```
     pub fn new(axes: [usize; 3], extrinsic: bool) -> Result<Self> {
         if axes.iter().any(|&a| a > 2) || axes[0] == axes[1] || axes[1] == axes[2] {
-            return Err(Error::Domain { message: "invalid Euler sequence", index: 0 });
+            return Err(Error::Domain { message: "invalid Euler sequence", index: None });
         }
         Ok(Self { axes, extrinsic })
     }
@@ -91,7 +91,7 @@ impl EulerSeq {
     /// assert!(EulerSeq::parse("xYz").is_err());
     /// ```
     pub fn parse(seq: &str) -> Result<Self> {
-        const BAD: Error = Error::Domain { message: "invalid Euler sequence", index: 0 };
+        const BAD: Error = Error::Domain { message: "invalid Euler sequence", index: None };
         let b = seq.as_bytes();
         if b.len() != 3 {
             return Err(BAD);

@@ -219,7 +219,7 @@ pub enum Method {
 /// matrix is valid (`Q = I`, `S = 0`).
 pub fn polar<T: Real>(m: &Mat3<T>, rotation_only: bool, method: Method) -> Result<Polar<T>> {
     if !m.is_finite() {
-        return Err(Error::NonFinite { what: "matrix", index: 0 });
+        return Err(Error::NonFinite { what: "matrix", index: None });
     }
     // M = Q·S gives c·M = Q·(c·S): work on M scaled by a power of two (exact) so its largest
     // entry is in [1, 2), and scale S back. Without this, entries near the ends of the range
@@ -236,7 +236,7 @@ pub fn polar<T: Real>(m: &Mat3<T>, rotation_only: bool, method: Method) -> Resul
     let mut p = polar_scaled(&scale(&scale(m, down1), down2), rotation_only, method)?;
     p.s = scale(&scale(&p.s, up1), up2);
     if !p.s.is_finite() {
-        return Err(Error::Overflow { what: "polar", index: 0 });
+        return Err(Error::Overflow { what: "polar", index: None });
     }
     Ok(p)
 }

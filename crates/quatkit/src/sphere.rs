@@ -34,7 +34,7 @@ pub fn slerp_nd<T: Real>(a: &[T], b: &[T], t: T, out: &mut [T]) -> Result<()> {
         plus = plus.hypot(b[k] + a[k]);
     }
     if plus == T::ZERO {
-        return Err(Error::Antiparallel { index: 0 });
+        return Err(Error::Antiparallel { index: None });
     }
     let theta = arc_angle(minus, plus);
     if theta == T::ZERO {

@@ -61,7 +61,7 @@ fn from_mat3_exact_half_turns_about_axes_with_zero_components() {
 fn try_from_mat3_rejects_reflections_singular_and_nan() {
     let mut m = Mat3::<f64>::IDENTITY;
     m.m[2][2] = -1.0;
-    assert_eq!(Quat::try_from_mat3(&m), Err(Error::NonPositiveDeterminant { index: 0 }));
+    assert_eq!(Quat::try_from_mat3(&m), Err(Error::NonPositiveDeterminant { index: None }));
     assert!(Quat::try_from_mat3(&Mat3::from_rows([[0.0; 3]; 3])).is_err());
     let mut n = Mat3::<f64>::IDENTITY;
     n.m[0][1] = f64::NAN;
@@ -131,13 +131,13 @@ fn batch_kernels_return_errors_instead_of_panicking() {
     assert!(matches!(batch::compose(&[0.0; 7], &[0.0; 8], &mut out), Err(Error::Length { .. })));
     assert!(matches!(batch::compose(&[0.0; 8], &[0.0; 8], &mut out[..4]), Err(Error::Length { .. })));
     let err = batch::normalize(&[0.0, 0.0, 0.0, 1.0, f64::NAN, 0.0, 0.0, 1.0], &mut out).unwrap_err();
-    assert_eq!(err, Error::NonFinite { what: "quaternion", index: 1 });
+    assert_eq!(err, Error::NonFinite { what: "quaternion", index: Some(1) });
     let mut out4 = [0.0f64; 4];
     let mut m = [0.0f64; 9];
     m[0] = 1.0;
     m[4] = 1.0;
     m[8] = -1.0;
-    assert_eq!(batch::from_matrix(&m, false, &mut out4), Err(Error::NonPositiveDeterminant { index: 0 }));
+    assert_eq!(batch::from_matrix(&m, false, &mut out4), Err(Error::NonPositiveDeterminant { index: Some(0) }));
     let mut out3 = [0.0f64; 3];
     assert!(batch::rotate(&[0.0, 0.0, 0.0, 1.0], &[f64::INFINITY, 0.0, 0.0], false, &mut out3).is_err());
     assert!(batch::slerp(&[0.0, 0.0, 0.0, 1.0], &[0.0, 0.0, 0.0, 1.0], &[f64::NAN], &mut out4).is_err());

@@ -24,11 +24,11 @@ fn ln_of_a_tiny_quaternion_is_finite() {
 fn overflowing_products_are_errors_not_infinities() {
     let q = [1e200f64, 1e200, 1e200, 1e200];
     let mut out = [0f64; 4];
-    assert!(matches!(batch::compose(&q, &q, &mut out), Err(Error::Overflow { index: 0, .. })));
+    assert!(matches!(batch::compose(&q, &q, &mut out), Err(Error::Overflow { index: None, .. })));
     // |q|² overflows: an error, not the identity matrix the `2/|q|²` form used to return
     // silently for this input (the true answer is 120° about (1, 1, 1))
     let mut m = [0f64; 9];
-    assert!(matches!(batch::to_matrix(&q, &mut m), Err(Error::Overflow { index: 0, .. })));
+    assert!(matches!(batch::to_matrix(&q, &mut m), Err(Error::Overflow { index: None, .. })));
     // a quaternion of ordinary size but not unit still gives the exact rotation of q/|q|
     batch::to_matrix(&[2.0, 2.0, 2.0, 2.0], &mut m).unwrap();
     assert_eq!(m, [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
@@ -41,7 +41,7 @@ fn non_finite_inputs_are_errors_even_when_the_output_would_be_finite() {
     let q = [f64::INFINITY, 0.0, 0.0, 1.0];
     let mut out = [0f64; 3];
     let seq = EulerSeq::parse("xyz").unwrap();
-    assert!(matches!(batch::to_euler(&q, seq, &mut out), Err(Error::NonFinite { index: 0, .. })));
+    assert!(matches!(batch::to_euler(&q, seq, &mut out), Err(Error::NonFinite { index: None, .. })));
     let mut m = [0f64; 4];
     assert!(matches!(batch::mean(&[f64::NAN, 0.0, 0.0, 1.0], None, 1, &mut m), Err(Error::NonFinite { .. })));
 }
@@ -84,7 +84,7 @@ fn spline_builders_check_the_key_count_instead_of_panicking() {
 fn key_times_spanning_the_float_range_are_rejected_and_evaluation_stays_finite() {
     let keys = [Quat::<f64>::IDENTITY, Quat::from_xyzw(0.0, 0.0, 1.0, 0.0)];
     let r = spline::squad::build(&[-1e308, 1e308], &keys);
-    assert!(matches!(r, Err(Error::Domain { .. })));
+    assert!(matches!(r, Err(Error::Overflow { what: "times", .. })));
     // a huge but finite span: every evaluation is finite or an error
     let curve = spline::c2::build(&[-8.9e304, 3.2e-312], &keys, Boundary::ChordRates, None).unwrap();
     let (mut q, mut w) = ([0f64; 4], [0f64; 3]);

@@ -156,7 +156,7 @@ pub fn ln<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     map(q, 4, out, 4, |i, x, o| {
         let q = Quat::load(x);
         if q.length_squared() == T::ZERO && q.length() == T::ZERO {
-            return Err(Error::ZeroNorm { what: "quaternion", index: i });
+            return Err(Error::ZeroNorm { what: "quaternion", index: Some(i) });
         }
         q.ln().store(o);
         Ok(())
@@ -171,7 +171,7 @@ pub fn powf<T: Real>(q: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     zip2(q, 4, t, 1, out, 4, |i, x, e, o| {
         let q = Quat::load(x);
         if q.length() == T::ZERO && !(e[0] > T::ZERO) {
-            return Err(Error::ZeroNorm { what: "quaternion", index: i });
+            return Err(Error::ZeroNorm { what: "quaternion", index: Some(i) });
         }
         q.powf(e[0]).store(o);
         Ok(())
@@ -183,7 +183,7 @@ pub fn powf<T: Real>(q: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 /// cases (`n = 0` identity, `n = 1` unchanged, `n = −1` conjugate).
 pub fn rotation_pow<T: Real>(q: &[T], n: T, out: &mut [T]) -> Result<()> {
     if !n.is_finite() {
-        return Err(Error::NonFinite { what: "exponent", index: 0 });
+        return Err(Error::NonFinite { what: "exponent", index: None });
     }
     map(q, 4, out, 4, |_, x, o| {
         let q = Quat::load(x);

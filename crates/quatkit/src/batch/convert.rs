@@ -144,7 +144,7 @@ pub fn to_euler<T: Real>(q: &[T], seq: EulerSeq, out: &mut [T]) -> Result<Option
 /// angles per element.
 pub fn from_davenport<T: Real>(axes: &[T], angles: &[T], k: usize, extrinsic: bool, out: &mut [T]) -> Result<()> {
     if !(1..=3).contains(&k) {
-        return Err(Error::Domain { message: "between 1 and 3 axes are needed", index: 0 });
+        return Err(Error::Domain { message: "between 1 and 3 axes are needed", index: None });
     }
     check_finite("axes", axes, 3 * k)?;
     check_finite("angles", angles, k)?;
@@ -155,7 +155,8 @@ pub fn from_davenport<T: Real>(axes: &[T], angles: &[T], k: usize, extrinsic: bo
         let an = &angles[i * sg * k..][..k];
         let mut unit = [Vec3::ZERO; 3];
         for j in 0..k {
-            unit[j] = Vec3::load(&ax[3 * j..]).try_normalize().ok_or(Error::ZeroNorm { what: "axes", index: i })?;
+            unit[j] =
+                Vec3::load(&ax[3 * j..]).try_normalize().ok_or(Error::ZeroNorm { what: "axes", index: Some(i) })?;
         }
         Quat::from_davenport(&unit[..k], an, extrinsic).map_err(|e| e.at(i))?.store(o);
     }
@@ -173,7 +174,8 @@ pub fn to_davenport<T: Real>(q: &[T], axes: &[T], extrinsic: bool, out: &mut [T]
         let ax = &axes[i * sa * 9..][..9];
         let mut unit = [Vec3::ZERO; 3];
         for j in 0..3 {
-            unit[j] = Vec3::load(&ax[3 * j..]).try_normalize().ok_or(Error::ZeroNorm { what: "axes", index: i })?;
+            unit[j] =
+                Vec3::load(&ax[3 * j..]).try_normalize().ok_or(Error::ZeroNorm { what: "axes", index: Some(i) })?;
         }
         let (a, locked) = Quat::load(&q[i * sq * 4..]).to_davenport(unit, extrinsic);
         if locked && first_lock.is_none() {

@@ -27,7 +27,7 @@ pub(crate) fn check_unit<T: Real>(what: &'static str, s: &[T], w: usize) -> Resu
     for (i, x) in s.chunks_exact(w).enumerate() {
         let n2 = x.iter().fold(T::ZERO, |acc, &v| acc + v * v);
         if !((n2 - T::ONE).abs() <= tol) {
-            return Err(Error::Domain { message: "not of unit norm", index: i });
+            return Err(Error::Domain { message: "not of unit norm", index: Some(i) });
         }
     }
     Ok(())
@@ -125,7 +125,7 @@ pub fn lerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 /// each one element (broadcast) or `n`. Errors on antiparallel pairs and non-finite input.
 pub fn slerp_nd<T: Real>(a: &[T], b: &[T], t: &[T], dim: usize, out: &mut [T]) -> Result<()> {
     if dim == 0 {
-        return Err(crate::Error::Domain { message: "vectors must have at least one component", index: 0 });
+        return Err(crate::Error::Domain { message: "vectors must have at least one component", index: None });
     }
     check_unit("a", a, dim)?;
     check_unit("b", b, dim)?;
@@ -155,7 +155,7 @@ pub fn bezier<T: Real>(controls: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 /// [`crate::spline::bezier::bezier_nd`]) at every parameter in `t`.
 pub fn bezier_nd<T: Real>(controls: &[T], t: &[T], dim: usize, out: &mut [T]) -> Result<()> {
     if dim == 0 {
-        return Err(Error::Domain { message: "vectors must have at least one component", index: 0 });
+        return Err(Error::Domain { message: "vectors must have at least one component", index: None });
     }
     check_unit("controls", controls, dim)?;
     check_finite("t", t, 1)?;

@@ -47,7 +47,7 @@ pub fn nearest_rotation<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
     for i in 0..n {
         let mi = Mat3::load(&m[9 * i..]);
         if mi.m.iter().flatten().all(|&v| v == T::ZERO) {
-            return Err(Error::Domain { message: "the zero matrix has no nearest rotation", index: i });
+            return Err(Error::Domain { message: "the zero matrix has no nearest rotation", index: Some(i) });
         }
         Quat::from_mat3_nearest(&mi).to_mat3().store(&mut out[9 * i..]);
     }

@@ -130,7 +130,7 @@ where
             .collect();
         let mut first = Ok(());
         for h in handles {
-            let r = h.join().unwrap_or(Err(Error::Domain { message: "a worker thread failed", index: 0 }));
+            let r = h.join().unwrap_or(Err(Error::Domain { message: "a worker thread failed", index: None }));
             if first.is_ok() {
                 first = r;
             }
@@ -293,9 +293,9 @@ pub(crate) fn finite_row<T: crate::Real>(i: usize, inputs: &[&[T]], y: &[T]) -> 
         return Ok(());
     }
     if !inputs_finite {
-        Err(Error::NonFinite { what: "input", index: i })
+        Err(Error::NonFinite { what: "input", index: Some(i) })
     } else {
-        Err(Error::Overflow { what: "kernel", index: i })
+        Err(Error::Overflow { what: "kernel", index: Some(i) })
     }
 }
 
@@ -309,6 +309,6 @@ pub(crate) fn check_finite<T: crate::Real>(what: &'static str, s: &[T], width: u
     }
     match s.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
-        Some(p) => Err(Error::NonFinite { what, index: p / width }),
+        Some(p) => Err(Error::NonFinite { what, index: Some(p / width) }),
     }
 }

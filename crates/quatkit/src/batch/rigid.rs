@@ -366,7 +366,7 @@ pub fn dq_inverse<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     map(d, 8, out, 8, |i, x, o| {
         let d = DualQuat::load(x);
         if !(d.real.length_squared() > T::ZERO) {
-            return Err(Error::ZeroNorm { what: "dual quaternion", index: i });
+            return Err(Error::ZeroNorm { what: "dual quaternion", index: Some(i) });
         }
         d.inverse().store(o);
         Ok(())
@@ -405,7 +405,7 @@ pub fn dq_ln<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     map(d, 8, out, 8, |i, x, o| {
         let d = DualQuat::load(x);
         if !(d.real.length_squared() > T::ZERO) {
-            return Err(Error::ZeroNorm { what: "dual quaternion", index: i });
+            return Err(Error::ZeroNorm { what: "dual quaternion", index: Some(i) });
         }
         d.ln().store(o);
         Ok(())
@@ -417,7 +417,7 @@ pub fn dq_pow<T: Real>(d: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_finite("t", t, 1)?;
     for (i, x) in d.chunks_exact(8).enumerate() {
         if !(DualQuat::load(x).real.length_squared() > T::ZERO) {
-            return Err(Error::ZeroNorm { what: "dual quaternion", index: i });
+            return Err(Error::ZeroNorm { what: "dual quaternion", index: Some(i) });
         }
     }
     zip3((d, 8), (&[], 0), t, out, 8, |x, _, s, o| DualQuat::load(x).powf(s).store(o))
@@ -448,7 +448,7 @@ pub fn pose_blend<T: Real>(bones: &[T], weights: &[T], iterations: usize, out: &
             }
             let mut b = acc.try_normalize().map_err(|_| Error::Domain {
                 message: "the weighted sum of the bones' dual quaternions has a zero real part",
-                index: i,
+                index: Some(i),
             })?;
             for _ in 0..iterations {
                 let bi = b.conjugate();
@@ -508,7 +508,7 @@ pub fn pose_skin<T: Real>(bones: &[T], weights: &[T], vertices: &[T], out: &mut 
         // no bones: a vertex has no weights to sum, so there is no blend for it
         return match m {
             0 => Ok(()),
-            _ => Err(Error::Domain { message: "each row of weights needs a positive sum", index: 0 }),
+            _ => Err(Error::Domain { message: "each row of weights needs a positive sum", index: Some(0) }),
         };
     }
     let dqs: Vec<[T; 8]> = bones.chunks_exact(7).map(|b| pose_dq(b).to_array()).collect();
@@ -539,10 +539,10 @@ pub fn pose_skin<T: Real>(bones: &[T], weights: &[T], vertices: &[T], out: &mut 
                 }
             }
             if negative {
-                return Err(Error::Domain { message: "weights must be non-negative", index: i });
+                return Err(Error::Domain { message: "weights must be non-negative", index: Some(i) });
             }
             if !(total > T::ZERO) {
-                return Err(Error::Domain { message: "each row of weights needs a positive sum", index: i });
+                return Err(Error::Domain { message: "each row of weights needs a positive sum", index: Some(i) });
             }
             let sign = &signs[heaviest * n..(heaviest + 1) * n];
             let mut b = [T::ZERO; 8];
@@ -557,7 +557,7 @@ pub fn pose_skin<T: Real>(bones: &[T], weights: &[T], vertices: &[T], out: &mut 
             if !(n2 > T::MIN_POSITIVE) {
                 return Err(Error::Domain {
                     message: "the weighted sum of the bones' dual quaternions has a zero real part",
-                    index: i,
+                    index: Some(i),
                 });
             }
             // With b = (r, d) not normalized, the rotation is that of r/|r| and the

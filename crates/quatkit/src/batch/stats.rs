@@ -29,7 +29,7 @@ pub fn mean<T: Real>(q: &[T], weights: Option<&[T]>, groups: usize, out: &mut [T
         return Ok(());
     }
     if total % groups != 0 || total == 0 {
-        return Err(Error::Domain { message: "empty or ragged groups for the mean", index: 0 });
+        return Err(Error::Domain { message: "empty or ragged groups for the mean", index: None });
     }
     let n = total / groups;
     check_finite("quaternions", q, 4)?;
@@ -50,18 +50,19 @@ pub fn mean<T: Real>(q: &[T], weights: Option<&[T]>, groups: usize, out: &mut [T
                 let h = scope.spawn(|| outer_sum(&rows[4 * half..], w.map(|w| &w[half..])));
                 (outer_sum(&rows[..4 * half], w.map(|w| &w[..half])), h.join())
             });
-            let (a, b) = (first, second.map_err(|_| Error::Domain { message: "a worker thread failed", index: g })?);
+            let (a, b) =
+                (first, second.map_err(|_| Error::Domain { message: "a worker thread failed", index: Some(g) })?);
             (add_upper(a.0, b.0), a.1 + b.1)
         } else {
             outer_sum(rows, w)
         };
         if !(wsum > T::ZERO) {
-            return Err(Error::Domain { message: "weights sum to zero", index: g });
+            return Err(Error::Domain { message: "weights sum to zero", index: Some(g) });
         }
         let (_, vecs) = sym4_eigen(k);
         let m = Quat::from_array(vecs[3]).canonical();
         if !m.is_finite() {
-            return Err(Error::Overflow { what: "mean", index: g });
+            return Err(Error::Overflow { what: "mean", index: Some(g) });
         }
         m.store(&mut out[4 * g..4 * g + 4]);
     }
@@ -140,7 +141,7 @@ pub fn reduce<T: Real>(
     let nl = count("left", left.len(), 4)?;
     let nr = count("right", right.len(), 4)?;
     if nl == 0 || nr == 0 {
-        return Err(Error::Domain { message: "reduction groups must not be empty", index: 0 });
+        return Err(Error::Domain { message: "reduction groups must not be empty", index: None });
     }
     check_out(out.len(), n, 4)?;
     check_out(left_index.len(), n, 1)?;
@@ -202,14 +203,14 @@ pub fn align_vectors<T: Real>(a: &[T], b: &[T], weights: Option<&[T]>) -> Result
     let mut infinite: Vec<usize> = vec![];
     for (i, &wi) in w.iter().enumerate() {
         if wi.is_nan() {
-            return Err(Error::NonFinite { what: "weights", index: i });
+            return Err(Error::NonFinite { what: "weights", index: Some(i) });
         }
         if wi < T::ZERO {
-            return Err(Error::Domain { message: "weights must be non-negative", index: i });
+            return Err(Error::Domain { message: "weights must be non-negative", index: Some(i) });
         }
         if wi == T::INFINITY {
             if !infinite.is_empty() {
-                return Err(Error::Domain { message: "at most one weight may be infinite", index: i });
+                return Err(Error::Domain { message: "at most one weight may be infinite", index: Some(i) });
             }
             infinite.push(i);
         }
@@ -298,7 +299,7 @@ fn align_primary<T: Real>(a: &[T], b: &[T], w: &[T], p: usize) -> Result<Alignme
     let a_pri = Vec3::load(&a[3 * p..]).try_normalize();
     let b_pri = Vec3::load(&b[3 * p..]).try_normalize();
     let (Some(a_pri), Some(b_pri)) = (a_pri, b_pri) else {
-        return Err(Error::ZeroNorm { what: "primary vectors", index: p });
+        return Err(Error::ZeroNorm { what: "primary vectors", index: Some(p) });
     };
     let q_pri = Quat::from_rotation_arc(b_pri, a_pri);
     // Near 180° the arc's axis comes from a cross product of nearly opposite vectors (5e-12

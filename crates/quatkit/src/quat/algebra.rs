@@ -37,7 +37,7 @@ impl<T: Real> Quat<T> {
     /// [`Quat::inverse`], or an error for a zero or non-finite quaternion.
     pub fn try_inverse(self) -> Result<Self> {
         if !self.is_finite() {
-            return Err(Error::NonFinite { what: "quaternion", index: 0 });
+            return Err(Error::NonFinite { what: "quaternion", index: None });
         }
         let n2 = self.length_squared();
         if n2 > T::ZERO && n2.is_finite() {
@@ -49,7 +49,7 @@ impl<T: Real> Quat<T> {
                 let u = self / n;
                 Ok(u.conjugate() / n)
             } else {
-                Err(Error::ZeroNorm { what: "quaternion", index: 0 })
+                Err(Error::ZeroNorm { what: "quaternion", index: None })
             }
         }
     }
@@ -98,7 +98,7 @@ impl<T: Real> Quat<T> {
     /// overflow limit included), or an error for zero or non-finite input.
     pub fn try_normalize(self) -> Result<Self> {
         if !self.is_finite() {
-            return Err(Error::NonFinite { what: "quaternion", index: 0 });
+            return Err(Error::NonFinite { what: "quaternion", index: None });
         }
         let n2 = self.length_squared();
         if n2 > T::ZERO && n2.is_finite() && n2 >= T::EPSILON * T::EPSILON * T::EPSILON {
@@ -110,7 +110,7 @@ impl<T: Real> Quat<T> {
         // for [1e308; 4] (norm inf, result zero).
         let m = self.x.abs().max(self.y.abs()).max(self.z.abs().max(self.w.abs()));
         if !(m > T::ZERO) {
-            return Err(Error::ZeroNorm { what: "quaternion", index: 0 });
+            return Err(Error::ZeroNorm { what: "quaternion", index: None });
         }
         let e = -crate::real::exponent_of(m);
         let s = Self::from_array(self.to_array().map(|c| crate::real::mul_pow2(c, e)));

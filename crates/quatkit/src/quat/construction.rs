@@ -67,9 +67,9 @@ impl<T: Real> Quat<T> {
     /// axis or a non-finite angle.
     pub fn try_from_axis_angle(axis: Vec3<T>, angle: T) -> Result<Self> {
         if !axis.is_finite() || !angle.is_finite() {
-            return Err(Error::NonFinite { what: "axis-angle", index: 0 });
+            return Err(Error::NonFinite { what: "axis-angle", index: None });
         }
-        let unit = axis.try_normalize().ok_or(Error::ZeroNorm { what: "axis", index: 0 })?;
+        let unit = axis.try_normalize().ok_or(Error::ZeroNorm { what: "axis", index: None })?;
         Ok(Self::from_axis_angle(unit, angle))
     }
 
@@ -127,10 +127,10 @@ impl<T: Real> Quat<T> {
     /// Like [`Quat::from_rotation_arc`] for vectors of any non-zero length.
     pub fn try_from_rotation_arc(from: Vec3<T>, to: Vec3<T>) -> Result<Self> {
         if !from.is_finite() || !to.is_finite() {
-            return Err(Error::NonFinite { what: "vector", index: 0 });
+            return Err(Error::NonFinite { what: "vector", index: None });
         }
-        let f = from.try_normalize().ok_or(Error::ZeroNorm { what: "from", index: 0 })?;
-        let t = to.try_normalize().ok_or(Error::ZeroNorm { what: "to", index: 0 })?;
+        let f = from.try_normalize().ok_or(Error::ZeroNorm { what: "from", index: None })?;
+        let t = to.try_normalize().ok_or(Error::ZeroNorm { what: "to", index: None })?;
         Ok(Self::from_rotation_arc(f, t))
     }
 
@@ -192,7 +192,7 @@ impl<T: Real> Quat<T> {
     /// Shepperd's method, anything else through [`Quat::from_mat3_nearest`].
     pub fn try_from_mat3(m: &Mat3<T>) -> Result<Self> {
         if !m.is_finite() {
-            return Err(Error::NonFinite { what: "matrix", index: 0 });
+            return Err(Error::NonFinite { what: "matrix", index: None });
         }
         // `c·M` (c > 0) has the rotation of `M` (as scipy's orthogonalization gives): a matrix
         // whose largest entry is far from 1 is first scaled by a power of two (exact) into
@@ -209,7 +209,7 @@ impl<T: Real> Quat<T> {
             m
         };
         if !(m.determinant() > T::ZERO) {
-            return Err(Error::NonPositiveDeterminant { index: 0 });
+            return Err(Error::NonPositiveDeterminant { index: None });
         }
         if m.orthogonality_error() <= T::from_f64(ORTHOGONAL_TOLERANCE_EPS) * T::EPSILON {
             Ok(Self::from_mat3(m))

@@ -21,7 +21,7 @@ use crate::real::Real;
 /// ```
 pub fn bezier<T: Real>(controls: &[Quat<T>], u: T) -> Result<Quat<T>> {
     if controls.is_empty() {
-        return Err(Error::Domain { message: "a Bézier curve needs at least one control point", index: 0 });
+        return Err(Error::Domain { message: "a Bézier curve needs at least one control point", index: None });
     }
     let mut pts = controls.to_vec();
     for level in (1..pts.len()).rev() {

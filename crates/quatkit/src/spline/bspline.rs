@@ -29,7 +29,7 @@ use crate::real::Real;
 pub fn knot_vector<T: Real>(times: &[T]) -> Result<Vec<T>> {
     let n = times.len();
     if n < 4 {
-        return Err(Error::Domain { message: "too few keyframes for this method", index: n });
+        return Err(Error::Domain { message: "too few keyframes for this method", index: None });
     }
     let third = T::ONE / (T::TWO + T::ONE);
     let mut k = vec![times[0]; 4];
@@ -76,7 +76,7 @@ pub fn build_interpolating<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Pie
     super::keys::validate_keys(times, keys, 4)?;
     let n = keys.len();
     if n > MAX_INTERPOLATING_KEYS {
-        return Err(Error::Domain { message: "too many keys for the interpolating B-spline", index: n });
+        return Err(Error::Domain { message: "too many keys for the interpolating B-spline", index: None });
     }
     let knots = knot_vector(times)?;
     let spans: Vec<usize> = times.iter().map(|&t| basis_span(&knots, n, t)).collect();
@@ -136,12 +136,12 @@ pub fn build_interpolating<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Pie
             if step < T::from_f64(1e-4) {
                 return Err(Error::Domain {
                     message: "interpolating B-spline did not converge (keys too far apart?)",
-                    index: 0,
+                    index: None,
                 });
             }
         }
     }
-    Err(Error::Domain { message: "interpolating B-spline did not converge (keys too far apart?)", index: 0 })
+    Err(Error::Domain { message: "interpolating B-spline did not converge (keys too far apart?)", index: None })
 }
 
 /// `log(key·q*)` of the shorter rotation (q and −q are the same rotation; the curve may come
@@ -187,7 +187,7 @@ fn solve_dense<T: Real>(a: &mut [T], b: &mut [T], m: usize) -> Result<Vec<T>> {
             }
         }
         if !(a[piv * m + p].abs() > T::ZERO) {
-            return Err(Error::Domain { message: "singular interpolation system", index: p / 3 });
+            return Err(Error::Domain { message: "singular interpolation system", index: Some(p / 3) });
         }
         if piv != p {
             for c in 0..m {

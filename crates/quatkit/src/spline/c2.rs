@@ -257,7 +257,7 @@ impl<T: Real> BlockThomas<T> {
     /// Factors the matrix of blocks `lo`, `di`, `up` (replacing an earlier factorization).
     fn factor(&mut self, lo: &[Mat3<T>], di: &[Mat3<T>], up: &[Mat3<T>]) -> Result<()> {
         let n = di.len();
-        let singular = |index| Error::Domain { message: "singular C2 system", index };
+        let singular = |index| Error::Domain { message: "singular C2 system", index: Some(index) };
         self.f.clear();
         self.dinv.clear();
         self.f.push(Mat3::IDENTITY);
@@ -334,7 +334,7 @@ fn solve_rates<T: Real>(unknown: &[usize], inputs: &RateInputs<'_, T>, omega: &m
     let mut step = vec![Vec3::ZERO; m];
     let not_converged = |index| Error::Domain {
         message: "the C2 spline's angular-rate iteration did not converge (keys too far apart for their time spacing?)",
-        index,
+        index: Some(index),
     };
     for _iteration in 0..64 {
         if fresh_jacobian {
@@ -442,7 +442,7 @@ pub fn build<T: Real>(
         (Boundary::Natural, None) => vec![None; n],
     };
     if let Some(i) = fixed.iter().position(|w| w.is_some_and(|w| !w.is_finite())) {
-        return Err(Error::NonFinite { what: "angular velocities", index: i });
+        return Err(Error::NonFinite { what: "angular velocities", index: Some(i) });
     }
     // Initial guess: fixed velocities as given; inside, the mean rates of the two segments
     // weighted by the other's duration (the C1 tangent of Catmull-Rom in time, the end

@@ -56,7 +56,7 @@ pub fn spacings<T: Real>(times: &[T], logs: &[Quat<T>], p: Parameterization) -> 
 /// Needs at least one segment and one spacing per segment (an error otherwise).
 pub fn tangents<T: Real>(logs: &[Quat<T>], s: &[T]) -> Result<Vec<Quat<T>>> {
     if logs.is_empty() {
-        return Err(Error::Domain { message: "too few keyframes for this method", index: 1 });
+        return Err(Error::Domain { message: "too few keyframes for this method", index: None });
     }
     if s.len() != logs.len() {
         return Err(Error::Length { what: "spacings", expected: logs.len(), got: s.len() });
@@ -80,7 +80,7 @@ pub fn tangents<T: Real>(logs: &[Quat<T>], s: &[T]) -> Result<Vec<Quat<T>>> {
 /// the spacings (one per segment); an error for mismatched lengths or fewer than two keys.
 pub fn bezier_controls<T: Real>(keys: &[Quat<T>], m: &[Quat<T>], s: &[T]) -> Result<Vec<[Quat<T>; 4]>> {
     if keys.len() < 2 {
-        return Err(Error::Domain { message: "too few keyframes for this method", index: keys.len() });
+        return Err(Error::Domain { message: "too few keyframes for this method", index: None });
     }
     if m.len() != keys.len() {
         return Err(Error::Length { what: "tangents", expected: keys.len(), got: m.len() });

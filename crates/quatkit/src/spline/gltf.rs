@@ -39,7 +39,7 @@ pub fn build<T: Real>(
         return Err(Error::Length { what: "values", expected: n, got: values.len() });
     }
     if let Some(i) = values.iter().position(|q| !q.is_finite()) {
-        return Err(Error::NonFinite { what: "values", index: i });
+        return Err(Error::NonFinite { what: "values", index: Some(i) });
     }
     let (kind, controls) = match interpolation {
         Interpolation::Step => {
@@ -62,7 +62,7 @@ pub fn build<T: Real>(
                     return Err(Error::Length { what, expected: n, got: t.len() });
                 }
                 if let Some(i) = t.iter().position(|q| !q.is_finite()) {
-                    return Err(Error::NonFinite { what, index: i });
+                    return Err(Error::NonFinite { what, index: Some(i) });
                 }
             }
             let controls = (0..n - 1)

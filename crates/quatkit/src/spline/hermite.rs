@@ -20,7 +20,7 @@ pub fn build<T: Real>(times: &[T], keys: &[Quat<T>], omega: &[Vec3<T>], frame: F
         return Err(Error::Length { what: "angular velocities", expected: keys.len(), got: omega.len() });
     }
     if let Some(i) = omega.iter().position(|w| !w.is_finite()) {
-        return Err(Error::NonFinite { what: "angular velocities", index: i });
+        return Err(Error::NonFinite { what: "angular velocities", index: Some(i) });
     }
     let m: Vec<Quat<T>> = keys
         .iter()

@@ -28,7 +28,7 @@ pub fn validate_keys<T: Real>(times: &[T], keys: &[Quat<T>], min: usize) -> Resu
         return Err(Error::Length { what: "keys", expected: 4 * times.len(), got: 4 * keys.len() });
     }
     match keys.iter().position(|k| !k.is_finite()) {
-        Some(i) => Err(Error::NonFinite { what: "keys", index: i }),
+        Some(i) => Err(Error::NonFinite { what: "keys", index: Some(i) }),
         None => Ok(()),
     }
 }
@@ -36,20 +36,20 @@ pub fn validate_keys<T: Real>(times: &[T], keys: &[Quat<T>], min: usize) -> Resu
 /// Checks that there are at least `min` times, all finite and strictly increasing.
 pub fn validate_times<T: Real>(times: &[T], min: usize) -> Result<()> {
     if times.len() < min {
-        return Err(Error::Domain { message: "too few keyframes for this method", index: times.len() });
+        return Err(Error::Domain { message: "too few keyframes for this method", index: None });
     }
     for (i, t) in times.iter().enumerate() {
         if !t.is_finite() {
-            return Err(Error::NonFinite { what: "times", index: i });
+            return Err(Error::NonFinite { what: "times", index: Some(i) });
         }
         if i > 0 && !(*t > times[i - 1]) {
-            return Err(Error::Domain { message: "times must be strictly increasing", index: i });
+            return Err(Error::NotIncreasing { what: "times", index: Some(i) });
         }
     }
     // The span must be finite, or the segment parameter (t - t0) / dt overflows.
     if let (Some(&first), Some(&last)) = (times.first(), times.last()) {
         if !(last - first).is_finite() {
-            return Err(Error::Domain { message: "the key times span more than the float range", index: 0 });
+            return Err(Error::Overflow { what: "times", index: None });
         }
     }
     Ok(())
@@ -140,11 +140,11 @@ pub(crate) fn locate<T: Real>(
     let n = knots.len();
     let (first, last) = (knots[0], knots[n - 1]);
     if !t.is_finite() {
-        return Err(Error::NonFinite { what: "t", index });
+        return Err(Error::NonFinite { what: "t", index: Some(index) });
     }
     let outside = t < first || t > last;
     if outside && mode == Extrapolate::Error {
-        return Err(Error::Domain { message: "time outside the key range", index });
+        return Err(Error::Domain { message: "time outside the key range", index: Some(index) });
     }
     let i = lookup.segment(knots, t);
     let u = (t - knots[i]) / (knots[i + 1] - knots[i]);

@@ -26,7 +26,7 @@ pub fn build<T: Real>(
             return Err(Error::Length { what, expected: n, got: v.len() });
         }
         if let Some(i) = v.iter().position(|x| !x.is_finite()) {
-            return Err(Error::NonFinite { what, index: i });
+            return Err(Error::NonFinite { what, index: Some(i) });
         }
     }
     let logs = segment_logs(keys);

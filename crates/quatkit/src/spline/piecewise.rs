@@ -239,7 +239,7 @@ impl<T: Real> Piecewise<T> {
         }
         for (i, c) in self.controls.iter().enumerate() {
             if !c.iter().all(|q| q.is_finite()) {
-                return Err(Error::NonFinite { what: "controls", index: i });
+                return Err(Error::NonFinite { what: "controls", index: Some(i) });
             }
         }
         Ok(())
@@ -391,7 +391,7 @@ impl<T: Real> Piecewise<T> {
     /// Angular velocities or accelerations at every time in `t` (3 per time).
     pub fn eval_angular(&self, t: &[T], order: u8, frame: Frame, mode: Extrapolate, out: &mut [T]) -> Result<()> {
         if !(order == 1 || order == 2) {
-            return Err(Error::Domain { message: "derivative order must be 1 or 2", index: 0 });
+            return Err(Error::Domain { message: "derivative order must be 1 or 2", index: None });
         }
         crate::batch::check_out(out.len(), t.len(), 3)?;
         crate::batch::parallel_rows(out, 3, |start, rows| {
