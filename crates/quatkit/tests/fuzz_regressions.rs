@@ -24,11 +24,11 @@ fn ln_of_a_tiny_quaternion_is_finite() {
 fn overflowing_products_are_errors_not_infinities() {
     let q = [1e200f64, 1e200, 1e200, 1e200];
     let mut out = [0f64; 4];
-    assert!(matches!(batch::compose(&q, &q, &mut out), Err(Error::Overflow { index: None, .. })));
+    assert!(matches!(batch::compose(&q, &q, &mut out), Err(Error::Overflow { index: Some(0), .. })));
     // |q|² overflows: an error, not the identity matrix the `2/|q|²` form used to return
     // silently for this input (the true answer is 120° about (1, 1, 1))
     let mut m = [0f64; 9];
-    assert!(matches!(batch::to_matrix(&q, &mut m), Err(Error::Overflow { index: None, .. })));
+    assert!(matches!(batch::to_matrix(&q, &mut m), Err(Error::Overflow { index: Some(0), .. })));
     // a quaternion of ordinary size but not unit still gives the exact rotation of q/|q|
     batch::to_matrix(&[2.0, 2.0, 2.0, 2.0], &mut m).unwrap();
     assert_eq!(m, [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
@@ -41,7 +41,7 @@ fn non_finite_inputs_are_errors_even_when_the_output_would_be_finite() {
     let q = [f64::INFINITY, 0.0, 0.0, 1.0];
     let mut out = [0f64; 3];
     let seq = EulerSeq::parse("xyz").unwrap();
-    assert!(matches!(batch::to_euler(&q, seq, &mut out), Err(Error::NonFinite { index: None, .. })));
+    assert!(matches!(batch::to_euler(&q, seq, &mut out), Err(Error::NonFinite { index: Some(0), .. })));
     let mut m = [0f64; 4];
     assert!(matches!(batch::mean(&[f64::NAN, 0.0, 0.0, 1.0], None, 1, &mut m), Err(Error::NonFinite { .. })));
 }
