@@ -108,9 +108,13 @@ html_theme_options = {
     # command-line help) give the right-hand contents column to the content.
     "secondary_sidebar_items": {
         "**": ["page-toc"],
-        "auto_examples/*": [],
         "guide/accuracy": [],
         "api/cli": [],
+        "auto_examples/index": [],
+        **{
+            f"auto_examples/{p.stem}": []
+            for p in (HERE / "examples").glob("plot_*.py")
+        },
     },
 }
 html_show_sourcelink = False

@@ -15,19 +15,11 @@ import numpy as np
 
 import quatkit.interpolate as qi
 from quatkit import Rotation, RotationSpline
+from quatkit.demo import SPLINE_KEY_ROTVECS, SPLINE_KEY_TIMES
 
-times = np.cumsum([0.0, 1.0, 3.0, 0.5, 1.0, 3.0, 0.5])
-keys = Rotation.from_rotvec(
-    [
-        [0.0, 0.0, 0.0],
-        [0.0, 0.0, 0.9],
-        [0.7, 0.2, 1.4],
-        [1.2, -0.3, 0.6],
-        [0.9, -0.9, -0.2],
-        [0.0, -0.6, -1.0],
-        [-0.4, 0.1, -0.3],
-    ]
-)
+# the keys of ``quatkit demo``: rotation vectors (rad) at uneven times
+times = SPLINE_KEY_TIMES
+keys = Rotation.from_rotvec(SPLINE_KEY_ROTVECS)
 curves = {
     "slerp (piecewise)": qi.PiecewiseSlerp(times, keys),
     "Catmull-Rom": qi.CatmullRom(times, keys),

@@ -14,13 +14,13 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from quatkit import Rotation
+from quatkit.demo import shear_keys
 from quatkit.matrix import AffineInterpolator, interpolate_direct, polar
 
-key = np.eye(4)
-shear = np.array([[1.0, 0.8, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
-turn = Rotation.from_euler("z", 150, degrees=True).as_matrix()
-key[:3, :3] = turn @ shear @ np.diag([1.3, 0.8, 1.0])
-keys = np.array([np.eye(4), key])
+# the two 4x4 keys of ``quatkit demo``: the identity, and R_z(150 deg) @ shear
+# (x += 0.8 y) @ diag(1.3, 0.8, 1)
+keys = shear_keys()
+key = keys[1]
 
 Q, S = polar(key[:3, :3])
 print(
@@ -31,33 +31,40 @@ print(
 )
 
 t = np.linspace(0.0, 1.0, 201)
-methods = {
-    "direct (element-wise)": interpolate_direct([0, 1], keys, t),
-    "decomposed (polar), stretch linear": AffineInterpolator([0, 1], keys)(t),
+decomposed = {
+    "decomposed (polar), stretch linear": AffineInterpolator([0, 1], keys),
     "decomposed, stretch rotation slerped, scale log": AffineInterpolator(
         [0, 1], keys, stretch="decomposed", scale="log"
-    )(t),
+    ),
 }
+methods = {"direct (element-wise)": interpolate_direct([0, 1], keys, t)}
+methods.update({name: curve(t) for name, curve in decomposed.items()})
 
 # %%
 # The unit square along each method
 # ---------------------------------
+#
+# The square carried by the interpolated matrices at nine times, drawn on top
+# of each other (colour: time, from dark at t = 0 to yellow at t = 1).
 
-square = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], dtype=float).T
+square = np.array([[0, 1, 1, 0, 0], [0, 0, 1, 1, 0]], dtype=float)
 frames = np.linspace(0, len(t) - 1, 9).round().astype(int)
-colors = plt.cm.viridis(np.linspace(0, 1, len(frames)))
 fig, axes = plt.subplots(
-    len(methods), 1, figsize=(11, 7.5), layout="constrained"
+    1,
+    len(methods),
+    figsize=(11, 3.6),
+    layout="constrained",
+    sharex=True,
+    sharey=True,
 )
 for ax, (name, matrices) in zip(axes, methods.items()):
-    for j, (i, color) in enumerate(zip(frames, colors)):
-        corners = matrices[i, :2, :2] @ square + np.array([[3.2 * j], [0.0]])
-        ax.fill(corners[0], corners[1], color=color, alpha=0.35)
-        ax.plot(corners[0], corners[1], color=color, linewidth=1.2)
-        ax.text(3.2 * j, -1.9, f"t={t[i]:.2f}", fontsize=8, ha="center")
-    ax.set_title(name, fontsize=10, loc="left")
-    ax.set(aspect="equal", xlim=(-2, 3.2 * len(frames) - 1), ylim=(-2.2, 1.8))
-    ax.axis("off")
+    for i in frames:
+        x, y = matrices[i, :2, :2] @ square
+        color = plt.cm.viridis(t[i])
+        ax.fill(x, y, color=color, alpha=0.15)
+        ax.plot(x, y, color=color, linewidth=1.5)
+    ax.set_title(name, fontsize=10)
+    ax.set(aspect="equal")
 plt.show()
 
 # %%

@@ -20,12 +20,10 @@ from quatkit.io import bvh
 from quatkit.skeleton import Skeleton
 from quatkit.tracks import evaluate
 
-try:
-    here = Path(__file__).resolve().parent
-except (
-    NameError
-):  # sphinx-gallery runs each example in its own folder, without __file__
-    here = Path.cwd()
+# sphinx-gallery runs each example in its own folder, without __file__
+here = (
+    Path(globals().get("__file__", "plot_04_bvh_resample.py")).resolve().parent
+)
 source = here.parents[1] / "tests" / "data" / "bvh" / "cmu_01_01.bvh.xz"
 clip = bvh.loads(
     lzma.decompress(source.read_bytes()).decode("ascii"), source=source.name

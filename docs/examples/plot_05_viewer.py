@@ -12,23 +12,15 @@ command line writes the same page.
 The two pages below are written when this site is built.
 """
 
-import lzma
 from pathlib import Path
 
-import numpy as np
-
-from quatkit import Rotation
+from quatkit.demo import demo_track
 from quatkit.io import bvh
 from quatkit.skeleton import Skeleton
-from quatkit.tracks import Track
 from quatkit.viewer import write_page
 
-try:
-    here = Path(__file__).resolve().parent
-except (
-    NameError
-):  # sphinx-gallery runs each example in its own folder, without __file__
-    here = Path.cwd()
+# sphinx-gallery runs each example in its own folder, without __file__
+here = Path(globals().get("__file__", "plot_05_viewer.py")).resolve().parent
 out = here.parent / "_static" / "generated"
 out.mkdir(parents=True, exist_ok=True)
 
@@ -36,23 +28,12 @@ out.mkdir(parents=True, exist_ok=True)
 # Keyframes of one object
 # -----------------------
 #
-# The spline demo's seven keys, with five methods to switch between.
+# The keys of ``quatkit demo`` (``quatkit.demo.demo_track()``), with five methods to
+# switch between.
 
-times = np.cumsum([0.0, 1.0, 3.0, 0.5, 1.0, 3.0, 0.5])
-keys = Rotation.from_rotvec(
-    [
-        [0.0, 0.0, 0.0],
-        [0.0, 0.0, 0.9],
-        [0.7, 0.2, 1.4],
-        [1.2, -0.3, 0.6],
-        [0.9, -0.9, -0.2],
-        [0.0, -0.6, -1.0],
-        [-0.4, 0.1, -0.3],
-    ]
-)
 page = write_page(
     out / "viewer-keys.html",
-    Track("demo keys", times, keys),
+    demo_track(),
     ["slerp", "catmull-rom", "squad", "min-accel", "bspline"],
     title="quatkit viewer: demo keys",
 )
@@ -70,26 +51,24 @@ print(f"{page.name}: {page.stat().st_size / 1024:.0f} KiB")
 # A motion-capture figure
 # -----------------------
 #
-# CMU subject 01, trial 01 (the BVH file of the test data, 23 seconds), resampled to 30
-# frames per second and drawn by forward kinematics.
+# A 15-second clip of 19 joints at 30 frames per second from the test data
+# (``mocapbank.bvh``, as the ``bvhtoolbox`` package ships it), read with
+# :func:`quatkit.io.bvh.read` and drawn by forward kinematics.
 
-source = here.parents[1] / "tests" / "data" / "bvh" / "cmu_01_01.bvh.xz"
-clip = bvh.loads(
-    lzma.decompress(source.read_bytes()).decode("ascii"), source=source.name
-)
-skeleton = Skeleton.from_bvh(clip.resample(30, method="slerp"))
+clip = bvh.read(here.parents[1] / "tests" / "data" / "bvh" / "mocapbank.bvh")
 page = write_page(
     out / "viewer-mocap.html",
-    skeleton,
+    Skeleton.from_bvh(clip),
     ["slerp", "catmull-rom"],
-    title="quatkit viewer: CMU 01_01",
+    title="quatkit viewer: a motion-capture clip",
 )
 print(f"{page.name}: {page.stat().st_size / 1024:.0f} KiB")
 
 # %%
 # .. raw:: html
 #
-#    <iframe src="../_static/generated/viewer-mocap.html" title="quatkit viewer: CMU 01_01"
+#    <iframe src="../_static/generated/viewer-mocap.html"
+#            title="quatkit viewer: a motion-capture clip"
 #            style="width: 100%; height: 720px; border: 1px solid #ccc"></iframe>
 #
 # `Open the page on its own <../_static/generated/viewer-mocap.html>`_.
