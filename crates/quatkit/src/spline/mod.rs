@@ -7,6 +7,8 @@
 //! [`crate::jet::Jet`] numbers, for its exact angular velocity and acceleration.
 //!
 //! This module provides:
+//! - `curve.rs`: [`Keyframes`] (validated, normalized, aligned) and [`Curve`], the front a
+//!   Rust user builds and evaluates curves with;
 //! - `keys.rs`: validation of times and keys, hemisphere alignment, segment lookup,
 //!   extrapolation modes;
 //! - `piecewise.rs`: the segment kinds and the evaluator;
@@ -19,20 +21,25 @@
 //!   interpolating;
 //! - `c2.rs`: C2 splines in local rotation-vector coordinates (scipy's RotationSpline and the
 //!   minimum-acceleration spline with optional angular velocities at keys);
-//! - `gltf.rs`: the glTF 2.0 STEP / LINEAR / CUBICSPLINE samplers.
+//! - `gltf.rs`: the glTF 2.0 STEP / LINEAR / CUBICSPLINE samplers;
+//! - `registry.rs`: the table of methods (name, parameters, continuity, builder) that the
+//!   bindings, the CLI and the tests iterate over.
 
 pub mod bezier;
 pub mod bspline;
 pub mod c2;
 pub mod catmull_rom;
+mod curve;
 pub mod gltf;
 pub mod hermite;
 pub mod keys;
 pub mod kinematics;
 pub mod kochanek_bartels;
 pub mod piecewise;
+pub mod registry;
 pub mod squad;
 
+pub use curve::{Curve, Keyframes};
 pub use keys::{align_hemispheres, validate_times, Extrapolate};
 pub use kinematics::Frame;
 pub use piecewise::{Piecewise, SegmentKind};
