@@ -1,4 +1,6 @@
 # quatkit: every target sets itself up on a fresh machine (venv, pinned deps, release build).
+# Python dependencies are listed once, in pyproject.toml's extras; tools/deps.py hands them to
+# pip and constraints.txt pins their versions.
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
@@ -6,17 +8,21 @@ PIP    := $(PY) -m pip install --quiet --constraint constraints.txt
 STAMP  := $(VENV)/.deps-stamp
 BUILT  := $(VENV)/.built-stamp
 BROWSER := $(VENV)/.browser-stamp
+REQS   := $(PY) tools/deps.py
 SOURCES := $(shell find crates -name '*.rs' -o -name Cargo.toml) Cargo.toml Cargo.lock pyproject.toml
 
-.PHONY: demo test test-rust test-python lint bench build clean fuzz accuracy thorough
+.PHONY: demo test test-rust test-python lint bench build dev dist wheel-smoke pins clean fuzz \
+  accuracy thorough
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 
-$(STAMP): $(PY) constraints.txt pyproject.toml
-	$(PIP) maturin numpy scipy pytest hypothesis mpmath ruff matplotlib pygltflib tqdm selenium \
-	  'dask[array]' distributed zarr pytransform3d mypy numpydoc
+# The build tool and the `dev` extra (test, lint and docs dependencies, every optional extra).
+$(STAMP): $(PY) constraints.txt pyproject.toml tools/deps.py
+	$(PIP) 'tomli; python_version < "3.11"'
+	$(REQS) --build dev > $(VENV)/requirements-dev.txt
+	$(PIP) -r $(VENV)/requirements-dev.txt
 	touch $@
 
 # Release build of the extension, installed into the venv (editable: python/ is used in place).
@@ -25,6 +31,30 @@ $(BUILT): $(STAMP) $(SOURCES)
 	touch $@
 
 build: $(BUILT)
+
+# The edit loop: a debug build of the extension (much faster to compile, slow to run). The
+# next make build/test/demo goes back to the release build.
+dev: $(STAMP)
+	$(VENV)/bin/maturin develop --quiet
+	rm -f $(BUILT)
+
+# The abi3 wheel (one wheel for every CPython >= 3.9) and the sdist, into dist/.
+dist: $(STAMP)
+	rm -rf dist
+	$(VENV)/bin/maturin build --release --sdist --out dist --quiet
+	@ls dist
+
+# What users install is what is tested: the wheel from dist/ in a fresh venv outside the
+# source tree, with its run-time dependencies from PyPI; the README's examples, the CLI and a
+# smoke test run there (tools/wheel_smoke.py).
+wheel-smoke: dist
+	$(PY) tools/wheel_smoke.py dist
+
+# Re-resolve every dependency of pyproject.toml against the index and rewrite constraints.txt
+# (nothing is installed); test with the new pins before committing them.
+pins: $(PY)
+	$(PIP) 'tomli; python_version < "3.11"'
+	$(REQS) --pins
 
 demo: $(BUILT)
 	$(PY) -m quatkit demo
@@ -55,12 +85,12 @@ lint: $(STAMP)
 	$(VENV)/bin/ruff format --check python tests benchmarks
 
 bench: $(BUILT)
-	$(PIP) numpy-quaternion quaternionic
+	$(REQS) bench > $(VENV)/requirements-bench.txt && $(PIP) -r $(VENV)/requirements-bench.txt
 	$(PY) benchmarks/run.py $(BENCH_ARGS)
 
 # Accuracy against mpmath, quatkit and the peers side by side: writes benchmarks/ACCURACY.md.
 accuracy: $(BUILT)
-	$(PIP) numpy-quaternion quaternionic
+	$(REQS) bench > $(VENV)/requirements-bench.txt && $(PIP) -r $(VENV)/requirements-bench.txt
 	$(PY) benchmarks/accuracy.py $(ACCURACY_ARGS)
 
 # Fuzzing, bounded: FUZZ_SECONDS per fuzzer (the two cargo fuzz targets run side by side,
@@ -69,7 +99,7 @@ accuracy: $(BUILT)
 FUZZ_SECONDS ?= 600
 fuzz: $(BUILT)
 	command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked --version 0.13.2
-	$(PIP) atheris==3.0.0
+	$(REQS) fuzz > $(VENV)/requirements-fuzz.txt && $(PIP) -r $(VENV)/requirements-fuzz.txt
 	mkdir -p fuzz/corpus/batch_kernels fuzz/corpus/splines fuzz/corpus/parsers
 	cd fuzz && cargo fuzz build -s none -O
 	cd fuzz && (cargo fuzz run -s none -O batch_kernels corpus/batch_kernels -- -max_len=1100 \

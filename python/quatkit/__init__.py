@@ -20,7 +20,6 @@ Conventions
 """
 
 from . import interpolate, matrix
-from ._core import __version__
 from .continuity import sign_continuous
 from .dual_quaternion import DualQuaternion
 from .quaternion import Quaternion
@@ -52,3 +51,24 @@ __all__ = [
     "matrix",
     "__version__",
 ]
+
+def __getattr__(name: str) -> str:
+    """``quatkit.__version__``: the installed distribution's version, read from its metadata
+    on first use (so ``import quatkit`` does not pay for ``importlib.metadata``). It is the
+    crate's version: pyproject.toml takes it from Cargo.toml. A source tree on ``sys.path``
+    without an install falls back to the version compiled into the extension.
+
+    >>> import importlib.metadata, quatkit
+    >>> quatkit.__version__ == importlib.metadata.version("quatkit")
+    True
+    """
+    if name != "__version__":
+        raise AttributeError(f"module 'quatkit' has no attribute {name!r}")
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        value = version("quatkit")
+    except PackageNotFoundError:
+        from ._core import __version__ as value
+    globals()["__version__"] = value
+    return value
