@@ -1,6 +1,6 @@
 //! Euler and Davenport angles.
 //!
-//! This file provides [`EulerSeq`] (the 12 axis sequences, each intrinsic or extrinsic),
+//! This file provides [`EulerRot`] (the 12 axis sequences, each intrinsic or extrinsic),
 //! `Quat::from_euler` / `Quat::to_euler`, and the generalisation to arbitrary axes,
 //! `Quat::from_davenport` / `Quat::to_davenport`.
 //!
@@ -23,46 +23,108 @@ use crate::quat::Quat;
 use crate::real::{wrap_angle, Real};
 use crate::vec3::Vec3;
 
-/// An Euler axis sequence: three axes (0 = x, 1 = y, 2 = z), consecutive ones different,
-/// and whether they are extrinsic (fixed frame, lower case `"xyz"`) or intrinsic (moving
-/// frame, upper case `"XYZ"`).
+/// An Euler axis sequence: three axes about which the angles turn, consecutive ones
+/// different, each sequence intrinsic (about the moving axes) or extrinsic (about the fixed
+/// axes), as glam's `EulerRot` names them.
 ///
-/// The fields are private so that every value is a valid sequence: made only by
-/// [`EulerSeq::new`], [`EulerSeq::parse`] or [`EulerSeq::all`] (an axis 5 or `[0, 0, 1]`
-/// built from public fields made `from_euler` index out of bounds).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct EulerSeq {
-    axes: [usize; 3],
-    extrinsic: bool,
+/// `XYZ` is intrinsic: about x, then the new y, then the new z (scipy's `"XYZ"`, upper
+/// case); `XYZEx` extrinsic: about fixed x, then fixed y, then fixed z (scipy's `"xyz"`,
+/// lower case). An enum, so that every value is a valid sequence: an axis 5 or `[0, 0, 1]`
+/// cannot be built, and [`Quat::from_euler`] cannot fail. [`EulerRot::parse`] reads scipy's
+/// notation; [`EulerRot::new`] checks an axis triple.
+///
+/// ```
+/// use quatkit::{EulerRot, Quat, Vec3};
+/// let q = Quat::from_euler(EulerRot::ZYX, [0.5f64, 0.0, 0.0]);
+/// assert!(q.angle_between(Quat::from_axis_angle(Vec3::Z, 0.5)) < 1e-16);
+/// assert_eq!("zyx".parse::<EulerRot>().unwrap(), EulerRot::ZYXEx);
+/// assert_eq!(EulerRot::XZX.to_string(), "XZX");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[allow(missing_docs)] // the variants are their own description: axes, and `Ex` for extrinsic
+pub enum EulerRot {
+    XYXEx,
+    XYZEx,
+    XZXEx,
+    XZYEx,
+    YXYEx,
+    YXZEx,
+    YZXEx,
+    YZYEx,
+    ZXYEx,
+    ZXZEx,
+    ZYXEx,
+    ZYZEx,
+    XYX,
+    XYZ,
+    XZX,
+    XZY,
+    YXY,
+    YXZ,
+    YZX,
+    YZY,
+    ZXY,
+    ZXZ,
+    ZYX,
+    ZYZ,
 }
 
-impl EulerSeq {
-    /// The sequence of `axes` (each 0, 1 or 2, consecutive ones different); an error
-    /// otherwise.
+/// The former name of [`EulerRot`] (a struct with private fields), kept so that code
+/// written against it compiles unchanged.
+pub type EulerSeq = EulerRot;
+
+/// The 12 axis triples in the order of [`EulerRot`]'s variants (extrinsic, then intrinsic).
+const TRIPLES: [[usize; 3]; 12] =
+    [[0, 1, 0], [0, 1, 2], [0, 2, 0], [0, 2, 1], [1, 0, 1], [1, 0, 2], [1, 2, 0], [1, 2, 1], [2, 0, 1], [2, 0, 2], [2, 1, 0], [2, 1, 2]];
+
+impl EulerRot {
+    /// All 24 sequences (12 extrinsic, then the same 12 intrinsic).
+    pub const ALL: [EulerRot; 24] = {
+        use EulerRot::*;
+        [
+            XYXEx, XYZEx, XZXEx, XZYEx, YXYEx, YXZEx, YZXEx, YZYEx, ZXYEx, ZXZEx, ZYXEx, ZYZEx, XYX, XYZ, XZX,
+            XZY, YXY, YXZ, YZX, YZY, ZXY, ZXZ, ZYX, ZYZ,
+        ]
+    };
+
+    /// The sequence of `axes` (each 0 = x, 1 = y or 2 = z, consecutive ones different).
+    ///
+    /// # Errors
+    /// [`Error::Domain`] for an axis above 2 or two equal consecutive axes.
     ///
     /// ```
-    /// use quatkit::EulerSeq;
-    /// assert_eq!(EulerSeq::new([2, 1, 0], false).unwrap(), EulerSeq::parse("ZYX").unwrap());
-    /// assert!(EulerSeq::new([0, 0, 5], true).is_err());
-    /// assert!(EulerSeq::new([0, 0, 1], true).is_err());
+    /// use quatkit::EulerRot;
+    /// assert_eq!(EulerRot::new([2, 1, 0], false).unwrap(), EulerRot::ZYX);
+    /// assert!(EulerRot::new([0, 0, 5], true).is_err());
+    /// assert!(EulerRot::new([0, 0, 1], true).is_err());
     /// ```
     pub fn new(axes: [usize; 3], extrinsic: bool) -> Result<Self> {
-        if axes.iter().any(|&a| a > 2) || axes[0] == axes[1] || axes[1] == axes[2] {
-            return Err(Error::Domain { message: "invalid Euler sequence", index: None });
+        match TRIPLES.iter().position(|t| *t == axes) {
+            Some(k) => Ok(Self::ALL[k + if extrinsic { 0 } else { 12 }]),
+            None => Err(Error::Domain { message: "invalid Euler sequence", index: None }),
         }
-        Ok(Self { axes, extrinsic })
     }
 
     /// The axes in the order the angles are given (0 = x, 1 = y, 2 = z).
+    ///
+    /// ```
+    /// use quatkit::EulerRot;
+    /// assert_eq!(EulerRot::ZXZEx.axes(), [2, 0, 2]);
+    /// ```
     #[must_use]
     pub fn axes(self) -> [usize; 3] {
-        self.axes
+        TRIPLES[self as usize % 12]
     }
 
     /// `true` for extrinsic rotations (about the fixed axes).
+    ///
+    /// ```
+    /// use quatkit::EulerRot;
+    /// assert!(EulerRot::XYZEx.extrinsic() && !EulerRot::XYZ.extrinsic());
+    /// ```
     #[must_use]
     pub fn extrinsic(self) -> bool {
-        self.extrinsic
+        (self as usize) < 12
     }
 
     /// The axes `(i, j, k)` of the extraction (Bernardes & Viollet 2022, step 1: the
@@ -70,8 +132,8 @@ impl EulerSeq {
     /// the sequence is symmetric (`i == k` as given), and whether `(i, j, k)` is in cyclic
     /// order (its Levi-Civita symbol is +1).
     pub(crate) fn permutation(self) -> ([usize; 3], bool, bool) {
-        let [mut i, j, mut k] = self.axes;
-        if !self.extrinsic {
+        let [mut i, j, mut k] = self.axes();
+        if !self.extrinsic() {
             core::mem::swap(&mut i, &mut k);
         }
         let symmetric = i == k;
@@ -84,11 +146,15 @@ impl EulerSeq {
     /// Parses scipy's notation: three of `xyz` (extrinsic) or three of `XYZ` (intrinsic),
     /// no two consecutive equal.
     ///
+    /// # Errors
+    /// [`Error::Domain`] for anything else (other letters, mixed case, a length other than
+    /// 3, two equal consecutive axes).
+    ///
     /// ```
-    /// use quatkit::EulerSeq;
-    /// assert!(!EulerSeq::parse("ZYX").unwrap().extrinsic());
-    /// assert!(EulerSeq::parse("xxy").is_err());
-    /// assert!(EulerSeq::parse("xYz").is_err());
+    /// use quatkit::EulerRot;
+    /// assert_eq!(EulerRot::parse("ZYX").unwrap(), EulerRot::ZYX);
+    /// assert!(EulerRot::parse("xxy").is_err());
+    /// assert!(EulerRot::parse("xYz").is_err());
     /// ```
     pub fn parse(seq: &str) -> Result<Self> {
         const BAD: Error = Error::Domain { message: "invalid Euler sequence", index: None };
@@ -105,28 +171,52 @@ impl EulerSeq {
         for (a, c) in axes.iter_mut().zip(b) {
             *a = usize::from(c.to_ascii_lowercase() - b'x');
         }
-        if axes[0] == axes[1] || axes[1] == axes[2] {
-            return Err(BAD);
-        }
-        Ok(Self { axes, extrinsic })
+        Self::new(axes, extrinsic)
     }
 
-    /// All 24 sequences (12 extrinsic, then the same 12 intrinsic).
+    /// The sequence in scipy's notation: lower case extrinsic, upper case intrinsic.
+    ///
+    /// ```
+    /// use quatkit::EulerRot;
+    /// assert_eq!(EulerRot::YXZEx.name(), "yxz");
+    /// for seq in EulerRot::ALL {
+    ///     assert_eq!(EulerRot::parse(seq.name()).unwrap(), seq);
+    /// }
+    /// ```
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        const NAMES: [&str; 24] = [
+            "xyx", "xyz", "xzx", "xzy", "yxy", "yxz", "yzx", "yzy", "zxy", "zxz", "zyx", "zyz", "XYX", "XYZ", "XZX",
+            "XZY", "YXY", "YXZ", "YZX", "YZY", "ZXY", "ZXZ", "ZYX", "ZYZ",
+        ];
+        NAMES[self as usize]
+    }
+
+    /// All 24 sequences (12 extrinsic, then the same 12 intrinsic): [`EulerRot::ALL`] as a
+    /// `Vec`.
+    ///
+    /// ```
+    /// use quatkit::EulerRot;
+    /// assert_eq!(EulerRot::all().len(), 24);
+    /// ```
     #[must_use]
     pub fn all() -> Vec<Self> {
-        let mut out = Vec::with_capacity(24);
-        for extrinsic in [true, false] {
-            for a in 0..3 {
-                for b in 0..3 {
-                    for c in 0..3 {
-                        if a != b && b != c {
-                            out.push(Self { axes: [a, b, c], extrinsic });
-                        }
-                    }
-                }
-            }
-        }
-        out
+        Self::ALL.to_vec()
+    }
+}
+
+impl core::fmt::Display for EulerRot {
+    /// Scipy's notation ([`EulerRot::name`]).
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl core::str::FromStr for EulerRot {
+    type Err = Error;
+    /// [`EulerRot::parse`].
+    fn from_str(s: &str) -> Result<Self> {
+        Self::parse(s)
     }
 }
 
@@ -190,16 +280,15 @@ impl<T: Real> Quat<T> {
     /// (`q = qx·qy·qz`).
     ///
     /// ```
-    /// use quatkit::{EulerSeq, Quat, Vec3};
-    /// let seq = EulerSeq::parse("xyz").unwrap();
-    /// let q = Quat::from_euler(seq, [0.0f64, 0.0, 0.5]);
+    /// use quatkit::{EulerRot, Quat, Vec3};
+    /// let q = Quat::from_euler(EulerRot::XYZEx, [0.0f64, 0.0, 0.5]);
     /// assert!(q.angle_between(Quat::from_axis_angle(Vec3::Z, 0.5)) < 1e-16);
     /// ```
     #[must_use]
-    pub fn from_euler(seq: EulerSeq, angles: [T; 3]) -> Self {
-        let [a0, a1, a2] = seq.axes;
+    pub fn from_euler(seq: EulerRot, angles: [T; 3]) -> Self {
+        let [a0, a1, a2] = seq.axes();
         let (q0, q1, q2) = (elementary(a0, angles[0]), elementary(a1, angles[1]), elementary(a2, angles[2]));
-        if seq.extrinsic {
+        if seq.extrinsic() {
             q2 * (q1 * q0)
         } else {
             (q0 * q1) * q2
@@ -210,15 +299,15 @@ impl<T: Real> Quat<T> {
     /// the third angle is zero and the first carries the combined rotation).
     ///
     /// ```
-    /// use quatkit::{EulerSeq, Quat};
-    /// let seq = EulerSeq::parse("ZYX").unwrap();
+    /// use quatkit::{EulerRot, Quat};
+    /// let seq = EulerRot::ZYX;
     /// let angles = [0.3f64, -1.2, 2.0];
     /// let (back, locked) = Quat::from_euler(seq, angles).to_euler(seq);
     /// assert!(!locked);
     /// for k in 0..3 { assert!((back[k] - angles[k]).abs() < 1e-15); }
     /// ```
     #[must_use]
-    pub fn to_euler(self, seq: EulerSeq) -> ([T; 3], bool) {
+    pub fn to_euler(self, seq: EulerRot) -> ([T; 3], bool) {
         let q = [self.x, self.y, self.z];
         let ([i, j, k], symmetric, cyclic) = seq.permutation();
         let sign = if cyclic { T::ONE } else { -T::ONE };
@@ -227,7 +316,7 @@ impl<T: Real> Quat<T> {
         } else {
             [self.w - q[j], q[i] + q[k] * sign, q[j] + self.w, q[k] * sign - q[i]]
         };
-        angles_from_permuted(seq.extrinsic, symmetric, sign, T::FRAC_PI_2, permuted)
+        angles_from_permuted(seq.extrinsic(), symmetric, sign, T::FRAC_PI_2, permuted)
     }
 
     /// The rotation given by angles about up to three arbitrary unit axes (Davenport

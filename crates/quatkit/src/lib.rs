@@ -21,7 +21,7 @@
 //!
 //! - [`Quat`] (`quat/`): construction, conversion, algebra, operators, interpolation;
 //! - [`DualQuat`]: dual quaternions and rigid motions (screws, exp coordinates, sclerp);
-//! - [`euler`]: Euler and Davenport angles ([`EulerSeq`]);
+//! - [`euler`]: Euler and Davenport angles ([`EulerRot`]);
 //! - [`Rotation2`]: 2D rotations as unit complex numbers;
 //! - [`slerp_nd`]: slerp of unit vectors of any dimension;
 //! - [`batch`]: kernels over slices, the entry points of the Python bindings;
@@ -60,7 +60,7 @@ mod vec3;
 
 pub use dual_quat::{DualQuat, Screw};
 pub use error::{Error, Result};
-pub use euler::EulerSeq;
+pub use euler::{EulerRot, EulerSeq};
 pub use mat3::{Mat3, Mat4};
 pub use quat::Quat;
 pub use real::Real;

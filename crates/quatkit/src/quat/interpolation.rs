@@ -194,8 +194,8 @@ impl<T: Real> Quat<T> {
         let (mut term0, mut term1, mut sum0, mut sum1) = (T::ONE, T::ONE, T::ONE, T::ONE);
         for (i, c) in SLERP_APPROX_COEFFICIENTS.iter().enumerate() {
             let (ii, k) = (T::from_f64(((i + 1) * (i + 1)) as f64), T::from_f64(*c) * xm1);
-            term0 = term0 * ((q0 - ii) * k);
-            term1 = term1 * ((q1 - ii) * k);
+            term0 *= (q0 - ii) * k;
+            term1 *= (q1 - ii) * k;
             sum0 += term0;
             sum1 += term1;
         }

@@ -31,7 +31,7 @@ use crate::vec3::Vec3;
 /// assert_eq!(q, Quat::IDENTITY);
 /// assert_eq!(q.to_array(), [0.0, 0.0, 0.0, 1.0]);
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C)]
 pub struct Quat<T> {
     /// i component

@@ -116,7 +116,7 @@ pub(crate) fn eval_cumulative<R: Real>(c: &[Quat<R>; 4], knots: &[R; 6], t: R) -
     let mut q = c[0];
     for (j, bj) in [(1, b1), (2, b2), (3, b3)] {
         let w = (c[j - 1].conjugate() * c[j]).ln().pure();
-        q = q * (w * bj).exp();
+        q *= (w * bj).exp();
     }
     q
 }
@@ -275,7 +275,7 @@ impl<T: Real> Piecewise<T> {
             let mut q = c[0];
             for (w, bj) in self.logs[i].iter().zip([b[1] + b2, b2, b3]) {
                 let v = Vec3::new(Jet::constant(w.x), Jet::constant(w.y), Jet::constant(w.z));
-                q = q * Quat::from_vector_scalar(v * bj, Jet::constant(T::ZERO)).exp();
+                q *= Quat::from_vector_scalar(v * bj, Jet::constant(T::ZERO)).exp();
             }
             return Ok(angular(q, order, frame));
         }
