@@ -362,3 +362,107 @@ def test_from_matrix_reports_a_bad_bottom_row_before_other_errors():
     ok = np.tile(np.eye(4), (3, 1, 1))
     ok[:, :3, 3] = [[1, 2, 3], [4, 5, 6], [7, 8, 9]]
     np.testing.assert_array_equal(RigidTransform.from_matrix(ok).translation, ok[:, :3, 3])
+
+
+# -- RigidTransform(matrix, normalize=False): the raw block, as scipy uses it ---------------
+
+
+def _raw_matrices():
+    """A scaled, a sheared and a reflected rotation block with translations."""
+    rng = np.random.default_rng(5)
+    r = scipy_rt.Rotation.random(3, rng=rng).as_matrix()
+    m = np.tile(np.eye(4), (3, 1, 1))
+    m[:, :3, :3] = r
+    m[0, :3, :3] *= 2.0
+    m[1, 0, 1] += 0.3
+    m[2, :3, :3] = r[2] @ np.diag([1.0, 1.0, -1.0])
+    m[:, :3, 3] = rng.normal(size=(3, 3))
+    return m
+
+
+def _outcome(fn):
+    try:
+        return np.asarray(fn())
+    except ValueError as exc:
+        return ("ValueError", str(exc).split(" (")[0][:40])
+
+
+@pytest.mark.parametrize(
+    "op",
+    [
+        lambda tf, v, o: tf.as_matrix(),
+        lambda tf, v, o: tf.apply(v),
+        lambda tf, v, o: tf.apply(v, inverse=True),
+        lambda tf, v, o: tf[0].apply(v[0]),
+        lambda tf, v, o: tf.inv().as_matrix(),
+        lambda tf, v, o: (tf**-1).as_matrix(),
+        lambda tf, v, o: (tf**1).as_matrix(),
+        lambda tf, v, o: (tf**0.5).as_matrix(),
+        lambda tf, v, o: (tf[:2] * tf[:2]).as_matrix(),
+        lambda tf, v, o: (tf * tf).as_matrix(),  # the reflection: scipy's determinant error
+        lambda tf, v, o: (tf[:2] * o).as_matrix(),
+        lambda tf, v, o: (o * tf[1]).as_matrix(),
+        lambda tf, v, o: tf[:2].rotation.as_matrix(),
+        lambda tf, v, o: tf.rotation.as_matrix(),
+        lambda tf, v, o: tf.translation,
+        lambda tf, v, o: tf[[2, 0]].as_matrix(),
+        lambda tf, v, o: tf[1:].inv().apply(v[1:]),
+        lambda tf, v, o: tf.as_exp_coords(),
+        lambda tf, v, o: tf.as_dual_quat(),
+        lambda tf, v, o: tf[:2].mean().as_matrix(),
+        lambda tf, v, o: [x.as_matrix() for x in tf],
+    ],
+)
+def test_raw_matrix_follows_scipy(op):
+    """scipy keeps the given matrix: apply, inv and indexing use the raw block, products are
+    orthonormalized, ``rotation`` is ``Rotation.from_matrix`` of the block."""
+    m = _raw_matrices()
+    v = np.random.default_rng(6).normal(size=(3, 3))
+    tq = RigidTransform(m, normalize=False)
+    ts = scipy_rt.RigidTransform(m, normalize=False)
+    oq = RigidTransform.from_components([1.0, 2, 3], Rotation.from_rotvec([0.1, 0.2, 0.3]))
+    os_ = scipy_rt.RigidTransform.from_components(
+        [1.0, 2, 3], scipy_rt.Rotation.from_rotvec([0.1, 0.2, 0.3])
+    )
+    ours, theirs = _outcome(lambda: op(tq, v, oq)), _outcome(lambda: op(ts, v, os_))
+    if isinstance(theirs, tuple):
+        assert ours == theirs
+    else:
+        np.testing.assert_allclose(ours, theirs, atol=2e-15)
+    np.testing.assert_array_equal(tq.as_matrix(), m)  # not mutated
+
+
+def test_raw_matrix_concatenate_pickle_and_setitem_keep_it():
+    import pickle
+
+    m = _raw_matrices()
+    tq = RigidTransform(m, normalize=False)
+    ts = scipy_rt.RigidTransform(m, normalize=False)
+    one = RigidTransform.identity()
+    both = RigidTransform.concatenate([tq, one]).as_matrix()
+    ref = scipy_rt.RigidTransform.concatenate([ts, scipy_rt.RigidTransform.identity()])
+    np.testing.assert_array_equal(both, ref.as_matrix())
+    back = pickle.loads(pickle.dumps(tq))
+    np.testing.assert_array_equal(back.as_matrix(), m)
+    np.testing.assert_allclose(back.apply([1.0, 2, 3]), ts.apply([1.0, 2, 3]), atol=1e-15)
+    tq[0] = one
+    ts[0] = scipy_rt.RigidTransform.identity()
+    np.testing.assert_array_equal(tq.as_matrix(), ts.as_matrix())
+
+
+HUGE = 10**400  # a Python int beyond float64's range
+
+
+@pytest.mark.parametrize(
+    ("call", "name"),
+    [
+        (lambda: RigidTransform.from_components([HUGE, 0, 0], Rotation.identity()), "translation"),
+        (lambda: RigidTransform.from_translation([[1, 2, -HUGE]]), "translation"),
+        (lambda: RigidTransform.from_exp_coords([0, 0, 0, 0, 0, HUGE]), "exp_coords"),
+    ],
+)
+def test_integers_beyond_the_float_range_are_non_finite_input(call, name):
+    """scipy lets numpy's OverflowError through; quatkit says it in scipy's sentence for
+    non-finite input."""
+    with pytest.raises(ValueError, match=rf"Found non-finite \(NaN or inf\) values in `{name}`"):
+        call()

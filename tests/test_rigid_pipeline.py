@@ -97,15 +97,20 @@ def test_sclerp_is_screw_motion_not_a_straight_line():
     np.testing.assert_allclose(lin.translations, np.c_[1 - s, s, 0 * s], atol=1e-15)
 
 
-def test_bspline_se3_pure_translation_is_the_cubic_b_spline():
-    p = np.array([[0, 0, 0], [1, 2, 0], [3, 2, 1], [4, 0, 1], [6, 1, 2]], float)
-    tr = Track("slide", np.arange(5.0), Rotation.identity(5), translations=p)
-    out = evaluate(tr, np.arange(5.0), "bspline-se3")
-    # phantom ends 2 P0 - P1 and 2 P4 - P3 make the ends pass through the first/last key
-    ext = np.concatenate([2 * p[:1] - p[1:2], p, 2 * p[-1:] - p[-2:-1]])
-    ref = (ext[:-2] + 4 * ext[1:-1] + ext[2:]) / 6
-    np.testing.assert_allclose(out.translations, ref, atol=1e-12)
-    assert np.abs(out.translations[2] - p[2]).max() > 0.1  # approximating, not through keys
+def test_bspline_se3_pure_translation_is_the_cubic_b_spline_on_the_key_times():
+    from scipy.interpolate import BSpline
+
+    p = np.array([[0, 0, 0], [1, 2, 0], [3, 2, 1], [4, 0, 1], [6, 1, 2], [5, 3, 2]], float)
+    times = np.array([0.0, 0.4, 1.9, 2.2, 4.0, 4.5])  # uneven
+    tr = Track("slide", times, Rotation.identity(6), translations=p)
+    t = np.linspace(0, 4.5, 41)
+    out = evaluate(tr, t, "bspline-se3")
+    # the clamped cubic knots over the key times, interior ones by de Boor's averaging
+    knots = np.r_[[0.0] * 4, (0.4 + 1.9 + 2.2) / 3, (1.9 + 2.2 + 4.0) / 3, [4.5] * 4]
+    np.testing.assert_allclose(out.translations, BSpline(knots, p, 3)(t), atol=1e-12)
+    np.testing.assert_allclose(out.translations[[0, -1]], p[[0, -1]], atol=1e-15)
+    keys = evaluate(tr, times, "bspline-se3").translations
+    assert np.abs(keys[2] - p[2]).max() > 0.1  # approximating, not through keys
 
 
 def test_bspline_se3_is_c2_across_knots():
@@ -349,3 +354,81 @@ def test_bvh_root_motion_and_gltf_trs_read_as_poses(tmp_path):
     want = np.tile(np.eye(4), (3, 1, 1))
     want[:, :3, :3], want[:, :3, 3] = rot.as_matrix(), trans
     np.testing.assert_allclose(poses.as_matrix(), want, atol=1e-6)  # float32 in the file
+
+
+# -- skeletons: pose methods per joint ----------------------------------------------------
+
+
+def _walk_skeleton(frames: int = 5, seed: int = 0):
+    """A two-joint BVH skeleton whose root moves and turns (position + rotation channels)
+    and whose leg turns at a fixed offset; returns (skeleton, key times, root key poses,
+    leg key rotations)."""
+    from quatkit.skeleton import Skeleton
+
+    rng = np.random.default_rng(seed)
+    # rounded to the 6 decimals written, so that the file holds exactly these values
+    pos = np.cumsum(rng.normal(0, 1, (frames, 3)), axis=0).round(6)
+    rot = np.cumsum(rng.normal(0, 30, (frames, 3)), axis=0).round(6)
+    leg = np.cumsum(rng.normal(0, 30, (frames, 3)), axis=0).round(6)
+    lines = [" ".join(f"{x:.6f}" for x in np.r_[pos[k], rot[k], leg[k]]) for k in range(frames)]
+    head = BVH.split("MOTION")[0]
+    text = head + f"MOTION\nFrames: {frames}\nFrame Time: 0.5\n" + "\n".join(lines) + "\n"
+    clip = bvh.loads(text)
+    sk = Skeleton.from_bvh(clip)
+    times = np.arange(frames) * 0.5
+    root_q = Rotation.from_euler("ZXY", rot, degrees=True).as_quat()
+    leg_q = Rotation.from_euler("ZXY", leg, degrees=True).as_quat()
+    return sk, times, pos, root_q, leg_q
+
+
+def test_skeleton_sclerp_root_follows_the_screw_and_offsets_stay():
+    from scipy.spatial.transform import Rotation as SciRot
+    from scipy.spatial.transform import Slerp
+
+    sk, times, pos, root_q, leg_q = _walk_skeleton()
+    assert "sclerp" in sk.method_names() and "bspline-se3" in sk.method_names()
+    t = np.linspace(0, times[-1], 23)
+    local = sk.local_poses(t, "sclerp")
+    q_ref, p_ref = oracle_sclerp(times, root_q, pos, t)
+    np.testing.assert_allclose(local[:, 0].translation, p_ref, atol=1e-9)
+    same_rotation(local[:, 0].rotation.as_quat(), q_ref, 1e-12)
+    # the leg: its fixed offset, and a constant translation makes sclerp a slerp
+    np.testing.assert_allclose(local[:, 1].translation, np.tile([0, -1, 0], (23, 1)), atol=1e-12)
+    ref = Slerp(times, SciRot.from_quat(leg_q))(t).as_quat()
+    same_rotation(local[:, 1].rotation.as_quat(), ref, 1e-12)
+    # forward kinematics on top: the leg's world position is the root's pose applied
+    world = sk.world_poses(t, "sclerp")
+    np.testing.assert_allclose(world[:, 1].translation, local[:, 0].apply([0, -1, 0]), atol=1e-12)
+
+
+def test_skeleton_bspline_se3_is_the_b_spline_of_the_root_positions():
+    from scipy.interpolate import BSpline
+
+    sk, times, pos, root_q, _ = _walk_skeleton(frames=6, seed=1)
+    # a root that only translates: the SE(3) B-spline is scipy's on the key times' knots
+    sk.rotations[0] = None
+    t = np.linspace(0, times[-1], 31)
+    knots = np.r_[[0.0] * 4, times[1:4].mean(), times[2:5].mean(), [times[-1]] * 4]
+    got = sk.local_poses(t, "bspline-se3")[:, 0].translation
+    np.testing.assert_allclose(got, BSpline(knots, pos, 3)(t), atol=1e-9)
+
+
+def test_skeleton_viewer_page_and_plot_take_pose_methods(tmp_path):
+    import base64
+
+    from quatkit.viewer import skeleton_page_data
+
+    sk, times, pos, root_q, _ = _walk_skeleton()
+    data = skeleton_page_data(sk, ["slerp", "sclerp", "bspline-se3"])
+    md = data["skeleton"]["methods"]["sclerp"]
+    trans = np.frombuffer(base64.b64decode(md["trans"]), "<f4").reshape(-1, 3)
+    mids = (times[1:] + times[:-1]) / 2
+    _, p_ref = oracle_sclerp(times, root_q, pos, mids)
+    got = trans[-len(mids) :] if not md["atKeys"] else trans[1::2]
+    np.testing.assert_allclose(got, p_ref, atol=1e-5)
+    src = tmp_path / "walk.bvh"
+    src.write_text(BVH)  # the module's two-frame clip: the skeleton plot and view take them
+    png, page = tmp_path / "p.png", tmp_path / "v.html"
+    assert main(["plot", str(src), "--joints", "leg", "--methods", "sclerp", "-o", str(png)]) == 0
+    assert main(["view", str(src), "--methods", "slerp,sclerp", "-o", str(page)]) == 0
+    assert png.stat().st_size > 1000 and "sclerp" in page.read_text()

@@ -51,10 +51,7 @@ def test_velocity_and_acceleration_against_finite_differences(method, kw, frame)
     s = RigidSpline(times, keys, method=method, **kw)
     # inside segments (away from knots, where sclerp's twist jumps)
     rng = np.random.default_rng(1)
-    if method == "bspline":
-        knots = np.linspace(times[0], times[-1], len(times))
-    else:
-        knots = times
+    knots = np.unique(s.knots) if method == "bspline" else times
     k = rng.integers(0, len(knots) - 1, 20)
     t = knots[k] + rng.uniform(0.2, 0.8, 20) * (knots[k + 1] - knots[k])
     h = 1e-5
@@ -69,9 +66,7 @@ def test_continuity_at_knots(method, order):
     decoupled (Catmull-Rom, C1): pose and twist; sclerp: the pose."""
     times, keys = _keys()
     s = RigidSpline(times, keys, method=method)
-    knots = (
-        np.linspace(times[0], times[-1], len(times))[1:-1] if method == "bspline" else times[1:-1]
-    )
+    knots = np.unique(s.knots)[1:-1] if method == "bspline" else times[1:-1]
     d = 1e-9
     lo, hi = s(knots - d), s(knots + d)
     np.testing.assert_allclose((lo.inv() * hi).as_exp_coords(), 0, atol=1e-7)
@@ -148,30 +143,13 @@ def _gentle_keys(n=8, seed=0):
     return times, RigidTransform.from_components(tr, Rotation.from_rotvec(rv))
 
 
-@pytest.mark.parametrize(
-    "seed",
-    [
-        pytest.param(
-            0,
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="the Gauss-Newton step on the first-order Jacobian b_j*Ad(cur^-1*C_j) "
-                "is not a descent direction here (error 0.41 -> 1.8): needs the exact "
-                "derivative of the cumulative product (dexp terms)",
-            ),
-        ),
-        1,
-        2,
-        3,
-        4,
-    ],
-)
+@pytest.mark.parametrize("seed", [0, 1, 2, 3, 4])
 def test_interpolating_bspline_passes_every_key_and_stays_c2(seed):
     times, keys = _gentle_keys(seed=seed)
     s = RigidSpline(times, keys, method="bspline", interpolating=True)
     assert s.interpolating
     np.testing.assert_allclose(s(times).as_matrix(), keys.as_matrix(), atol=1e-12)
-    knots = np.linspace(times[0], times[-1], len(times))[1:-1]
+    knots = np.unique(s.knots)[1:-1]
     d = 1e-9
     np.testing.assert_allclose(s.velocity(knots - d), s.velocity(knots + d), atol=1e-6)
     np.testing.assert_allclose(s.acceleration(knots - d), s.acceleration(knots + d), atol=1e-6)
@@ -179,7 +157,42 @@ def test_interpolating_bspline_passes_every_key_and_stays_c2(seed):
     np.testing.assert_allclose(s.velocity(t), _fd_twist(s, t, 1e-5, "body"), atol=2e-8)
 
 
+def test_interpolating_bspline_through_far_apart_uneven_keys():
+    """1-2 rad and ~1.7 m between keys at uneven times (the first-order solver gave up)."""
+    times, keys = _keys(seed=0)
+    s = RigidSpline(times, keys, method="bspline", interpolating=True)
+    np.testing.assert_allclose(s(times).as_matrix(), keys.as_matrix(), atol=1e-12)
+
+
 def test_interpolating_bspline_that_cannot_converge_says_so():
-    times, keys = _keys(seed=0)  # 1-2 rad between keys, uneven times
+    rng = np.random.default_rng(0)  # ~4 rad and ~5 m between keys: no curve through them
+    times = np.cumsum(rng.uniform(0.5, 1.5, 8))
+    rv = np.cumsum(rng.normal(size=(8, 3)) * 2.5, axis=0)
+    tr = np.cumsum(rng.normal(size=(8, 3)) * 3, axis=0)
+    keys = RigidTransform.from_components(tr, Rotation.from_rotvec(rv))
     with pytest.raises(ValueError, match="did not converge"):
         RigidSpline(times, keys, method="bspline", interpolating=True)
+
+
+@pytest.mark.parametrize("n", [2, 3, 4, 6])
+def test_bspline_knots_follow_the_key_times_and_few_keys_lower_the_degree(n):
+    """Pure translations: the SE(3) B-spline is scipy's BSpline of the key translations on
+    the clamped knots over the key times (degree min(3, n - 1), de Boor's averaged interior
+    knots); its twist is that spline's derivative."""
+    from scipy.interpolate import BSpline
+
+    rng = np.random.default_rng(n)
+    times = np.cumsum(rng.uniform(0.2, 2.0, n))
+    tr = rng.normal(size=(n, 3))
+    p = min(3, n - 1)
+    inner = [times[j : j + p].mean() for j in range(1, n - p)]
+    knots = np.r_[[times[0]] * (p + 1), inner, [times[-1]] * (p + 1)]
+    s = RigidSpline(times, RigidTransform.from_translation(tr), method="bspline")
+    np.testing.assert_allclose(s.knots, knots, rtol=1e-15)
+    t = np.linspace(times[0], times[-1], 29)
+    ref = BSpline(knots, tr, p)
+    np.testing.assert_allclose(s(t).translation, ref(t), atol=1e-12)
+    np.testing.assert_allclose(s.velocity(t, "world")[:, 3:], ref.derivative()(t), atol=1e-11)
+    if p > 1:
+        ddref = ref.derivative(2)(t)
+        np.testing.assert_allclose(s.acceleration(t, "world")[:, 3:], ddref, atol=1e-10)

@@ -8,11 +8,14 @@ Methods:
   (``rotation=``, default :class:`~quatkit.interpolate.CatmullRom`) and the translation
   by a natural C2 cubic spline through the key translations.
 - ``"bspline"``: the cumulative cubic B-spline on SE(3) (Lovegrove, Patron-Perez & Sibley
-  2013) with the keys as control poses, approximating and C2; uniform knots over the time
-  span, and phantom control poses ``T_0·T_1⁻¹·T_0`` (and at the end likewise) so that it
-  starts at the first key and ends at the last. Its twist and the twist's derivative are
-  exact (the recursion of Sommer, Usenko, Schubert, Demmel & Cremers 2020). With
-  ``interpolating=True`` the control poses are solved for so that it passes every key.
+  2013) with the keys as control poses, approximating and C2, on the clamped knot vector of
+  :class:`~quatkit.interpolate.CumulativeBSpline` over the key times (interior knots by de
+  Boor's averaging of the times, so uneven key spacing is followed; the curve starts at the
+  first key and ends at the last). Below 4 keys the degree drops to ``n − 1`` (2 keys: the
+  screw motion between them). Its twist and the twist's derivative are exact (the recursion
+  of Sommer, Usenko, Schubert, Demmel & Cremers 2020, with the non-uniform basis
+  derivatives). With ``interpolating=True`` the control poses are solved for (Newton's
+  method with a line search) so that it passes every key at its time.
 
 ``velocity(t, frame)`` is the twist, angular part first like exponential coordinates,
 shape ``t.shape + (6,)``: ``frame="body"`` gives ``(ω_body, Rᵀ·ṗ)``, ``frame="world"``
@@ -114,6 +117,65 @@ def _natural_cubic(times: np.ndarray, y: np.ndarray) -> np.ndarray:
     return m
 
 
+def _knot_vector(times: np.ndarray, p: int) -> np.ndarray:
+    """The clamped knot vector of degree ``p`` over ``times``: ``p + 1`` copies of each end
+    and interior knots averaging ``p`` consecutive times (de Boor; for ``p = 3`` the knots
+    of :class:`~quatkit.interpolate.CumulativeBSpline`), which keeps interpolation at the
+    key times well posed (Schoenberg–Whitney)."""
+    n = len(times)
+    inner = [times[j : j + p].mean() for j in range(1, n - p)]
+    return np.concatenate([[times[0]] * (p + 1), inner, [times[-1]] * (p + 1)])
+
+
+def _basis_derivatives(knots: np.ndarray, p: int, span: np.ndarray, t: np.ndarray):
+    """``N_{j−p..j}(t)`` and their first and second derivatives, shape ``(m, 3, p + 1)``,
+    for times ``t`` on spans ``j`` (Piegl & Tiller, The NURBS Book, algorithm A2.3, over
+    arrays of times)."""
+    m = len(t)
+    ndu = np.zeros((m, p + 1, p + 1))
+    ndu[:, 0, 0] = 1.0
+    left = np.zeros((m, p + 1))
+    right = np.zeros((m, p + 1))
+    for j in range(1, p + 1):
+        left[:, j] = t - knots[span + 1 - j]
+        right[:, j] = knots[span + j] - t
+        saved = np.zeros(m)
+        for r in range(j):
+            ndu[:, j, r] = right[:, r + 1] + left[:, j - r]  # knot differences (lower)
+            temp = ndu[:, r, j - 1] / ndu[:, j, r]
+            ndu[:, r, j] = saved + right[:, r + 1] * temp  # basis values (upper)
+            saved = left[:, j - r] * temp
+        ndu[:, j, j] = saved
+    ders = np.zeros((m, 3, p + 1))
+    ders[:, 0] = ndu[:, :, p]
+    top = min(2, p)
+    for r in range(p + 1):
+        a = np.zeros((2, m, p + 1))
+        a[0, :, 0] = 1.0
+        s1, s2 = 0, 1
+        for k in range(1, top + 1):
+            d = np.zeros(m)
+            rk, pk = r - k, p - k
+            if r >= k:
+                a[s2, :, 0] = a[s1, :, 0] / ndu[:, pk + 1, rk]
+                d += a[s2, :, 0] * ndu[:, rk, pk]
+            j1 = 1 if rk >= -1 else -rk
+            j2 = k - 1 if r - 1 <= pk else p - r
+            for j in range(j1, j2 + 1):
+                a[s2, :, j] = (a[s1, :, j] - a[s1, :, j - 1]) / ndu[:, pk + 1, rk + j]
+                d += a[s2, :, j] * ndu[:, rk + j, pk]
+            if r <= pk:
+                a[s2, :, k] = -a[s1, :, k - 1] / ndu[:, pk + 1, r]
+                d += a[s2, :, k] * ndu[:, r, pk]
+            ders[:, k, r] = d
+            s1, s2 = s2, s1
+    factor = p
+    for k in range(1, top + 1):
+        ders[:, k] *= factor
+        factor *= p - k
+    return ders
+
+
 class RigidSpline:
     """A curve of rigid transforms through (or, for ``"bspline"``, near) keyframes.
 
@@ -185,84 +247,92 @@ class RigidSpline:
             self._rot = cls(t, Rotation._from_raw(np.ascontiguousarray(p[:, :4])))
             self._m = _natural_cubic(t, p[:, 4:])
         else:
-            self._delta = (t[-1] - t[0]) / (len(t) - 1)
+            self._degree = min(3, len(t) - 1)
+            self.knots = _knot_vector(t, self._degree)
             self._controls(p)
             if interpolating:
                 self._interpolate(p)
         self.interpolating = bool(interpolating) and method == "bspline"
 
-    def _controls(self, p: np.ndarray) -> None:
-        """Control poses ``p`` with the phantom end poses, and the relative screws."""
-        phantom0 = _mul(_mul(p[:1], _inv(p[1:2])), p[:1])
-        phantom1 = _mul(_mul(p[-1:], _inv(p[-2:-1])), p[-1:])
-        c = np.concatenate([phantom0, p, phantom1])
-        self._omega = _log(_mul(_inv(c[:-1]), c[1:]))  # n + 1 relative screws
+    def _controls(self, c: np.ndarray) -> None:
+        """Control poses ``c`` and the relative screws ``Ω_i = log(C_{i−1}⁻¹·C_i)``."""
         self._c = c
+        self._omega = _log(_mul(_inv(c[:-1]), c[1:]))
 
-    def _jacobian(self, times: np.ndarray, cur: np.ndarray) -> np.ndarray:
-        """d(body-frame pose at ``times``)/d(body-frame moves of the interior controls): the
-        uniform cubic B-spline weight of each control, transported by ``Ad(cur⁻¹·C_j)``; the
-        phantom end poses move as ``−Ad(cur⁻¹·C_end)`` of their neighbour's move."""
-        n = len(self.times)
-        u = (times - self.times[0]) / self._delta
-        span = np.clip(np.floor(u).astype(int), 0, n - 2)
-        u = u - span
-        w = [
-            (1 - u) ** 3 / 6,
-            (3 * u**3 - 6 * u**2 + 4) / 6,
-            (-3 * u**3 + 3 * u**2 + 3 * u + 1) / 6,
-            u**3 / 6,
-        ]
-        c = self._c
-        jac = np.zeros((len(times), 6, n - 2, 6))
-        for k in range(len(times)):
-            for j in range(4):
-                e = span[k] + j  # index into [phantom0, C_0 .. C_{n-1}, phantom1]
-                if 2 <= e <= n - 1:
-                    col, sign, frame = e - 2, 1.0, c[e]
-                elif e == 0:
-                    col, sign, frame = 0, -1.0, c[1]
-                elif e == n + 1:
-                    col, sign, frame = n - 3, -1.0, c[n]
-                else:
-                    continue
-                jac[k, :, col, :] += sign * w[j][k] * _adjoint(_mul(_inv(cur[k]), frame))
-        return jac.reshape(6 * len(times), 6 * (n - 2))
+    def _spans(self, tt: np.ndarray) -> np.ndarray:
+        """The knot span ``j`` (``knots[j] <= t < knots[j + 1]``, the last one closed) of each
+        time: the pose there depends on the controls ``j − p .. j`` only."""
+        p, n = self._degree, len(self._c)
+        return np.clip(np.searchsorted(self.knots, tt, side="right") - 1, p, n - 1)
+
+    def _residual(self, ctrl: np.ndarray, keys: np.ndarray) -> np.ndarray:
+        """The body-frame errors ``log(T(τ_i)⁻¹·key_i)`` at the interior key times."""
+        self._controls(ctrl)
+        cur = self._bspline_state(self.times[1:-1], 0)[0]
+        return _log(_mul(_inv(cur), keys[1:-1]))
+
+    def _jacobian(self, ctrl: np.ndarray, keys: np.ndarray) -> np.ndarray:
+        """d(residual)/d(body-frame moves ``C_k·exp(δ_k)`` of the interior controls), by
+        central differences. A key time's pose depends on ``p + 1`` consecutive controls, so
+        controls ``p + 1`` apart are moved together (Curtis, Powell & Reid 1974): ``2·6·(p+1)``
+        residual evaluations for the whole banded matrix, whatever the number of keys."""
+        p, n = self._degree, len(ctrl)
+        h = 1e-6
+        span = self._spans(self.times[1:-1])
+        rows = np.arange(n - 2)
+        jac = np.zeros((n - 2, 6, n - 2, 6))
+        for color in range(p + 1):
+            moved = np.arange(1, n - 1)
+            moved = moved[moved % (p + 1) == color]
+            # the control of this color that each key time depends on (if interior)
+            k = span - p + (color - (span - p)) % (p + 1)
+            hit = (k >= 1) & (k <= n - 2)
+            for d in range(6):
+                delta = np.zeros((len(moved), 6))
+                delta[:, d] = h
+                plus, minus = ctrl.copy(), ctrl.copy()
+                plus[moved] = _mul(ctrl[moved], _exp(delta))
+                minus[moved] = _mul(ctrl[moved], _exp(-delta))
+                diff = (self._residual(plus, keys) - self._residual(minus, keys)) / (2 * h)
+                jac[rows[hit], :, k[hit] - 1, d] = diff[hit]
+        self._controls(ctrl)
+        return jac.reshape(6 * (n - 2), 6 * (n - 2))
 
     def _interpolate(self, keys: np.ndarray) -> None:
-        """Control poses through which the curve passes every key at its time: Gauss-Newton
-        steps on the body-frame errors with :meth:`_jacobian`, until the error is below
-        1e-14 of the data's scale (the end keys are exact by construction)."""
+        """Control poses through which the curve passes every key at its time (the end keys
+        are exact by the clamped knots): Newton steps on the body-frame errors with
+        :meth:`_jacobian` and a backtracking line search on their sum of squares, until the
+        error is below 1e-14 of the data's scale."""
         if len(keys) < 3:
             return
         ctrl = keys.copy()
         scale = 1.0 + np.abs(keys[:, 4:]).max()
-        inner = self.times[1:-1]
-        for _ in range(60):
-            cur = self._bspline_state(inner, 0)[0]
-            err = _log(_mul(_inv(cur), keys[1:-1]))
+        err = self._residual(ctrl, keys)
+        for _ in range(50):
             worst = np.abs(err).max()
             if worst <= 1e-14 * scale:
+                self._controls(ctrl)
                 return
             if not np.isfinite(worst) or worst > 1e6 * scale:
                 break
             try:
-                step = np.linalg.solve(self._jacobian(inner, cur), err.reshape(-1))
+                step = np.linalg.solve(self._jacobian(ctrl, keys), -err.reshape(-1))
             except np.linalg.LinAlgError:
                 break
-            # backtracking: the Jacobian is first order, far keys can overshoot
-            for _ in range(12):
+            step = step.reshape(-1, 6)
+            for _ in range(30):
                 trial = ctrl.copy()
-                trial[1:-1] = _mul(ctrl[1:-1], _exp(step.reshape(-1, 6)))
-                self._controls(trial)
-                cur = self._bspline_state(inner, 0)[0]
-                if (_log(_mul(_inv(cur), keys[1:-1])) ** 2).sum() < (err**2).sum():
+                trial[1:-1] = _mul(ctrl[1:-1], _exp(step))
+                trial_err = self._residual(trial, keys)
+                if (trial_err**2).sum() < (err**2).sum():
                     break
                 step = step / 2
-            ctrl = trial
+            else:
+                break  # no descent along the Newton direction: give up below
+            ctrl, err = trial, trial_err
         raise ValueError(
             "RigidSpline(method='bspline', interpolating=True): the control poses did not "
-            "converge (keys too far apart or key times too uneven for uniform knots); use "
+            "converge (keys too far apart for a curve through them); use "
             "interpolating=False or method='decoupled'."
         )
 
@@ -280,30 +350,29 @@ class RigidSpline:
         return k, (tt - self.times[k]) / h, h
 
     def _bspline_state(self, tt: np.ndarray, order: int):
-        """Pose, body twist and its derivative (per unit time) of the SE(3) B-spline."""
-        u = (tt - self.times[0]) / self._delta
-        i = np.clip(np.floor(u).astype(int), 0, len(self.times) - 2)
-        u = u - i
-        b = [
-            (5 + 3 * u - 3 * u**2 + u**3) / 6,
-            (1 + 3 * u + 3 * u**2 - 2 * u**3) / 6,
-            u**3 / 6,
-        ]
-        db = [(3 - 6 * u + 3 * u**2) / 6, (3 + 6 * u - 6 * u**2) / 6, u**2 / 2]
-        ddb = [u - 1, 1 - 2 * u, u]
-        pose = self._c[i]  # C_{i-1} (index shifted by the phantom)
-        w = np.zeros(tt.shape + (6,))
-        dw = np.zeros(tt.shape + (6,))
-        for j in range(3):
-            om = self._omega[i + j]
-            a = _exp(b[j][..., None] * om)
+        """Pose, body twist and its derivative (per unit time) of the SE(3) B-spline:
+        ``T = C_{j−p}·Π_l exp(B̃_l·Ω_{j−p+l})`` with the cumulative basis ``B̃_l = Σ_{m≥l} N_m``
+        on span ``j``, and the twist recursion of Sommer et al. (2020) with ``B̃'``, ``B̃''``."""
+        flat = np.asarray(tt, dtype=F64).reshape(-1)
+        p = self._degree
+        span = self._spans(flat)
+        ders = _basis_derivatives(self.knots, p, span, flat)
+        cum = np.cumsum(ders[:, :, ::-1], axis=2)[:, :, ::-1]  # cum[:, d, l] = Σ_{m≥l}
+        pose = self._c[span - p]
+        w = np.zeros(flat.shape + (6,))
+        dw = np.zeros(flat.shape + (6,))
+        for j in range(1, p + 1):
+            om = self._omega[span - p + j - 1]
+            b, db, ddb = cum[:, 0, j], cum[:, 1, j], cum[:, 2, j]
+            a = _exp(b[:, None] * om)
             pose = _mul(pose, a)
             if order:
                 y = _ad_inv(a, w)
-                step = db[j][..., None] * om
-                dw = _ad_inv(a, dw) + _ad(y, step) + ddb[j][..., None] * om
+                step = db[:, None] * om
+                dw = _ad_inv(a, dw) + _ad(y, step) + ddb[:, None] * om
                 w = y + step
-        return pose, w / self._delta, dw / self._delta**2
+        shape = np.shape(tt)
+        return pose.reshape(shape + (7,)), w.reshape(shape + (6,)), dw.reshape(shape + (6,))
 
     def __call__(self, t: Any) -> RigidTransform:
         """The poses at times ``t`` (any shape).
@@ -327,7 +396,6 @@ class RigidSpline:
         >>> s([0.25, 0.5]).translation
         array([[0.5, 0. , 0. ],
                [1. , 0. , 0. ]])
-
         """
         tt = self._clamped(t)
         if self.method == "bspline":
@@ -410,7 +478,6 @@ class RigidSpline:
             >>> s = RigidSpline([0, 1], keys, method="sclerp")
             >>> s.velocity(0.5)
             array([0., 0., 0., 2., 0., 0.])
-
         """
         return self._twist(t, frame, 1)
 
@@ -437,7 +504,6 @@ class RigidSpline:
             >>> s = RigidSpline([0, 1], keys, method="sclerp")
             >>> s.acceleration(0.5)          # a screw segment: constant twist
             array([0., 0., 0., 0., 0., 0.])
-
         """
         return self._twist(t, frame, 2)
 

@@ -7,8 +7,12 @@ A rotation block that is scaled or sheared is orthonormalized to the nearest rot
 scipy does; to keep the scale use :func:`quatkit.matrix.decompose_affine`.
 
 The one representation that is not a pose: ``RigidTransform(matrix, normalize=False)``
-keeps the matrix as given (``copy=False`` shares it, as scipy's), and every operation reads
-it afresh.
+keeps the matrix as given (``copy=False`` shares it, as scipy's) and, like scipy, uses the raw
+block where scipy does: ``apply`` (both ways), ``inv`` and indexing, iteration,
+``concatenate``, ``** 1`` and pickling keep or compute with the matrix itself; ``*`` multiplies
+the matrices and orthonormalizes the product (``RigidTransform(a @ b)``); ``rotation`` is
+``Rotation.from_matrix`` of the block; the exponential coordinates, dual quaternions and
+powers read the block's quaternion (Shepperd's formula, no orthonormalization).
 """
 
 from __future__ import annotations
@@ -134,6 +138,14 @@ class RigidTransform:
         tf = cls.__new__(cls)
         tf._p = p
         tf._raw = None
+        return tf
+
+    @classmethod
+    def _from_raw_matrix(cls, m: np.ndarray) -> RigidTransform:
+        """A transform that keeps the matrices ``m`` as they are (``normalize=False``)."""
+        tf = cls.__new__(cls)
+        tf._p = None
+        tf._raw = m
         return tf
 
     @property
@@ -430,6 +442,10 @@ class RigidTransform:
         items = list(transforms)
         if not all(isinstance(x, RigidTransform) for x in items):
             raise TypeError("input must contain RigidTransform objects only")
+        if any(x._raw is not None for x in items):
+            # scipy concatenates the matrices: raw ones stay raw
+            mats = [x.as_matrix().reshape((-1,) + x.shape[1:] + (4, 4)) for x in items]
+            return RigidTransform._from_raw_matrix(np.concatenate(mats, axis=0))
         poses = [np.atleast_2d(x._pose) for x in items]
         return RigidTransform._from_pose(np.concatenate(poses, axis=0))
 
@@ -510,6 +526,9 @@ class RigidTransform:
     @property
     def rotation(self) -> Rotation:
         """The rotation parts."""
+        if self._raw is not None:
+            # scipy: the block through Rotation.from_matrix (orthonormalized, det > 0 checked)
+            return Rotation.from_matrix(self._raw[..., :3, :3])
         return Rotation._from_raw(np.ascontiguousarray(self._pose[..., :4]))
 
     @property
@@ -557,6 +576,8 @@ class RigidTransform:
         array([[-1.,  0.,  0.],
                [ 0.,  1.,  1.]])
         """
+        if self._raw is not None:
+            return self._apply_raw(vector, inverse)
         p = self._pose
         v = as_float_array(vector, "vector")
         if v.ndim == 0 or v.shape[-1] != 3:
@@ -598,6 +619,17 @@ class RigidTransform:
         """Composition: ``(p * q).apply(v) == p.apply(q.apply(v))``."""
         if not isinstance(other, RigidTransform):
             return NotImplemented
+        if self._raw is not None or other._raw is not None:
+            # scipy: the product of the matrices, orthonormalized (RigidTransform(a @ b))
+            ma, mb = self.as_matrix(), other.as_matrix()
+            try:
+                np.broadcast_shapes(ma.shape[:-2], mb.shape[:-2])
+            except ValueError:
+                raise ValueError(
+                    f"Cannot broadcast {ma.shape[:-2] or (1,)} transforms in first to "
+                    f"{mb.shape[:-2] or (1,)} transforms in second object."
+                ) from None
+            return RigidTransform(np.matmul(ma, mb))
         a, b = self._pose, other._pose
         if a.dtype != b.dtype:
             a, b = a.astype(F64), b.astype(F64)
@@ -632,6 +664,8 @@ class RigidTransform:
         value = float(np.asarray(n).reshape(()))
         if not np.isfinite(value):
             raise ValueError(f"Exponent must be finite, got {value}")
+        if value == 1 and self._raw is not None:
+            return RigidTransform._from_raw_matrix(np.array(self._raw, copy=True))
         p = contiguous(self._pose)
         if value == 1:
             return RigidTransform._from_pose(p.copy())
@@ -658,6 +692,15 @@ class RigidTransform:
         >>> RigidTransform.from_translation([1, 2, 3]).inv().translation
         array([-1., -2., -3.])
         """
+        if self._raw is not None:
+            # scipy: the kept block transposed, whatever it is (Bᵀ, −Bᵀ·t)
+            m = self._raw
+            bt = np.swapaxes(m[..., :3, :3], -1, -2)
+            out = np.zeros(m.shape, m.dtype)
+            out[..., :3, :3] = bt
+            out[..., :3, 3] = -np.einsum("...ij,...j->...i", bt, m[..., :3, 3])
+            out[..., 3, 3] = 1
+            return RigidTransform._from_raw_matrix(out)
         return RigidTransform._from_pose(_core.pose_inverse(contiguous(self._pose)))
 
     def sclerp(self, other: RigidTransform, t: Any) -> RigidTransform:
@@ -760,6 +803,10 @@ class RigidTransform:
             raise TypeError("Single transform is not subscriptable.")
         if p.shape[0] == 0 and isinstance(indexer, (list, np.ndarray)) and len(indexer) == 0:
             return RigidTransform._from_pose(p[indexer].copy())
+        if self._raw is not None:
+            # scipy: the kept matrices, still raw (a copy)
+            sub = self._raw[batch_index(indexer, p.shape[:-1])]
+            return RigidTransform._from_raw_matrix(np.array(sub, copy=True))
         sub = p[batch_index(indexer, p.shape[:-1])]
         return RigidTransform._from_pose(np.ascontiguousarray(sub))
 
@@ -781,9 +828,14 @@ class RigidTransform:
         if p.ndim == 1:
             raise TypeError("Single transform is not iterable.")
         for i in range(p.shape[0]):
-            yield RigidTransform._from_pose(np.ascontiguousarray(p[i]))
+            if self._raw is not None:
+                yield RigidTransform._from_raw_matrix(np.array(self._raw[i], copy=True))
+            else:
+                yield RigidTransform._from_pose(np.ascontiguousarray(p[i]))
 
     def __reduce__(self):
+        if self._raw is not None:
+            return (RigidTransform, (np.array(self._raw, copy=True), False))
         # pickles the pose (7 numbers each), not the 16 of the matrix
         return (RigidTransform._from_pose, (np.array(self._pose, copy=True),))
 

@@ -18,7 +18,10 @@ Poses come as :class:`quatkit.RigidTransform` (:meth:`Skeleton.world_poses`,
 (:meth:`Skeleton.world_matrices`, :meth:`Skeleton.local_matrices`).
 Evaluation takes times of any shape and an interpolation ``method`` from
 :data:`quatkit.tracks.METHODS` (``slerp`` by default; glTF also ``native``, the file's own
-samplers). Each joint's curve is evaluated once over all times, the rotations become
+samplers). The pose methods (``sclerp``, ``bspline-se3``) interpolate each joint's local
+rotation and translation together as one :class:`~quatkit.interpolate.RigidSpline`, so a
+BVH root's position channels move along the screw while fixed joint offsets stay fixed.
+Each joint's curve is evaluated once over all times, the rotations become
 matrices in one batch call, and the composition runs one batched product per hierarchy
 level — no Python loop per joint per frame. Times outside the key range hold the end
 poses, as glTF samplers do.
@@ -175,7 +178,7 @@ class Skeleton:
         end_sites=None,
         name: str = "skeleton",
         bones=None,
-    ):
+    ) -> None:
         self.name = name
         self.joint_names = [str(n) for n in joint_names]
         n = len(self.joint_names)
@@ -246,7 +249,7 @@ class Skeleton:
             depth[j] = 0 if p < 0 else depth[p] + 1
         #: Joint indices per hierarchy level (roots first); one batched product per level.
         self.levels = [np.flatnonzero(depth == d) for d in range(int(depth.max()) + 1)]
-        self._curves: dict = {}
+        self._curves: dict[str, Any] = {}
         if bones is None:
             bones = [(int(p), j) for j, p in enumerate(self.parents) if p >= 0]
         self.bones = [(int(p), int(c)) for p, c in bones]
@@ -341,7 +344,7 @@ class Skeleton:
         ['arm']
 
         """
-        from .io._common import FormatError
+        from .io import FormatError
 
         a = doc.animation_index(animation, need=None)
         anim = doc.animations[a]
@@ -472,17 +475,9 @@ class Skeleton:
         >>> Skeleton.from_bvh(clip).method_names()[:3]
         ['step', 'slerp', 'catmull-rom']
         """
-        tracks = _tracks()
-        rotation_methods = [m for m in tracks.METHODS if not tracks.is_pose_method(m)]
-        return (["native"] if self.has_native else []) + rotation_methods
+        return (["native"] if self.has_native else []) + list(_tracks().METHODS)
 
     def _check_method(self, method: str) -> None:
-        if isinstance(method, str) and _tracks().is_pose_method(method):
-            # pose methods run through Track/Clip/glTF resampling, not through the skeleton
-            raise ValueError(
-                f"method {method!r} interpolates poses; skeletons evaluate rotation methods "
-                f"only (choose one of: {', '.join(self.method_names())})"
-            )
         if not isinstance(method, str) or method not in self.method_names():
             raise ValueError(
                 f"unknown method {method!r}; choose one of: {', '.join(self.method_names())}"
@@ -515,7 +510,7 @@ class Skeleton:
             self._curves[key] = _tracks().curve(k.times, Rotation.from_quat(k.values), method)
         return self._curves[key](np.clip(t, k.times[0], k.times[-1])).as_quat()
 
-    def _vector(self, keys: list, rest: np.ndarray, j: int, t: np.ndarray, method: str):
+    def _vector(self, keys: list[Any], rest: np.ndarray, j: int, t: np.ndarray, method: str):
         k = keys[j]
         if k is None:
             return np.broadcast_to(rest[j], (len(t), 3))
@@ -532,19 +527,24 @@ class Skeleton:
         self._check_method(method)
         flat = self._times(t).reshape(-1)
         n, joints = len(flat), range(self.joint_count)
-        q = np.stack([self._rotation(j, flat, method) for j in joints], axis=1)
+        if _tracks().is_pose_method(method):
+            pose = [self._pose(j, flat, method) for j in joints]
+            q = np.stack([x[0] for x in pose], axis=1)
+            trans = np.stack([x[1] for x in pose], axis=1)
+        else:
+            q = np.stack([self._rotation(j, flat, method) for j in joints], axis=1)
+            trans = np.stack(
+                [
+                    self._vector(self.translations, self.rest_translations, j, flat, method)
+                    for j in joints
+                ],
+                axis=1,
+            )
         lin = Rotation.from_quat(q.reshape(-1, 4)).as_matrix().reshape(n, self.joint_count, 3, 3)
         scale = np.stack(
             [self._vector(self.scales, self.rest_scales, j, flat, method) for j in joints], axis=1
         )
         lin = lin * scale[:, :, None, :]
-        trans = np.stack(
-            [
-                self._vector(self.translations, self.rest_translations, j, flat, method)
-                for j in joints
-            ],
-            axis=1,
-        )
         for j, m in self.rest_matrices.items():
             lin[:, j] = m[:3, :3]
             trans[:, j] = m[:3, 3]
@@ -586,7 +586,7 @@ class Skeleton:
         Raises
         ------
         ValueError
-            For an unknown or pose method, or non-finite times.
+            For an unknown method, or non-finite times.
 
         Examples
         --------

@@ -67,8 +67,8 @@ METHODS: dict[str, Callable[[np.ndarray, Rotation], Any]] = {
 #: :class:`~quatkit.interpolate.RigidSpline` keyword arguments. ``sclerp`` is screw motion
 #: between consecutive keys (passes through them, C0); ``bspline-se3`` the cumulative cubic
 #: B-spline on SE(3) with the keys as control poses: approximating (it starts and ends at the
-#: first and last key but passes *near* the others) and C2, its knots spread evenly over the
-#: key span (uneven key times are not used: the B-spline's control poses are the keys).
+#: first and last key but passes *near* the others) and C2, on clamped knots over the key
+#: times (de Boor's averaging, as ``bspline`` for rotations), so uneven key spacing is kept.
 POSE_METHODS: dict[str, dict] = {
     "sclerp": {"method": "sclerp"},
     "bspline-se3": {"method": "bspline"},
