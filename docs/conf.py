@@ -32,6 +32,7 @@ extensions = [
     "sphinx_gallery.gen_gallery",
     "quatkit_cli_help",
     "quatkit_xref",
+    "quatkit_reexports",
 ]
 
 # -- sources ---------------------------------------------------------------------------------
