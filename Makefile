@@ -38,10 +38,11 @@ dev: $(STAMP)
 	$(VENV)/bin/maturin develop --quiet
 	rm -f $(BUILT)
 
-# The abi3 wheel (one wheel for every CPython >= 3.9) and the sdist, into dist/.
+# The abi3 wheel (one wheel for every CPython >= 3.9) and the sdist, into dist/. The wheel is
+# built from the sdist (so the sdist is known to build), in the workspace's target directory.
 dist: $(STAMP)
 	rm -rf dist
-	$(VENV)/bin/maturin build --release --sdist --out dist --quiet
+	CARGO_TARGET_DIR=$(CURDIR)/target $(VENV)/bin/maturin build --release --sdist --out dist --quiet
 	@ls dist
 
 # What users install is what is tested: the wheel from dist/ in a fresh venv outside the
