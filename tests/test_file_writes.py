@@ -18,8 +18,7 @@ import pytest
 
 from quatkit import Rotation
 from quatkit.continuity import sign_continuous
-from quatkit.io import keyframes_csv, read_tracks, write_tracks
-from quatkit.io._common import atomic_output
+from quatkit.io import atomic_output, keyframes_csv, read_tracks, write_tracks
 from quatkit.tracks import Track
 
 
@@ -138,7 +137,7 @@ def test_signal_during_write_removes_the_temporary_file(tmp_path, sig):
     code = textwrap.dedent(
         f"""
         import pathlib, time
-        from quatkit.io._common import atomic_output
+        from quatkit.io import atomic_output
         with atomic_output({str(out)!r}) as h:
             h.write("partial")
             h.flush()

@@ -399,8 +399,7 @@ def cmd_convert(args) -> None:
     """
     import numpy as np
 
-    from .io import REPRESENTATIONS, kind_of, write_tracks
-    from .io._common import WIDTH, from_rotation, to_rotation
+    from .io import REPRESENTATIONS, WIDTH, from_rotation, kind_of, to_rotation, write_tracks
 
     for rep in (args.source, args.to):
         if rep not in REPRESENTATIONS:
@@ -812,7 +811,7 @@ def _skeleton(args, need: bool = False):
     """The file's skeleton when it has a figure to draw (a BVH file, a glTF node tree with
     bones), else None (``need``: a ValueError saying why)."""
     from .io import FormatError, kind_of, read_skeleton
-    from .viewer import _is_figure
+    from .viewer import is_figure
 
     if kind_of(args.keys) not in ("bvh", "gltf"):
         if need:
@@ -824,7 +823,7 @@ def _skeleton(args, need: bool = False):
         if need:
             raise
         return None  # the track reader says what is wrong, in the command's own terms
-    if not _is_figure(skeleton):
+    if not is_figure(skeleton):
         if need:
             raise ValueError(f"{args.keys}: no joint hierarchy (one animated node)")
         return None

@@ -427,7 +427,7 @@ class AffineInterpolator:
         scale: str = "linear",
     ):
         from . import interpolate
-        from .rotation_splines import _key_times
+        from .rotation_splines import key_times
 
         if rotation not in _ROTATION_METHODS:
             raise ValueError(
@@ -442,7 +442,7 @@ class AffineInterpolator:
             raise ValueError(f"Expected matrices of shape (n, 4, 4) or (n, 3, 4), got {a.shape}.")
         # float32 keys with times float32 cannot hold (1.7e9 + arange): all in float64, the
         # result float32 (as Slerp and RotationSpline do)
-        t, wide = _key_times(times, a.dtype)
+        t, wide = key_times(times, a.dtype)
         self._out_dtype = a.dtype
         if wide:
             a = a.astype(np.float64)

@@ -34,7 +34,7 @@ def _save(fig, path) -> None:
     failed or interrupted save leaves no partial image, and the mode is what open() gives."""
     from pathlib import Path
 
-    from .io._common import atomic_output
+    from .io import atomic_output
 
     fmt = Path(path).suffix[1:].lower() or "png"
     try:
@@ -246,7 +246,7 @@ def _sphere_panel(ax, curves, keys, t, axis):
 
 
 def _euler_panel(ax, curves, t, sequence):
-    from .io._common import unwrap_degrees
+    from .io import unwrap_degrees
 
     styles = ["-", "--", ":"]
     for i, (label, curve) in enumerate(curves.items()):

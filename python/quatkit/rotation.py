@@ -25,10 +25,9 @@ from __future__ import annotations
 
 import inspect
 import math
-import operator
 import warnings
 from collections.abc import Callable, Iterable, Iterator
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -42,17 +41,29 @@ from ._arrays import (
     kernel,
     result_dtype,
 )
+from ._interp import run
 from ._messages import kernel_error
+from ._scipy_args import (
+    GIMBAL_WARNING,
+    check_orthogonal_axes,
+    pad_seq,
+    parse_order,
+    parse_seq,
+    parse_shape,
+    random_args,
+    vectors3,
+)
+from ._typing import FloatArray, IndexArray
+
+if TYPE_CHECKING:
+    from .quaternion import Quaternion
 
 __all__ = ["Rotation"]
 
-_GIMBAL_WARNING = (
-    "Gimbal lock detected. Setting third angle to zero since it is not possible to "
-    "uniquely determine all angles."
-)
 
-
-def _broadcast_pair(a: np.ndarray, wa: int, b: np.ndarray, wb: int, error):
+def _broadcast_pair(
+    a: np.ndarray, wa: int, b: np.ndarray, wb: int, error: Callable[[], str]
+) -> tuple[np.ndarray, np.ndarray, tuple[int, ...]]:
     """Flatten two batches for a kernel that pairs elements or broadcasts a single one.
 
     Returns ``(a2, b2, batch_shape)`` with ``a2``/``b2`` contiguous 2-D arrays. Shapes
@@ -74,54 +85,6 @@ def _broadcast_pair(a: np.ndarray, wa: int, b: np.ndarray, wb: int, error):
             b = np.broadcast_to(b, shape + (wb,))
     # the kernels read flat slices, so contiguous arrays need no reshaping
     return contiguous(a), contiguous(b), shape
-
-
-def _parse_seq(seq: Any, allow_short: bool) -> str:
-    if not isinstance(seq, str):
-        raise TypeError(f"`seq` must be a string, got {type(seq).__name__}")
-    n = len(seq)
-    if allow_short:
-        if n < 1 or n > 3:
-            raise ValueError(
-                "Expected axis specification to be a non-empty string of upto 3 "
-                f"characters, got {seq}"
-            )
-    elif n != 3:
-        raise ValueError(f"Expected 3 axes, got {seq}.")
-    if not (set(seq) <= set("xyz") or set(seq) <= set("XYZ")):
-        raise ValueError(
-            f"Expected axes from `seq` to be from ['x', 'y', 'z'] or ['X', 'Y', 'Z'], got {seq}"
-        )
-    if any(seq[i] == seq[i + 1] for i in range(n - 1)):
-        raise ValueError(f"Expected consecutive axes to be different, got {seq}")
-    return seq
-
-
-def _pad_seq(seq: str) -> str:
-    """A three-axis sequence starting with ``seq``; the padded axes get zero angles."""
-    lower = seq.lower()
-    while len(lower) < 3:
-        lower += next(a for a in "xyz" if a != lower[-1] and (len(lower) < 2 or a != lower[-2]))
-    return lower if seq.islower() else lower.upper()
-
-
-def _parse_order(order: Any) -> bool:
-    if order in ("e", "extrinsic"):
-        return True
-    if order in ("i", "intrinsic"):
-        return False
-    raise ValueError(
-        "order should be 'e'/'extrinsic' for extrinsic sequences or 'i'/'intrinsic' for "
-        f"intrinsic sequences, got {order}"
-    )
-
-
-def _check_orthogonal_axes(axes: np.ndarray, strict: bool) -> None:
-    unit = axes / np.linalg.norm(axes, axis=-1, keepdims=True)
-    dots = np.abs(np.sum(unit[..., :-1, :] * unit[..., 1:, :], axis=-1))
-    limit = 1e-7
-    if np.any(dots > limit) if strict else np.any(dots >= limit):
-        raise ValueError("Consecutive axes must be orthogonal.")
 
 
 def _per_axes_set(
@@ -161,17 +124,7 @@ def _per_axes_set(
     return out.reshape(batch + (width,)), results
 
 
-def _vectors3(value: Any, name: str, scipy_name: str) -> np.ndarray:
-    """``value`` as a float array of 3-vectors, with scipy's shape messages."""
-    v = as_float_array(value, name)
-    if v.ndim == 0 or v.shape[-1] != 3:
-        if v.ndim <= 2:
-            raise ValueError(f"Expected `{scipy_name}` to have shape (3,) or (N, 3), got {v.shape}")
-        raise ValueError(f"Expected `{scipy_name}` to have shape (..., 3), got {v.shape}")
-    return v
-
-
-def _from_vectors3(fn, v: np.ndarray, name: str) -> Rotation:
+def _from_vectors3(fn: Callable[..., Any], v: np.ndarray, name: str) -> Rotation:
     """Rotations from a kernel mapping 3-vectors (rotation vectors, MRPs) to quaternions."""
     out = np.empty(v.shape[:-1] + (4,), v.dtype)
     kernel(
@@ -182,55 +135,6 @@ def _from_vectors3(fn, v: np.ndarray, name: str) -> Rotation:
         subject=name,
     )
     return Rotation._from_raw(out)
-
-
-def _batch_shape(shape: Any) -> tuple[int, ...]:
-    """``shape=`` of ``identity``/``random``: an int or a tuple of ints (scipy's rule)."""
-    if isinstance(shape, (int, np.integer)) and not isinstance(shape, bool):
-        return (int(shape),)
-    if isinstance(shape, tuple):
-        return tuple(operator.index(n) for n in shape)
-    raise ValueError("`shape` must be an int or a tuple of ints or None.")
-
-
-def _random_args(args: tuple, kwargs: dict) -> tuple[Any, Any, Any]:
-    """``(num, generator, shape)`` from ``Rotation.random``'s arguments, with scipy 1.17's
-    seeding rules so that the same call draws the same rotations:
-
-    - ``rng=`` by keyword goes through ``np.random.default_rng`` (SPEC 7);
-    - a generator given by position, as ``random_state=`` (still accepted by scipy), or not
-      at all follows the legacy ``check_random_state``: ``None`` is numpy's global
-      ``RandomState`` (so ``np.random.seed`` applies), an int seeds a new ``RandomState``.
-    """
-    if len(args) > 2:
-        raise TypeError(
-            f"random() takes from 0 to 2 positional arguments but {len(args)} were given"
-        )
-    unknown = set(kwargs) - {"num", "rng", "shape", "random_state"}
-    if unknown:
-        raise TypeError(f"random() got an unexpected keyword argument '{sorted(unknown)[0]}'")
-    if args and "num" in kwargs:
-        raise TypeError("random() got multiple values for argument 'num'")
-    num = args[0] if args else kwargs.get("num")
-    ways = (len(args) == 2) + ("rng" in kwargs) + ("random_state" in kwargs)
-    if ways > 1:
-        raise TypeError(
-            "random() got multiple values for argument now known as `rng`. Specify one of "
-            "`rng` or `random_state`."
-        )
-    if "rng" in kwargs:
-        gen = np.random.default_rng(kwargs["rng"])
-    else:
-        seed = args[1] if len(args) == 2 else kwargs.get("random_state")
-        if seed is None or seed is np.random:
-            gen = np.random.mtrand._rand
-        elif isinstance(seed, (int, np.integer)) and not isinstance(seed, bool):
-            gen = np.random.RandomState(seed)
-        elif isinstance(seed, (np.random.RandomState, np.random.Generator)):
-            gen = seed
-        else:
-            raise ValueError(f"'{seed}' cannot be used to seed a numpy.random.RandomState instance")
-    return num, gen, kwargs.get("shape")
 
 
 _F32_MAX = float(np.finfo(np.float32).max)
@@ -288,6 +192,8 @@ class Rotation:
     """
 
     __slots__ = ("_quat", "_single")
+    _quat: FloatArray
+    _single: bool
 
     def __init__(
         self,
@@ -328,7 +234,7 @@ class Rotation:
     def _flat(self) -> np.ndarray:
         return self._quat.reshape(-1, 4)
 
-    def _map(self, fn, width: int, *extra: Any) -> np.ndarray:
+    def _map(self, fn: Callable[..., Any], width: int, *extra: Any) -> np.ndarray:
         """Run a unary kernel ``fn(q, *extra, out)`` producing ``width`` values each (for
         kernels that allocate their own output, call ``fn(self._quat)`` instead)."""
         out = np.empty(self._quat.shape[:-1] + ((width,) if width else ()), self._quat.dtype)
@@ -439,7 +345,7 @@ class Rotation:
         >>> Rotation.from_rotvec([0, 0, 180], degrees=True).as_quat().round(12)
         array([0., 0., 1., 0.])
         """
-        r = _vectors3(rotvec, "rotvec", "rot_vec")
+        r = vectors3(rotvec, "rotvec", "rot_vec")
         return _from_vectors3(_core.from_rotvec, np.deg2rad(r) if degrees else r, "rotvec")
 
     @staticmethod
@@ -462,7 +368,7 @@ class Rotation:
         >>> Rotation.from_mrp([0, 0, 1]).as_rotvec().round(12)
         array([0.        , 0.        , 3.14159265])
         """
-        return _from_vectors3(_core.from_mrp, _vectors3(mrp, "mrp", "mrp"), "mrp")
+        return _from_vectors3(_core.from_mrp, vectors3(mrp, "mrp", "mrp"), "mrp")
 
     @staticmethod
     def from_euler(seq: str, angles: Any, degrees: bool = False) -> Rotation:
@@ -496,7 +402,7 @@ class Rotation:
         >>> r.apply([1, 0, 0]).round(12)
         array([0., 1., 0.])
         """
-        seq = _parse_seq(seq, allow_short=True)
+        seq = parse_seq(seq, allow_short=True)
         a = as_float_array(angles, "angles")
         if a.ndim == 0:
             a = a.reshape(1)
@@ -513,7 +419,7 @@ class Rotation:
         kernel(
             _core.from_euler,
             contiguous(a),
-            _pad_seq(seq),
+            pad_seq(seq),
             out,
             batch_shape=a.shape[:-1],
             subject="angles",
@@ -553,7 +459,7 @@ class Rotation:
         >>> r.approx_equal(Rotation.from_euler("zx", [90, 90], degrees=True))
         np.True_
         """
-        extrinsic = _parse_order(order)
+        extrinsic = parse_order(order)
         ax = as_float_array(axes, "axes")
         if ax.shape[-1:] != (3,):
             raise ValueError("Axes must be vectors of length 3.")
@@ -564,7 +470,7 @@ class Rotation:
         norms = np.linalg.norm(ax, axis=-1)
         if not np.all(np.isfinite(ax)) or np.any(norms == 0):
             raise ValueError("Axes must be finite vectors of non-zero length.")
-        _check_orthogonal_axes(ax, strict=True)
+        check_orthogonal_axes(ax, strict=True)
         a = as_float_array(angles, "angles")
         a = np.atleast_1d(a)
         if a.shape[-1] != k:
@@ -602,6 +508,7 @@ class Rotation:
                     quat = _core.compose_normalized(step, quat)
                 else:
                     quat = _core.compose_normalized(quat, step)
+            assert quat is not None  # k >= 1 axes
             return Rotation._from_raw(quat.reshape(batch + (4,)))
         out = np.empty(a.shape[:-1] + (4,), dtype)
         kernel(
@@ -644,7 +551,7 @@ class Rotation:
         elif shape is None:
             size = ()
         else:
-            size = _batch_shape(shape)
+            size = parse_shape(shape)
         q = np.zeros(size + (4,))
         q[..., 3] = 1.0
         return Rotation._from_raw(q)
@@ -683,13 +590,13 @@ class Rotation:
         >>> Rotation.random(shape=(2, 3), rng=0).shape
         (2, 3)
         """
-        num, gen, shape = _random_args(args, kwargs)
+        num, gen, shape = random_args(args, kwargs)
         if num is not None and shape is not None:
             raise ValueError("Only one of `num` or `shape` can be specified.")
         if num is not None:
             size: tuple[int, ...] = (int(num),)
         elif shape is not None:
-            size = _batch_shape(shape)
+            size = parse_shape(shape)
         else:
             size = ()
         return Rotation(gen.normal(size=size + (4,)), normalize=True, copy=False)
@@ -737,7 +644,7 @@ class Rotation:
     @staticmethod
     def align_vectors(
         a: Any, b: Any, weights: Any = None, return_sensitivity: bool = False
-    ) -> tuple:
+    ) -> tuple[Rotation, float] | tuple[Rotation, float, FloatArray]:
         """The rotation that best maps vectors ``b`` onto ``a`` (Wahba's problem).
 
         Minimizes ``sum(weights * |a_i - R b_i|^2)`` by Davenport's q-method. One infinite
@@ -972,7 +879,9 @@ class Rotation:
         """
         return _core.to_mrp(self._quat)
 
-    def as_euler(self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False):
+    def as_euler(
+        self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False
+    ) -> FloatArray:
         """Euler angles for ``seq``, shape (..., 3).
 
         Angles follow scipy's ranges: first and third in ``[-pi, pi)``, the middle in
@@ -1009,16 +918,16 @@ class Rotation:
         >>> r.as_euler("zyx", degrees=True).round(10)
         array([10., 20., 30.])
         """
-        seq = _parse_seq(seq, allow_short=False)
+        seq = parse_seq(seq, allow_short=False)
         out = np.empty(self._quat.shape[:-1] + (3,), self._quat.dtype)
         lock = _core.to_euler(self._quat, seq, out)
         if lock is not None and not suppress_warnings:
-            warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
+            warnings.warn(GIMBAL_WARNING, UserWarning, stacklevel=2)
         return np.rad2deg(out) if degrees else out
 
     def as_davenport(
         self, axes: Any, order: str, degrees: bool = False, *, suppress_warnings: bool = False
-    ):
+    ) -> FloatArray:
         """Davenport angles about three axes (consecutive ones orthogonal), shape (..., 3).
 
         Parameters
@@ -1049,7 +958,7 @@ class Rotation:
         >>> r.as_davenport(axes, "e").round(12)
         array([0.1, 0.2, 0.3])
         """
-        extrinsic = _parse_order(order)
+        extrinsic = parse_order(order)
         ax = as_float_array(axes, "axes", dtype=self._quat.dtype)
         if ax.ndim < 2 or ax.shape[-2] != 3:
             raise ValueError(f"Expected 3 axes, got {ax.shape[-2] if ax.ndim >= 2 else ax.shape}.")
@@ -1057,7 +966,7 @@ class Rotation:
             raise ValueError("Axes must be vectors of length 3.")
         if not np.all(np.isfinite(ax)) or np.any(np.linalg.norm(ax, axis=-1) == 0):
             raise ValueError("Axes must be finite vectors of non-zero length.")
-        _check_orthogonal_axes(ax, strict=False)
+        check_orthogonal_axes(ax, strict=False)
         if ax.ndim > 2:  # an axes set per element, broadcast against the rotations' shape
             try:
                 batch = np.broadcast_shapes(self._quat.shape[:-1], ax.shape[:-2])
@@ -1075,7 +984,7 @@ class Rotation:
                 None,
             )
             if any(lock is not None for lock in locks) and not suppress_warnings:
-                warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
+                warnings.warn(GIMBAL_WARNING, UserWarning, stacklevel=2)
             return np.rad2deg(out) if degrees else out
         out = np.empty(self._quat.shape[:-1] + (3,), self._quat.dtype)
         lock = kernel(
@@ -1086,10 +995,10 @@ class Rotation:
             out,
         )
         if lock is not None and not suppress_warnings:
-            warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
+            warnings.warn(GIMBAL_WARNING, UserWarning, stacklevel=2)
         return np.rad2deg(out) if degrees else out
 
-    def as_quaternion(self):
+    def as_quaternion(self) -> Quaternion:
         """These rotations as a :class:`quatkit.Quaternion` array (unit quaternions).
 
         Returns
@@ -1153,7 +1062,7 @@ class Rotation:
         q = self._quat.astype(dtype, copy=False)
         v = v.astype(dtype, copy=False)
 
-        def message():
+        def message() -> str:
             nq = math.prod(q.shape[:-1]) if q.ndim <= 2 else q.shape[:-1]
             nv = math.prod(v.shape[:-1]) if v.ndim <= 2 else v.shape[:-1]
             return f"Cannot broadcast {nq} rotations to {nv} vectors."
@@ -1171,7 +1080,7 @@ class Rotation:
         )
         return out
 
-    def __mul__(self, other: Any):
+    def __mul__(self, other: Any) -> Rotation:
         """Composition: ``(p * q).apply(v) == p.apply(q.apply(v))``.
 
         Examples
@@ -1196,7 +1105,7 @@ class Rotation:
         a = self._quat.astype(dtype, copy=False)
         b = other._quat.astype(dtype, copy=False)
 
-        def message():
+        def message() -> str:
             return (
                 f"Cannot broadcast {np.atleast_2d(a).shape[:-1]} rotations in first to "
                 f"{np.atleast_2d(b).shape[:-1]} rotations in second object."
@@ -1262,7 +1171,7 @@ class Rotation:
         """
         return Rotation._from_raw(_core.conjugate(self._quat))
 
-    def magnitude(self):
+    def magnitude(self) -> Any:
         """Rotation angles in ``[0, pi]`` (``2*atan2(|v|, |w|)``, accurate for tiny angles).
 
         Returns
@@ -1279,7 +1188,7 @@ class Rotation:
         out = _core.magnitude(self._quat)
         return out[()] if self._single else out
 
-    def angle_to(self, other: Rotation):
+    def angle_to(self, other: Rotation) -> Any:
         """Angle in ``[0, pi]`` of the rotation between ``self`` and ``other``.
 
         Parameters
@@ -1319,7 +1228,9 @@ class Rotation:
         _core.angle_between(a2, b2, out)
         return out[()] if out.ndim == 0 else out
 
-    def approx_equal(self, other: Rotation, atol: float | None = None, degrees: bool = False):
+    def approx_equal(
+        self, other: Rotation, atol: float | None = None, degrees: bool = False
+    ) -> Any:
         """Whether ``other`` is within ``atol`` (radians, default 1e-8) of ``self``.
 
         Parameters
@@ -1391,11 +1302,9 @@ class Rotation:
         array([[0.  , 0.  , 0.25],
                [0.  , 0.  , 0.5 ]])
         """
-        from .slerp import slerp
-
         if not isinstance(other, Rotation):
             raise TypeError("`other` must be a Rotation")
-        return slerp(self, other, t)
+        return run(_core.slerp, self, other, t, 4, None, Rotation)  # as quatkit.slerp does
 
     def mean(self, weights: Any = None, axis: Any = None) -> Rotation:
         """Weighted chordal mean (Markley et al. 2007), over ``axis`` (default all).
@@ -1487,7 +1396,7 @@ class Rotation:
         left: Rotation | None = None,
         right: Rotation | None = None,
         return_indices: bool = False,
-    ):
+    ) -> Rotation | tuple[Rotation, IndexArray | None, IndexArray | None]:
         """Reduce each rotation by the symmetry groups ``left`` and ``right``.
 
         Returns the smallest-angle ``l * p * r`` over ``l`` in ``left`` and ``r`` in
@@ -1558,7 +1467,7 @@ class Rotation:
     def __len__(self) -> int:
         if self._single:
             raise TypeError("Single rotation has no len().")
-        return self._quat.shape[0]
+        return int(self._quat.shape[0])
 
     def __bool__(self) -> bool:
         return True
@@ -1584,10 +1493,10 @@ class Rotation:
         for i in range(self._quat.shape[0]):
             yield Rotation._from_raw(self._quat[i].copy())
 
-    def __getstate__(self):
+    def __getstate__(self) -> tuple[np.ndarray, bool]:
         return self._quat, self._single
 
-    def __setstate__(self, state) -> None:
+    def __setstate__(self, state: tuple[np.ndarray, bool]) -> None:
         quat, single = state
         quat = np.array(quat, order="C", copy=True)
         self._quat = quat[0] if single and quat.ndim == 2 else quat
@@ -1602,7 +1511,7 @@ class Rotation:
 # Rotation.random takes *args/**kwargs to tell a generator given by position from one given
 # as ``rng=`` (scipy seeds them differently); introspection shows scipy's signature.
 _P = inspect.Parameter
-Rotation.random.__signature__ = inspect.Signature(
+Rotation.random.__signature__ = inspect.Signature(  # type: ignore[attr-defined]
     [
         _P("num", _P.POSITIONAL_OR_KEYWORD, default=None),
         _P("rng", _P.POSITIONAL_OR_KEYWORD, default=None),

@@ -40,7 +40,7 @@ def _scipy_keys(times: Any, rotations: Any, cls: str):
             raise ValueError("`rotations` must contain at least 2 rotations.")
     if q.ndim > 2:
         raise ValueError("Rotations with more than 1 leading dimension are not supported.")
-    t, wide = _key_times(times, q.dtype)
+    t, wide = key_times(times, q.dtype)
     if wide:
         q = q.astype(np.float64)
     if t.ndim != 1:
@@ -58,7 +58,7 @@ def _scipy_keys(times: Any, rotations: Any, cls: str):
     return contiguous(t), q
 
 
-def _key_times(times: Any, key_dtype: np.dtype) -> tuple[np.ndarray, bool]:
+def key_times(times: Any, key_dtype: np.dtype) -> tuple[np.ndarray, bool]:
     """Times in the keys' dtype, except float32 keys with times float32 cannot hold exactly:
     then float64, and ``True`` (the curve is built in float64 and its rotations returned as
     float32). scipy keeps times float64; cast to float32, ``1.7e9 + np.arange(4)`` were four
@@ -77,7 +77,7 @@ def _key_times(times: Any, key_dtype: np.dtype) -> tuple[np.ndarray, bool]:
 
 def _narrow(out: Any, wide: bool) -> Any:
     """``out`` (a Rotation or an array) as float32 when the curve of float32 keys was built
-    in float64 (see `_key_times`)."""
+    in float64 (see `key_times`)."""
     if not wide:
         return out
     if isinstance(out, Rotation):

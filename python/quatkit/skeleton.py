@@ -520,7 +520,7 @@ class Skeleton:
             return k.native.evaluate(t)
         # methods other than native are also applied to glTF keys without a native sampler
         rule = "slerp" if method == "native" else method
-        return _tracks()._vector_curve(k.times, k.values, rule, np.clip(t, k.times[0], k.times[-1]))
+        return _tracks().vector_curve(k.times, k.values, rule, np.clip(t, k.times[0], k.times[-1]))
 
     def _local(self, t, method: str):
         """Flat times -> (linear (N, J, 3, 3), translation (N, J, 3), quats (N, J, 4))."""

@@ -231,7 +231,7 @@ def candy_wrapper_figure(path: str, twist: float = np.pi) -> None:
     ax.legend()
     ax.set_title("the candy-wrapper collapse")
     fig.tight_layout()
-    from .io._common import atomic_output
+    from .io import atomic_output
 
     with atomic_output(path, "wb") as f:
         fig.savefig(f, dpi=90, format=str(path).rsplit(".", 1)[-1])

@@ -504,10 +504,33 @@ def sample_times(
     return t if uniform else np.append(t, t1)
 
 
-def _vector_curve(times: np.ndarray, values: np.ndarray, method: str, t: np.ndarray):
+def vector_curve(times: np.ndarray, values: np.ndarray, method: str, t: np.ndarray):
     """Translations or scales at ``t``: held for ``step``, linear for ``slerp``, otherwise a
     C1 cubic Hermite with finite-difference (Catmull-Rom, non-uniform) tangents, which passes
-    through the keys like the rotation methods do."""
+    through the keys like the rotation methods do.
+
+    Parameters
+    ----------
+    times : numpy.ndarray, shape (n,)
+        Key times, strictly increasing.
+    values : numpy.ndarray, shape (n, k)
+        Key vectors.
+    method : str
+        The track's rotation method (``"step"``, ``"slerp"`` or a smooth one).
+    t : numpy.ndarray, shape (m,)
+        Times to evaluate at, inside the key range.
+
+    Returns
+    -------
+    numpy.ndarray, shape (m, k)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from quatkit.tracks import vector_curve
+    >>> vector_curve(np.array([0.0, 2.0]), np.array([[0.0], [4.0]]), "slerp", np.array([0.5]))
+    array([[1.]])
+    """
     if len(times) == 1:
         return np.repeat(values, len(t), axis=0)
     key = np.searchsorted(times, t, side="right") - 1
@@ -593,14 +616,14 @@ def evaluate(track: Track, t: Any, method: str = "slerp") -> Track:
             rot, trans = tf.rotation, np.array(tf.translation)
         extra = {"translations": trans}
         if track.scales is not None:
-            extra["scales"] = _vector_curve(track.times, track.scales, method, tt)
+            extra["scales"] = vector_curve(track.times, track.scales, method, tt)
         return Track(track.name, tt, rot, meta=dict(track.meta), **extra)
     if len(track) == 1:
         rot = Rotation.from_quat(np.repeat(track.rotations.as_quat(), len(tt), axis=0))
     else:
         rot = curve(track.times, track.rotations, method)(np.clip(tt, *track.times[[0, -1]]))
     extra = {
-        attr: _vector_curve(track.times, getattr(track, attr), method, tt)
+        attr: vector_curve(track.times, getattr(track, attr), method, tt)
         for attr in ("translations", "scales")
         if getattr(track, attr) is not None
     }

@@ -42,7 +42,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from .io._common import atomic_output
+from .io import atomic_output
 from .rotation import Rotation
 from .tracks import (
     Skeleton,
@@ -357,9 +357,26 @@ def _tips(skeleton: Skeleton) -> tuple[list[int], np.ndarray]:
     return leaves, np.array(offsets)
 
 
-def _is_figure(skeleton: Skeleton) -> bool:
+def is_figure(skeleton: Skeleton) -> bool:
     """Whether a skeleton is worth drawing as a figure: at least one bone and something
-    animated (a file with one animated node keeps the turning object)."""
+    animated (a file with one animated node keeps the turning object).
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton read from a file.
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> from quatkit.skeleton import Skeleton
+    >>> from quatkit.viewer import is_figure
+    >>> is_figure(Skeleton(["root"], [-1]))
+    False
+    """
     return bool(skeleton.bones) and skeleton.joint_count > 1
 
 

@@ -53,8 +53,11 @@ const PARAMETERIZATION: &[(&str, Parameterization)] = &[
     ("chordal", Parameterization::Chordal),
 ];
 const BOUNDARY: &[(&str, Boundary)] = &[("chord", Boundary::ChordRates), ("natural", Boundary::Natural)];
-const INTERPOLATION: &[(&str, Interpolation)] =
-    &[("STEP", Interpolation::Step), ("LINEAR", Interpolation::Linear), ("CUBICSPLINE", Interpolation::CubicSpline)];
+const INTERPOLATION: &[(&str, Interpolation)] = &[
+    ("STEP", Interpolation::Step),
+    ("LINEAR", Interpolation::Linear),
+    ("CUBICSPLINE", Interpolation::CubicSpline),
+];
 
 /// The option of `options` named `value`, or the structured `"choice"` error for `argument`.
 fn choose<V: Copy>(argument: &'static str, value: &str, options: &[(&str, V)]) -> PyResult<V> {

@@ -6,6 +6,9 @@ capture. Formats are chosen by file suffix.
 - :func:`write_tracks` writes tracks as JSON, CSV or a new glTF document.
 - :mod:`quatkit.io.gltf` and :mod:`quatkit.io.bvh` keep a whole file (node hierarchy,
   skeleton) for resampling and writing it back.
+- What the formats, the plots and the viewer share is public here: the rotation
+  representations (:data:`REPRESENTATIONS`, :data:`WIDTH`, :func:`to_rotation`,
+  :func:`from_rotation`), :func:`unwrap_degrees` and :func:`atomic_output`.
 
 Every reader raises :class:`FormatError` (a ``ValueError``) whose message names the file
 and the line, column, accessor or channel at fault. Every writer writes a temporary file
@@ -33,11 +36,24 @@ from pathlib import Path
 from typing import Optional
 
 from ..tracks import Track
-from ._common import REPRESENTATIONS, FormatError
+from ._common import (
+    REPRESENTATIONS,
+    WIDTH,
+    FormatError,
+    atomic_output,
+    from_rotation,
+    to_rotation,
+    unwrap_degrees,
+)
 
 __all__ = [
     "FormatError",
     "REPRESENTATIONS",
+    "WIDTH",
+    "atomic_output",
+    "from_rotation",
+    "to_rotation",
+    "unwrap_degrees",
     "read_tracks",
     "read_skeleton",
     "write_tracks",

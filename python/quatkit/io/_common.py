@@ -41,7 +41,29 @@ WIDTH = {"quat": 4, "quat-wxyz": 4, "matrix": 9, "euler": 3, "rotvec": 3}
 def to_rotation(
     values: np.ndarray, kind: str, sequence: Optional[str] = None, degrees: bool = False
 ) -> Rotation:
-    """Rotations from an ``(n, WIDTH[kind])`` array in representation ``kind``."""
+    """Rotations from an ``(n, WIDTH[kind])`` array in representation ``kind``.
+
+    Parameters
+    ----------
+    values : array_like, shape (n, WIDTH[kind])
+        The numbers of each key.
+    kind : str
+        One of :data:`REPRESENTATIONS`.
+    sequence : str, optional
+        The Euler sequence (``kind="euler"`` only), as in ``Rotation.from_euler``.
+    degrees : bool, optional
+        Whether Euler angles and rotation vectors are in degrees. Default False.
+
+    Returns
+    -------
+    Rotation
+
+    Examples
+    --------
+    >>> from quatkit.io import to_rotation
+    >>> to_rotation([[1, 0, 0, 0]], "quat-wxyz").as_quat()
+    array([[0., 0., 0., 1.]])
+    """
     v = np.asarray(values, dtype=np.float64)
     if kind == "quat":
         return Rotation.from_quat(v)
@@ -61,7 +83,30 @@ def to_rotation(
 def from_rotation(
     rotations: Rotation, kind: str, sequence: Optional[str] = None, degrees: bool = False
 ) -> np.ndarray:
-    """The ``(n, WIDTH[kind])`` array of ``rotations`` in representation ``kind``."""
+    """The ``(n, WIDTH[kind])`` array of ``rotations`` in representation ``kind``.
+
+    Parameters
+    ----------
+    rotations : Rotation
+        The keys.
+    kind : str
+        One of :data:`REPRESENTATIONS`.
+    sequence : str, optional
+        The Euler sequence (``kind="euler"`` only); the angle curves are unwrapped.
+    degrees : bool, optional
+        Whether Euler angles and rotation vectors are given in degrees. Default False.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, WIDTH[kind])
+
+    Examples
+    --------
+    >>> from quatkit import Rotation
+    >>> from quatkit.io import from_rotation
+    >>> from_rotation(Rotation.from_rotvec([[0, 0, 90]], degrees=True), "rotvec", degrees=True)
+    array([[ 0.,  0., 90.]])
+    """
     if kind == "quat":
         return rotations.as_quat()
     if kind == "quat-wxyz":
@@ -81,7 +126,29 @@ def from_rotation(
 def unwrap_degrees(angles: np.ndarray, degrees: bool, start: Optional[np.ndarray] = None):
     """Euler angle curves without 360° jumps: each frame moved by whole turns to lie within
     half a turn of the frame before (and the first one near ``start`` when given), so the
-    channels of an animation stay continuous."""
+    channels of an animation stay continuous.
+
+    Parameters
+    ----------
+    angles : array_like, shape (n, 3)
+        Angles per frame.
+    degrees : bool
+        Whether the angles are in degrees (a turn is 360) or radians (2 pi).
+    start : array_like, shape (3,), optional
+        Angles the first frame is brought near.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        A copy (input that is not 2-D or is empty comes back as an array unchanged).
+
+    Examples
+    --------
+    >>> from quatkit.io import unwrap_degrees
+    >>> unwrap_degrees([[170.0, 0, 0], [-170.0, 0, 0]], degrees=True)
+    array([[170.,   0.,   0.],
+           [190.,   0.,   0.]])
+    """
     a = np.array(angles, dtype=np.float64)
     if a.ndim != 2 or len(a) == 0:
         return a
@@ -130,6 +197,28 @@ def atomic_output(path: str | os.PathLike, mode: str = "w") -> Iterator:
     at ``path`` is written through: its target file is replaced and the link stays. An
     exception, ``KeyboardInterrupt`` (SIGINT) or SIGTERM during the write removes the
     temporary file.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file to write.
+    mode : str, optional
+        ``open``'s mode for the temporary file: ``"w"`` (default) or ``"wb"``.
+
+    Yields
+    ------
+    file object
+        The open temporary file.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from quatkit.io import atomic_output
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "out.txt"
+    >>> with atomic_output(path) as f:
+    ...     _ = f.write("done")
+    >>> path.read_text()
+    'done'
     """
     target = Path(path)
     if target.is_symlink():

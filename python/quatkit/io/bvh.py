@@ -53,11 +53,11 @@ from ..rotation import Rotation
 from ..tracks import (
     MAX_FRAMES,
     Track,
-    _vector_curve,
     check_method,
     evaluate,
     is_pose_method,
     sample_times,
+    vector_curve,
 )
 from ._common import FormatError, atomic_output, read_text, unwrap_degrees
 
@@ -297,7 +297,7 @@ class Clip:
                 out[:, rc] = unwrap_degrees(angles, True, start=values[0, rc])
             if pc:
                 if self.frame_count > 1:
-                    out[:, pc] = _vector_curve(self.times, values[:, pc], method, t)
+                    out[:, pc] = vector_curve(self.times, values[:, pc], method, t)
                 else:
                     out[:, pc] = values[:, pc]
             frames[:, cols] = out

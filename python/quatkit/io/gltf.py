@@ -73,12 +73,12 @@ from ..interpolate import GltfSampler
 from ..rotation import Rotation
 from ..tracks import (
     Track,
-    _vector_curve,
     check_method,
     curve,
     is_pose_method,
     pose_curve,
     sample_times,
+    vector_curve,
 )
 from ._common import FormatError, atomic_output
 
@@ -228,7 +228,7 @@ class Channel:
         if self.interpolation != "CUBICSPLINE":
             # STEP holds, LINEAR lerps: the "step" and "slerp" rules of the vector curve.
             rule = "step" if self.interpolation == "STEP" else "slerp"
-            return _vector_curve(self.times, self.values, rule, t)
+            return vector_curve(self.times, self.values, rule, t)
         k = np.clip(np.searchsorted(self.times, t, side="right") - 1, 0, len(self.times) - 2)
         h = (self.times[k + 1] - self.times[k])[:, None]
         u = (t - self.times[k])[:, None] / h
@@ -272,7 +272,7 @@ class Channel:
             values = curve(self.times, keys, method)(np.clip(t, *self.times[[0, -1]])).as_quat()
         elif len(self.times) > 1:
             check_method(method)
-            values = _vector_curve(self.times, self.key_values, method, t)
+            values = vector_curve(self.times, self.key_values, method, t)
         else:
             check_method(method)
             values = np.repeat(self.key_values, len(t), axis=0)
@@ -331,7 +331,7 @@ class _Source:
 
     json: dict
     folder: Optional[Path]
-    buffers: _Buffers
+    buffers: Buffers
     #: where the file animates with KHR_animation_pointer (read past, cannot be written)
     pointers: list[str] = field(default_factory=list)
 
@@ -970,8 +970,28 @@ def _read_local(target: Path, where: str, length: int, exact: bool) -> bytes:
     return data
 
 
-class _Buffers:
-    """The buffers of a checked document, each loaded on first use (unused ones never)."""
+class Buffers:
+    """The buffers of a checked document, each loaded on first use (unused ones never).
+
+    Parameters
+    ----------
+    doc : dict
+        The document (checked by :func:`check_structure`).
+    folder : pathlib.Path or None
+        Where relative buffer URIs are resolved (None: data URIs and the GLB chunk only).
+    source : str
+        The file name, for messages.
+    blob : bytes or None
+        The GLB binary chunk.
+
+    Examples
+    --------
+    >>> from quatkit.io.gltf import Buffers
+    >>> uri = "data:application/octet-stream;base64,AAECAw=="
+    >>> doc = {"buffers": [{"byteLength": 4, "uri": uri}]}
+    >>> Buffers(doc, None, "inline.gltf", None)[0]
+    b'\\x00\\x01\\x02\\x03'
+    """
 
     def __init__(self, doc: dict, folder: Optional[Path], source: str, blob: Optional[bytes]):
         self.specs = doc.get("buffers", [])
@@ -1006,7 +1026,7 @@ class _Buffers:
 # Decoding accessors
 
 
-def decode_accessor(doc: dict, buffers: _Buffers, index: int, source: str) -> np.ndarray:
+def decode_accessor(doc: dict, buffers: Buffers, index: int, source: str) -> np.ndarray:
     """Accessor ``index`` of a structurally checked ``doc`` as a float64 array
     ``(count, width)``; normalized integers are mapped to [-1, 1] / [0, 1] as the
     specification says. Bounds are checked once more against the bytes really loaded.
@@ -1083,7 +1103,7 @@ def decode_accessor(doc: dict, buffers: _Buffers, index: int, source: str) -> np
     return out
 
 
-def _channels(doc: dict, buffers: _Buffers, a: int, source: str) -> list[Channel]:
+def _channels(doc: dict, buffers: Buffers, a: int, source: str) -> list[Channel]:
     anim = doc["animations"][a]
     accessors = doc.get("accessors", [])
     pointer_ok = "KHR_animation_pointer" in (doc.get("extensionsUsed") or [])
@@ -1152,8 +1172,30 @@ def _channels(doc: dict, buffers: _Buffers, a: int, source: str) -> list[Channel
     return out
 
 
-def _load_document(path: Union[str, os.PathLike]) -> tuple[dict, Optional[bytes]]:
-    """The JSON object and GLB binary chunk of a file, container and nesting checked."""
+def load_document(path: Union[str, os.PathLike]) -> tuple[dict, Optional[bytes]]:
+    """The JSON object and GLB binary chunk of a file, container and nesting checked.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A ``.gltf`` or ``.glb`` file.
+
+    Returns
+    -------
+    doc : dict
+        The JSON document.
+    blob : bytes or None
+        The GLB binary chunk (None for ``.gltf`` text).
+
+    Examples
+    --------
+    >>> import json, pathlib, tempfile
+    >>> from quatkit.io.gltf import load_document
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "empty.gltf"
+    >>> _ = path.write_text(json.dumps({"asset": {"version": "2.0"}}))
+    >>> load_document(path)
+    ({'asset': {'version': '2.0'}}, None)
+    """
     p = Path(path)
     try:
         info = os.stat(p)
@@ -1226,12 +1268,12 @@ def read(path: Union[str, os.PathLike]) -> Document:
     [('rotation', 'LINEAR', 2)]
     """
     source = str(path)
-    doc, blob = _load_document(path)
+    doc, blob = load_document(path)
     problems = check_structure(doc, None if blob is None else len(blob))
     if problems:
         raise FormatError(f"{source}: {problems[0]}")
     gltf = _pygltf_object(doc, blob, source)
-    buffers = _Buffers(doc, Path(path).parent, source, blob)
+    buffers = Buffers(doc, Path(path).parent, source, blob)
     animations = [
         Animation(anim.get("name") or f"animation{a}", _channels(doc, buffers, a, source))
         for a, anim in enumerate(doc.get("animations", []))
@@ -1447,7 +1489,7 @@ def _renumber(refs: list, count: int, kind: str, source: str) -> dict[int, int]:
     return mapping
 
 
-def _compact(doc: dict, buffers: _Buffers, source: str) -> bytearray:
+def _compact(doc: dict, buffers: Buffers, source: str) -> bytearray:
     """Drop the animations and every accessor and buffer view only they used; copy the bytes
     of the views still referenced into one blob (buffer 0) and renumber all references.
     Unreferenced buffers are never read, and none of their bytes reach the output."""
@@ -1545,13 +1587,13 @@ def _serialize(doc: dict, blob: bytearray, path: Path) -> bytes:
     return struct.pack("<III", _GLB_MAGIC, 2, 12 + len(chunks)) + chunks
 
 
-def _document_json(doc: Document) -> tuple[dict, _Buffers, Optional[Path]]:
+def _document_json(doc: Document) -> tuple[dict, Buffers, Optional[Path]]:
     if doc.source is not None:
         return copy.deepcopy(doc.source.json), doc.source.buffers, doc.source.folder
     data = json.loads(doc.gltf.gltf_to_json())
     blob = doc.gltf.binary_blob()
     folder = Path(doc.path).parent if Path(doc.path).is_file() else None
-    return data, _Buffers(data, folder, doc.path, None if blob is None else bytes(blob)), folder
+    return data, Buffers(data, folder, doc.path, None if blob is None else bytes(blob)), folder
 
 
 def write(
@@ -1760,7 +1802,7 @@ def _quat_tangents(times: np.ndarray, quats: np.ndarray, method: str) -> tuple:
 
 
 def _vector_tangents(times: np.ndarray, values: np.ndarray, method: str) -> tuple:
-    """In- and out-tangents of the vector curve :func:`quatkit.tracks._vector_curve` uses:
+    """In- and out-tangents of the vector curve :func:`quatkit.tracks.vector_curve` uses:
     the segment slopes for ``slerp`` (linear), the non-uniform Catmull-Rom tangents
     otherwise."""
     if len(times) == 1:

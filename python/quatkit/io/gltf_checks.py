@@ -47,16 +47,16 @@ from .gltf import (
     PATH_COMPONENTS,
     PATH_WIDTH,
     WIDTHS,
-    _Buffers,
-    _load_document,
+    Buffers,
     check_structure,
     decode_accessor,
+    load_document,
 )
 
 UNIT_TOLERANCE = 5e-4
 
 
-def _check_bounds(doc: dict, buffers: _Buffers, i: int, problems: list[str]) -> None:
+def _check_bounds(doc: dict, buffers: Buffers, i: int, problems: list[str]) -> None:
     """min/max of the right length and, where given, equal to the data as float32."""
     acc = doc["accessors"][i]
     where = f"accessors[{i}]"
@@ -105,7 +105,7 @@ def _morph_targets(doc: dict, node: int) -> int:
     return len(prims[0].get("targets") or [])
 
 
-def _check_animation(doc: dict, buffers: _Buffers, a: int, problems: list[str]) -> None:
+def _check_animation(doc: dict, buffers: Buffers, a: int, problems: list[str]) -> None:
     anim = doc["animations"][a]
     accessors = doc.get("accessors", [])
     where = f"animations[{a}]"
@@ -213,7 +213,7 @@ def validate(path: str | os.PathLike) -> list[str]:
     ['nodes[0]: child 5 does not exist']
     """
     try:
-        doc, blob = _load_document(path)
+        doc, blob = load_document(path)
     except FormatError as exc:
         return [str(exc).split(": ", 1)[-1]]
     problems = check_structure(doc, None if blob is None else len(blob))
@@ -221,7 +221,7 @@ def validate(path: str | os.PathLike) -> list[str]:
         return problems
     if doc["asset"]["version"] != "2.0":
         problems.append(f"asset.version is {doc['asset']['version']!r}, not '2.0'")
-    buffers = _Buffers(doc, Path(path).parent, str(path), blob)
+    buffers = Buffers(doc, Path(path).parent, str(path), blob)
     for b in range(len(buffers)):
         try:
             buffers[b]
