@@ -12,7 +12,7 @@ REQS   := $(PY) tools/deps.py
 SOURCES := $(shell find crates -name '*.rs' -o -name Cargo.toml) Cargo.toml Cargo.lock pyproject.toml
 
 .PHONY: demo test test-rust test-python lint bench build dev dist wheel-smoke pins clean fuzz \
-  accuracy thorough
+  accuracy thorough docs
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -38,10 +38,11 @@ dev: $(STAMP)
 	$(VENV)/bin/maturin develop --quiet
 	rm -f $(BUILT)
 
-# The abi3 wheel (one wheel for every CPython >= 3.9) and the sdist, into dist/.
+# The abi3 wheel (one wheel for every CPython >= 3.9) and the sdist, into dist/. The wheel is
+# built from the sdist (so the sdist is known to build), in the workspace's target directory.
 dist: $(STAMP)
 	rm -rf dist
-	$(VENV)/bin/maturin build --release --sdist --out dist --quiet
+	CARGO_TARGET_DIR=$(CURDIR)/target $(VENV)/bin/maturin build --release --sdist --out dist --quiet
 	@ls dist
 
 # What users install is what is tested: the wheel from dist/ in a fresh venv outside the
@@ -77,6 +78,13 @@ $(BROWSER):
 
 test-python: $(BUILT) $(BROWSER)
 	$(PY) -m pytest -q
+
+# The documentation site, docs/ -> docs/_build/html (Sphinx, numpydoc, the PyData theme,
+# sphinx-gallery: the gallery's examples run during the build). Any warning or unresolved
+# reference fails it. Incremental: unchanged pages and examples are not redone.
+docs: $(BUILT)
+	$(PY) -m sphinx -b html -W --keep-going -n -q docs docs/_build/html
+	@echo "docs: $(CURDIR)/docs/_build/html/index.html"
 
 lint: $(STAMP)
 	cargo fmt --all --check

@@ -466,3 +466,21 @@ def test_integers_beyond_the_float_range_are_non_finite_input(call, name):
     non-finite input."""
     with pytest.raises(ValueError, match=rf"Found non-finite \(NaN or inf\) values in `{name}`"):
         call()
+
+
+def test_as_matrix_is_a_fresh_array_after_setitem_too():
+    """as_matrix keeps the matrices it computed (scipy stores them): later calls are copies,
+    and __setitem__ drops them."""
+    rng = np.random.default_rng(8)
+    q = rng.normal(size=(4, 4))
+    t = rng.normal(size=(4, 3))
+    ours = RigidTransform.from_components(t, Rotation.from_quat(q))
+    ref = scipy_rt.RigidTransform.from_components(t, scipy_rt.Rotation.from_quat(q))
+    first = ours.as_matrix()
+    first[:] = 0  # the caller's array, not the kept one
+    np.testing.assert_allclose(ours.as_matrix(), ref.as_matrix(), atol=1e-15)
+    new = RigidTransform.from_translation([9.0, 8, 7])
+    ours[2] = new
+    ref[2] = scipy_rt.RigidTransform.from_translation([9.0, 8, 7])
+    np.testing.assert_allclose(ours.as_matrix(), ref.as_matrix(), atol=1e-15)
+    np.testing.assert_allclose(ours.apply([1.0, 0, 0]), ref.apply([1.0, 0, 0]), atol=1e-15)

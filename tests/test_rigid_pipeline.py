@@ -2,8 +2,8 @@
 (``sclerp``, ``bspline-se3``) through tracks, the BVH and glTF readers and the CLI.
 
 References from outside the code under test: pytransform3d's dual_quaternion_sclerp, the
-closed form of a rotation about a fixed axis, and the uniform cubic B-spline's knot values
-(P[k-1] + 4 P[k] + P[k+1]) / 6 for pure translations.
+closed form of a rotation about a fixed axis, scipy's BSpline on the same (key-time) knots
+for pure translations and scipy's Slerp for joints at fixed offsets.
 """
 
 from __future__ import annotations

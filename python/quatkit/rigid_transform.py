@@ -120,12 +120,17 @@ class RigidTransform:
            [0., 0., 0., 1.]])
     """
 
-    __slots__ = ("_p", "_raw")
+    # _m: the 4×4 matrices of _p once as_matrix has computed them (scipy stores them, so
+    # its as_matrix is a copy; here the first call converts and later ones copy)
+    __slots__ = ("_p", "_raw", "_m")
+    _p: np.ndarray | None
+    _raw: np.ndarray | None
 
     def __init__(self, matrix: Any, normalize: bool = True, copy: bool = True):
         m = as_float_array(matrix, "matrix")
         if m.ndim < 2 or m.shape[-2:] != (4, 4):
             raise ValueError(f"Expected `matrix` to have shape (..., 4, 4), got {m.shape}.")
+        self._m = None
         if normalize:
             self._p = _poses_from_matrix(m)
             self._raw = None
@@ -139,6 +144,7 @@ class RigidTransform:
         tf = cls.__new__(cls)
         tf._p = p
         tf._raw = None
+        tf._m = None
         return tf
 
     @classmethod
@@ -147,11 +153,13 @@ class RigidTransform:
         tf = cls.__new__(cls)
         tf._p = None
         tf._raw = m
+        tf._m = None
         return tf
 
     @property
     def _pose(self) -> np.ndarray:
         if self._raw is None:
+            assert self._p is not None  # one of the two is always set
             return self._p
         m = self._raw
         flat = np.ascontiguousarray(m[..., :3, :3]).reshape(-1, 9)
@@ -467,7 +475,9 @@ class RigidTransform:
         """
         if self._raw is not None:
             return np.array(self._raw, copy=True)
-        return _core.pose_to_matrix(self._p)
+        if self._m is None:
+            self._m = _core.pose_to_matrix(self._pose)
+        return self._m.copy()
 
     def as_components(self) -> tuple[np.ndarray, Rotation]:
         """``(translation, rotation)``.
@@ -600,6 +610,7 @@ class RigidTransform:
     def _apply_raw(self, vector: Any, inverse: bool) -> np.ndarray:
         """``apply`` with the kept matrices, as scipy: ``M·[v, 1]``, or ``Bᵀ·(v − t)``."""
         m = self._raw
+        assert m is not None  # only called for kept matrices
         v = as_float_array(vector, "vector")
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected vector to have shape (..., 3), got {v.shape}.")
@@ -821,6 +832,7 @@ class RigidTransform:
             # the matrix is the state: write matrices
             self._raw[batch_index(indexer, p.shape[:-1]) + (slice(None),)] = value.as_matrix()
             return
+        self._m = None
         self._p = p = p.copy() if not p.flags.writeable else p
         p[batch_index(indexer, p.shape[:-1])] = value._pose
 

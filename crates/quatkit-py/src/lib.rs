@@ -4,7 +4,7 @@
 //! guarantees dtype agreement and contiguity), borrows them as slices, runs one batch
 //! kernel with the GIL released for large inputs, and writes into a caller-allocated
 //! output array. Errors from the kernels become `KernelError` (a `ValueError` subclass)
-//! carrying the error's fields (`kind`, `argument`, `index`, `values`; see [`kernel_error`])
+//! carrying the error's fields (`kind`, `argument`, `index`, `values`; see `kernel_error`)
 //! so that the Python layer can phrase them in scipy's words and name the N-D position. The kernels never panic; there is no unwrap on data.
 
 use numpy::{PyArrayDyn, PyUntypedArrayMethods};

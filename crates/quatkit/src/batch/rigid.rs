@@ -202,21 +202,32 @@ pub fn pose_from_matrix<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
 
 /// Row-major 4×4 matrices of poses.
 pub fn pose_to_matrix<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
-    map(p, 7, out, 16, |_, x, o| {
-        let (q, t) = load_pose(x);
-        let m = super::matrix_entries(q.x, q.y, q.z, q.w);
-        o[..3].copy_from_slice(&m[..3]);
-        o[3] = t.x;
-        o[4..7].copy_from_slice(&m[3..6]);
-        o[7] = t.y;
-        o[8..11].copy_from_slice(&m[6..9]);
-        o[11] = t.z;
-        o[12] = T::ZERO;
-        o[13] = T::ZERO;
-        o[14] = T::ZERO;
-        o[15] = T::ONE;
-        Ok(())
-    })
+    super::map_blocks(
+        p,
+        7,
+        out,
+        16,
+        |_, x, o| {
+            matrix4_row(x, o);
+            Ok(())
+        },
+        // a plain loop over fixed-width rows (the per-row closure with its bounds checks ran
+        // at twice the time of numpy copying stored matrices)
+        |p, first, rows| {
+            for (o, x) in rows.chunks_exact_mut(16).zip(p[7 * first..].chunks_exact(7)) {
+                matrix4_row(x, o);
+            }
+            rows.len() / 16
+        },
+    )
+}
+
+#[inline(always)]
+fn matrix4_row<T: Real>(x: &[T], o: &mut [T]) {
+    let m = super::matrix_entries(x[0], x[1], x[2], x[3]);
+    let row =
+        [m[0], m[1], m[2], x[4], m[3], m[4], m[5], x[5], m[6], m[7], m[8], x[6], T::ZERO, T::ZERO, T::ZERO, T::ONE];
+    o[..16].copy_from_slice(&row);
 }
 
 /// Unit dual quaternions (8 scalars, scipy's layout) of poses.
