@@ -25,6 +25,8 @@
 //! - [`Rotation2`]: 2D rotations as unit complex numbers;
 //! - [`slerp_nd`]: slerp of unit vectors of any dimension;
 //! - [`batch`]: kernels over slices, the entry points of the Python bindings;
+//! - [`parallel`]: how many threads they use ([`parallel::Parallelism`]: single, a number, or
+//!   automatic), for the process or for one call;
 //! - [`eigen`]: the symmetric 4×4 eigensolver behind nearest rotations, means and alignment;
 //! - [`spline`]: keyframe interpolation on the 3-sphere (slerp, Bézier, Catmull-Rom, squad,
 //!   Kochanek-Bartels, Hermite, cumulative B-splines, C2 splines, glTF samplers);
@@ -50,10 +52,12 @@ pub mod error;
 pub mod euler;
 pub mod jet;
 mod mat3;
+pub mod parallel;
 pub mod polar;
 mod quat;
 pub mod real;
 mod rotation2;
+mod rows;
 mod sphere;
 pub mod spline;
 mod vec3;

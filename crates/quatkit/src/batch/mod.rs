@@ -12,9 +12,9 @@
 //! The loop bodies are the scalar `Quat` methods (or the same arithmetic written out for
 //! the compiler to vectorize), so batch and scalar results are identical; where a kernel's
 //! transcendental functions are replaced by lane polynomials (slerp, Euler angles) they agree
-//! to the ulps their tests state. Rows are split over both cores above
-//! [`PARALLEL_MIN_ELEMENTS`], and each thread's loop is compiled for AVX-512, AVX2 and the
-//! baseline, picked at run time.
+//! to the ulps their tests state. Rows are split over threads above
+//! [`PARALLEL_MIN_ELEMENTS`] as [`crate::parallel`]'s setting allows, and each thread's loop
+//! is compiled for AVX-512, AVX2 and the baseline, picked at run time.
 //!
 //! This module provides:
 //! - `algebra.rs`: compose, conjugate, inverse, normalize, canonical, magnitude,
@@ -50,7 +50,7 @@ pub use rigid::*;
 pub use rotate::*;
 pub use stats::*;
 
-pub(crate) use streaming::matrix_entries;
+pub(crate) use crate::quat::matrix_entries;
 
 use crate::error::{Error, Result};
 
@@ -84,60 +84,9 @@ pub(crate) fn broadcast<const K: usize>(counts: [usize; K]) -> Result<(usize, [u
     Ok((n, strides))
 }
 
-/// Checks that `out` holds exactly `n` elements of `width` scalars.
-#[inline]
-pub(crate) fn check_out(out: usize, n: usize, width: usize) -> Result<()> {
-    if out == n * width {
-        Ok(())
-    } else {
-        Err(Error::Length { what: "out", expected: n * width, got: out })
-    }
-}
-
-/// Below this many elements a kernel runs on the calling thread: spawning costs ~20–50 µs,
-/// which only pays off once the loop itself takes a few hundred microseconds.
-pub const PARALLEL_MIN_ELEMENTS: usize = 65_536;
-
-fn worker_count(n: usize) -> usize {
-    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
-    if n < PARALLEL_MIN_ELEMENTS {
-        return 1;
-    }
-    let available = *THREADS.get_or_init(|| std::thread::available_parallelism().map_or(1, |p| p.get()).min(16));
-    available.min(n / (PARALLEL_MIN_ELEMENTS / 2)).max(1)
-}
-
-/// Runs `f(first_row, rows)` over `out` split into contiguous blocks of whole rows (`width`
-/// scalars each), on scoped threads when there are enough rows. Results are identical to a
-/// single pass (each row is computed by the same code); the error reported is the one with
-/// the lowest row index.
-pub(crate) fn parallel_rows<T: Send, F>(out: &mut [T], width: usize, f: F) -> Result<()>
-where
-    F: Fn(usize, &mut [T]) -> Result<()> + Sync,
-{
-    let n = out.len() / width.max(1);
-    let threads = worker_count(n);
-    if threads <= 1 {
-        return f(0, out);
-    }
-    let rows_per = n.div_ceil(threads);
-    std::thread::scope(|scope| {
-        let f = &f;
-        let handles: Vec<_> = out
-            .chunks_mut(rows_per * width)
-            .enumerate()
-            .map(|(k, chunk)| scope.spawn(move || f(k * rows_per, chunk)))
-            .collect();
-        let mut first = Ok(());
-        for h in handles {
-            let r = h.join().unwrap_or(Err(Error::Domain { message: "a worker thread failed", index: None }));
-            if first.is_ok() {
-                first = r;
-            }
-        }
-        first
-    })
-}
+pub use crate::parallel::PARALLEL_MIN_ELEMENTS;
+pub(crate) use crate::parallel::parallel_rows;
+pub(crate) use crate::rows::{check_out, finite_row};
 
 /// Applies `f` to each element of `input` (width `wi`) writing `out` (width `wo`).
 #[inline]
@@ -279,24 +228,6 @@ pub(crate) fn finite_block<T: crate::Real>(first: usize, inputs: &[(&[T], usize)
         finite_row(first + k, &rows, y)?;
     }
     Ok(())
-}
-
-/// The contract of every kernel: finite inputs give a finite row of results, or the call
-/// fails —
-/// with `NonFinite` when an input of that row was NaN/inf, else `Overflow` (finite inputs
-/// whose result leaves the floating-point range). One compare per output value, on data
-/// still in registers, so the check costs next to nothing in the streaming kernels.
-#[inline(always)]
-pub(crate) fn finite_row<T: crate::Real>(i: usize, inputs: &[&[T]], y: &[T]) -> Result<()> {
-    let inputs_finite = inputs.iter().all(|x| x.iter().all(|v| v.is_finite()));
-    if inputs_finite && y.iter().all(|v| v.is_finite()) {
-        return Ok(());
-    }
-    if !inputs_finite {
-        Err(Error::NonFinite { what: "input", index: Some(i) })
-    } else {
-        Err(Error::Overflow { what: "kernel", index: Some(i) })
-    }
 }
 
 /// Checks every scalar of `s` is finite; the error names the element of width `width`.

@@ -42,7 +42,7 @@ pub fn mean<T: Real>(q: &[T], weights: Option<&[T]>, groups: usize, out: &mut [T
     for g in 0..groups {
         let rows = &q[4 * g * n..4 * (g + 1) * n];
         let w = weights.map(|w| &w[g * n..(g + 1) * n]);
-        let (k, wsum) = if n >= super::PARALLEL_MIN_ELEMENTS {
+        let (k, wsum) = if crate::parallel::worker_count(n) > 1 {
             // two halves on two threads, added in a fixed order (so the result does not
             // depend on scheduling)
             let half = n / 2;

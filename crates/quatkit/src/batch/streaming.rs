@@ -1,6 +1,7 @@
 //! The streaming kernels' block loops — renormalized composition, rotating vectors, rotation
 //! matrices — as plain loops over fixed-width rows, compiled for AVX-512 and AVX2 as well as
-//! the baseline (`multiversion`), and the matrix formula they share with `Quat::to_mat3`.
+//! the baseline (`multiversion`); the matrix formula they share with `Quat::to_mat3` is
+//! `crate::quat::matrix_entries` (the core owns it; batch kernels call down into it).
 //!
 //! Why plain loops: these kernels are a few dozen multiply-adds per row, so moving the data
 //! costs as much as the arithmetic. An earlier version transposed 64 rows into per-component
@@ -15,47 +16,8 @@
 
 use multiversion::multiversion;
 
+use crate::quat::matrix_entries;
 use crate::real::Real;
-
-/// The rotation matrix of `(x, y, z, w)`, row-major (the formula of `Quat::to_mat3`, shared
-/// by the scalar and block paths): off-diagonals `2(xy − zw)/|q|²` and so on; each diagonal
-/// entry from whichever of two exact-in-theory forms rounds less there — `1 − 2(y² + z²)/|q|²`
-/// when the entry is near 1 (the subtracted term is small, so its rounding is too), else
-/// `(w² + x² − y² − z²)/|q|²`. Measured against mpmath (3000 random unit quaternions) the
-/// mix has max error 1.5 eps, against 2.7 eps for the first form alone and 1 eps lost at
-/// small angles for the second alone; the choice is a select, so loops stay branch-free.
-#[inline(always)]
-pub(crate) fn matrix_entries<T: Real>(x: T, y: T, z: T, w: T) -> [T; 9] {
-    let (xx, yy, zz, ww) = (x * x, y * y, z * z, w * w);
-    let n2 = (xx + yy) + (zz + ww);
-    // 1/|q|²: for a unit quaternion up to rounding (|d| < 1e-6, d = |q|² − 1) the series
-    // 1 − d + d² (error d³ < 1e-18, below an ulp) instead of a division, whose latency was
-    // half the cost of rotating one vector
-    let d = n2 - T::ONE;
-    let inv = if d.abs() < T::from_f64(1e-6) { (T::ONE - d) + d * d } else { T::ONE / n2 };
-    let s = inv + inv;
-    let (xy, xz, yz) = (x * y * s, x * z * s, y * z * s);
-    let (wx, wy, wz) = (w * x * s, w * y * s, w * z * s);
-    let diagonal = |own: T, a: T, b: T| {
-        let small = s * (a + b);
-        if small < T::HALF {
-            T::ONE - small
-        } else {
-            ((ww + own) - (a + b)) * inv
-        }
-    };
-    [
-        diagonal(xx, yy, zz),
-        xy - wz,
-        xz + wy,
-        xy + wz,
-        diagonal(yy, xx, zz),
-        yz - wx,
-        xz - wy,
-        yz + wx,
-        diagonal(zz, xx, yy),
-    ]
-}
 
 /// Calls `f(a_row, b_row, out_row)` for the rows `start..start + out.len()/WO` of operands of
 /// widths `WA`, `WB` given once (stride 0) or per row (1). Rows paired one to one are walked

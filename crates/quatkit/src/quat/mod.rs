@@ -16,6 +16,8 @@ mod conversion;
 pub(crate) mod interpolation;
 mod ops;
 
+pub(crate) use conversion::matrix_entries;
+
 use crate::real::Real;
 use crate::vec3::Vec3;
 

@@ -297,9 +297,9 @@ impl<T: Real> Piecewise<T> {
     /// Rotations at every time in `t`, written as `[x, y, z, w]` to `out` (4 per time);
     /// on both cores for long `t` (each time is evaluated by the same code either way).
     pub fn eval(&self, t: &[T], mode: Extrapolate, out: &mut [T]) -> Result<()> {
-        crate::batch::check_out(out.len(), t.len(), 4)?;
+        crate::rows::check_out(out.len(), t.len(), 4)?;
         let lanes = !matches!(self.kind, SegmentKind::Step | SegmentKind::GltfCubic);
-        crate::batch::parallel_rows(out, 4, |start, rows| {
+        crate::parallel::parallel_rows(out, 4, |start, rows| {
             if lanes {
                 return eval_rows(self, t, mode, start, rows);
             }
@@ -312,7 +312,7 @@ impl<T: Real> Piecewise<T> {
         for (k, o) in rows.chunks_exact_mut(4).enumerate() {
             let (i, tk) = (start + k, t[start + k]);
             self.eval_one(tk, mode, i)?.store(o);
-            crate::batch::finite_row(i, &[&[tk]], o)?;
+            crate::rows::finite_row(i, &[&[tk]], o)?;
         }
         Ok(())
     }
@@ -393,12 +393,12 @@ impl<T: Real> Piecewise<T> {
         if !(order == 1 || order == 2) {
             return Err(Error::Domain { message: "derivative order must be 1 or 2", index: None });
         }
-        crate::batch::check_out(out.len(), t.len(), 3)?;
-        crate::batch::parallel_rows(out, 3, |start, rows| {
+        crate::rows::check_out(out.len(), t.len(), 3)?;
+        crate::parallel::parallel_rows(out, 3, |start, rows| {
             for (k, o) in rows.chunks_exact_mut(3).enumerate() {
                 let (i, tk) = (start + k, t[start + k]);
                 self.eval_angular_one(tk, order, frame, mode, i)?.store(o);
-                crate::batch::finite_row(i, &[&[tk]], o)?;
+                crate::rows::finite_row(i, &[&[tk]], o)?;
             }
             Ok(())
         })
@@ -453,7 +453,7 @@ fn eval_rows<T: Real>(curve: &Piecewise<T>, t: &[T], mode: Extrapolate, start: u
                     o[c] = T::from_f64(q[c][l]);
                 }
             }
-            crate::batch::finite_row(base + l, &[&[t[base + l]]], o)?;
+            crate::rows::finite_row(base + l, &[&[t[base + l]]], o)?;
         }
         done += m;
     }
