@@ -20,23 +20,23 @@ All curves share one interface:
 
 Which method to pick:
 
-=========================== ============ ============= ======================================
-method                      continuity   through keys  use it for
-=========================== ============ ============= ======================================
-``Slerp`` (piecewise)       C0           yes           the lecture's baseline; constant speed
-                                                       within each segment
-``CatmullRom``              C1           yes           smooth motion through keys, local
-``Squad``                   C1           yes           the classic game-engine spline
-``KochanekBartels``         C1 (C = 0)   yes           artist control: tension, continuity,
-                                                       bias per key
-``Hermite``                 C1           yes           known angular velocities at keys
-``MinimumAccelerationSpline`` C2         yes           smoothest motion; optional velocities
-                                                       at keys
-``CumulativeBSpline``       C2           no (or yes    very smooth, approximating; the
-                                         with          ``interpolating=True`` variant passes
-                                         interp.)      through the keys
-``GltfSampler``             per spec     yes           reproducing glTF animations exactly
-=========================== ============ ============= ======================================
+============================= ============ ============= ======================================
+method                        continuity   through keys  use it for
+============================= ============ ============= ======================================
+``Slerp`` (piecewise)         C0           yes           the lecture's baseline; constant speed
+                                                         within each segment
+``CatmullRom``                C1           yes           smooth motion through keys, local
+``Squad``                     C1           yes           the classic game-engine spline
+``KochanekBartels``           C1 (C = 0)   yes           artist control: tension, continuity,
+                                                         bias per key
+``Hermite``                   C1           yes           known angular velocities at keys
+``MinimumAccelerationSpline`` C2           yes           smoothest motion; optional velocities
+                                                         at keys
+``CumulativeBSpline``         C2           no (or yes    very smooth, approximating; the
+                                           with          ``interpolating=True`` variant passes
+                                           interp.)      through the keys
+``GltfSampler``               per spec     yes           reproducing glTF animations exactly
+============================= ============ ============= ======================================
 """
 
 from __future__ import annotations
@@ -632,7 +632,7 @@ class MinimumAccelerationSpline(Spline):
     Each segment is ``q_i exp(p_i(t - t_i))`` with ``p_i`` a cubic in rotation-vector
     coordinates; the knot velocities make the angular acceleration continuous, with zero
     acceleration at free ends (natural boundary). In the small-rotation limit these are the
-    Euler-Lagrange conditions of minimizing the integral of |angular acceleration|^2, the
+    Euler-Lagrange conditions of minimizing the integral of ``|angular acceleration|^2``, the
     linearization Ramamoorthi & Barr (1997) start from; keys may carry prescribed angular
     velocities as in Barr, Currin, Gabriel & Hughes (1992).
 
