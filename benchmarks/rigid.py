@@ -3,16 +3,22 @@
 Times (median of repeats) per element at N = 1e6 float64 for scipy's RigidTransform
 operations, the one-call ``from_components(t, r).apply(v)`` path, sclerp against quatkit's
 element-wise rotation slerp, and dual-quaternion skinning against a vectorized numpy
-implementation of the same formula. Writes its section of ``benchmarks/RESULTS.md``
-(between the ``rigid`` markers, the rest of the file untouched) unless ``--no-write``.
+implementation of the same formula. Each SIMD level of ``--levels`` (default: the CPU's
+best and ``avx2``, forced by ``QUATKIT_SIMD``, which is read once per process) runs in its
+own process, each ratio against the peer measured in that same process. Writes its section
+of ``benchmarks/RESULTS.md`` (between the ``rigid`` markers, the rest of the file untouched)
+unless ``--no-write``.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import platform
 import re
+import subprocess
+import sys
 import timeit
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
@@ -36,11 +42,9 @@ def best(fn, quick: bool) -> float:
 
 
 def simd() -> str:
-    try:
-        flags = open("/proc/cpuinfo").read()
-    except OSError:
-        return "unknown"
-    return "AVX-512" if " avx512f" in flags else "AVX2" if " avx2" in flags else "baseline"
+    """The level quatkit's lane kernels run at in this process (``QUATKIT_SIMD`` applied)."""
+    level = getattr(quatkit._core, "simd_level", None)
+    return level() if level else "unknown"
 
 
 def machine() -> str:
@@ -53,7 +57,9 @@ def machine() -> str:
     import scipy
 
     return (
-        f"{cpu}, {os.cpu_count()} logical CPUs, SIMD level {simd()}; Python "
+        f"{cpu}, {os.cpu_count()} logical CPUs (best SIMD level "
+        f"{getattr(quatkit._core, 'simd_detected', lambda: 'unknown')()}), load "
+        f"{os.getloadavg()[0]:.1f}; Python "
         f"{platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
         f"quatkit {quatkit.__version__}"
     )
@@ -86,6 +92,8 @@ def run(n: int, quick: bool) -> list[tuple[str, float, float, str]]:
         "compose": (lambda: q1 * q2, lambda: s1 * s2, 0.05),
         "apply": (lambda: q1.apply(v), lambda: s1.apply(v), 0.3),
         "as_matrix": (q1.as_matrix, s1.as_matrix, None),
+        # a fresh transform each call: the matrices computed, not the kept ones copied
+        "as_matrix, first call": (lambda: QRT._from_pose(q1._pose).as_matrix(), s1.as_matrix, None),
         "from_matrix": (lambda: QRT.from_matrix(m), lambda: SRT.from_matrix(m), 0.1),
         "as_dual_quat": (q1.as_dual_quat, s1.as_dual_quat, 0.05),
         "from_dual_quat": (lambda: QRT.from_dual_quat(dq), lambda: SRT.from_dual_quat(dq), 0.05),
@@ -148,20 +156,29 @@ def run(n: int, quick: bool) -> list[tuple[str, float, float, str]]:
     return rows
 
 
-def section(rows, n: int) -> str:
+def section(runs: dict, n: int) -> str:
+    """The RESULTS.md section: per SIMD level, quatkit's time, the peer's and their ratio."""
+    levels = list(runs)
     lines = [
         BEGIN,
         "## Rigid motion: quatkit.RigidTransform vs scipy.spatial.transform.RigidTransform",
         "",
-        f"`python benchmarks/rigid.py`, one process, float64, N = {n:.0e} unless stated. "
-        f"Machine: {machine()}. Times per element (ns) unless stated; ratio = quatkit / peer "
-        "(< 1: quatkit faster).",
+        f"`python benchmarks/rigid.py`, float64, N = {n:.0e} unless stated; one process per "
+        "SIMD level (`QUATKIT_SIMD`), each ratio against the peer timed in the same process. "
+        f"Machine: {runs[levels[0]]['machine']}. Times per element (ns) unless stated; ratio = "
+        "quatkit / peer (< 1: quatkit faster). The peers do not use quatkit's SIMD level.",
         "",
-        "| operation | quatkit | peer (scipy unless stated) | ratio | target |",
-        "|---|---:|---:|---:|---|",
+        "| operation | "
+        + " | ".join(f"quatkit {lv} | peer | ratio {lv}" for lv in levels)
+        + " | target |",
+        "|---|" + "---:|---:|---:|" * len(levels) + "---|",
     ]
-    for name, a, b, goal in rows:
-        lines.append(f"| {name} | {a:.2f} | {b:.2f} | {a / b:.3f} | {goal} |")
+    for k, (name, *_rest, goal) in enumerate(runs[levels[0]]["rows"]):
+        cells = []
+        for lv in levels:
+            _, a, b, _ = runs[lv]["rows"][k]
+            cells.append(f"{a:.2f} | {b:.2f} | {a / b:.3f}")
+        lines.append(f"| {name} | " + " | ".join(cells) + f" | {goal} |")
     lines.append(END)
     return "\n".join(lines) + "\n"
 
@@ -172,9 +189,25 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--no-write", action="store_true")
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "RESULTS.md"))
+    ap.add_argument("--levels", default="auto,avx2", help="comma-separated QUATKIT_SIMD values")
+    ap.add_argument("--json", action="store_true", help="this process only: rows as JSON")
     args = ap.parse_args(argv)
     n = int(args.n)
-    text = section(run(n, args.quick), n)
+    if args.json:
+        rows = run(n, args.quick)
+        print("ROWS " + json.dumps({"machine": machine(), "level": simd(), "rows": rows}))
+        return 0
+    runs = {}
+    for value in args.levels.split(","):
+        cmd = [sys.executable, __file__, "--json", "-n", str(n)] + (
+            ["--quick"] if args.quick else []
+        )
+        env = dict(os.environ, QUATKIT_SIMD=value)
+        out = subprocess.run(cmd, env=env, capture_output=True, text=True, check=True).stdout
+        print(out)
+        result = json.loads(out.split("ROWS ", 1)[1])
+        runs[result["level"]] = result
+    text = section(runs, n)
     print(text)
     if not args.no_write:
         old = open(args.out).read() if os.path.exists(args.out) else ""

@@ -130,7 +130,7 @@ class RigidTransform:
         m = as_float_array(matrix, "matrix")
         if m.ndim < 2 or m.shape[-2:] != (4, 4):
             raise ValueError(f"Expected `matrix` to have shape (..., 4, 4), got {m.shape}.")
-        self._m = None
+        self._m: np.ndarray | None = None
         if normalize:
             self._p = _poses_from_matrix(m)
             self._raw = None
@@ -140,21 +140,19 @@ class RigidTransform:
             self._raw = np.array(m, copy=True) if copy else m
 
     @classmethod
-    def _from_pose(cls, p: np.ndarray) -> RigidTransform:
+    def _of_state(cls, p: np.ndarray | None, raw: np.ndarray | None) -> RigidTransform:
         tf = cls.__new__(cls)
-        tf._p = p
-        tf._raw = None
-        tf._m = None
+        tf._p, tf._raw, tf._m = p, raw, None
         return tf
+
+    @classmethod
+    def _from_pose(cls, p: np.ndarray) -> RigidTransform:
+        return cls._of_state(p, None)
 
     @classmethod
     def _from_raw_matrix(cls, m: np.ndarray) -> RigidTransform:
         """A transform that keeps the matrices ``m`` as they are (``normalize=False``)."""
-        tf = cls.__new__(cls)
-        tf._p = None
-        tf._raw = m
-        tf._m = None
-        return tf
+        return cls._of_state(None, m)
 
     @property
     def _pose(self) -> np.ndarray:
