@@ -64,6 +64,11 @@ test: test-rust test-python
 
 test-rust:
 	cargo test --workspace --exclude quatkit-py --quiet
+	cargo run -p quatkit --quiet --example tour >/dev/null
+	cargo run -p quatkit --quiet --example batch >/dev/null
+	@# each optional interop feature (crates/quatkit/src/interop.rs) built and tested on its own
+	for f in serde mint approx bytemuck glam nalgebra; do \
+	  cargo test -p quatkit --quiet --features $$f --test interop || exit 1; done
 
 # Debian's chromium and chromedriver for the viewer's browser test; where they cannot be
 # installed (not root, no apt) the test is skipped and says why.

@@ -25,6 +25,8 @@
 //! - [`Rotation2`]: 2D rotations as unit complex numbers;
 //! - [`slerp_nd`]: slerp of unit vectors of any dimension;
 //! - [`batch`]: kernels over slices, the entry points of the Python bindings;
+//! - [`slices`]: the element slices batch kernels take besides flat ones (`&[Quat<T>]`, ...),
+//!   used by [`batch::typed`];
 //! - [`parallel`]: how many threads they use ([`parallel::Parallelism`]: single, a number, or
 //!   automatic), for the process or for one call;
 //! - [`eigen`]: the symmetric 4×4 eigensolver behind nearest rotations, means and alignment;
@@ -32,6 +34,8 @@
 //!   Kochanek-Bartels, Hermite, cumulative B-splines, C2 splines, glTF samplers);
 //! - [`polar`], [`affine`]: polar decomposition and the decomposition of affine matrices
 //!   for animation (Shoemake & Duff 1992);
+//! - [`interop`]: optional `serde`, `mint`, `approx`, `bytemuck`, `glam` and `nalgebra`
+//!   support, one cargo feature each;
 //! - [`jet`]: second-order automatic differentiation, which gives every spline its exact
 //!   angular velocity and acceleration.
 //!
@@ -50,6 +54,7 @@ mod dual_quat;
 pub mod eigen;
 pub mod error;
 pub mod euler;
+pub mod interop;
 pub mod jet;
 mod mat3;
 pub mod parallel;
@@ -58,6 +63,7 @@ mod quat;
 pub mod real;
 mod rotation2;
 mod rows;
+pub mod slices;
 mod sphere;
 pub mod spline;
 mod vec3;

@@ -54,7 +54,8 @@ fn keys_of_norm_3_are_normalized() {
 #[test]
 fn bad_keyframes_are_rejected_with_their_index() {
     let q = [Quat::<f64>::IDENTITY; 4];
-    let cases: Vec<(Vec<f64>, Vec<Quat<f64>>, Option<usize>)> = vec![
+    type Case = (Vec<f64>, Vec<Quat<f64>>, Option<usize>);
+    let cases: Vec<Case> = vec![
         (vec![0.0, 1.0, 1.0, 2.0], q.to_vec(), Some(2)),
         (vec![0.0, 1.0, 0.5, 2.0], q.to_vec(), Some(2)),
         (vec![0.0, f64::INFINITY, 3.0, 4.0], q.to_vec(), Some(1)),

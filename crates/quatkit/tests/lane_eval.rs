@@ -23,7 +23,7 @@ fn walk<T: Real>(n: usize, max_step: f64, seed: u64) -> (Vec<T>, Vec<Quat<T>>) {
         times.push(T::from_f64(t));
         keys.push(Quat::from_xyzw(T::from_f64(q.x), T::from_f64(q.y), T::from_f64(q.z), T::from_f64(q.w)));
         let v = Vec3::new(lcg(&mut s) - 0.5, lcg(&mut s) - 0.5, lcg(&mut s) - 0.5);
-        q = q * Quat::from_scaled_axis(v * (max_step * lcg(&mut s) / v.length()));
+        q *= Quat::from_scaled_axis(v * (max_step * lcg(&mut s) / v.length()));
         t += 0.2 + 1.6 * lcg(&mut s);
     }
     (times, keys)

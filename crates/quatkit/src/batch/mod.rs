@@ -28,7 +28,9 @@
 //! - `rigid_lanes.rs`: exponential coordinates both ways and sclerp on lane blocks;
 //! - `streaming.rs`: the block loops of renormalized compose, rotate and to_matrix;
 //! - `lanes.rs`: slerp on lane blocks (polynomial atan and sinc);
-//! - `euler_lanes.rs`: Euler angles on lane blocks (polynomial atan2).
+//! - `euler_lanes.rs`: Euler angles on lane blocks (polynomial atan2);
+//! - `typed.rs`: [`typed`], the common kernels taking `&[Quat<T>]`, `&[Vec3<T>]`, `&[[T; N]]`
+//!   (or flat slices) and writing such outputs.
 
 mod algebra;
 mod convert;
@@ -41,6 +43,7 @@ mod rigid_lanes;
 mod rotate;
 mod stats;
 mod streaming;
+pub mod typed;
 
 pub use algebra::*;
 pub use convert::*;
