@@ -85,7 +85,7 @@ def test_makefile_names_no_packages():
     assert calls
     for ln in calls:
         args = ln.split("$(PIP)", 1)[1].split("&&")[0].split()
-        assert args[0] == "-r" or args == ["'tomli;", "python_version", '<', "\"3.11\"'"], ln
+        assert args[0] == "-r" or args == ["'tomli;", "python_version", "<", '"3.11"\''], ln
 
 
 def test_licence_stated_once_and_shipped():
