@@ -9,6 +9,8 @@ perpendicular plane at angles πk/n, starting from the next basis axis (x → y,
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 
 from . import _core
@@ -26,7 +28,7 @@ _GENERATORS = {
 _ORDERS = {"T": 12, "O": 24, "I": 60}
 
 
-def _closure(generators: list[tuple[float, ...]], order: int) -> np.ndarray:
+def _closure(generators: Sequence[tuple[float, ...]], order: int) -> np.ndarray:
     """All products of the generators, one representative of each ±q pair."""
     gens = np.array(generators, dtype=np.float64)
     elements = [np.array([0.0, 0.0, 0.0, 1.0])]

@@ -13,13 +13,21 @@ written to a temporary file and renamed, so a failed run leaves no partial file.
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import sys
 import warnings
+from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
+from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 
 from .tracks import MAX_FRAMES, method_names
+
+if TYPE_CHECKING:
+    from .io.gltf import Document
+    from .skeleton import Skeleton
+    from .tracks import Track
 
 REPRESENTATION_HELP = "quat (x,y,z,w), quat-wxyz, matrix (9 numbers, row-major), euler, rotvec"
 
@@ -37,11 +45,17 @@ EXAMPLES = """examples:
 """
 
 
-def _formatter(prog):
+def _formatter(prog: str) -> argparse.HelpFormatter:
     return argparse.RawDescriptionHelpFormatter(prog, max_help_position=32)
 
 
-def _add(sub, name: str, help_: str, description: str, example: str):
+def _add(
+    sub: argparse._SubParsersAction[_Parser],
+    name: str,
+    help_: str,
+    description: str,
+    example: str,
+) -> argparse.ArgumentParser:
     return sub.add_parser(
         name,
         help=help_,
@@ -51,7 +65,7 @@ def _add(sub, name: str, help_: str, description: str, example: str):
     )
 
 
-def _method_arg(p, default: str, extra: tuple = ()) -> None:
+def _method_arg(p: argparse.ArgumentParser, default: str, extra: tuple[str, ...] = ()) -> None:
     choices = ", ".join((*extra, *method_names()))
     p.add_argument(
         "--method",
@@ -65,7 +79,7 @@ def _method_arg(p, default: str, extra: tuple = ()) -> None:
     )
 
 
-def _rotation_args(p) -> None:
+def _rotation_args(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--rotation",
         default="quat",
@@ -77,7 +91,7 @@ def _rotation_args(p) -> None:
     )
 
 
-def _read_args(p, rotations: bool = True) -> None:
+def _read_args(p: argparse.ArgumentParser, rotations: bool = True) -> None:
     """--animation (glTF) and --lenient (BVH): every command that reads a keyframe file."""
     note = " (this command needs rotation channels)" if rotations else ""
     p.add_argument(
@@ -94,7 +108,7 @@ def _read_args(p, rotations: bool = True) -> None:
     )
 
 
-def _max_frames_arg(p) -> None:
+def _max_frames_arg(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--max-frames",
         type=int,
@@ -103,7 +117,7 @@ def _max_frames_arg(p) -> None:
     )
 
 
-def _collection_args(p) -> None:
+def _collection_args(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group(
         "several files",
         "Several inputs (files or quoted globs) are one task per file: each output goes to "
@@ -131,7 +145,7 @@ def _collection_args(p) -> None:
 class _Parser(argparse.ArgumentParser):
     """argparse with one-line errors (status 2), like every other quatkit error."""
 
-    def error(self, message):
+    def error(self, message: str) -> NoReturn:
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
@@ -304,7 +318,7 @@ def _check_method(method: str, allow_native: bool = False) -> None:
         )
 
 
-def cmd_interpolate(args) -> None:
+def cmd_interpolate(args: argparse.Namespace) -> None:
     """Resample a keyframe file's tracks with one method and write them.
 
     The handler ``main`` calls for ``quatkit interpolate`` (options:
@@ -369,7 +383,7 @@ def _numbers(words: list[str]) -> list[float]:
     return out
 
 
-def cmd_convert(args) -> None:
+def cmd_convert(args: argparse.Namespace) -> int | None:
     """Convert rotations between representations (numbers on the command line or a file).
 
     The handler ``main`` calls for ``quatkit convert`` (options: ``quatkit convert --help``).
@@ -416,7 +430,7 @@ def cmd_convert(args) -> None:
         tracks = _read(args, args.value[0])
         write_tracks(args.output, tracks, rotation=args.to, sequence=args.seq, degrees=args.degrees)
         print(f"{args.output}: {len(tracks)} track(s), rotations as {args.to}")
-        return
+        return None
     values = _numbers(args.value)
     width = WIDTH[args.source]
     if len(values) != width:
@@ -429,6 +443,7 @@ def cmd_convert(args) -> None:
     if args.to == "matrix":
         text = "\n".join(" ".join(f"{x:.17g}" for x in out[3 * i : 3 * i + 3]) for i in range(3))
     print(text)
+    return None
 
 
 def _looks_numeric(text: str) -> bool:
@@ -439,7 +454,7 @@ def _looks_numeric(text: str) -> bool:
         return False
 
 
-def cmd_resample(args) -> None:
+def cmd_resample(args: argparse.Namespace) -> int | None:
     """Resample a glTF or BVH file (or a collection of them) at a new frame rate.
 
     The handler ``main`` calls for ``quatkit resample`` (options: ``quatkit resample --help``).
@@ -516,7 +531,7 @@ def cmd_resample(args) -> None:
             write_tracks(args.output, _gltf_tracks(resampled, args, "resample to .json/.csv"))
         frames = max(len(c.times) for a in animations for c in a.channels)
         print(f"{args.output}: {len(animations)} animation(s), {frames} frames at {args.fps:g} fps")
-        return
+        return None
     from .io import bvh
 
     clip = bvh.read(args.input, strict=not args.lenient)
@@ -534,6 +549,7 @@ def cmd_resample(args) -> None:
     print(
         f"{args.output}: {len(dense.joints)} joints, {dense.frame_count} frames at {args.fps:g} fps"
     )
+    return None
 
 
 # -- several files: one task per file, serially or on a dask.distributed cluster ------------
@@ -541,7 +557,7 @@ def cmd_resample(args) -> None:
 _GLOB = re.compile(r"[*?\[]")
 
 
-def _collection_inputs(values: list[str], args) -> list[str] | None:
+def _collection_inputs(values: list[str], args: argparse.Namespace) -> list[str] | None:
     """The input files of a collection run (globs expanded, in order, each once), or None
     for a run on one input as before (one file, no --workers/--scheduler)."""
     many = len(values) > 1 or args.workers is not None or args.scheduler is not None
@@ -575,7 +591,9 @@ def _collection_inputs(values: list[str], args) -> list[str] | None:
     return files
 
 
-def _collection_task(command: str, options: dict, field: str, src: str, dst: str):
+def _collection_task(
+    command: str, options: dict[str, Any], field: str, src: str, dst: str
+) -> tuple[str, str | None, str | None]:
     """One file of a collection (runs in a worker process or here): the single-file command
     on ``src`` -> ``dst``. Returns ``(src, dst, None)`` or ``(src, None, one-line reason)``."""
     import contextlib
@@ -599,7 +617,7 @@ def _collection_task(command: str, options: dict, field: str, src: str, dst: str
     return src, dst, None
 
 
-def _bar(total: int, desc: str):
+def _bar(total: int, desc: str) -> Any:
     """A tqdm bar on stderr when it is a terminal and tqdm is installed, else None."""
     if not sys.stderr.isatty():
         return None
@@ -610,30 +628,31 @@ def _bar(total: int, desc: str):
     return tqdm(total=total, desc=desc, unit="file", leave=False, file=sys.stderr)
 
 
-def _run_collection(args, files: list[str], field: str) -> int:
+def _run_collection(args: argparse.Namespace, files: list[str], field: str) -> int:
     """Run ``files`` one task each; failures on stderr, a summary line; status 1 if any
     failed."""
     outdir = Path(args.output)
     outdir.mkdir(parents=True, exist_ok=True)
-    jobs, failed = [], []
+    jobs: list[tuple[str, str]] = []
+    failed: list[tuple[str, str]] = []
     seen: dict[Path, str] = {}
     inputs = {Path(f).resolve(): f for f in files}
     for src in files:
-        dst = outdir / (Path(src).stem + (args.suffix or Path(src).suffix))
-        if dst in seen:
-            failed.append((src, f"{src}: output {dst} is also the output of {seen[dst]}"))
-        elif dst.resolve() in inputs:
-            which = "the input" if inputs[dst.resolve()] == src else inputs[dst.resolve()]
-            failed.append((src, f"{src}: the output {dst} would overwrite {which}"))
+        out = outdir / (Path(src).stem + (args.suffix or Path(src).suffix))
+        if out in seen:
+            failed.append((src, f"{src}: output {out} is also the output of {seen[out]}"))
+        elif out.resolve() in inputs:
+            which = "the input" if inputs[out.resolve()] == src else inputs[out.resolve()]
+            failed.append((src, f"{src}: the output {out} would overwrite {which}"))
         else:
-            seen[dst] = src
-            jobs.append((src, str(dst)))
+            seen[out] = src
+            jobs.append((src, str(out)))
     options = {k: v for k, v in vars(args).items() if k not in (field, "output")}
     command = args.command
     bar = _bar(len(jobs), f"quatkit {command}")
-    results = []
+    results: list[tuple[str, str | None, str | None]] = []
 
-    def done(result):
+    def done(result: tuple[str, str | None, str | None]) -> None:
         results.append(result)
         if result[2] is not None:
             print(f"quatkit {command}: error: {result[2]}", file=sys.stderr)
@@ -688,7 +707,7 @@ def _run_collection(args, files: list[str], field: str) -> int:
 
 
 @contextmanager
-def _naming(path):
+def _naming(path: str | os.PathLike[str]) -> Iterator[None]:
     """Errors about the run's settings (--fps, --max-frames) name the file they applied to."""
     try:
         yield
@@ -703,7 +722,7 @@ def _check_max_frames(n: int) -> None:
         raise ValueError(f"--max-frames must be at least 1, got {n}")
 
 
-def _gltf_tracks(doc, args, needs: str):
+def _gltf_tracks(doc: Document, args: argparse.Namespace, needs: str) -> list[Track]:
     """The rotation tracks of the chosen animation; a file without any says which command
     needed them."""
     from .io import FormatError
@@ -718,7 +737,7 @@ def _gltf_tracks(doc, args, needs: str):
         raise
 
 
-def _read(args, path):
+def _read(args: argparse.Namespace, path: str) -> list[Track]:
     """The tracks of ``path`` with this command's --animation and --lenient."""
     from .io import kind_of, read_tracks
 
@@ -729,13 +748,13 @@ def _read(args, path):
     return read_tracks(path, strict=not args.lenient)
 
 
-def _one_track(args):
+def _one_track(args: argparse.Namespace) -> Track:
     from .io import pick_track
 
     return pick_track(_read(args, args.keys), args.track, args.keys)
 
 
-def cmd_plot(args) -> None:
+def cmd_plot(args: argparse.Namespace) -> None:
     """Draw a track's methods (or a skeleton's motion) as a PNG.
 
     The handler ``main`` calls for ``quatkit plot`` (options: ``quatkit plot --help``).
@@ -775,6 +794,7 @@ def cmd_plot(args) -> None:
         from .plot import skeleton_figure
 
         skeleton = _skeleton(args, need=True)
+        assert skeleton is not None  # need=True raises instead
         joints = [j.strip() for j in args.joints.split(",") if j.strip()]
         if not joints:
             raise ValueError("--joints is empty")
@@ -807,7 +827,7 @@ def cmd_plot(args) -> None:
     print(f"{args.output}: {len(methods)} methods through {len(track)} keys of {track.name!r}")
 
 
-def _skeleton(args, need: bool = False):
+def _skeleton(args: argparse.Namespace, need: bool = False) -> Skeleton | None:
     """The file's skeleton when it has a figure to draw (a BVH file, a glTF node tree with
     bones), else None (``need``: a ValueError saying why)."""
     from .io import FormatError, kind_of, read_skeleton
@@ -830,7 +850,7 @@ def _skeleton(args, need: bool = False):
     return skeleton
 
 
-def cmd_view(args) -> None:
+def cmd_view(args: argparse.Namespace) -> None:
     """Write the animated HTML viewer of a track or skeleton.
 
     The handler ``main`` calls for ``quatkit view`` (options: ``quatkit view --help``).
@@ -881,7 +901,7 @@ def cmd_view(args) -> None:
     print(f"{args.output}: viewer for {track.name!r} ({len(track)} keys, {len(methods)} methods)")
 
 
-def cmd_demo(args) -> None:
+def cmd_demo(args: argparse.Namespace) -> None:
     """Print the lecture's tables and write the demo report (figures and viewer).
 
     The handler ``main`` calls for ``quatkit demo`` (options: ``quatkit demo --help``).
@@ -929,7 +949,14 @@ def _report_lenient_fixes(command: str) -> None:
 
     shown = warnings.showwarning
 
-    def show(message, category, filename, lineno, file=None, line=None):
+    def show(
+        message: Warning | str,
+        category: type[Warning],
+        filename: str,
+        lineno: int,
+        file: TextIO | None = None,
+        line: str | None = None,
+    ) -> None:
         if issubclass(category, LenientWarning):
             print(f"quatkit {command}: warning: {message}", file=sys.stderr)
         else:

@@ -38,9 +38,10 @@ from __future__ import annotations
 
 from typing import Any
 
-import dask
 import dask.array as da
 import numpy as np
+from dask.base import compute
+from dask.delayed import delayed
 
 import quatkit
 from quatkit import interpolate as _qi
@@ -141,13 +142,13 @@ def _broadcast_batch(a: da.Array, wa: int, b: da.Array, wb: int, what: str):
     except ValueError:
         raise ValueError(f"{what}: batch shapes {sa} and {sb} do not broadcast") from None
     ref = a if sa == shape else b if sb == shape else None
-    lead = ref.chunks[: len(shape)] if ref is not None else "auto"
+    lead: Any = ref.chunks[: len(shape)] if ref is not None else "auto"
 
     def widen(x, s, w):
         if s == shape:
             return x
         tail = x.shape[x.ndim - w :]
-        chunks = lead + tuple((n,) for n in tail) if lead != "auto" else "auto"
+        chunks: Any = lead + tuple((n,) for n in tail) if lead != "auto" else "auto"
         return da.broadcast_to(x, shape + tail, chunks=chunks)
 
     return widen(a, sa, wa), widen(b, sb, wb)
@@ -185,7 +186,7 @@ class Rotation:
 
     __slots__ = ("_q",)
 
-    def __init__(self, quat: da.Array):
+    def __init__(self, quat: da.Array) -> None:
         # private: the public way in is from_quat (which normalizes)
         self._q = quat
 
@@ -408,7 +409,7 @@ class Rotation:
         return self._q.shape[:-1]
 
     @property
-    def chunks(self) -> tuple:
+    def chunks(self) -> tuple[Any, ...]:
         """Chunks of the batch axes."""
         return self._q.chunks[:-1]
 
@@ -945,7 +946,7 @@ LOCAL_METHODS: dict[str, int] = {
 GLOBAL_METHODS = ("rotation-spline", "min-accel", "bspline")
 
 
-def _curve(method: str, t: np.ndarray, q: np.ndarray, w: np.ndarray | None, kwargs: dict):
+def _curve(method: str, t: np.ndarray, q: np.ndarray, w: np.ndarray | None, kwargs: dict[str, Any]):
     r = _Rotation.from_quat(q)
     if method == "slerp":
         return _qi.PiecewiseSlerp(t, r, **kwargs)
@@ -956,6 +957,7 @@ def _curve(method: str, t: np.ndarray, q: np.ndarray, w: np.ndarray | None, kwar
     if method == "kochanek-bartels":
         return _qi.KochanekBartels(t, r, **kwargs)
     if method == "hermite":
+        assert w is not None  # resample requires angular_velocities for hermite
         return _qi.Hermite(t, r, w, **kwargs)
     return _qi.CumulativeBSpline(t, r, **kwargs)
 
@@ -1090,8 +1092,8 @@ def resample(
     key_first = t[bounds[:-1]]
     key_last = t[bounds[1:] - 1]
     new_blocks = new.to_delayed().ravel()
-    ranges = [dask.delayed(_range)(b) for b in new_blocks]
-    kf, kl, ranges = dask.compute(key_first, key_last, ranges)
+    ranges = [delayed(_range)(b) for b in new_blocks]
+    kf, kl, ranges = compute(key_first, key_last, ranges)
     if not np.all(np.diff(np.r_[kf, kl].reshape(2, -1).T.ravel()) >= 0):
         raise ValueError("`times` must be increasing")
     halo = LOCAL_METHODS[method] + 1
@@ -1123,7 +1125,7 @@ def resample(
             end += 1
         sel = slice(start, end + 1)
         vs = list(v_blocks[sel]) if v_blocks is not None else None
-        task = dask.delayed(eval_block, pure=True)(
+        task = delayed(eval_block, pure=True)(
             int(bounds[start]), blk, list(t_blocks[sel]), list(q_blocks[sel]), vs
         )
         out_blocks.append((task, shape))

@@ -15,6 +15,8 @@ minimizes), and, with matplotlib installed, a PNG of angular speed over time.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from . import interpolate as qi
@@ -405,7 +407,7 @@ def demo_track():
     return Track("demo keys", SPLINE_KEY_TIMES, Rotation.from_rotvec(SPLINE_KEY_ROTVECS))
 
 
-def run_all(samples: int = 101, out_dir: str | None = "demo-report", echo=print) -> dict:
+def run_all(samples: int = 101, out_dir: str | None = "demo-report", echo=print) -> dict[str, Any]:
     """The whole demo: the three tables, and with ``out_dir`` the report files — angular speed
     per method, the shear squares, the per-method panels of ``quatkit plot`` and the viewer
     page — whose paths are printed at the end. Returns the tables' figures and the paths.
@@ -434,8 +436,8 @@ def run_all(samples: int = 101, out_dir: str | None = "demo-report", echo=print)
     """
     from pathlib import Path
 
-    figures: dict = {"lerp_slerp": run(samples=samples, echo=echo)}
-    paths: dict[str, str] = {}
+    figures: dict[str, Any] = {"lerp_slerp": run(samples=samples, echo=echo)}
+    paths: dict[str, str | None] = {}
     folder = None
     if out_dir is not None:
         folder = Path(out_dir)
@@ -464,6 +466,7 @@ def run_all(samples: int = 101, out_dir: str | None = "demo-report", echo=print)
         echo("(install matplotlib for the PNG figures)")
     echo("\nDemo report:")
     for name, path in paths.items():
-        echo(f"  {name:<14} {Path(path).resolve()}")
+        if path is not None:
+            echo(f"  {name:<14} {Path(path).resolve()}")
     figures["paths"] = paths
     return figures

@@ -46,7 +46,7 @@ class Rotation2D:
 
     __slots__ = ("_z",)
 
-    def __init__(self, z: Any):
+    def __init__(self, z: Any) -> None:
         arr = np.asarray(z)
         if arr.dtype.kind not in "fiuc":
             raise TypeError(f"Expected complex numbers, got dtype {arr.dtype}")
