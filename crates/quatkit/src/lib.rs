@@ -36,6 +36,7 @@
 //!   for animation (Shoemake & Duff 1992);
 //! - [`interop`]: optional `serde`, `mint`, `approx`, `bytemuck`, `glam` and `nalgebra`
 //!   support, one cargo feature each;
+//! - [`internal`]: entry points for the Python bindings and the crate's tests (unstable);
 //! - [`jet`]: second-order automatic differentiation, which gives every spline its exact
 //!   angular velocity and acceleration.
 //!
@@ -55,6 +56,7 @@ pub mod eigen;
 pub mod error;
 pub mod euler;
 pub mod interop;
+pub mod internal;
 pub mod jet;
 mod mat3;
 pub mod parallel;

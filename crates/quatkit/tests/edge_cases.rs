@@ -245,9 +245,9 @@ fn threaded_spline_evaluation_equals_one_time_at_a_time_and_reports_the_first_er
         let mut one = [0.0; 4];
         curve.eval(&t[i..i + 1], Extrapolate::Error, &mut one).unwrap();
         assert_eq!(&out[4 * i..4 * i + 4], &one[..]);
-        let want = curve.eval_one(t[i], Extrapolate::Error, i).unwrap().to_array();
+        let want = quatkit::internal::eval_one(&curve, t[i], Extrapolate::Error, i).unwrap().to_array();
         assert!(out[4 * i..4 * i + 4].iter().zip(want).all(|(a, b)| (a - b).abs() <= 16.0 * f64::EPSILON));
-        let wi = curve.eval_angular_one(t[i], 1, Frame::Body, Extrapolate::Error, i).unwrap();
+        let wi = quatkit::internal::eval_angular_one(&curve, t[i], 1, Frame::Body, Extrapolate::Error, i).unwrap();
         assert_eq!(&w[3 * i..3 * i + 3], &wi.to_array()[..]);
     }
     let mut bad = t.clone();

@@ -124,13 +124,15 @@ fn c2_curves_do_not_depend_on_the_time_unit() {
             for k in 0..=100 {
                 let te = times[6] * f64::from(k) / 100.0;
                 let (q0, q1) = (
-                    base.eval_one(te, Extrapolate::Clamp, 0).unwrap(),
-                    c.eval_one(te * scale, Extrapolate::Clamp, 0).unwrap(),
+                    quatkit::internal::eval_one(&base, te, Extrapolate::Clamp, 0).unwrap(),
+                    quatkit::internal::eval_one(&c, te * scale, Extrapolate::Clamp, 0).unwrap(),
                 );
                 assert!(q0.angle_between(q1) < 1e-15, "{scale} {te}: {}", q0.angle_between(q1));
                 if k > 0 && k < 100 {
-                    let w0 = base.eval_angular_one(te, 1, Frame::Body, Extrapolate::Clamp, 0).unwrap();
-                    let w1 = c.eval_angular_one(te * scale, 1, Frame::Body, Extrapolate::Clamp, 0).unwrap();
+                    let w0 =
+                        quatkit::internal::eval_angular_one(&base, te, 1, Frame::Body, Extrapolate::Clamp, 0).unwrap();
+                    let w1 = quatkit::internal::eval_angular_one(&c, te * scale, 1, Frame::Body, Extrapolate::Clamp, 0)
+                        .unwrap();
                     assert!((w1 * scale - w0).length() <= 1e-13 * (1.0 + w0.length()), "{scale} {te}");
                 }
             }

@@ -73,7 +73,7 @@ fn check<T: Real>(tol_eps: f64) {
                 let mut out = vec![T::ZERO; 4 * t.len()];
                 curve.eval(&t, mode, &mut out).unwrap();
                 for (i, &ti) in t.iter().enumerate() {
-                    let want = curve.eval_one(ti, mode, i).unwrap().to_array();
+                    let want = quatkit::internal::eval_one(&curve, ti, mode, i).unwrap().to_array();
                     // extrapolation scales the weights (|1 − u| + |u|)
                     let u = ((ti.to_f64() - curve.knots()[0].to_f64()).abs() + 1.0).max(1.0);
                     let far = (u / 0.2).min(1e8);
@@ -136,7 +136,10 @@ fn antipodal_slerp_ends_take_the_scalar_tie_break() {
     let mut out = vec![0.0; 400];
     curve.eval(&t, Extrapolate::Error, &mut out).unwrap();
     for (i, &ti) in t.iter().enumerate() {
-        assert_eq!(&out[4 * i..4 * i + 4], &curve.eval_one(ti, Extrapolate::Error, i).unwrap().to_array()[..]);
+        assert_eq!(
+            &out[4 * i..4 * i + 4],
+            &quatkit::internal::eval_one(&curve, ti, Extrapolate::Error, i).unwrap().to_array()[..]
+        );
     }
 }
 
@@ -148,8 +151,8 @@ fn errors_name_the_first_bad_time_as_the_scalar_path_does() {
     t[150] = 1e9;
     let mut out = vec![0.0; 800];
     let err = curve.eval(&t, Extrapolate::Error, &mut out).unwrap_err();
-    assert_eq!(err, curve.eval_one(t[130], Extrapolate::Error, 130).unwrap_err());
+    assert_eq!(err, quatkit::internal::eval_one(&curve, t[130], Extrapolate::Error, 130).unwrap_err());
     t[130] = 0.5;
     let err = curve.eval(&t, Extrapolate::Error, &mut out).unwrap_err();
-    assert_eq!(err, curve.eval_one(t[150], Extrapolate::Error, 150).unwrap_err());
+    assert_eq!(err, quatkit::internal::eval_one(&curve, t[150], Extrapolate::Error, 150).unwrap_err());
 }

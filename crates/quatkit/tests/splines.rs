@@ -44,7 +44,7 @@ proptest! {
     fn interpolating_builders_pass_through_keys((times, keys) in keys_and_times()) {
         for (name, curve, _) in builders(&times, &keys) {
             for (t, k) in times.iter().zip(&keys) {
-                let q = curve.eval_one(*t, Extrapolate::Clamp, 0).unwrap();
+                let q = quatkit::internal::eval_one(&curve, *t, Extrapolate::Clamp, 0).unwrap();
                 prop_assert!(q.angle_between(*k) < 1e-14, "{}", name);
             }
         }
@@ -54,10 +54,10 @@ proptest! {
     fn jet_velocity_matches_finite_difference((times, keys) in keys_and_times(), u in 0.05f64..0.95) {
         let t = times[0] + u * (times[times.len() - 1] - times[0]);
         for (name, curve, _) in builders(&times, &keys) {
-            let w = curve.eval_angular_one(t, 1, Frame::Body, Extrapolate::Clamp, 0).unwrap();
+            let w = quatkit::internal::eval_angular_one(&curve, t, 1, Frame::Body, Extrapolate::Clamp, 0).unwrap();
             let h = 1e-6;
-            let q0 = curve.eval_one(t - h, Extrapolate::Clamp, 0).unwrap();
-            let q1 = curve.eval_one(t + h, Extrapolate::Clamp, 0).unwrap();
+            let q0 = quatkit::internal::eval_one(&curve, t - h, Extrapolate::Clamp, 0).unwrap();
+            let q1 = quatkit::internal::eval_one(&curve, t + h, Extrapolate::Clamp, 0).unwrap();
             let fd = (q0.conjugate() * q1).to_scaled_axis() * (0.5 / h);
             prop_assert!((w - fd).length() < 1e-6 * (1.0 + w.length()), "{}: {:?} vs {:?}", name, w, fd);
         }
@@ -69,8 +69,8 @@ proptest! {
             for order in 1..=smooth {
                 for &t in &times[1..times.len() - 1] {
                     let h = 1e-9;
-                    let left = curve.eval_angular_one(t - h, order, Frame::Body, Extrapolate::Clamp, 0).unwrap();
-                    let right = curve.eval_angular_one(t, order, Frame::Body, Extrapolate::Clamp, 0).unwrap();
+                    let left = quatkit::internal::eval_angular_one(&curve, t - h, order, Frame::Body, Extrapolate::Clamp, 0).unwrap();
+                    let right = quatkit::internal::eval_angular_one(&curve, t, order, Frame::Body, Extrapolate::Clamp, 0).unwrap();
                     prop_assert!((left - right).length() < 1e-6 * (1.0 + right.length()), "{} order {}", name, order);
                 }
             }

@@ -173,8 +173,9 @@ impl<T: Real> Piecewise<T> {
     /// use quatkit::Quat;
     /// let (a, b) = (Quat::<f64>::IDENTITY, Quat::from_xyzw(0.0, 0.0, 1.0, 0.0));
     /// let curve = Piecewise::new(vec![0.0, 1.0], SegmentKind::Slerp, vec![[a, b, a, b]], vec![]).unwrap();
-    /// let mid = curve.eval_one(0.5, Extrapolate::Error, 0).unwrap();
-    /// assert!((mid.z - 0.5f64.sqrt()).abs() < 1e-15);
+    /// let mut mid = [0.0; 4];
+    /// curve.eval(&[0.5], Extrapolate::Error, &mut mid).unwrap();
+    /// assert!((mid[2] - 0.5f64.sqrt()).abs() < 1e-15);
     /// assert!(Piecewise::new(vec![1.0, 0.0], SegmentKind::Slerp, vec![[a, b, a, b]], vec![]).is_err());
     /// ```
     pub fn new(
@@ -249,8 +250,9 @@ impl<T: Real> Piecewise<T> {
         self.local_knots.get(i).copied().unwrap_or([T::ZERO; 6])
     }
 
-    /// The rotation at time `t` (`index` names `t` in errors).
-    pub fn eval_one(&self, t: T, mode: Extrapolate, index: usize) -> Result<Quat<T>> {
+    /// The rotation at time `t` (`index` names `t` in errors). Crate-internal: Rust users
+    /// have [`crate::spline::Curve::eval`], the bindings' tests `quatkit::internal::eval_one`.
+    pub(crate) fn eval_one(&self, t: T, mode: Extrapolate, index: usize) -> Result<Quat<T>> {
         let (i, u, _) = locate(&self.knots, &self.lookup, t, mode, index)?;
         let (t0, dt) = (self.knots[i], self.knots[i + 1] - self.knots[i]);
         Ok(segment(self.kind, &self.controls[i], &self.local(i), t0, dt, t0 + u * dt))
@@ -258,7 +260,7 @@ impl<T: Real> Piecewise<T> {
 
     /// Angular velocity (`order` 1) or acceleration (`order` 2) at `t`, exact by automatic
     /// differentiation of the same segment formula. Clamped times give zero.
-    pub fn eval_angular_one(&self, t: T, order: u8, frame: Frame, mode: Extrapolate, index: usize) -> Result<Vec3<T>> {
+    pub(crate) fn eval_angular_one(&self, t: T, order: u8, frame: Frame, mode: Extrapolate, index: usize) -> Result<Vec3<T>> {
         let (i, u, clamped) = locate(&self.knots, &self.lookup, t, mode, index)?;
         if clamped || self.kind == SegmentKind::Step {
             return Ok(Vec3::ZERO);
