@@ -260,7 +260,14 @@ impl<T: Real> Piecewise<T> {
 
     /// Angular velocity (`order` 1) or acceleration (`order` 2) at `t`, exact by automatic
     /// differentiation of the same segment formula. Clamped times give zero.
-    pub(crate) fn eval_angular_one(&self, t: T, order: u8, frame: Frame, mode: Extrapolate, index: usize) -> Result<Vec3<T>> {
+    pub(crate) fn eval_angular_one(
+        &self,
+        t: T,
+        order: u8,
+        frame: Frame,
+        mode: Extrapolate,
+        index: usize,
+    ) -> Result<Vec3<T>> {
         let (i, u, clamped) = locate(&self.knots, &self.lookup, t, mode, index)?;
         if clamped || self.kind == SegmentKind::Step {
             return Ok(Vec3::ZERO);
