@@ -74,16 +74,28 @@ pub enum EulerRot {
 pub type EulerSeq = EulerRot;
 
 /// The 12 axis triples in the order of [`EulerRot`]'s variants (extrinsic, then intrinsic).
-const TRIPLES: [[usize; 3]; 12] =
-    [[0, 1, 0], [0, 1, 2], [0, 2, 0], [0, 2, 1], [1, 0, 1], [1, 0, 2], [1, 2, 0], [1, 2, 1], [2, 0, 1], [2, 0, 2], [2, 1, 0], [2, 1, 2]];
+const TRIPLES: [[usize; 3]; 12] = [
+    [0, 1, 0],
+    [0, 1, 2],
+    [0, 2, 0],
+    [0, 2, 1],
+    [1, 0, 1],
+    [1, 0, 2],
+    [1, 2, 0],
+    [1, 2, 1],
+    [2, 0, 1],
+    [2, 0, 2],
+    [2, 1, 0],
+    [2, 1, 2],
+];
 
 impl EulerRot {
     /// All 24 sequences (12 extrinsic, then the same 12 intrinsic).
     pub const ALL: [EulerRot; 24] = {
         use EulerRot::*;
         [
-            XYXEx, XYZEx, XZXEx, XZYEx, YXYEx, YXZEx, YZXEx, YZYEx, ZXYEx, ZXZEx, ZYXEx, ZYZEx, XYX, XYZ, XZX,
-            XZY, YXY, YXZ, YZX, YZY, ZXY, ZXZ, ZYX, ZYZ,
+            XYXEx, XYZEx, XZXEx, XZYEx, YXYEx, YXZEx, YZXEx, YZYEx, ZXYEx, ZXZEx, ZYXEx, ZYZEx, XYX, XYZ, XZX, XZY,
+            YXY, YXZ, YZX, YZY, ZXY, ZXZ, ZYX, ZYZ,
         ]
     };
 

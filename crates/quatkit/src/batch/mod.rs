@@ -87,8 +87,8 @@ pub(crate) fn broadcast<const K: usize>(counts: [usize; K]) -> Result<(usize, [u
     Ok((n, strides))
 }
 
-pub use crate::parallel::PARALLEL_MIN_ELEMENTS;
 pub(crate) use crate::parallel::parallel_rows;
+pub use crate::parallel::PARALLEL_MIN_ELEMENTS;
 pub(crate) use crate::rows::{check_out, finite_row};
 
 /// Applies `f` to each element of `input` (width `wi`) writing `out` (width `wo`).
