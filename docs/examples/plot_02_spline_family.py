@@ -17,7 +17,7 @@ import quatkit.interpolate as qi
 from quatkit import Rotation, RotationSpline
 from quatkit.demo import SPLINE_KEY_ROTVECS, SPLINE_KEY_TIMES
 
-# the keys of ``quatkit demo``: rotation vectors (rad) at uneven times
+# the keys of quatkit demo: rotation vectors (rad) at uneven times
 times = SPLINE_KEY_TIMES
 keys = Rotation.from_rotvec(SPLINE_KEY_ROTVECS)
 curves = {

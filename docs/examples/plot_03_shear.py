@@ -17,7 +17,7 @@ from quatkit import Rotation
 from quatkit.demo import shear_keys
 from quatkit.matrix import AffineInterpolator, interpolate_direct, polar
 
-# the two 4x4 keys of ``quatkit demo``: the identity, and R_z(150 deg) @ shear
+# the two 4x4 keys of quatkit demo: the identity, and R_z(150 deg) @ shear
 # (x += 0.8 y) @ diag(1.3, 0.8, 1)
 keys = shear_keys()
 key = keys[1]
