@@ -13,6 +13,9 @@ use crate::real::Real;
 /// The point at parameter `u` of the Bézier curve with the given unit-quaternion control
 /// points (at least one). `u = 0` and `u = 1` give the first and last control point.
 ///
+/// # Errors
+/// [`Error::Domain`] for no control point; [`Error::NonFinite`] for a non-finite `u` or control.
+///
 /// ```
 /// use quatkit::{Quat, Vec3, spline::bezier::bezier};
 /// let c = [Quat::IDENTITY, Quat::from_axis_angle(Vec3::Z, 0.5f64), Quat::from_axis_angle(Vec3::Z, 1.0)];
@@ -34,6 +37,17 @@ pub fn bezier<T: Real>(controls: &[Quat<T>], u: T) -> Result<Quat<T>> {
 
 /// De Casteljau on unit vectors of dimension `dim`: `controls` holds `k ≥ 1` points
 /// (`k·dim` scalars); writes the point at `u` to `out`.
+///
+/// # Errors
+/// [`Error::Domain`] / [`Error::Length`] for no control point, `dim` 0, or `out` not `dim`
+/// long; [`Error::NonFinite`] for a non-finite `u` or control.
+///
+/// ```
+/// use quatkit::spline::bezier::bezier_nd;
+/// let mut out = [0.0f64; 2];
+/// bezier_nd(&[1.0, 0.0, 0.0, 1.0], 2, 0.5, &mut out).unwrap();
+/// assert!((out[0] - out[1]).abs() < 1e-16);
+/// ```
 pub fn bezier_nd<T: Real>(controls: &[T], dim: usize, u: T, out: &mut [T]) -> Result<()> {
     if dim == 0 || controls.is_empty() || !controls.len().is_multiple_of(dim) {
         return Err(Error::Length { what: "controls", expected: dim.max(1), got: controls.len() });

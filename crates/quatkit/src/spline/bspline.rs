@@ -21,6 +21,9 @@ use crate::real::Real;
 /// averaging, which satisfies the Schoenberg–Whitney condition for interpolation at `τ`).
 /// Fewer than four times is an error.
 ///
+/// # Errors
+/// [`Error::Domain`] for fewer than 4 times (those of [`validate_times`](super::validate_times)).
+///
 /// ```
 /// use quatkit::spline::bspline::knot_vector;
 /// assert_eq!(knot_vector(&[0.0, 1.0, 2.0, 3.0]).unwrap(), [0.0, 0.0, 0.0, 0.0, 3.0, 3.0, 3.0, 3.0]);
@@ -58,6 +61,15 @@ fn assemble<T: Real>(knots: &[T], ctrl: &[Quat<T>]) -> Result<Piecewise<T>> {
 }
 
 /// The approximating cumulative B-spline with the keys as control points (at least 4).
+///
+/// # Errors
+/// Those of [`validate_keys`](super::keys::validate_keys) with at least 4 keys.
+///
+/// ```
+/// use quatkit::{spline::bspline::build, Quat};
+/// assert!(build(&[0.0f64, 1.0, 2.0, 3.0], &[Quat::IDENTITY; 4]).is_ok());
+/// assert!(build(&[0.0f64, 1.0, 2.0], &[Quat::IDENTITY; 3]).is_err());
+/// ```
 pub fn build<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
     super::keys::validate_keys(times, keys, 4)?;
     assemble(&knot_vector(times)?, keys)
@@ -72,6 +84,16 @@ pub fn build<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
 /// system is solved densely with partial pivoting, so at most [`MAX_INTERPOLATING_KEYS`]
 /// keys. Steps are halved until the worst residual decreases; near the solution Newton
 /// converges quadratically to a residual at rounding level. Errors if it does not converge.
+///
+/// # Errors
+/// Those of [`build`]; [`Error::Domain`] for more than [`MAX_INTERPOLATING_KEYS`] keys or
+/// when Newton's method does not converge.
+///
+/// ```
+/// use quatkit::{spline::bspline::build_interpolating, Quat, Vec3};
+/// let k: Vec<Quat<f64>> = (0..4).map(|i| Quat::from_axis_angle(Vec3::X, 0.2 * f64::from(i))).collect();
+/// assert!(build_interpolating(&[0.0, 1.0, 2.0, 3.0], &k).is_ok());
+/// ```
 pub fn build_interpolating<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
     super::keys::validate_keys(times, keys, 4)?;
     let n = keys.len();

@@ -400,6 +400,16 @@ fn solve_rates<T: Real>(unknown: &[usize], inputs: &RateInputs<'_, T>, omega: &m
 
 /// The C2 spline through `keys` (normalized) at `times`. `prescribed[i]`, if given, fixes the
 /// body angular velocity at key `i` (only with [`Boundary::Natural`]).
+///
+/// # Errors
+/// Those of [`validate_keys`](super::keys::validate_keys); [`Error::Length`] for
+/// `prescribed` not one entry per key; [`Error::Domain`] when the solve does not converge.
+///
+/// ```
+/// use quatkit::{spline::c2::{build, Boundary}, Quat, Vec3};
+/// let k = [Quat::<f64>::IDENTITY, Quat::from_axis_angle(Vec3::Z, 1.0), Quat::IDENTITY];
+/// assert!(build(&[0.0, 1.0, 2.0], &k, Boundary::Natural, None).is_ok());
+/// ```
 pub fn build<T: Real>(
     times: &[T],
     keys: &[Quat<T>],

@@ -29,6 +29,12 @@ pub enum Parameterization {
 
 /// `log(q_i* q_{i+1})` for each segment: half the rotation vector from key to key, in the
 /// frame of key `i`.
+///
+/// ```
+/// use quatkit::{spline::catmull_rom::segment_logs, Quat, Vec3};
+/// let logs = segment_logs(&[Quat::<f64>::IDENTITY, Quat::from_axis_angle(Vec3::Z, 0.5)]);
+/// assert!((logs[0].z - 0.25).abs() < 1e-16);
+/// ```
 pub fn segment_logs<T: Real>(keys: &[Quat<T>]) -> Vec<Quat<T>> {
     keys.windows(2).map(|w| (w[0].conjugate() * w[1]).ln().pure()).collect()
 }
@@ -36,6 +42,16 @@ pub fn segment_logs<T: Real>(keys: &[Quat<T>]) -> Vec<Quat<T>> {
 /// Spacing of each segment for the parameterization (never zero: repeated keys get a tiny
 /// spacing, and their zero log makes the tangent contribution vanish). `times` needs one
 /// more entry than `logs` (an error otherwise).
+///
+/// # Errors
+/// [`Error::Length`] when `times` does not have one more entry than `logs`.
+///
+/// ```
+/// use quatkit::spline::catmull_rom::{spacings, Parameterization};
+/// use quatkit::Quat;
+/// let s = spacings(&[0.0f64, 2.0], &[Quat::IDENTITY], Parameterization::Time).unwrap();
+/// assert_eq!(s, [2.0]);
+/// ```
 pub fn spacings<T: Real>(times: &[T], logs: &[Quat<T>], p: Parameterization) -> Result<Vec<T>> {
     if times.len() != logs.len() + 1 {
         return Err(Error::Length { what: "times", expected: logs.len() + 1, got: times.len() });
@@ -54,6 +70,18 @@ pub fn spacings<T: Real>(times: &[T], logs: &[Quat<T>], p: Parameterization) -> 
 /// Tangents (log-velocities per unit of spacing) at every key: the spacing-weighted average
 /// of the two neighbouring segments' velocities inside, the segment velocity at the ends.
 /// Needs at least one segment and one spacing per segment (an error otherwise).
+///
+/// # Errors
+/// [`Error::Domain`] for no segment; [`Error::Length`] for a spacing count other than the
+/// segment count.
+///
+/// ```
+/// use quatkit::spline::catmull_rom::tangents;
+/// use quatkit::Quat;
+/// let m = tangents(&[Quat::from_xyzw(0.0f64, 0.0, 0.5, 0.0)], &[2.0]).unwrap();
+/// assert_eq!(m.len(), 2);
+/// assert_eq!(m[1].z, 0.25);
+/// ```
 pub fn tangents<T: Real>(logs: &[Quat<T>], s: &[T]) -> Result<Vec<Quat<T>>> {
     if logs.is_empty() {
         return Err(Error::Domain { message: "too few keyframes for this method", index: None });
@@ -78,6 +106,18 @@ pub fn tangents<T: Real>(logs: &[Quat<T>], s: &[T]) -> Result<Vec<Quat<T>>> {
 
 /// Bézier controls of every segment from keys, tangents per unit spacing (one per key) and
 /// the spacings (one per segment); an error for mismatched lengths or fewer than two keys.
+///
+/// # Errors
+/// [`Error::Domain`] for fewer than two keys; [`Error::Length`] for tangents or spacings of
+/// the wrong count.
+///
+/// ```
+/// use quatkit::spline::catmull_rom::bezier_controls;
+/// use quatkit::Quat;
+/// let k = [Quat::<f64>::IDENTITY; 2];
+/// let c = bezier_controls(&k, &[Quat::from_xyzw(0.0, 0.0, 0.0, 0.0); 2], &[1.0]).unwrap();
+/// assert_eq!(c[0], [Quat::IDENTITY; 4]);
+/// ```
 pub fn bezier_controls<T: Real>(keys: &[Quat<T>], m: &[Quat<T>], s: &[T]) -> Result<Vec<[Quat<T>; 4]>> {
     if keys.len() < 2 {
         return Err(Error::Domain { message: "too few keyframes for this method", index: None });
@@ -98,6 +138,18 @@ pub fn bezier_controls<T: Real>(keys: &[Quat<T>], m: &[Quat<T>], s: &[T]) -> Res
 }
 
 /// The Catmull-Rom spline through `keys` (normalized, hemisphere-aligned) at `times`.
+///
+/// # Errors
+/// Those of [`validate_keys`](super::keys::validate_keys) (too few keys, bad times, non-finite
+/// keys) and of the construction's length checks.
+///
+/// ```
+/// use quatkit::spline::catmull_rom::{build, Parameterization};
+/// use quatkit::{Quat, Vec3};
+/// let k = [Quat::<f64>::IDENTITY, Quat::from_axis_angle(Vec3::Z, 1.0)];
+/// assert!(build(&[0.0, 1.0], &k, Parameterization::Time).is_ok());
+/// assert!(build(&[0.0], &k[..1], Parameterization::Time).is_err());
+/// ```
 pub fn build<T: Real>(times: &[T], keys: &[Quat<T>], p: Parameterization) -> Result<Piecewise<T>> {
     super::keys::validate_keys(times, keys, 2)?;
     let logs = segment_logs(keys);

@@ -26,6 +26,16 @@ pub enum Interpolation {
 
 /// The sampler curve. For `CubicSpline`, `in_tangents` and `out_tangents` hold one
 /// quaternion-shaped tangent per key (the glTF output stores `a_k, v_k, b_k` per key).
+///
+/// # Errors
+/// Those of [`validate_times`]; [`Error::Length`] / [`Error::NonFinite`]
+/// for values (or, for CUBICSPLINE, tangents) not one finite quaternion per time.
+///
+/// ```
+/// use quatkit::{spline::gltf::{build, Interpolation}, Quat};
+/// assert!(build(&[0.0f64, 1.0], &[Quat::IDENTITY; 2], Interpolation::Step, &[], &[]).is_ok());
+/// assert!(build(&[0.0f64, 1.0], &[Quat::IDENTITY; 2], Interpolation::CubicSpline, &[], &[]).is_err());
+/// ```
 pub fn build<T: Real>(
     times: &[T],
     values: &[Quat<T>],

@@ -14,6 +14,17 @@ use crate::vec3::Vec3;
 
 /// The Hermite spline through `keys` at `times` with angular velocity `omega[i]` (rad per
 /// unit time, in `frame`) at key `i`.
+///
+/// # Errors
+/// Those of [`validate_keys`](super::keys::validate_keys); [`Error::Length`] /
+/// [`Error::NonFinite`] for velocities not one finite vector per key.
+///
+/// ```
+/// use quatkit::{spline::{hermite::build, Frame}, Quat, Vec3};
+/// let k = [Quat::<f64>::IDENTITY, Quat::from_axis_angle(Vec3::Z, 1.0)];
+/// assert!(build(&[0.0, 1.0], &k, &[Vec3::Z; 2], Frame::Body).is_ok());
+/// assert!(build(&[0.0, 1.0], &k, &[Vec3::Z], Frame::Body).is_err());
+/// ```
 pub fn build<T: Real>(times: &[T], keys: &[Quat<T>], omega: &[Vec3<T>], frame: Frame) -> Result<Piecewise<T>> {
     super::keys::validate_keys(times, keys, 2)?;
     if omega.len() != keys.len() {

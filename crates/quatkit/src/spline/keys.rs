@@ -22,6 +22,16 @@ pub enum Extrapolate {
 
 /// Checks the builders' inputs: `times` as [`validate_times`] does, one key per time, and
 /// every key finite.
+///
+/// # Errors
+/// Those of [`validate_times`]; [`Error::Length`] when `keys` and `times` differ in length;
+/// [`Error::NonFinite`] (with the index) for a non-finite key.
+///
+/// ```
+/// use quatkit::{spline::keys::validate_keys, Quat};
+/// assert!(validate_keys(&[0.0f64, 1.0], &[Quat::IDENTITY; 2], 2).is_ok());
+/// assert!(validate_keys(&[0.0f64, 1.0], &[Quat::IDENTITY; 3], 2).is_err());
+/// ```
 pub fn validate_keys<T: Real>(times: &[T], keys: &[Quat<T>], min: usize) -> Result<()> {
     validate_times(times, min)?;
     if keys.len() != times.len() {
@@ -34,6 +44,16 @@ pub fn validate_keys<T: Real>(times: &[T], keys: &[Quat<T>], min: usize) -> Resu
 }
 
 /// Checks that there are at least `min` times, all finite and strictly increasing.
+///
+/// # Errors
+/// [`Error::Domain`] for fewer than `min` times or a span beyond the float range;
+/// [`Error::NonFinite`] / [`Error::NotIncreasing`] with the index of the first offending time.
+///
+/// ```
+/// use quatkit::spline::validate_times;
+/// assert!(validate_times(&[0.0f64, 1.0, 3.0], 2).is_ok());
+/// assert_eq!(validate_times(&[0.0f64, 1.0, 1.0], 2).unwrap_err().index(), Some(2));
+/// ```
 pub fn validate_times<T: Real>(times: &[T], min: usize) -> Result<()> {
     if times.len() < min {
         return Err(Error::Domain { message: "too few keyframes for this method", index: None });
@@ -58,6 +78,16 @@ pub fn validate_times<T: Real>(times: &[T], min: usize) -> Result<()> {
 /// Normalizes keys and flips each to the hemisphere of its predecessor (`q` and `-q` are the
 /// same rotation; without this a spline through keys whose signs alternate spins the long
 /// way). Errors on non-finite or zero keys. `align = false` keeps the signs as given.
+///
+/// # Errors
+/// The error of [`Quat::try_normalize`] for a non-finite or zero key, with its index.
+///
+/// ```
+/// use quatkit::{spline::align_hemispheres, Quat};
+/// let mut k = [Quat::<f64>::IDENTITY, -Quat::IDENTITY * 2.0];
+/// align_hemispheres(&mut k, true).unwrap();
+/// assert_eq!(k[1], Quat::IDENTITY);
+/// ```
 pub fn align_hemispheres<T: Real>(keys: &mut [Quat<T>], align: bool) -> Result<()> {
     for i in 0..keys.len() {
         let q = keys[i].try_normalize().map_err(|e| e.at(i))?;

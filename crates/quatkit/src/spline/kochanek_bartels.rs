@@ -12,6 +12,16 @@ use crate::quat::Quat;
 use crate::real::Real;
 
 /// The TCB spline through `keys` at `times`, with per-key tension, continuity and bias.
+///
+/// # Errors
+/// Those of [`validate_keys`](super::keys::validate_keys); [`Error::Length`] /
+/// [`Error::NonFinite`] for parameters not one finite value per key.
+///
+/// ```
+/// use quatkit::{spline::kochanek_bartels::build, Quat, Vec3};
+/// let k = [Quat::<f64>::IDENTITY, Quat::from_axis_angle(Vec3::Z, 1.0)];
+/// assert!(build(&[0.0, 1.0], &k, &[0.0; 2], &[0.0; 2], &[0.0; 2]).is_ok());
+/// ```
 pub fn build<T: Real>(
     times: &[T],
     keys: &[Quat<T>],

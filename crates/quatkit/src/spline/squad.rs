@@ -15,6 +15,15 @@ use crate::quat::Quat;
 use crate::real::Real;
 
 /// The squad spline through `keys` at `times`.
+///
+/// # Errors
+/// Those of [`validate_keys`](super::keys::validate_keys).
+///
+/// ```
+/// use quatkit::{spline::squad::build, Quat, Vec3};
+/// let k = [Quat::<f64>::IDENTITY, Quat::from_axis_angle(Vec3::Z, 1.0)];
+/// assert!(build(&[0.0, 1.0], &k).is_ok());
+/// ```
 pub fn build<T: Real>(times: &[T], keys: &[Quat<T>]) -> Result<Piecewise<T>> {
     super::keys::validate_keys(times, keys, 2)?;
     let logs = segment_logs(keys);
