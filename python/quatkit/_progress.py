@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import sys
-from typing import Iterable, Optional
+from typing import Any, Iterable, Optional
 
 #: Work (values processed) above which a bar is shown.
 THRESHOLD = 2_000_000
 
 
-def progress(items: Iterable, *, total: int, work: int, desc: str, enabled: Optional[bool] = None):
+def progress(
+    items: Iterable[Any], *, total: int, work: int, desc: str, enabled: Optional[bool] = None
+) -> Iterable[Any]:
     """``items`` wrapped in a tqdm bar on stderr when ``enabled`` (default: when ``work`` is
     above :data:`THRESHOLD` and stderr is a terminal), tqdm is importable; else ``items``."""
     if enabled is None:

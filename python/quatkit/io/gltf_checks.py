@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -56,7 +57,7 @@ from .gltf import (
 UNIT_TOLERANCE = 5e-4
 
 
-def _check_bounds(doc: dict, buffers: Buffers, i: int, problems: list[str]) -> None:
+def _check_bounds(doc: dict[str, Any], buffers: Buffers, i: int, problems: list[str]) -> None:
     """min/max of the right length and, where given, equal to the data as float32."""
     acc = doc["accessors"][i]
     where = f"accessors[{i}]"
@@ -86,7 +87,7 @@ def _check_bounds(doc: dict, buffers: Buffers, i: int, problems: list[str]) -> N
             )
 
 
-def _check_nodes(doc: dict, problems: list[str]) -> None:
+def _check_nodes(doc: dict[str, Any], problems: list[str]) -> None:
     """Scenes list root nodes only (one parent per node and no cycles are structural)."""
     children = {c for node in doc.get("nodes", []) for c in node.get("children", [])}
     for s, scene in enumerate(doc.get("scenes", [])):
@@ -95,7 +96,7 @@ def _check_nodes(doc: dict, problems: list[str]) -> None:
                 problems.append(f"scenes[{s}]: node {node} is not a root")
 
 
-def _morph_targets(doc: dict, node: int) -> int:
+def _morph_targets(doc: dict[str, Any], node: int) -> int:
     """Morph targets of the node's mesh (0: none or no mesh)."""
     mesh = doc["nodes"][node].get("mesh")
     meshes = doc.get("meshes", [])
@@ -105,7 +106,7 @@ def _morph_targets(doc: dict, node: int) -> int:
     return len(prims[0].get("targets") or [])
 
 
-def _check_animation(doc: dict, buffers: Buffers, a: int, problems: list[str]) -> None:
+def _check_animation(doc: dict[str, Any], buffers: Buffers, a: int, problems: list[str]) -> None:
     anim = doc["animations"][a]
     accessors = doc.get("accessors", [])
     where = f"animations[{a}]"
@@ -189,7 +190,7 @@ def _check_animation(doc: dict, buffers: Buffers, a: int, problems: list[str]) -
                 )
 
 
-def validate(path: str | os.PathLike) -> list[str]:
+def validate(path: str | os.PathLike[str]) -> list[str]:
     """Problems found in the glTF file at ``path`` (an empty list when it is valid).
 
     Parameters

@@ -19,7 +19,7 @@ import csv
 import io as _io
 import os
 import re
-from typing import Optional
+from typing import Any, Optional
 
 import numpy as np
 
@@ -38,16 +38,18 @@ def _short(cell: str) -> str:
     return repr(cell) if len(cell) <= 40 else f"{cell[:40]!r}... ({len(cell)} characters)"
 
 
-def _rotation_columns(header: dict[str, int], where: str):
+def _rotation_columns(
+    header: dict[str, int], where: str
+) -> tuple[str, list[str], Optional[str], bool]:
     """``(kind, columns, sequence, degrees)`` of the one rotation the header describes."""
-    found = []
+    found: list[tuple[str, list[str], Optional[str], bool]] = []
     if all(c in header for c in _QUAT):
         found.append(("quat", _QUAT, None, False))
     if all(c in header for c in _MATRIX):
         found.append(("matrix", _MATRIX, None, False))
     if all(c in header for c in _ROTVEC):
         found.append(("rotvec", _ROTVEC, None, False))
-    euler = {}
+    euler: dict[tuple[str, str], dict[str, str]] = {}
     for c in header:
         m = _EULER.match(c)
         if m:
@@ -135,7 +137,7 @@ def loads(text: str, source: str = "<string>") -> list[Track]:
         if missing:
             raise FormatError(f"{source}, line {header_line}: {name} column {missing[0]!r} missing")
     numeric = ["time"] + rot_cols + [c for cols in optional.values() for c in cols]
-    groups: dict[str, list] = {}
+    groups: dict[str, list[Any]] = {}
     for lineno, row in lines[1:]:
         if len(row) != len(header):
             raise FormatError(
@@ -165,7 +167,7 @@ def loads(text: str, source: str = "<string>") -> list[Track]:
         first = entries[0][0]
         t, rot = a[:, 0], a[:, 1 : 1 + len(rot_cols)]
         at = 1 + len(rot_cols)
-        extra = {}
+        extra: dict[str, Any] = {}
         for attr in optional:
             extra[attr] = a[:, at : at + 3]
             at += 3
@@ -184,7 +186,7 @@ def loads(text: str, source: str = "<string>") -> list[Track]:
     return tracks
 
 
-def read(path: str | os.PathLike) -> list[Track]:
+def read(path: str | os.PathLike[str]) -> list[Track]:
     """Tracks from a CSV keyframe file.
 
     Parameters
@@ -237,7 +239,9 @@ def _rotation_header(rotation: str, sequence: Optional[str], degrees: bool) -> l
     raise ValueError(f"unknown rotation representation {rotation!r}")
 
 
-def dumps(tracks: list[Track], rotation: str = "quat", sequence: str = "", degrees=False) -> str:
+def dumps(
+    tracks: list[Track], rotation: str = "quat", sequence: str = "", degrees: bool = False
+) -> str:
     """CSV text for ``tracks`` (a ``track`` column when there is more than one).
 
     Parameters
@@ -298,7 +302,7 @@ def dumps(tracks: list[Track], rotation: str = "quat", sequence: str = "", degre
     return buf.getvalue()
 
 
-def write(path: str | os.PathLike, tracks: list[Track], **options) -> None:
+def write(path: str | os.PathLike[str], tracks: list[Track], **options: Any) -> None:
     """Write ``tracks`` as CSV (atomically); ``options`` as for :func:`dumps`.
 
     Parameters

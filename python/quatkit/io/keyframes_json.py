@@ -28,7 +28,7 @@ import json
 import math
 import os
 import re
-from typing import Any, Optional
+from typing import Any, Optional, cast
 
 import numpy as np
 
@@ -52,7 +52,7 @@ class _HugeInt(str):
     than 4300 digits with a ValueError); kept as its digits so the error can name it."""
 
 
-def _parse_int(digits: str):
+def _parse_int(digits: str) -> int | str:
     return _HugeInt(digits) if len(digits) > 309 else int(digits)
 
 
@@ -87,7 +87,8 @@ def _kind(x: Any) -> str:
         return f"the boolean {json.dumps(x)}"
     if isinstance(x, str):
         return f"the string {json.dumps(x[:40])}"
-    return {dict: "an object", list: "a list"}.get(type(x), type(x).__name__)
+    kinds: dict[type, str] = {dict: "an object", list: "a list"}
+    return kinds.get(type(x), type(x).__name__)
 
 
 _PLAIN = {int, float}
@@ -138,7 +139,9 @@ def _array(value: Any, where: str, width: int, n: int) -> np.ndarray:
     return out
 
 
-def _string(entry: dict, key: str, where: str, default: Optional[str] = None) -> Optional[str]:
+def _string(
+    entry: dict[str, Any], key: str, where: str, default: Optional[str] = None
+) -> Optional[str]:
     value = entry.get(key, default)
     if value is not None and not isinstance(value, str):
         raise FormatError(f"{where}.{key}: expected a string, got {_kind(value)}")
@@ -151,7 +154,7 @@ def _track(entry: Any, where: str) -> Track:
     for key in ("times", "rotation"):
         if key not in entry:
             raise FormatError(f"{where}: missing {key!r}")
-    name = _string(entry, "name", where, "track")
+    name = cast(str, _string(entry, "name", where, "track"))  # a default: never None
     times = _numbers(entry["times"], f"{where}.times")
     if not times:
         raise FormatError(f"{where}.times: no keys")
@@ -171,7 +174,7 @@ def _track(entry: Any, where: str) -> Track:
     if not isinstance(degrees, bool):
         raise FormatError(f"{where}.rotation.degrees: expected true or false, got {_kind(degrees)}")
     values = _array(rot["values"], f"{where}.rotation.values", WIDTH[kind], n)
-    extra = {
+    extra: dict[str, Any] = {
         attr: _array(entry[key], f"{where}.{key}", 3, n)
         for attr, key in (("translations", "translation"), ("scales", "scale"))
         if entry.get(key) is not None
@@ -273,7 +276,7 @@ got the string "false"
     return [_track(doc, f"{source}: track")]
 
 
-def read(path: str | os.PathLike) -> list[Track]:
+def read(path: str | os.PathLike[str]) -> list[Track]:
     """Tracks from a JSON keyframe file (schema in the module docstring).
 
     Parameters
@@ -307,7 +310,9 @@ def read(path: str | os.PathLike) -> list[Track]:
     return loads(read_text(path), str(path))
 
 
-def dumps(tracks: list[Track], rotation: str = "quat", sequence: str = "", degrees=False) -> str:
+def dumps(
+    tracks: list[Track], rotation: str = "quat", sequence: str = "", degrees: bool = False
+) -> str:
     """JSON text for ``tracks`` with rotations written as ``rotation``.
 
     Parameters
@@ -374,7 +379,7 @@ def _pretty(obj: Any, indent: str = "") -> str:
     return json.dumps(obj)
 
 
-def write(path: str | os.PathLike, tracks: list[Track], **options) -> None:
+def write(path: str | os.PathLike[str], tracks: list[Track], **options: Any) -> None:
     """Write ``tracks`` as JSON (atomically); ``options`` as for :func:`dumps`.
 
     Parameters
