@@ -4,13 +4,19 @@ the Rotation API page, a gallery page whose figures have loaded, the viewer page
 the gallery, and the search page finding "slerp". Screenshots go to docs/_build/screenshots/
 (ignored by git).
 
-Skipped, with the reason shown, where Sphinx and the site's extensions, chromium or
-chromedriver are missing (``make test`` installs them where it can)."""
+A test also checks the reference against the package: every public name (and every public
+method and property of a public class) has an entry. Skipped, with the reason shown, where
+Sphinx and the site's extensions, chromium or chromedriver are missing (``make test``
+installs them where it can)."""
 
 from __future__ import annotations
 
+import importlib
+import importlib.util
+import inspect
 import subprocess
 import sys
+import zlib
 from pathlib import Path
 
 import pytest
@@ -24,7 +30,6 @@ SHOTS = DOCS / "_build" / "screenshots"
 
 for module in ("sphinx", "numpydoc", "pydata_sphinx_theme", "sphinx_gallery", "myst_parser"):
     pytest.importorskip(module, reason=f"{module} is not installed (the docs extra)")
-webdriver = require_browser()
 
 #: The command of ``make docs`` (incremental: an up-to-date site is not rebuilt).
 BUILD = [sys.executable, "-m", "sphinx", "-b", "html", "-W", "--keep-going", "-n", "-q"]
@@ -42,9 +47,77 @@ def site():
 
 @pytest.fixture(scope="module")
 def browser():
-    driver = start_chromium(webdriver)
+    driver = start_chromium(require_browser())
     yield driver
     driver.quit()
+
+
+#: Modules whose public names (``__all__``, else the functions and classes they define) must
+#: all be in the API reference, with every public method and property of their classes.
+MODULES = [
+    "quatkit",
+    "quatkit.interpolate",
+    "quatkit.matrix",
+    "quatkit.io",
+    "quatkit.io.bvh",
+    "quatkit.io.gltf",
+    "quatkit.io.gltf_checks",
+    "quatkit.io.keyframes_json",
+    "quatkit.io.keyframes_csv",
+    "quatkit.tracks",
+    "quatkit.skeleton",
+    "quatkit.plot",
+    "quatkit.viewer",
+    "quatkit.dask",
+    "quatkit.cli",
+]
+
+
+def _inventory(site: Path) -> set[str]:
+    """The object names of the site's objects.inv (Sphinx's format 2: four header lines,
+    then zlib-compressed lines ``name domain:role priority uri display-name``)."""
+    header_and_body = (site / "objects.inv").read_bytes().split(b"\n", 4)
+    body = zlib.decompress(header_and_body[4]).decode("utf-8")
+    return {line.split(" ", 1)[0] for line in body.splitlines() if line}
+
+
+def _public(module_name: str) -> list[tuple[str, object]]:
+    module = importlib.import_module(module_name)
+    names = getattr(module, "__all__", None)
+    if names is None:
+        names = [
+            n
+            for n, v in vars(module).items()
+            if not n.startswith("_")
+            and (inspect.isclass(v) or inspect.isfunction(v))
+            and v.__module__ == module_name
+        ]
+    return [(f"{module_name}.{n}", getattr(module, n)) for n in names if n != "__version__"]
+
+
+def test_every_public_name_is_in_the_reference(site):
+    if importlib.util.find_spec("dask") is None:
+        pytest.skip("the dask extra is not installed")
+    documented = _inventory(site)
+    missing = []
+    for module in MODULES:
+        for name, obj in _public(module):
+            if name not in documented:
+                missing.append(name)
+            elif inspect.isclass(obj):
+                members = [
+                    a
+                    for a, v in vars(obj).items()
+                    if not a.startswith("_")
+                    and (callable(v) or isinstance(v, (property, classmethod, staticmethod)))
+                ]
+                missing += [f"{name}.{a}" for a in members if f"{name}.{a}" not in documented]
+    assert not missing, f"not in the API reference: {missing}"
+    # the command line's help is there for every command
+    cli = (site / "api" / "cli.html").read_text("utf-8")
+    from quatkit.cli import COMMANDS
+
+    assert all(f"usage: quatkit {command} [-h]" in cli for command in COMMANDS)
 
 
 def _open(browser, page: Path, query: str = ""):
