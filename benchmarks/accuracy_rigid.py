@@ -339,6 +339,23 @@ def exp_mp_mp(xi):
     return m
 
 
+def versions() -> str:
+    """The libraries' versions and the SIMD level quatkit's lane kernels ran at."""
+    import platform
+
+    import scipy
+
+    import quatkit
+
+    level = getattr(quatkit._core, "simd_level", lambda: "unknown")()
+    ptv = getattr(pt, "__version__", None) or __import__("pytransform3d").__version__
+    return (
+        f"Python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
+        f"pytransform3d {ptv}, mpmath {mp.__version__}, quatkit {quatkit.__version__} "
+        f"(SIMD level {level})."
+    )
+
+
 def section(rows, n) -> str:
     lines = [
         BEGIN,
@@ -348,7 +365,8 @@ def section(rows, n) -> str:
         "translations standard normal. Cell: median / 99th percentile / max of the largest "
         "absolute component error (matrix entries, vectors, dual-quaternion or exp-coordinate "
         "components) over eps, against mpmath at 128 bits from the exact binary inputs. "
-        "scipy's sclerp is `a * (a.inv() * b) ** t`; pytransform3d's calls are per pose.",
+        "scipy's sclerp is `a * (a.inv() * b) ** t`; pytransform3d's calls are per pose. "
+        f"{versions()}",
         "",
         "| operation | inputs | dtype | unit | " + " | ".join(LIBS) + " |",
         "|---|---|---|---|" + "---|" * len(LIBS),
