@@ -495,6 +495,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.curves:
         curves_table(dtypes, args.quick, only)
         return 0
+    print(f"SIMD level: {simd_level()}")
     rows = []
     for dtname in dtypes:
         dt = np.dtype(dtname)
@@ -605,7 +606,7 @@ def write(rows, path: str, extras: list[str] = ()) -> None:
         "# Benchmark results",
         "",
         f"Measured {datetime.date.today().isoformat()} by `make bench` (benchmarks/run.py) "
-        f"on: {machine()}.",
+        f"on: {machine()}. SIMD level: **{simd_level()}**.",
         "",
         "ns per element (N = 1: ns per call), median of repeated runs in one process. "
         "**peer/quatkit**: the fastest peer's time over quatkit's (> 1 means quatkit is faster). "
@@ -645,19 +646,16 @@ def write(rows, path: str, extras: list[str] = ()) -> None:
 
 
 def simd_level() -> str:
-    """The widest of the lane kernels' targets this CPU has (what the run-time dispatch of
-    the `multiversion` crate picks: AVX-512F+VL+DQ with FMA, AVX2 with FMA, or baseline)."""
-    try:
-        with open("/proc/cpuinfo") as f:
-            flags = next((ln.split(":", 1)[1].split() for ln in f if ln.startswith("flags")), [])
-    except OSError:
-        flags = []
-    has = set(flags)
-    if {"avx512f", "avx512vl", "avx512dq", "fma"} <= has:
-        return "AVX-512"
-    if {"avx2", "fma"} <= has:
-        return "AVX2"
-    return "baseline"
+    """The SIMD level quatkit's lane kernels run at in this process (``quatkit.simd_level()``:
+    the CPU's best, AVX-512F+VL+DQ with FMA, AVX2 with FMA or baseline, unless the
+    ``QUATKIT_SIMD`` environment variable lowers it), with the CPU's own best beside it when
+    the two differ."""
+    names = {"avx512": "AVX-512", "avx2": "AVX2", "baseline": "baseline"}
+    level, best = quatkit.simd_level(), quatkit.simd_level(detected=True)
+    if level == best:
+        return names[level]
+    forced = os.environ.get("QUATKIT_SIMD", "")
+    return f"{names[level]} (QUATKIT_SIMD={forced}; the CPU has {names[best]})"
 
 
 def curve_keys(k: int, dt, seed: int = 8):

@@ -20,6 +20,7 @@ Conventions
 """
 
 from . import interpolate, matrix
+from ._simd import simd_level
 from .continuity import sign_continuous
 from .dual_quaternion import DualQuaternion
 from .quaternion import Quaternion
@@ -49,6 +50,7 @@ __all__ = [
     "sign_continuous",
     "interpolate",
     "matrix",
+    "simd_level",
     "__version__",
 ]
 

@@ -508,6 +508,19 @@ fn check_times(times: &Bound<'_, PyAny>) -> PyResult<()> {
     })
 }
 
+/// The SIMD level the lane kernels run at (`"avx512"`, `"avx2"` or `"baseline"`): the
+/// CPU's best, lowered by the `QUATKIT_SIMD` environment variable (read once).
+#[pyfunction]
+fn simd_level() -> &'static str {
+    quatkit::simd::level().name()
+}
+
+/// The best SIMD level this CPU supports, ignoring `QUATKIT_SIMD`.
+#[pyfunction]
+fn simd_detected() -> &'static str {
+    quatkit::simd::SimdLevel::detected().name()
+}
+
 // after the macros: rigid.rs uses `dispatch!` and `kernel!`
 mod rigid;
 
@@ -565,5 +578,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(decompose_affine, m)?)?;
     m.add_function(wrap_pyfunction!(compose_affine, m)?)?;
     rigid::register(m)?;
+    m.add_function(wrap_pyfunction!(simd_level, m)?)?;
+    m.add_function(wrap_pyfunction!(simd_detected, m)?)?;
     Ok(())
 }

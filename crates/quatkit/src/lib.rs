@@ -1,7 +1,8 @@
 //! # quatkit
 //!
 //! Quaternions, rotations and rotation interpolation, in pure Rust (one dependency,
-//! `multiversion`, which picks the AVX-512 or AVX2 build of the SIMD kernels at run time).
+//! `multiversion`, which compiles the SIMD kernels for AVX-512, AVX2 and the baseline;
+//! [`simd`] picks one at run time).
 //! The core of the `quatkit` Python package, usable on its own.
 //!
 //! ## Conventions (stated once, used everywhere)
@@ -29,6 +30,8 @@
 //!   used by [`batch::typed`];
 //! - [`parallel`]: how many threads they use ([`parallel::Parallelism`]: single, a number, or
 //!   automatic), for the process or for one call;
+//! - [`simd`]: the SIMD level the lane kernels run at (AVX-512, AVX2, baseline) and the
+//!   `QUATKIT_SIMD` variable that lowers it;
 //! - [`eigen`]: the symmetric 4×4 eigensolver behind nearest rotations, means and alignment;
 //! - [`spline`]: keyframe interpolation on the 3-sphere (slerp, Bézier, Catmull-Rom, squad,
 //!   Kochanek-Bartels, Hermite, cumulative B-splines, C2 splines, glTF samplers);
@@ -58,6 +61,7 @@ pub mod euler;
 pub mod internal;
 pub mod interop;
 pub mod jet;
+pub(crate) mod lanes;
 mod mat3;
 pub mod parallel;
 pub mod polar;
@@ -65,6 +69,7 @@ mod quat;
 pub mod real;
 mod rotation2;
 mod rows;
+pub mod simd;
 pub mod slices;
 mod sphere;
 pub mod spline;

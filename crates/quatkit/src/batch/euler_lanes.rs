@@ -11,8 +11,6 @@
 
 use core::f64::consts::{FRAC_PI_2, PI};
 
-use multiversion::multiversion;
-
 use super::lanes::{atan_unit, load_rows, load_rows_padded, Lane, LANES};
 use crate::euler::EulerSeq;
 use crate::real::Real;
@@ -51,76 +49,77 @@ fn wrap(x: f64) -> f64 {
     }
 }
 
-/// Euler angles (3 per row) of the quaternion rows `start..start + out.len()/3` of `q`, in
-/// lane blocks. Returns the rows written (all of them) and the first at gimbal lock, if any.
-/// The last, short block is padded with identity rows (their angles and locks discarded), so
-/// a row's angles do not depend on its position in the batch or the batch's length: a batch
-/// split in chunks gives bit-identical angles (the scalar tail differed by up to 1.8e-15).
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
-pub(crate) fn to_euler_rows<T: Real>(q: &[T], seq: EulerSeq, start: usize, out: &mut [T]) -> (usize, Option<usize>) {
-    // the constants of `Quat::to_euler` for this sequence
-    let ([i, j, k], symmetric, cyclic) = seq.permutation();
-    let sign = if cyclic { 1.0 } else { -1.0 };
-    let extrinsic = seq.extrinsic();
-    let noise = 2.0 * T::EPSILON.to_f64();
-    let rows = out.len() / 3;
-    let (mut done, mut first_lock) = (0, None);
-    while done < rows {
-        let m = (rows - done).min(LANES);
-        let u: [[T; LANES]; 4] = if m == LANES {
-            load_rows(q, 1, start + done)
-        } else {
-            load_rows_padded(q, start + done, m, [T::ZERO, T::ZERO, T::ZERO, T::ONE])
-        };
-        let (mut a, mut b, mut c, mut d) = ([0.0; LANES], [0.0; LANES], [0.0; LANES], [0.0; LANES]);
-        let (mut ab, mut cd) = ([0.0; LANES], [0.0; LANES]);
-        for l in 0..LANES {
-            let (qi, qj, qk, w) = (u[i][l].to_f64(), u[j][l].to_f64(), u[k][l].to_f64(), u[3][l].to_f64());
-            (a[l], b[l], c[l], d[l]) =
-                if symmetric { (w, qi, qj, qk * sign) } else { (w - qj, qi + qk * sign, qj + w, qk * sign - qi) };
-            ab[l] = (a[l] * a[l] + b[l] * b[l]).sqrt();
-            cd[l] = (c[l] * c[l] + d[l] * d[l]).sqrt();
-        }
-        let (half_sum, half_diff, middle) = (atan2_lanes(&b, &a), atan2_lanes(&d, &c), atan2_lanes(&cd, &ab));
-        let mut locked = [false; LANES];
-        // a short block writes into a scratch block, copied out below (the full ones directly)
-        let mut scratch = [T::ZERO; 3 * LANES];
-        let rows_out = if m == LANES { &mut out[3 * done..3 * (done + LANES)] } else { &mut scratch[..] };
-        for l in 0..LANES {
-            let lock_zero = cd[l] <= noise * ab[l];
-            let lock_pi = !lock_zero && ab[l] <= noise * cd[l];
-            locked[l] = lock_zero || lock_pi;
-            let (sum, diff) = (half_sum[l] - half_diff[l], half_sum[l] + half_diff[l]);
-            let (free0, free2) = if extrinsic { (sum, diff) } else { (diff, sum) };
-            let at_pi = 2.0 * half_diff[l] * if extrinsic { -1.0 } else { 1.0 };
-            let mut angles = [
-                if lock_zero {
-                    2.0 * half_sum[l]
-                } else if lock_pi {
-                    at_pi
-                } else {
-                    free0
-                },
-                2.0 * middle[l],
-                if locked[l] { 0.0 } else { free2 },
-            ];
-            if !symmetric {
-                angles[if extrinsic { 2 } else { 0 }] *= sign;
-                angles[1] -= FRAC_PI_2;
+crate::simd::simd_kernel! {
+    /// Euler angles (3 per row) of the quaternion rows `start..start + out.len()/3` of `q`, in
+    /// lane blocks. Returns the rows written (all of them) and the first at gimbal lock, if any.
+    /// The last, short block is padded with identity rows (their angles and locks discarded), so
+    /// a row's angles do not depend on its position in the batch or the batch's length: a batch
+    /// split in chunks gives bit-identical angles (the scalar tail differed by up to 1.8e-15).
+    pub(crate) fn to_euler_rows<T: Real>(q: &[T], seq: EulerSeq, start: usize, out: &mut [T]) -> (usize, Option<usize>) {
+        // the constants of `Quat::to_euler` for this sequence
+        let ([i, j, k], symmetric, cyclic) = seq.permutation();
+        let sign = if cyclic { 1.0 } else { -1.0 };
+        let extrinsic = seq.extrinsic();
+        let noise = 2.0 * T::EPSILON.to_f64();
+        let rows = out.len() / 3;
+        let (mut done, mut first_lock) = (0, None);
+        while done < rows {
+            let m = (rows - done).min(LANES);
+            let u: [[T; LANES]; 4] = if m == LANES {
+                load_rows(q, 1, start + done)
+            } else {
+                load_rows_padded(q, start + done, m, [T::ZERO, T::ZERO, T::ZERO, T::ONE])
+            };
+            let (mut a, mut b, mut c, mut d) = ([0.0; LANES], [0.0; LANES], [0.0; LANES], [0.0; LANES]);
+            let (mut ab, mut cd) = ([0.0; LANES], [0.0; LANES]);
+            for l in 0..LANES {
+                let (qi, qj, qk, w) = (u[i][l].to_f64(), u[j][l].to_f64(), u[k][l].to_f64(), u[3][l].to_f64());
+                (a[l], b[l], c[l], d[l]) =
+                    if symmetric { (w, qi, qj, qk * sign) } else { (w - qj, qi + qk * sign, qj + w, qk * sign - qi) };
+                ab[l] = (a[l] * a[l] + b[l] * b[l]).sqrt();
+                cd[l] = (c[l] * c[l] + d[l] * d[l]).sqrt();
             }
-            for (o, v) in rows_out[3 * l..3 * l + 3].iter_mut().zip(angles) {
-                *o = T::from_f64(wrap(v));
+            let (half_sum, half_diff, middle) = (atan2_lanes(&b, &a), atan2_lanes(&d, &c), atan2_lanes(&cd, &ab));
+            let mut locked = [false; LANES];
+            // a short block writes into a scratch block, copied out below (the full ones directly)
+            let mut scratch = [T::ZERO; 3 * LANES];
+            let rows_out = if m == LANES { &mut out[3 * done..3 * (done + LANES)] } else { &mut scratch[..] };
+            for l in 0..LANES {
+                let lock_zero = cd[l] <= noise * ab[l];
+                let lock_pi = !lock_zero && ab[l] <= noise * cd[l];
+                locked[l] = lock_zero || lock_pi;
+                let (sum, diff) = (half_sum[l] - half_diff[l], half_sum[l] + half_diff[l]);
+                let (free0, free2) = if extrinsic { (sum, diff) } else { (diff, sum) };
+                let at_pi = 2.0 * half_diff[l] * if extrinsic { -1.0 } else { 1.0 };
+                let mut angles = [
+                    if lock_zero {
+                        2.0 * half_sum[l]
+                    } else if lock_pi {
+                        at_pi
+                    } else {
+                        free0
+                    },
+                    2.0 * middle[l],
+                    if locked[l] { 0.0 } else { free2 },
+                ];
+                if !symmetric {
+                    angles[if extrinsic { 2 } else { 0 }] *= sign;
+                    angles[1] -= FRAC_PI_2;
+                }
+                for (o, v) in rows_out[3 * l..3 * l + 3].iter_mut().zip(angles) {
+                    *o = T::from_f64(wrap(v));
+                }
             }
+            if m < LANES {
+                out[3 * done..3 * (done + m)].copy_from_slice(&scratch[..3 * m]);
+            }
+            if first_lock.is_none() {
+                first_lock = locked[..m].iter().position(|&x| x).map(|l| start + done + l);
+            }
+            done += m;
         }
-        if m < LANES {
-            out[3 * done..3 * (done + m)].copy_from_slice(&scratch[..3 * m]);
-        }
-        if first_lock.is_none() {
-            first_lock = locked[..m].iter().position(|&x| x).map(|l| start + done + l);
-        }
-        done += m;
+        (done, first_lock)
     }
-    (done, first_lock)
 }
 
 #[cfg(test)]

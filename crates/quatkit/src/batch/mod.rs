@@ -27,7 +27,8 @@
 //! - `rigid.rs`: rigid motions (poses, dual quaternions, exp coordinates, sclerp, blending);
 //! - `rigid_lanes.rs`: exponential coordinates both ways and sclerp on lane blocks;
 //! - `streaming.rs`: the block loops of renormalized compose, rotate and to_matrix;
-//! - `lanes.rs`: slerp on lane blocks (polynomial atan and sinc);
+//! - `crate::lanes` (re-exported here as `lanes`): slerp and rotation vectors on lane blocks
+//!   (polynomial atan and sinc), the primitives the spline evaluators share;
 //! - `euler_lanes.rs`: Euler angles on lane blocks (polynomial atan2);
 //! - `typed.rs`: [`typed`], the common kernels taking `&[Quat<T>]`, `&[Vec3<T>]`, `&[[T; N]]`
 //!   (or flat slices) and writing such outputs.
@@ -36,7 +37,8 @@ mod algebra;
 mod convert;
 mod euler_lanes;
 mod interp;
-pub(crate) mod lanes;
+// the lane primitives live in `crate::lanes` (shared with `spline`); `super::lanes::...` here
+pub(crate) use crate::lanes;
 mod matrix;
 mod rigid;
 mod rigid_lanes;
@@ -146,37 +148,38 @@ where
     parallel_rows(out, wo, |start, rows| zip2_range((a, wa, sa), (b, wb, sb), wo, start, rows, &f, &block))
 }
 
-/// The rows `start..` of [`zip2_blocks`] on one thread, compiled for AVX-512 and AVX2 as well
-/// as the baseline and picked at run time, so that the scalar element code, the block kernel
-/// when inlined, and the finiteness checks get the wide instructions too (with the baseline
-/// build alone, compose over 1000 rows in cache took 7.3 ns per row against 5.0).
-#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
-fn zip2_range<T: crate::Real, F, B>(
-    (a, wa, sa): (&[T], usize, usize),
-    (b, wb, sb): (&[T], usize, usize),
-    wo: usize,
-    start: usize,
-    rows: &mut [T],
-    f: &F,
-    block: &B,
-) -> Result<()>
-where
-    F: Fn(usize, &[T], &[T], &mut [T]) -> Result<()> + Sync,
-    B: Fn(&[T], &[T], (usize, usize), usize, &mut [T]) -> usize + Sync,
-{
-    for (blk, chunk) in rows.chunks_mut(CHECK_BLOCK * wo).enumerate() {
-        let first = start + blk * CHECK_BLOCK;
-        let done = block(a, b, (sa, sb), first, chunk);
-        for (k, y) in chunk.chunks_exact_mut(wo).enumerate().skip(done) {
-            let i = first + k;
-            let (ia, ib) = (i * sa * wa, i * sb * wb);
-            f(i, &a[ia..ia + wa], &b[ib..ib + wb], y)?;
+crate::simd::simd_kernel! {
+    /// The rows `start..` of [`zip2_blocks`] on one thread, compiled for AVX-512 and AVX2 as well
+    /// as the baseline and picked at run time, so that the scalar element code, the block kernel
+    /// when inlined, and the finiteness checks get the wide instructions too (with the baseline
+    /// build alone, compose over 1000 rows in cache took 7.3 ns per row against 5.0).
+    fn zip2_range<T: crate::Real, F, B>(
+        (a, wa, sa): (&[T], usize, usize),
+        (b, wb, sb): (&[T], usize, usize),
+        wo: usize,
+        start: usize,
+        rows: &mut [T],
+        f: &F,
+        block: &B,
+    ) -> Result<()>
+    where
+        F: Fn(usize, &[T], &[T], &mut [T]) -> Result<()> + Sync,
+        B: Fn(&[T], &[T], (usize, usize), usize, &mut [T]) -> usize + Sync,
+    {
+        for (blk, chunk) in rows.chunks_mut(CHECK_BLOCK * wo).enumerate() {
+            let first = start + blk * CHECK_BLOCK;
+            let done = block(a, b, (sa, sb), first, chunk);
+            for (k, y) in chunk.chunks_exact_mut(wo).enumerate().skip(done) {
+                let i = first + k;
+                let (ia, ib) = (i * sa * wa, i * sb * wb);
+                f(i, &a[ia..ia + wa], &b[ib..ib + wb], y)?;
+            }
+            let m = chunk.len() / wo.max(1);
+            let (xa, xb) = (block_rows(a, sa, wa, first, m), block_rows(b, sb, wb, first, m));
+            finite_block(first, &[(xa, wa), (xb, wb)], chunk, wo)?;
         }
-        let m = chunk.len() / wo.max(1);
-        let (xa, xb) = (block_rows(a, sa, wa, first, m), block_rows(b, sb, wb, first, m));
-        finite_block(first, &[(xa, wa), (xb, wb)], chunk, wo)?;
+        Ok(())
     }
-    Ok(())
 }
 
 /// [`map`] with a block kernel (see [`zip2_blocks`]).

@@ -69,52 +69,53 @@ pub fn mean<T: Real>(q: &[T], weights: Option<&[T]>, groups: usize, out: &mut [T
     Ok(())
 }
 
-/// `Σ wᵢ·qᵢ·qᵢᵀ` (upper triangle) and `Σ wᵢ` over rows of 4: four sets of the ten sums,
-/// one per row of each group of four, so the additions do not wait on each other (one set
-/// was latency-bound at ~4 cycles a row), built for AVX-512/AVX2 as well.
-#[multiversion::multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
-fn outer_sum<T: Real>(q: &[T], weights: Option<&[T]>) -> ([[T; 4]; 4], T) {
-    #[inline(always)]
-    fn add<T: Real>(s: &mut [T; 10], x: &[T], wi: T) {
-        let (a, b, c, d) = (x[0], x[1], x[2], x[3]);
-        let (wa, wb, wc) = (wi * a, wi * b, wi * c);
-        let terms = [wa * a, wa * b, wa * c, wa * d, wb * b, wb * c, wb * d, wc * c, wc * d, wi * d * d];
-        for (acc, t) in s.iter_mut().zip(terms) {
-            *acc += t;
-        }
-    }
-    let mut sets = [[T::ZERO; 10]; 4];
-    let one = T::ONE;
-    let quads = q.chunks_exact(16);
-    let rest = quads.remainder();
-    let done = 4 * (q.len() / 16);
-    let wsum = match weights {
-        None => {
-            for x in quads {
-                for (j, set) in sets.iter_mut().enumerate() {
-                    add(set, &x[4 * j..4 * j + 4], one);
-                }
+crate::simd::simd_kernel! {
+    /// `Σ wᵢ·qᵢ·qᵢᵀ` (upper triangle) and `Σ wᵢ` over rows of 4: four sets of the ten sums,
+    /// one per row of each group of four, so the additions do not wait on each other (one set
+    /// was latency-bound at ~4 cycles a row), built for AVX-512/AVX2 as well.
+    fn outer_sum<T: Real>(q: &[T], weights: Option<&[T]>) -> ([[T; 4]; 4], T) {
+        #[inline(always)]
+        fn add<T: Real>(s: &mut [T; 10], x: &[T], wi: T) {
+            let (a, b, c, d) = (x[0], x[1], x[2], x[3]);
+            let (wa, wb, wc) = (wi * a, wi * b, wi * c);
+            let terms = [wa * a, wa * b, wa * c, wa * d, wb * b, wb * c, wb * d, wc * c, wc * d, wi * d * d];
+            for (acc, t) in s.iter_mut().zip(terms) {
+                *acc += t;
             }
-            rest.chunks_exact(4).for_each(|x| add(&mut sets[0], x, one));
-            T::from_f64((q.len() / 4) as f64)
         }
-        Some(w) => {
-            for (x, wq) in quads.zip(w.chunks_exact(4)) {
-                for (j, set) in sets.iter_mut().enumerate() {
-                    add(set, &x[4 * j..4 * j + 4], wq[j]);
+        let mut sets = [[T::ZERO; 10]; 4];
+        let one = T::ONE;
+        let quads = q.chunks_exact(16);
+        let rest = quads.remainder();
+        let done = 4 * (q.len() / 16);
+        let wsum = match weights {
+            None => {
+                for x in quads {
+                    for (j, set) in sets.iter_mut().enumerate() {
+                        add(set, &x[4 * j..4 * j + 4], one);
+                    }
                 }
+                rest.chunks_exact(4).for_each(|x| add(&mut sets[0], x, one));
+                T::from_f64((q.len() / 4) as f64)
             }
-            rest.chunks_exact(4).zip(&w[done..]).for_each(|(x, &wi)| add(&mut sets[0], x, wi));
-            w.iter().fold(T::ZERO, |acc, &wi| acc + wi)
+            Some(w) => {
+                for (x, wq) in quads.zip(w.chunks_exact(4)) {
+                    for (j, set) in sets.iter_mut().enumerate() {
+                        add(set, &x[4 * j..4 * j + 4], wq[j]);
+                    }
+                }
+                rest.chunks_exact(4).zip(&w[done..]).for_each(|(x, &wi)| add(&mut sets[0], x, wi));
+                w.iter().fold(T::ZERO, |acc, &wi| acc + wi)
+            }
+        };
+        let mut s = [T::ZERO; 10];
+        for (i, v) in s.iter_mut().enumerate() {
+            *v = (sets[0][i] + sets[1][i]) + (sets[2][i] + sets[3][i]);
         }
-    };
-    let mut s = [T::ZERO; 10];
-    for (i, v) in s.iter_mut().enumerate() {
-        *v = (sets[0][i] + sets[1][i]) + (sets[2][i] + sets[3][i]);
+        let z = T::ZERO;
+        let k = [[s[0], s[1], s[2], s[3]], [z, s[4], s[5], s[6]], [z, z, s[7], s[8]], [z, z, z, s[9]]];
+        (k, wsum)
     }
-    let z = T::ZERO;
-    let k = [[s[0], s[1], s[2], s[3]], [z, s[4], s[5], s[6]], [z, z, s[7], s[8]], [z, z, z, s[9]]];
-    (k, wsum)
 }
 
 fn add_upper<T: Real>(a: [[T; 4]; 4], b: [[T; 4]; 4]) -> [[T; 4]; 4] {

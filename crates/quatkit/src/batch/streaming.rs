@@ -14,8 +14,6 @@
 //! (`Quat::renormalize` of a product, `Quat::mul_vec3`, `Quat::to_mat3`) written out in the
 //! same operation order, so results are bit-for-bit those of the scalar code (tested).
 
-use multiversion::multiversion;
-
 use crate::quat::matrix_entries;
 use crate::real::Real;
 
@@ -45,69 +43,72 @@ fn each_row<T: Real, const WA: usize, const WB: usize, const WO: usize>(
     rows
 }
 
-/// Hamilton products `a·b` renormalized like `Quat::renormalize` (one Newton step when
-/// `| |q|² − 1 | < 1e-6`, else a division by the norm; both computed, one selected) for the
-/// rows `start..start + out.len()/4`. Returns the rows written (all of them).
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
-pub(crate) fn compose_normalized_rows<T: Real>(
-    a: &[T],
-    b: &[T],
-    (sa, sb): (usize, usize),
-    start: usize,
-    out: &mut [T],
-) -> usize {
-    let (half, one, tiny) = (T::HALF, T::ONE, T::from_f64(1e-6));
-    // `Quat::mul` then `Quat::renormalize`, written out in the same operation order (so the
-    // results are the same bits) on plain locals, which the compiler vectorizes better
-    each_row::<T, 4, 4, 4>((a, sa), (b, sb), start, out, |p, q, o| {
-        let (px, py, pz, pw) = (p[0], p[1], p[2], p[3]);
-        let (qx, qy, qz, qw) = (q[0], q[1], q[2], q[3]);
-        let x = pw * qx + px * qw + (py * qz - pz * qy);
-        let y = pw * qy + py * qw + (pz * qx - px * qz);
-        let z = pw * qz + pz * qw + (px * qy - py * qx);
-        let w = pw * qw - (px * qx + py * qy + pz * qz);
-        let n2 = x * x + y * y + z * z + w * w;
-        let delta = n2 - one;
-        let (newton, exact) = (one - half * delta, one / n2.sqrt());
-        let s = if delta.abs() < tiny { newton } else { exact };
-        o.copy_from_slice(&[x * s, y * s, z * s, w * s]);
-    })
-}
-
-/// `q·v·q*` (or with `q*` when `inverse`), `Quat::mul_vec3`'s form: the rotation matrix
-/// (`s = 2/|q|²`) times `v`, for the rows `start..start + out.len()/3`. Returns the rows
-/// written (all of them).
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
-pub(crate) fn rotate_rows<T: Real>(
-    q: &[T],
-    v: &[T],
-    (sq, sv): (usize, usize),
-    inverse: bool,
-    start: usize,
-    out: &mut [T],
-) -> usize {
-    // `q*` is `q` with the vector part negated (exact), so one loop serves both directions
-    let sign = if inverse { -T::ONE } else { T::ONE };
-    // `Quat::mul_vec3` (`to_mat3` times `v`) written out in the same operation order
-    each_row::<T, 4, 3, 3>((q, sq), (v, sv), start, out, |u, x, o| {
-        let m = matrix_entries(u[0] * sign, u[1] * sign, u[2] * sign, u[3]);
-        let (vx, vy, vz) = (x[0], x[1], x[2]);
-        o.copy_from_slice(&[
-            m[0] * vx + m[1] * vy + m[2] * vz,
-            m[3] * vx + m[4] * vy + m[5] * vz,
-            m[6] * vx + m[7] * vy + m[8] * vz,
-        ]);
-    })
-}
-
-/// Rotation matrices of (not necessarily unit) quaternions, `Quat::to_mat3`'s formula, for
-/// the rows `start..start + out.len()/9`. Returns the rows written (all of them).
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
-pub(crate) fn to_matrix_rows<T: Real>(q: &[T], start: usize, out: &mut [T]) -> usize {
-    for (o, u) in out.chunks_exact_mut(9).zip(q[4 * start..].chunks_exact(4)) {
-        o.copy_from_slice(&matrix_entries(u[0], u[1], u[2], u[3]));
+crate::simd::simd_kernel! {
+    /// Hamilton products `a·b` renormalized like `Quat::renormalize` (one Newton step when
+    /// `| |q|² − 1 | < 1e-6`, else a division by the norm; both computed, one selected) for the
+    /// rows `start..start + out.len()/4`. Returns the rows written (all of them).
+    pub(crate) fn compose_normalized_rows<T: Real>(
+        a: &[T],
+        b: &[T],
+        (sa, sb): (usize, usize),
+        start: usize,
+        out: &mut [T],
+    ) -> usize {
+        let (half, one, tiny) = (T::HALF, T::ONE, T::from_f64(1e-6));
+        // `Quat::mul` then `Quat::renormalize`, written out in the same operation order (so the
+        // results are the same bits) on plain locals, which the compiler vectorizes better
+        each_row::<T, 4, 4, 4>((a, sa), (b, sb), start, out, |p, q, o| {
+            let (px, py, pz, pw) = (p[0], p[1], p[2], p[3]);
+            let (qx, qy, qz, qw) = (q[0], q[1], q[2], q[3]);
+            let x = pw * qx + px * qw + (py * qz - pz * qy);
+            let y = pw * qy + py * qw + (pz * qx - px * qz);
+            let z = pw * qz + pz * qw + (px * qy - py * qx);
+            let w = pw * qw - (px * qx + py * qy + pz * qz);
+            let n2 = x * x + y * y + z * z + w * w;
+            let delta = n2 - one;
+            let (newton, exact) = (one - half * delta, one / n2.sqrt());
+            let s = if delta.abs() < tiny { newton } else { exact };
+            o.copy_from_slice(&[x * s, y * s, z * s, w * s]);
+        })
     }
-    out.len() / 9
+}
+
+crate::simd::simd_kernel! {
+    /// `q·v·q*` (or with `q*` when `inverse`), `Quat::mul_vec3`'s form: the rotation matrix
+    /// (`s = 2/|q|²`) times `v`, for the rows `start..start + out.len()/3`. Returns the rows
+    /// written (all of them).
+    pub(crate) fn rotate_rows<T: Real>(
+        q: &[T],
+        v: &[T],
+        (sq, sv): (usize, usize),
+        inverse: bool,
+        start: usize,
+        out: &mut [T],
+    ) -> usize {
+        // `q*` is `q` with the vector part negated (exact), so one loop serves both directions
+        let sign = if inverse { -T::ONE } else { T::ONE };
+        // `Quat::mul_vec3` (`to_mat3` times `v`) written out in the same operation order
+        each_row::<T, 4, 3, 3>((q, sq), (v, sv), start, out, |u, x, o| {
+            let m = matrix_entries(u[0] * sign, u[1] * sign, u[2] * sign, u[3]);
+            let (vx, vy, vz) = (x[0], x[1], x[2]);
+            o.copy_from_slice(&[
+                m[0] * vx + m[1] * vy + m[2] * vz,
+                m[3] * vx + m[4] * vy + m[5] * vz,
+                m[6] * vx + m[7] * vy + m[8] * vz,
+            ]);
+        })
+    }
+}
+
+crate::simd::simd_kernel! {
+    /// Rotation matrices of (not necessarily unit) quaternions, `Quat::to_mat3`'s formula, for
+    /// the rows `start..start + out.len()/9`. Returns the rows written (all of them).
+    pub(crate) fn to_matrix_rows<T: Real>(q: &[T], start: usize, out: &mut [T]) -> usize {
+        for (o, u) in out.chunks_exact_mut(9).zip(q[4 * start..].chunks_exact(4)) {
+            o.copy_from_slice(&matrix_entries(u[0], u[1], u[2], u[3]));
+        }
+        out.len() / 9
+    }
 }
 
 #[cfg(test)]

@@ -6,13 +6,12 @@
 
 use super::keys::{locate, validate_times, Extrapolate, SegmentIndex};
 use super::kinematics::{angular, Frame};
-use crate::batch::lanes::{exp_pure_lanes, mul_lanes, slerp_long_lanes, slerp_theta_lanes, Lane, LANES};
 use crate::error::{Error, Result};
 use crate::jet::Jet;
+use crate::lanes::{exp_pure_lanes, mul_lanes, slerp_exp_lanes, slerp_log_lanes, Lane, LANES};
 use crate::quat::Quat;
 use crate::real::Real;
 use crate::vec3::Vec3;
-use multiversion::multiversion;
 
 /// How a segment turns its four controls `[c0, c1, c2, c3]` into a curve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -60,25 +59,23 @@ pub struct Piecewise<T> {
     /// evaluator's form: three exps and products instead of three logs per time); made by
     /// `validated()` with the scalar evaluator's own formula, empty for other kinds.
     pub(crate) logs: Vec<[Vec3<T>; 3]>,
-    /// For `Slerp`, `Squad` and `Bezier`: the arc angles of the segment's fixed control pairs
-    /// (`c0c1`; `c0c3, c1c2`; `c0c1, c1c2, c2c3`), NaN for antipodal pairs (the scalar
-    /// tie-break): the lane evaluator's slerps of those pairs skip the atan and one sine.
-    pub(crate) arcs: Vec<[f64; 3]>,
+    /// For `Slerp`, `Squad` and `Bezier`: the logarithms `ω = log(cᵢ*·cⱼ)` of the segment's
+    /// fixed control pairs (`c0c1`; `c0c3, c1c2`; `c0c1, c1c2, c2c3`) in f64, as
+    /// `[ωx, ωy, ωz, |ω|]`, `|ω|` NaN for antipodal pairs (the scalar tie-break): the lane
+    /// evaluator's slerps of those pairs are `cᵢ·exp(u·ω)`, one sine and cosine per time.
+    pub(crate) arcs: Vec<[[f64; 4]; 3]>,
 }
 
-/// The arc angle `2·atan2(|b − a|, |b + a|)` of `slerp_long` in f64, NaN for antipodal ends.
-fn arc<T: Real>(a: Quat<T>, b: Quat<T>) -> f64 {
-    let (a, b) = (a.to_array().map(|x| x.to_f64()), b.to_array().map(|x| x.to_f64()));
-    let (mut m, mut p) = (0.0f64, 0.0f64);
-    for c in 0..4 {
-        m += (b[c] - a[c]) * (b[c] - a[c]);
-        p += (b[c] + a[c]) * (b[c] + a[c]);
+/// `log(a*·b)` in f64 as `[ωx, ωy, ωz, |ω|]` (the arc of `slerp_long` from `a` to `b` in
+/// the exponential form), `|ω|` NaN and `ω` zero for antipodal ends.
+fn arc<T: Real>(a: Quat<T>, b: Quat<T>) -> [f64; 4] {
+    let wide = |q: Quat<T>| Quat::from_xyzw(q.x.to_f64(), q.y.to_f64(), q.z.to_f64(), q.w.to_f64());
+    let d = wide(a).conjugate() * wide(b);
+    if d.vector().length() == 0.0 && d.w < 0.0 {
+        return [0.0, 0.0, 0.0, f64::NAN];
     }
-    if p == 0.0 {
-        f64::NAN
-    } else {
-        2.0 * m.sqrt().atan2(p.sqrt())
-    }
+    let w = d.ln().vector();
+    [w.x, w.y, w.z, w.length()]
 }
 
 #[inline]
@@ -199,7 +196,8 @@ impl<T: Real> Piecewise<T> {
             _ => &[],
         };
         if !pairs.is_empty() {
-            let arcs = |c: &[Quat<T>; 4]| core::array::from_fn(|k| pairs.get(k).map_or(0.0, |&(i, j)| arc(c[i], c[j])));
+            let arcs =
+                |c: &[Quat<T>; 4]| core::array::from_fn(|k| pairs.get(k).map_or([0.0; 4], |&(i, j)| arc(c[i], c[j])));
             self.arcs = self.controls.iter().map(arcs).collect();
         }
         if self.kind == SegmentKind::CumulativeBSpline {
@@ -340,27 +338,34 @@ impl<T: Real> Piecewise<T> {
             }
             c
         };
-        let arc = |k: usize| -> Lane { core::array::from_fn(|l| self.arcs[seg[l]][k]) };
+        let arc = |k: usize| -> [Lane; 4] {
+            let mut w = [[0.0; LANES]; 4];
+            for l in 0..LANES {
+                let a = &self.arcs[seg[l]][k];
+                (w[0][l], w[1][l], w[2][l], w[3][l]) = (a[0], a[1], a[2], a[3]);
+            }
+            w
+        };
         match self.kind {
-            SegmentKind::Slerp => slerp_theta_lanes(&ctl(0), &ctl(1), &arc(0), u, scalar),
+            SegmentKind::Slerp => slerp_exp_lanes(&ctl(0), &ctl(1), &arc(0), u, scalar),
             SegmentKind::Squad => {
                 let mut h = [0.0; LANES];
                 for l in 0..LANES {
                     h[l] = 2.0 * u[l] * (1.0 - u[l]);
                 }
-                let outer = slerp_theta_lanes(&ctl(0), &ctl(3), &arc(0), u, scalar);
-                let inner = slerp_theta_lanes(&ctl(1), &ctl(2), &arc(1), u, scalar);
-                slerp_long_lanes(&outer, &inner, &h, scalar)
+                let outer = slerp_exp_lanes(&ctl(0), &ctl(3), &arc(0), u, scalar);
+                let inner = slerp_exp_lanes(&ctl(1), &ctl(2), &arc(1), u, scalar);
+                slerp_log_lanes(&outer, &inner, &h, scalar)
             }
             SegmentKind::Bezier => {
                 let (c0, c1, c2, c3) = (ctl(0), ctl(1), ctl(2), ctl(3));
                 let (b01, b12, b23) = (
-                    slerp_theta_lanes(&c0, &c1, &arc(0), u, scalar),
-                    slerp_theta_lanes(&c1, &c2, &arc(1), u, scalar),
-                    slerp_theta_lanes(&c2, &c3, &arc(2), u, scalar),
+                    slerp_exp_lanes(&c0, &c1, &arc(0), u, scalar),
+                    slerp_exp_lanes(&c1, &c2, &arc(1), u, scalar),
+                    slerp_exp_lanes(&c2, &c3, &arc(2), u, scalar),
                 );
-                let (b012, b123) = (slerp_long_lanes(&b01, &b12, u, scalar), slerp_long_lanes(&b12, &b23, u, scalar));
-                slerp_long_lanes(&b012, &b123, u, scalar)
+                let (b012, b123) = (slerp_log_lanes(&b01, &b12, u, scalar), slerp_log_lanes(&b12, &b23, u, scalar));
+                slerp_log_lanes(&b012, &b123, u, scalar)
             }
             SegmentKind::RotvecCubic => {
                 let (c1, c2, c3) = (ctl(1), ctl(2), ctl(3));
@@ -414,57 +419,58 @@ impl<T: Real> Piecewise<T> {
     }
 }
 
-/// Rows `start..` of [`Piecewise::eval`] in blocks of [`LANES`] times: each time's segment
-/// from the table, the segment formula on the lanes (compiled for AVX-512, AVX2+FMA and the
-/// baseline). A block with a time the scalar path rejects runs the scalar loop, so the error
-/// is the one (and at the index) the scalar path reports; lanes the lane formulas do not
-/// cover (far extrapolation, antipodal slerp ends) take the scalar segment on their own. The
-/// last, short block is padded with the first segment at u = 0, so a time's result does not
-/// depend on where it sits in the batch.
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
-fn eval_rows<T: Real>(curve: &Piecewise<T>, t: &[T], mode: Extrapolate, start: usize, out: &mut [T]) -> Result<()> {
-    let rows = out.len() / 4;
-    let mut done = 0;
-    while done < rows {
-        let (base, m) = (start + done, (rows - done).min(LANES));
-        let block = &mut out[4 * done..4 * (done + m)];
-        let (mut seg, mut u, mut at) = ([0usize; LANES], [0.0f64; LANES], [0.0f64; LANES]);
-        if curve.kind == SegmentKind::CumulativeBSpline {
-            at = [curve.local_knots[0][2].to_f64(); LANES];
-        }
-        let mut ok = true;
-        for l in 0..m {
-            match locate(&curve.knots, &curve.lookup, t[base + l], mode, base + l) {
-                Ok((i, ul, _)) => {
-                    seg[l] = i;
-                    u[l] = ul.to_f64();
-                    let (t0, dt) = (curve.knots[i], curve.knots[i + 1] - curve.knots[i]);
-                    at[l] = (t0 + ul * dt).to_f64();
-                }
-                Err(_) => {
-                    ok = false;
-                    break;
+crate::simd::simd_kernel! {
+    /// Rows `start..` of [`Piecewise::eval`] in blocks of [`LANES`] times: each time's segment
+    /// from the table, the segment formula on the lanes (compiled for AVX-512, AVX2+FMA and the
+    /// baseline). A block with a time the scalar path rejects runs the scalar loop, so the error
+    /// is the one (and at the index) the scalar path reports; lanes the lane formulas do not
+    /// cover (far extrapolation, antipodal slerp ends) take the scalar segment on their own. The
+    /// last, short block is padded with the first segment at u = 0, so a time's result does not
+    /// depend on where it sits in the batch.
+    fn eval_rows<T: Real>(curve: &Piecewise<T>, t: &[T], mode: Extrapolate, start: usize, out: &mut [T]) -> Result<()> {
+        let rows = out.len() / 4;
+        let mut done = 0;
+        while done < rows {
+            let (base, m) = (start + done, (rows - done).min(LANES));
+            let block = &mut out[4 * done..4 * (done + m)];
+            let (mut seg, mut u, mut at) = ([0usize; LANES], [0.0f64; LANES], [0.0f64; LANES]);
+            if curve.kind == SegmentKind::CumulativeBSpline {
+                at = [curve.local_knots[0][2].to_f64(); LANES];
+            }
+            let mut ok = true;
+            for l in 0..m {
+                match locate(&curve.knots, &curve.lookup, t[base + l], mode, base + l) {
+                    Ok((i, ul, _)) => {
+                        seg[l] = i;
+                        u[l] = ul.to_f64();
+                        let (t0, dt) = (curve.knots[i], curve.knots[i + 1] - curve.knots[i]);
+                        at[l] = (t0 + ul * dt).to_f64();
+                    }
+                    Err(_) => {
+                        ok = false;
+                        break;
+                    }
                 }
             }
-        }
-        if !ok {
-            curve.eval_scalar(t, mode, base, block)?;
+            if !ok {
+                curve.eval_scalar(t, mode, base, block)?;
+                done += m;
+                continue;
+            }
+            let mut scalar = [false; LANES];
+            let q = curve.lanes(&seg, &u, &at, &mut scalar);
+            for (l, o) in block.chunks_exact_mut(4).enumerate() {
+                if scalar[l] {
+                    curve.eval_one(t[base + l], mode, base + l)?.store(o);
+                } else {
+                    for c in 0..4 {
+                        o[c] = T::from_f64(q[c][l]);
+                    }
+                }
+                crate::rows::finite_row(base + l, &[&[t[base + l]]], o)?;
+            }
             done += m;
-            continue;
         }
-        let mut scalar = [false; LANES];
-        let q = curve.lanes(&seg, &u, &at, &mut scalar);
-        for (l, o) in block.chunks_exact_mut(4).enumerate() {
-            if scalar[l] {
-                curve.eval_one(t[base + l], mode, base + l)?.store(o);
-            } else {
-                for c in 0..4 {
-                    o[c] = T::from_f64(q[c][l]);
-                }
-            }
-            crate::rows::finite_row(base + l, &[&[t[base + l]]], o)?;
-        }
-        done += m;
+        Ok(())
     }
-    Ok(())
 }

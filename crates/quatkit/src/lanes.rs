@@ -1,7 +1,11 @@
-//! Lane-parallel slerp (and the rotation vector's quaternion, which needs the same sine and
-//! cosine): many elements at a time, written as loops over fixed-size lane
-//! arrays that the compiler turns into SIMD instructions, compiled for AVX-512 and AVX2+FMA
-//! and chosen at run time (the `multiversion` crate; a portable build is the fallback).
+//! Lane primitives and the lane kernels built on them: many elements at a time, written as
+//! loops over fixed-size lane arrays that the compiler turns into SIMD instructions. The
+//! kernels are compiled for AVX-512, AVX2+FMA and the baseline and the build is chosen at run
+//! time by [`crate::simd`] (which `QUATKIT_SIMD` can lower). The primitives (`atan_unit`,
+//! `sinc_cos`, `mul_lanes`, `exp_pure_lanes`, the slerps) are `#[inline(always)]` so each
+//! build compiles them with its own instructions; both `batch` (element-wise slerp, rotation
+//! vectors, Euler angles) and `spline` (the curve evaluator) use them, which is why they live
+//! here and not in either.
 //!
 //! The scalar slerp spends its time in `atan2` and two `sin` calls from libm, which do not
 //! vectorize. Here they are replaced by polynomials evaluated on all lanes at once:
@@ -19,8 +23,6 @@
 //! `t` is beyond ±1e5 (extrapolation far outside the keys) go through the scalar code one by
 //! one; a batch's last, short block is padded and runs the lanes (so an element's result
 //! does not depend on where it sits in the batch or how long the batch is).
-
-use multiversion::multiversion;
 
 use crate::quat::Quat;
 use crate::real::Real;
@@ -102,21 +104,18 @@ pub(crate) fn sinc_cos_small(r2: &Lane) -> (Lane, Lane) {
     (s, c)
 }
 
-/// `(sin x / x, cos x)` for `|x| ≤ 1e5·π/2`, every lane: the series where `|x| ≤ π/4`,
-/// else Cody–Waite reduction by `π/2` and the series of the remainder by quadrant.
+/// `(sin x / x, cos x)` for `|x| ≤ 1e5·π/2`, every lane: Cody–Waite reduction by `π/2` to
+/// `|r| ≤ π/4` and the series of the remainder by quadrant. Where `|x| < π/4` the reduction
+/// leaves `r = x` exactly (`k = 0`) and the series of `x` itself is the result (no division,
+/// exact at 0), so one series pair serves both ranges.
 #[inline(always)]
 pub(crate) fn sinc_cos(x: &Lane) -> (Lane, Lane) {
-    let mut x2 = [0.0; LANES];
     let mut r = [0.0; LANES];
     let mut k = [0.0; LANES];
-    for l in 0..LANES {
-        x2[l] = x[l] * x[l];
-        k[l] = (x[l] * FRAC_2_PI).round();
-        r[l] = (x[l] - k[l] * PIO2_HI) - k[l] * PIO2_LO;
-    }
-    let (small_s, small_c) = sinc_cos_small(&x2);
     let mut r2 = [0.0; LANES];
     for l in 0..LANES {
+        k[l] = (x[l] * FRAC_2_PI).round();
+        r[l] = (x[l] - k[l] * PIO2_HI) - k[l] * PIO2_LO;
         r2[l] = r[l] * r[l];
     }
     let (s, c) = sinc_cos_small(&r2);
@@ -133,9 +132,8 @@ pub(crate) fn sinc_cos(x: &Lane) -> (Lane, Lane) {
         } else {
             (-c[l], sin_r)
         };
-        let small = x2[l] <= FRAC_PI_4 * FRAC_PI_4;
-        sinc_out[l] = if small { small_s[l] } else { sin_x / x[l] };
-        cos_out[l] = if small { small_c[l] } else { cos_x };
+        sinc_out[l] = if k[l] == 0.0 { s[l] } else { sin_x / x[l] };
+        cos_out[l] = cos_x;
     }
     (sinc_out, cos_out)
 }
@@ -187,74 +185,107 @@ fn slerp_lanes(a: &[Lane; 4], b: &[Lane; 4], t: &Lane) -> [Lane; 4] {
     out
 }
 
-/// `Quat::slerp_long` on lane blocks: the arc from `a` to `b` as given (no hemisphere
-/// flip), the spline evaluators' slerp. The half angle `atan2(|b − a|, |b + a|)` may pass
-/// π/4 here, so the ratio is taken the way that keeps it in `[0, 1]` and reflected
-/// (`atan2(m, p) = π/2 − atan(p/m)` for `m > p`). Lanes where the lane formula is not the
-/// scalar one get `scalar[l] = true` (their result is a placeholder) and the caller
-/// recomputes them with the scalar code: exactly antipodal ends (the scalar tie-break) and
-/// `|t|` beyond `FAR_T` or NaN (the scalar far-extrapolation formula).
+/// The slerp of `a` and `b` (`slerp_long`'s curve) in the exponential form, from the
+/// nearer end: `a·exp(u·ω)` for `u ≤ ½`, `b·exp((u − 1)·ω)` beyond (`log(b*·a) = −ω`), one
+/// sine and cosine per time instead of three sines, and `u = 0`, `u = 1` give `a`, `b`
+/// exactly. `ω = log(a*·b)` is fixed per segment (`w[0..3]`, and `w[3] = |ω| = θ`, the arc
+/// angle): the spline evaluators keep it for their fixed control pairs. Lanes with `θ` NaN
+/// (the builder's mark for antipodal ends) or `|u|` beyond `FAR_T` get `scalar[l] = true`
+/// and a placeholder.
 #[inline(always)]
-pub(crate) fn slerp_long_lanes(a: &[Lane; 4], b: &[Lane; 4], t: &Lane, scalar: &mut [bool; LANES]) -> [Lane; 4] {
-    let (mut ratio, mut long, mut tl) = ([0.0; LANES], [false; LANES], [0.0; LANES]);
-    for l in 0..LANES {
-        let (mut m, mut p) = (0.0, 0.0);
-        for c in 0..4 {
-            m += (b[c][l] - a[c][l]) * (b[c][l] - a[c][l]);
-            p += (b[c][l] + a[c][l]) * (b[c][l] + a[c][l]);
-        }
-        let (m, p) = (m.sqrt(), p.sqrt());
-        let bad = p == 0.0 || !(t[l].abs() <= crate::quat::interpolation::FAR_T);
-        scalar[l] |= bad;
-        long[l] = m > p;
-        ratio[l] = if bad {
-            0.0
-        } else if m > p {
-            p / m
-        } else {
-            m / p
-        };
-        tl[l] = if bad { 0.0 } else { t[l] };
-    }
-    let half = atan_unit(&ratio);
-    let mut theta = [0.0; LANES];
-    for l in 0..LANES {
-        theta[l] = if long[l] { core::f64::consts::PI - 2.0 * half[l] } else { 2.0 * half[l] };
-    }
-    slerp_theta_lanes(a, b, &theta, &tl, scalar)
-}
-
-/// The slerp `a·sin((1 − t)θ)/sin θ + b·sin(tθ)/sin θ` (lerp where `θ = 0`) of ends whose
-/// arc angle `θ` is known (a segment's fixed control pairs keep theirs, which saves the atan
-/// and one sine per time). Lanes with `θ` NaN (the builder's mark for antipodal ends) or
-/// `|t|` beyond `FAR_T` get `scalar[l] = true` and a placeholder.
-#[inline(always)]
-pub(crate) fn slerp_theta_lanes(
+pub(crate) fn slerp_exp_lanes(
     a: &[Lane; 4],
     b: &[Lane; 4],
-    theta: &Lane,
-    t: &Lane,
+    w: &[Lane; 4],
+    u: &Lane,
     scalar: &mut [bool; LANES],
 ) -> [Lane; 4] {
-    let (mut th, mut tl, mut ut, mut tt) = ([0.0; LANES], [0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    let (mut x, mut f) = ([0.0; LANES], [0.0; LANES]);
     for l in 0..LANES {
-        let bad = theta[l].is_nan() || !(t[l].abs() <= crate::quat::interpolation::FAR_T);
+        let bad = w[3][l].is_nan() || !(u[l].abs() <= crate::quat::interpolation::FAR_T);
         scalar[l] |= bad;
-        th[l] = if bad { 0.0 } else { theta[l] };
-        tl[l] = if bad { 0.0 } else { t[l] };
-        ut[l] = (1.0 - tl[l]) * th[l];
-        tt[l] = tl[l] * th[l];
+        f[l] = if bad {
+            0.0
+        } else if u[l] > 0.5 {
+            u[l] - 1.0
+        } else {
+            u[l]
+        };
+        x[l] = f[l] * if bad { 0.0 } else { w[3][l] };
     }
-    let (s, su, st) = (sinc(&th), sinc(&ut), sinc(&tt));
-    let mut out = [[0.0; LANES]; 4];
+    exp_from_nearer_end(a, b, w, &f, &x, u)
+}
+
+/// `base·(v·f·sinc x, cos x)` with `base = a` where `u ≤ ½` and `b` beyond: the last step
+/// of the exponential-form slerps (`x = f·|v|`).
+#[inline(always)]
+fn exp_from_nearer_end(a: &[Lane; 4], b: &[Lane; 4], v: &[Lane; 4], f: &Lane, x: &Lane, u: &Lane) -> [Lane; 4] {
+    let (s, c) = sinc_cos(x);
+    let mut e = [[0.0; LANES]; 4];
+    let mut base = [[0.0; LANES]; 4];
     for l in 0..LANES {
-        let (w0, w1) = ((1.0 - tl[l]) * su[l] / s[l], tl[l] * st[l] / s[l]);
-        for c in 0..4 {
-            let lerp = a[c][l] + (b[c][l] - a[c][l]) * tl[l];
-            out[c][l] = if th[l] == 0.0 { lerp } else { a[c][l] * w0 + b[c][l] * w1 };
+        let k = f[l] * s[l];
+        for j in 0..3 {
+            e[j][l] = v[j][l] * k;
+        }
+        e[3][l] = c[l];
+        for j in 0..4 {
+            base[j][l] = if u[l] > 0.5 { b[j][l] } else { a[j][l] };
         }
     }
-    out
+    mul_lanes(&base, &e)
+}
+
+/// `Quat::slerp_long(p, q, u)` on lane blocks in the exponential form from the nearer end
+/// (see [`slerp_exp_lanes`]): `d = p*·q`, its angle `φ = atan2(|d.v|, d.w)` by the lane
+/// atan, `ω = d.v·φ/|d.v|`, then one sine and cosine (the ratio form takes three sines).
+/// Lanes with exactly antipodal ends (the scalar tie-break) or `|u|` beyond `FAR_T` get
+/// `scalar[l] = true` and a placeholder. `u = 0`, `u = 1` give `p`, `q` exactly.
+#[inline(always)]
+pub(crate) fn slerp_log_lanes(p: &[Lane; 4], q: &[Lane; 4], u: &Lane, scalar: &mut [bool; LANES]) -> [Lane; 4] {
+    let pc = [p[0].map(|x| -x), p[1].map(|x| -x), p[2].map(|x| -x), p[3]];
+    let d = mul_lanes(&pc, q);
+    let (mut ratio, mut vn) = ([0.0; LANES], [0.0; LANES]);
+    let (mut wide, mut neg) = ([false; LANES], [false; LANES]);
+    for l in 0..LANES {
+        let n = (d[0][l] * d[0][l] + d[1][l] * d[1][l] + d[2][l] * d[2][l]).sqrt();
+        let dw = d[3][l];
+        let bad = (n == 0.0 && dw < 0.0) || !(u[l].abs() <= crate::quat::interpolation::FAR_T);
+        scalar[l] |= bad;
+        vn[l] = n;
+        // atan2(n, dw) from the atan of a ratio in [0, 1]
+        wide[l] = n > dw.abs();
+        neg[l] = dw < 0.0;
+        ratio[l] = if bad || (n == 0.0 && dw == 0.0) {
+            0.0
+        } else if wide[l] {
+            dw.abs() / n
+        } else {
+            n / dw.abs()
+        };
+    }
+    let at = atan_unit(&ratio);
+    let (mut x, mut f) = ([0.0; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        let half_pi = core::f64::consts::FRAC_PI_2;
+        let phi = match (wide[l], neg[l]) {
+            (false, false) => at[l],
+            (false, true) => core::f64::consts::PI - at[l],
+            (true, false) => half_pi - at[l],
+            (true, true) => half_pi + at[l],
+        };
+        let g = if scalar[l] {
+            0.0
+        } else if u[l] > 0.5 {
+            u[l] - 1.0
+        } else {
+            u[l]
+        };
+        x[l] = g * phi;
+        // φ/|d.v| → 1 as the ends meet (d = identity)
+        f[l] = if vn[l] == 0.0 { g } else { g * phi / vn[l] };
+    }
+    exp_from_nearer_end(p, q, &d, &f, &x, u)
 }
 
 /// Hamilton products `a·b` on lane blocks (`Quat`'s `Mul`, same order of operations).
@@ -294,117 +325,119 @@ pub(crate) fn exp_pure_lanes(v: &[Lane; 3], scalar: &mut [bool; LANES]) -> [Lane
     o
 }
 
-/// Slerps the elements `start..start + out.len()/4` (of the broadcast batch: `s0`, `s1`,
-/// `st` are 0 for an operand given once, 1 otherwise) in lane arrays; returns how many
-/// leading elements it wrote: all of them.
-///
-/// An element's result depends only on its own inputs, never on its position or the batch
-/// length (so a batch split into chunks gives bit-identical results, the contract of
-/// `quatkit.dask`): the last, short block runs the same lane code padded with identity
-/// rows, and an element whose `|t|` is beyond [`T_LIMIT`] (or NaN) takes the scalar slerp on
-/// its own instead of sending its whole block (and every later one) to the scalar path.
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
-pub(crate) fn slerp_rows<T: Real>(
-    q0: &[T],
-    q1: &[T],
-    t: &[T],
-    (s0, s1, st): (usize, usize, usize),
-    start: usize,
-    out: &mut [T],
-) -> usize {
-    let rows = out.len() / 4;
-    let mut done = 0;
-    while done < rows {
-        let base = start + done;
-        let m = (rows - done).min(LANES);
-        let mut tl = [0.0f64; LANES];
-        for (l, x) in tl.iter_mut().enumerate().take(m) {
-            *x = t[st * (base + l)].to_f64();
-        }
-        let far = tl.iter().any(|x| !(x.abs() <= T_LIMIT));
-        if far {
-            // the lanes compute garbage-free values at t = 0 there; overwritten below
-            tl.iter_mut().for_each(|x| *x = if x.abs() <= T_LIMIT { *x } else { 0.0 });
-        }
-        let mut a = [[0.0f64; LANES]; 4];
-        let mut b = [[0.0f64; LANES]; 4];
-        a[3] = [1.0; LANES];
-        b[3] = [1.0; LANES];
-        for l in 0..m {
-            for c in 0..4 {
-                a[c][l] = q0[4 * s0 * (base + l) + c].to_f64();
-                b[c][l] = q1[4 * s1 * (base + l) + c].to_f64();
+crate::simd::simd_kernel! {
+    /// Slerps the elements `start..start + out.len()/4` (of the broadcast batch: `s0`, `s1`,
+    /// `st` are 0 for an operand given once, 1 otherwise) in lane arrays; returns how many
+    /// leading elements it wrote: all of them.
+    ///
+    /// An element's result depends only on its own inputs, never on its position or the batch
+    /// length (so a batch split into chunks gives bit-identical results, the contract of
+    /// `quatkit.dask`): the last, short block runs the same lane code padded with identity
+    /// rows, and an element whose `|t|` is beyond [`T_LIMIT`] (or NaN) takes the scalar slerp on
+    /// its own instead of sending its whole block (and every later one) to the scalar path.
+    pub(crate) fn slerp_rows<T: Real>(
+        q0: &[T],
+        q1: &[T],
+        t: &[T],
+        (s0, s1, st): (usize, usize, usize),
+        start: usize,
+        out: &mut [T],
+    ) -> usize {
+        let rows = out.len() / 4;
+        let mut done = 0;
+        while done < rows {
+            let base = start + done;
+            let m = (rows - done).min(LANES);
+            let mut tl = [0.0f64; LANES];
+            for (l, x) in tl.iter_mut().enumerate().take(m) {
+                *x = t[st * (base + l)].to_f64();
             }
-        }
-        let r = slerp_lanes(&a, &b, &tl);
-        for l in 0..m {
-            for c in 0..4 {
-                out[4 * (done + l) + c] = T::from_f64(r[c][l]);
+            let far = tl.iter().any(|x| !(x.abs() <= T_LIMIT));
+            if far {
+                // the lanes compute garbage-free values at t = 0 there; overwritten below
+                tl.iter_mut().for_each(|x| *x = if x.abs() <= T_LIMIT { *x } else { 0.0 });
             }
-        }
-        if far {
+            let mut a = [[0.0f64; LANES]; 4];
+            let mut b = [[0.0f64; LANES]; 4];
+            a[3] = [1.0; LANES];
+            b[3] = [1.0; LANES];
             for l in 0..m {
-                let i = base + l;
-                if !(t[st * i].to_f64().abs() <= T_LIMIT) {
-                    let o = &mut out[4 * (done + l)..4 * (done + l + 1)];
-                    Quat::load(&q0[4 * s0 * i..]).slerp(Quat::load(&q1[4 * s1 * i..]), t[st * i]).store(o);
+                for c in 0..4 {
+                    a[c][l] = q0[4 * s0 * (base + l) + c].to_f64();
+                    b[c][l] = q1[4 * s1 * (base + l) + c].to_f64();
                 }
             }
+            let r = slerp_lanes(&a, &b, &tl);
+            for l in 0..m {
+                for c in 0..4 {
+                    out[4 * (done + l) + c] = T::from_f64(r[c][l]);
+                }
+            }
+            if far {
+                for l in 0..m {
+                    let i = base + l;
+                    if !(t[st * i].to_f64().abs() <= T_LIMIT) {
+                        let o = &mut out[4 * (done + l)..4 * (done + l + 1)];
+                        Quat::load(&q0[4 * s0 * i..]).slerp(Quat::load(&q1[4 * s1 * i..]), t[st * i]).store(o);
+                    }
+                }
+            }
+            done += m;
         }
-        done += m;
+        done
     }
-    done
 }
 
-/// Unit quaternions of rotation vectors, `Quat::from_scaled_axis`'s formula
-/// `(r·sinc(|r|/2)/2, cos(|r|/2))` with [`sinc_cos`] on lane blocks, in f64 for both float
-/// types (libm's `sin`/`cos` and the scalar series were ~90% of the time). Returns the rows
-/// written: all of them. As in [`slerp_rows`], the last short block is padded (zero vectors)
-/// and a row whose half angle is beyond the reduction's range (or NaN) takes the scalar
-/// formula on its own, so every row's result is independent of its position in the batch.
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
-pub(crate) fn from_rotvec_rows<T: Real>(r: &[T], start: usize, out: &mut [T]) -> usize {
-    let rows = out.len() / 4;
-    let mut done = 0;
-    while done < rows {
-        let m = (rows - done).min(LANES);
-        let v: [[T; LANES]; 3] =
-            if m == LANES { load_rows(r, 1, start + done) } else { load_rows_padded(r, start + done, m, [T::ZERO; 3]) };
-        let mut vf = [[0.0f64; LANES]; 3];
-        let mut half = [0.0; LANES];
-        for l in 0..LANES {
-            for c in 0..3 {
-                vf[c][l] = v[c][l].to_f64();
+crate::simd::simd_kernel! {
+    /// Unit quaternions of rotation vectors, `Quat::from_scaled_axis`'s formula
+    /// `(r·sinc(|r|/2)/2, cos(|r|/2))` with [`sinc_cos`] on lane blocks, in f64 for both float
+    /// types (libm's `sin`/`cos` and the scalar series were ~90% of the time). Returns the rows
+    /// written: all of them. As in [`slerp_rows`], the last short block is padded (zero vectors)
+    /// and a row whose half angle is beyond the reduction's range (or NaN) takes the scalar
+    /// formula on its own, so every row's result is independent of its position in the batch.
+    pub(crate) fn from_rotvec_rows<T: Real>(r: &[T], start: usize, out: &mut [T]) -> usize {
+        let rows = out.len() / 4;
+        let mut done = 0;
+        while done < rows {
+            let m = (rows - done).min(LANES);
+            let v: [[T; LANES]; 3] =
+                if m == LANES { load_rows(r, 1, start + done) } else { load_rows_padded(r, start + done, m, [T::ZERO; 3]) };
+            let mut vf = [[0.0f64; LANES]; 3];
+            let mut half = [0.0; LANES];
+            for l in 0..LANES {
+                for c in 0..3 {
+                    vf[c][l] = v[c][l].to_f64();
+                }
+                half[l] = (vf[0][l] * vf[0][l] + vf[1][l] * vf[1][l] + vf[2][l] * vf[2][l]).sqrt() * 0.5;
             }
-            half[l] = (vf[0][l] * vf[0][l] + vf[1][l] * vf[1][l] + vf[2][l] * vf[2][l]).sqrt() * 0.5;
-        }
-        let far = half.iter().any(|h| !(*h <= T_LIMIT));
-        if far {
-            half.iter_mut().for_each(|h| *h = if *h <= T_LIMIT { *h } else { 0.0 });
-        }
-        let (s, c) = sinc_cos(&half);
-        let rows_out = &mut out[4 * done..4 * (done + m)];
-        for l in 0..m {
-            let k = 0.5 * s[l];
-            rows_out[4 * l..4 * l + 4].copy_from_slice(&[
-                T::from_f64(vf[0][l] * k),
-                T::from_f64(vf[1][l] * k),
-                T::from_f64(vf[2][l] * k),
-                T::from_f64(c[l]),
-            ]);
-        }
-        if far {
+            let far = half.iter().any(|h| !(*h <= T_LIMIT));
+            if far {
+                half.iter_mut().for_each(|h| *h = if *h <= T_LIMIT { *h } else { 0.0 });
+            }
+            let (s, c) = sinc_cos(&half);
+            let rows_out = &mut out[4 * done..4 * (done + m)];
             for l in 0..m {
-                let h = (vf[0][l] * vf[0][l] + vf[1][l] * vf[1][l] + vf[2][l] * vf[2][l]).sqrt() * 0.5;
-                if !(h <= T_LIMIT) {
-                    let row = &r[3 * (start + done + l)..];
-                    Quat::from_scaled_axis(crate::vec3::Vec3::load(row)).store(&mut rows_out[4 * l..4 * l + 4]);
+                let k = 0.5 * s[l];
+                rows_out[4 * l..4 * l + 4].copy_from_slice(&[
+                    T::from_f64(vf[0][l] * k),
+                    T::from_f64(vf[1][l] * k),
+                    T::from_f64(vf[2][l] * k),
+                    T::from_f64(c[l]),
+                ]);
+            }
+            if far {
+                for l in 0..m {
+                    let h = (vf[0][l] * vf[0][l] + vf[1][l] * vf[1][l] + vf[2][l] * vf[2][l]).sqrt() * 0.5;
+                    if !(h <= T_LIMIT) {
+                        let row = &r[3 * (start + done + l)..];
+                        Quat::from_scaled_axis(crate::vec3::Vec3::load(row)).store(&mut rows_out[4 * l..4 * l + 4]);
+                    }
                 }
             }
+            done += m;
         }
-        done += m;
+        done
     }
-    done
 }
 
 /// The scalar slerp for the rows the lane path left (see [`slerp_rows`]).
@@ -504,7 +537,9 @@ mod tests {
         }
     }
 
-    fn compare<T: Real>(n: usize, offset: usize, scalar_t: bool, tol_ulps: f64) {
+    type SlerpKernel<T> = fn(&[T], &[T], &[T], (usize, usize, usize), usize, &mut [T]) -> usize;
+
+    fn compare<T: Real>(kernel: SlerpKernel<T>, n: usize, offset: usize, scalar_t: bool, tol_ulps: f64) {
         let mut s = 11u64 + n as u64;
         let mut q0 = vec![T::from_f64(0.0); 4 * (n + offset)];
         let mut q1 = q0.clone();
@@ -532,7 +567,7 @@ mod tests {
         let tt = if scalar_t { &tt[3..4] } else { tt };
         let mut fast = vec![T::from_f64(0.0); 4 * n];
         let mut slow = fast.clone();
-        let done = slerp_rows(a, b, tt, strides, 0, &mut fast);
+        let done = kernel(a, b, tt, strides, 0, &mut fast);
         assert_eq!(done, n);
         slerp_rest(a, b, tt, strides, done, &mut fast[4 * done..]);
         slerp_rest(a, b, tt, strides, 0, &mut slow);
@@ -558,9 +593,44 @@ mod tests {
     fn lane_path_equals_the_scalar_path_for_any_length_alignment_and_dtype() {
         for n in [0, 1, 7, 8, 9, 15, 16, 17, 100, 1003] {
             for offset in [0, 1, 3] {
-                compare::<f64>(n, offset, false, 4.0);
-                compare::<f64>(n, offset, true, 4.0);
-                compare::<f32>(n, offset, false, 4.0);
+                compare::<f64>(slerp_rows, n, offset, false, 4.0);
+                compare::<f64>(slerp_rows, n, offset, true, 4.0);
+                compare::<f32>(slerp_rows, n, offset, false, 4.0);
+            }
+        }
+    }
+
+    /// The AVX-512, AVX2 and baseline builds that `QUATKIT_SIMD` chooses between, each
+    /// called directly (on a CPU without a build's instructions, its portable fallback runs).
+    #[test]
+    fn every_simd_build_stays_within_the_bound_of_the_scalar_path() {
+        let f64_builds: [SlerpKernel<f64>; 3] =
+            [slerp_rows::avx512::slerp_rows, slerp_rows::avx2::slerp_rows, slerp_rows::baseline::slerp_rows];
+        let f32_builds: [SlerpKernel<f32>; 3] =
+            [slerp_rows::avx512::slerp_rows, slerp_rows::avx2::slerp_rows, slerp_rows::baseline::slerp_rows];
+        for n in [1, 64, 130, 1003] {
+            for k in 0..3 {
+                compare::<f64>(f64_builds[k], n, 1, false, 4.0);
+                compare::<f64>(f64_builds[k], n, 0, true, 4.0);
+                compare::<f32>(f32_builds[k], n, 0, false, 4.0);
+            }
+        }
+        let mut s = 5u64;
+        let r: Vec<f64> = (0..3 * 200).map(|i| (2.0 * lcg(&mut s) - 1.0) * [1e-9, 0.5, 3.0, 2e3][i % 4]).collect();
+        let rotvec_builds: [fn(&[f64], usize, &mut [f64]) -> usize; 3] = [
+            from_rotvec_rows::avx512::from_rotvec_rows,
+            from_rotvec_rows::avx2::from_rotvec_rows,
+            from_rotvec_rows::baseline::from_rotvec_rows,
+        ];
+        for build in rotvec_builds {
+            let mut out = vec![0.0; 4 * 200];
+            assert_eq!(build(&r, 0, &mut out), 200);
+            for i in 0..200 {
+                let want = Quat::from_scaled_axis(crate::vec3::Vec3::load(&r[3 * i..])).to_array();
+                for c in 0..4 {
+                    let scale = if c == 3 { 1.0 } else { want[c].abs() };
+                    assert!((out[4 * i + c] - want[c]).abs() <= 4.0 * f64::EPSILON * scale, "row {i} comp {c}");
+                }
             }
         }
     }
