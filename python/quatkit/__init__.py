@@ -1,7 +1,9 @@
 """quatkit: quaternions, rotations and rotation interpolation.
 
-Conventions
------------
+Notes
+-----
+The conventions, everywhere in the package:
+
 - Quaternions are stored scalar-last, ``[x, y, z, w]`` (as scipy, glam, glTF, ROS);
   every function that takes or returns components has ``scalar_first=``.
 - Hamilton product (``ij = k``); active rotations of column vectors; right-handed frames.
@@ -53,6 +55,7 @@ __all__ = [
     "simd_level",
     "__version__",
 ]
+
 
 def __getattr__(name: str) -> str:
     """``quatkit.__version__``: the installed distribution's version, read from its metadata
