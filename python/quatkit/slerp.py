@@ -63,7 +63,7 @@ def slerp(
     approximate : bool, optional
         Use Eberly's (2011) trigonometry-free series (16 terms) instead of the exact
         weights: shorter arc only, exact at t = 0 and 1; measured max component error
-        8.8e-7 and angle error 7.4e-7 rad over 4D angles up to pi/2 and t in [0, 1]
+        1.05e-6 and angle error 7.4e-7 rad over 4D angles up to pi/2 and t in [0, 1]
         (exact slerp: 2 eps). Default False.
     out : ndarray, optional
         Where to write the result (C-contiguous, right shape and dtype).

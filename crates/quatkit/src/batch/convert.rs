@@ -100,12 +100,19 @@ pub fn from_mrp<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
 /// Unit quaternions of Euler angles (3 per element) for `seq`; errors on non-finite input.
 pub fn from_euler<T: Real>(angles: &[T], seq: EulerSeq, out: &mut [T]) -> Result<()> {
     check_finite("angles", angles, 3)?;
-    // libm's sin_cos: a lane version (the commit 'from_euler on lane blocks', 2.3x faster) took the
-    // near-gimbal-lock round trip of tests/test_accuracy.py to 1.67e-15 rad, over its
-    // 1e-15 bound, and was taken out
-    map(angles, 3, out, 4, |_, x, o| {
+    let scalar = |_: usize, x: &[T], o: &mut [T]| {
         Quat::from_euler(seq, [x[0], x[1], x[2]]).store(o);
         Ok(())
+    };
+    // On lane blocks where fma is in hardware: the lane sine/cosine is libm's to the last bit
+    // but for 0.4% of inputs (an ulp off at rounding boundaries; a plain series differed in
+    // 11% and moved the near-gimbal-lock round trip of tests/test_accuracy.py over its bound).
+    // The baseline build has no fma instruction: libm there.
+    if crate::simd::level() == crate::simd::SimdLevel::Baseline {
+        return map(angles, 3, out, 4, scalar);
+    }
+    map_blocks(angles, 3, out, 4, scalar, |input, first, rows| {
+        super::euler_lanes::from_euler_rows(input, seq, first, rows)
     })
 }
 
