@@ -68,8 +68,52 @@ __all__ = [
 ]
 
 
-def _keyframes(times: Any, rotations: Any, minimum: int, name: str):
+    "METHODS",
+    "method_table",
+
+def method_table() -> str:
+    """The methods of :data:`METHODS` as a Markdown table (the README's, generated).
+
+    Returns
+    -------
+    str
+        One row per method: name, class, continuity, whether it passes through the keys,
+        its parameters and what to pick it for.
+
+    Examples
+    --------
+    >>> from quatkit.interpolate import method_table
+    >>> print(method_table().splitlines()[2])
+    | `step` | `GltfSampler` | none (steps) | yes | - | hold each key until the next (glTF STEP) |
+    """
+    rows = [
+        "| method | class | continuity | through keys | parameters | pick it for |",
+        "|---|---|---|---|---|---|",
+    ]
+    for m in METHODS:
+        continuity = m["continuity"]
+        if m["continuity_note"]:
+            continuity += f", {m['continuity_note']}"
+        through = {"yes": "yes", "no": "no"}.get(
+            m["through_keys"], f"with `{m['through_keys']}=True`"
+        )
+        params = ", ".join(f"`{p['name']}`" for p in m["params"]) or "-"
+        cells = [f"`{m['name']}`", f"`{m['class']}`", continuity, through, params]
+        rows.append("| " + " | ".join(cells + [m["description"]]) + " |")
+    return "\n".join(rows)
+
+
+def _keyframes(
+    times: Any, rotations: Any, minimum: int, name: str
+) -> tuple[np.ndarray, np.ndarray, Any]:
     """Validated ``(times, quats)`` arrays of one dtype, with messages naming the index."""
+#: The curve methods, from the Rust registry (``quatkit::spline::registry``), in its order:
+#: one dict per method with ``name`` (the CLI's ``--method``), ``class`` (its class here, or
+#: ``RotationSpline``), ``params`` (each ``name``, ``kind``, ``choices``, ``default``,
+#: ``description``), ``continuity``, ``continuity_note``, ``through_keys`` (``"yes"``,
+#: ``"no"`` or the flag that makes it pass through them), ``min_keys``, ``aligns_keys`` and
+#: ``description``. :mod:`quatkit.tracks`, the CLI, the README's table and the tests read it.
+METHODS: tuple[dict[str, Any], ...] = tuple(_core.methods())
     if isinstance(rotations, Rotation):
         if rotations.single:
             raise ValueError("`rotations` must be a sequence of rotations, not a single one.")

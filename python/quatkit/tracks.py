@@ -46,17 +46,35 @@ def _needs_poses(name: str) -> Callable[[np.ndarray, Rotation], Any]:
     return build
 
 
+#: Keyword arguments a track's curve gets besides the registry's defaults: a track's keys are
+#: meant to be reached, so the B-spline interpolates them.
+_TRACK_ARGUMENTS: dict[str, dict[str, Any]] = {"bspline": {"interpolating": True}}
+
+#: Registry methods a track does not offer: ``gltf`` samples stored glTF data (a track's
+#: ``step`` is its STEP); methods with a required parameter (``hermite``'s angular
+#: velocities) cannot be built from keys alone.
+_NOT_FOR_TRACKS = {"gltf"}
+
+
+def _rotation_method(entry: dict[str, Any]) -> Callable[[np.ndarray, Rotation], Any]:
+    """The ``(times, Rotation) -> curve`` builder of a registry entry."""
+    if entry["name"] == "step":
+        return _step
+    cls = RotationSpline if entry["class"] == "RotationSpline" else getattr(qi, entry["class"])
+    extra = _TRACK_ARGUMENTS.get(entry["name"])
+    if extra is None:
+        return cls
+    return lambda times, rotations: cls(times, rotations, **extra)
+
+
 #: Interpolation methods by their command-line name: ``(times, Rotation) -> curve`` with the
 #: ``quatkit.interpolate`` interface (call, ``angular_velocity``).
 METHODS: dict[str, Callable[[np.ndarray, Rotation], Any]] = {
-    "step": _step,
-    "slerp": qi.PiecewiseSlerp,
-    "catmull-rom": qi.CatmullRom,
-    "squad": qi.Squad,
-    "kochanek-bartels": qi.KochanekBartels,
-    "bspline": lambda t, r: qi.CumulativeBSpline(t, r, interpolating=True),
-    "min-accel": qi.MinimumAccelerationSpline,
-    "rotation-spline": RotationSpline,
+    **{
+        m["name"]: _rotation_method(m)
+        for m in qi.METHODS
+        if m["name"] not in _NOT_FOR_TRACKS and all(p["default"] != "required" for p in m["params"])
+    },
     # Pose methods: registered here so that every name check and listing sees them; built by
     # :func:`pose_curve` from rotations *and* translations (a rotation-only call says so).
     "sclerp": _needs_poses("sclerp"),

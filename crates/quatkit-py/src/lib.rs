@@ -13,7 +13,6 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use quatkit::{batch, Error, EulerSeq, Real};
 
-mod spline;
 mod views;
 
 use views::{check_apart, input, views};
@@ -521,7 +520,19 @@ fn simd_detected() -> &'static str {
     quatkit::simd::SimdLevel::detected().name()
 }
 
-// after the macros: rigid.rs uses `dispatch!` and `kernel!`
+/// Checks key times for every Python caller with the crate's own rule (finite, strictly
+/// increasing, a span inside the float range): the one implementation of that check.
+mod spline;
+#[pyfunction]
+fn check_times(times: &Bound<'_, PyAny>) -> PyResult<()> {
+    dispatch!(times, |T| {
+        let t = views::input::<T>(times, "times")?;
+        quatkit::spline::validate_times(t, 0).map_err(kernel_error)
+    })
+}
+
+    m.add_function(wrap_pyfunction!(spline::methods, m)?)?;
+// after the macros: rigid.rs uses `dispatch!` and `kernel!`, spline.rs `dispatch!`
 mod rigid;
 
 /// quatkit's compiled kernels. Use the `quatkit` package, not this module.
