@@ -520,20 +520,9 @@ fn simd_detected() -> &'static str {
     quatkit::simd::SimdLevel::detected().name()
 }
 
-/// Checks key times for every Python caller with the crate's own rule (finite, strictly
-/// increasing, a span inside the float range): the one implementation of that check.
-mod spline;
-#[pyfunction]
-fn check_times(times: &Bound<'_, PyAny>) -> PyResult<()> {
-    dispatch!(times, |T| {
-        let t = views::input::<T>(times, "times")?;
-        quatkit::spline::validate_times(t, 0).map_err(kernel_error)
-    })
-}
-
-    m.add_function(wrap_pyfunction!(spline::methods, m)?)?;
 // after the macros: rigid.rs uses `dispatch!` and `kernel!`, spline.rs `dispatch!`
 mod rigid;
+mod spline;
 
 /// quatkit's compiled kernels. Use the `quatkit` package, not this module.
 #[pymodule]
@@ -542,6 +531,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<spline::Spline>()?;
     m.add_function(wrap_pyfunction!(spline::check_option, m)?)?;
+    m.add_function(wrap_pyfunction!(spline::methods, m)?)?;
     m.add_function(wrap_pyfunction!(check_times, m)?)?;
     m.add_function(wrap_pyfunction!(compose, m)?)?;
     m.add_function(wrap_pyfunction!(compose_normalized, m)?)?;
