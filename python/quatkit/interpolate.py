@@ -65,11 +65,18 @@ __all__ = [
     "bezier_nd",
     "ArcLengthSpline",
     "reparameterize_by_arc_length",
-]
-
-
     "METHODS",
     "method_table",
+]
+
+#: The curve methods, from the Rust registry (``quatkit::spline::registry``), in its order:
+#: one dict per method with ``name`` (the CLI's ``--method``), ``class`` (its class here, or
+#: ``RotationSpline``), ``params`` (each ``name``, ``kind``, ``choices``, ``default``,
+#: ``description``), ``continuity``, ``continuity_note``, ``through_keys`` (``"yes"``,
+#: ``"no"`` or the flag that makes it pass through them), ``min_keys``, ``aligns_keys`` and
+#: ``description``. :mod:`quatkit.tracks`, the CLI, the README's table and the tests read it.
+METHODS: tuple[dict[str, Any], ...] = tuple(_core.methods())
+
 
 def method_table() -> str:
     """The methods of :data:`METHODS` as a Markdown table (the README's, generated).
@@ -103,17 +110,8 @@ def method_table() -> str:
     return "\n".join(rows)
 
 
-def _keyframes(
-    times: Any, rotations: Any, minimum: int, name: str
-) -> tuple[np.ndarray, np.ndarray, Any]:
+def _keyframes(times: Any, rotations: Any, minimum: int, name: str):
     """Validated ``(times, quats)`` arrays of one dtype, with messages naming the index."""
-#: The curve methods, from the Rust registry (``quatkit::spline::registry``), in its order:
-#: one dict per method with ``name`` (the CLI's ``--method``), ``class`` (its class here, or
-#: ``RotationSpline``), ``params`` (each ``name``, ``kind``, ``choices``, ``default``,
-#: ``description``), ``continuity``, ``continuity_note``, ``through_keys`` (``"yes"``,
-#: ``"no"`` or the flag that makes it pass through them), ``min_keys``, ``aligns_keys`` and
-#: ``description``. :mod:`quatkit.tracks`, the CLI, the README's table and the tests read it.
-METHODS: tuple[dict[str, Any], ...] = tuple(_core.methods())
     if isinstance(rotations, Rotation):
         if rotations.single:
             raise ValueError("`rotations` must be a sequence of rotations, not a single one.")
