@@ -405,9 +405,14 @@ impl<T: Real> Curve<T> {
     /// assert_eq!(c.eval(5.0).unwrap(), keys.keys()[1]);
     /// ```
     pub fn eval(&self, t: T) -> Result<Quat<T>> {
-        let mut q = [T::ZERO; 4];
-        self.piecewise.eval(&[t], self.mode, &mut q).map_err(single)?;
-        Ok(Quat::from_array(q))
+        // the scalar segment formula: a one-element call of the batch evaluator costs ~20x
+        // more (measured 1.1 us against 22 us per time on the loaded 2-core test machine)
+        let q = self.piecewise.eval_one(t, self.mode, 0).map_err(single)?;
+        if q.is_finite() {
+            Ok(q)
+        } else {
+            Err(Error::Overflow { what: "curve", index: None })
+        }
     }
 
     /// The rotations at every time of `ts`, into `out` (one per time).
@@ -438,9 +443,12 @@ impl<T: Real> Curve<T> {
     }
 
     fn angular(&self, t: T, order: u8, frame: Frame) -> Result<Vec3<T>> {
-        let mut w = [T::ZERO; 3];
-        self.piecewise.eval_angular(&[t], order, frame, self.mode, &mut w).map_err(single)?;
-        Ok(Vec3::new(w[0], w[1], w[2]))
+        let w = self.piecewise.eval_angular_one(t, order, frame, self.mode, 0).map_err(single)?;
+        if w.is_finite() {
+            Ok(w)
+        } else {
+            Err(Error::Overflow { what: "curve", index: None })
+        }
     }
 
     /// The angular velocity at `t` in `frame` (rad per unit time), exact (automatic
