@@ -1,6 +1,6 @@
-//! The scalar fast forms against closed-form references: `Quat::mul_vec3` (the scaled
-//! two-cross-product form) against Rodrigues' rotation formula on the axis and angle the
-//! quaternion was built from, for unit and non-unit quaternions, and `Quat::slerp_approx`
+//! Scalar forms against closed-form references: `Quat::mul_vec3` against Rodrigues'
+//! rotation formula on the axis and angle the quaternion was built from, for unit and
+//! non-unit quaternions, and `Quat::slerp_approx`
 //! (Eberly's series) against the closed form of slerp along one axis,
 //! `q0·(n·sin(tφ/2), cos(tφ/2))`, within its documented error.
 

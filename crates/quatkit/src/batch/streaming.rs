@@ -14,9 +14,8 @@
 //! (`Quat::renormalize` of a product, `Quat::mul_vec3`, `Quat::to_mat3`) written out in the
 //! same operation order, so results are bit-for-bit those of the scalar code (tested).
 
-use crate::quat::{matrix_entries, Quat};
+use crate::quat::matrix_entries;
 use crate::real::Real;
-use crate::vec3::Vec3;
 
 /// Calls `f(a_row, b_row, out_row)` for the rows `start..start + out.len()/WO` of operands of
 /// widths `WA`, `WB` given once (stride 0) or per row (1). Rows paired one to one are walked
@@ -75,8 +74,9 @@ crate::simd::simd_kernel! {
 }
 
 crate::simd::simd_kernel! {
-    /// `q·v·q*` (or with `q*` when `inverse`) by `Quat::mul_vec3`'s formula, for the rows
-    /// `start..start + out.len()/3`. Returns the rows written (all of them).
+    /// `q·v·q*` (or with `q*` when `inverse`), `Quat::mul_vec3`'s form: the rotation matrix
+    /// (`s = 2/|q|²`) times `v`, for the rows `start..start + out.len()/3`. Returns the rows
+    /// written (all of them).
     pub(crate) fn rotate_rows<T: Real>(
         q: &[T],
         v: &[T],
@@ -87,10 +87,15 @@ crate::simd::simd_kernel! {
     ) -> usize {
         // `q*` is `q` with the vector part negated (exact), so one loop serves both directions
         let sign = if inverse { -T::ONE } else { T::ONE };
-        // `Quat::mul_vec3` itself (inlined: the same arithmetic, bit-identical results)
+        // `Quat::mul_vec3` (`to_mat3` times `v`) written out in the same operation order
         each_row::<T, 4, 3, 3>((q, sq), (v, sv), start, out, |u, x, o| {
-            let q = Quat::from_xyzw(u[0] * sign, u[1] * sign, u[2] * sign, u[3]);
-            o.copy_from_slice(&q.mul_vec3(Vec3::new(x[0], x[1], x[2])).to_array());
+            let m = matrix_entries(u[0] * sign, u[1] * sign, u[2] * sign, u[3]);
+            let (vx, vy, vz) = (x[0], x[1], x[2]);
+            o.copy_from_slice(&[
+                m[0] * vx + m[1] * vy + m[2] * vz,
+                m[3] * vx + m[4] * vy + m[5] * vz,
+                m[6] * vx + m[7] * vy + m[8] * vz,
+            ]);
         })
     }
 }
@@ -109,6 +114,7 @@ crate::simd::simd_kernel! {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::quat::Quat;
 
     fn quats<T: Real>(n: usize, seed: u64) -> Vec<T> {
         let mut s = seed;
