@@ -264,9 +264,11 @@ class Spline:
     def _run(self, fn, t: np.ndarray, width: int, *args):
         flat = contiguous(t).reshape(-1)
         out = np.empty((flat.size, width), self.times.dtype)
-        lo, hi = self.times[0], self.times[-1]
-        subject = "evaluation times"
-        kernel(fn, flat, *args, out, batch_shape=t.shape or (1,), subject=subject, lo=lo, hi=hi)
+        try:
+            fn(flat, *args, out)
+        except _core.KernelError as exc:  # (the key range is read for the message only)
+            lo, hi = self.times[0], self.times[-1]
+            raise kernel_error(exc, "evaluation times", t.shape or (1,), lo=lo, hi=hi) from None
         out = out.reshape(t.shape + (width,))
         return out if self._narrow is None else out.astype(self._narrow)
 
