@@ -8,6 +8,10 @@
 //! lock tests, the placement of the angles, the wrapping to `[-π, π)`), so lock decisions are
 //! identical for f64 and angles agree to the polynomial's ulp or two; the tests compare the
 //! two paths element by element.
+//!
+//! The other way, `from_euler_rows` builds the quaternions of Euler angles from half-angle
+//! sines and cosines on all lanes (`sin_cos_lanes`, libm's values but for 0.4% of inputs,
+//! then one ulp off) and multiplies the three elementary quaternions on lanes.
 
 use core::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI};
 
