@@ -14,6 +14,7 @@ from __future__ import annotations
 from typing import Any, Callable
 
 import numpy as np
+from numpy.typing import DTypeLike
 
 from . import _core
 from ._messages import kernel_error, position
@@ -45,7 +46,7 @@ def result_dtype(*arrays: np.ndarray) -> np.dtype:
     return F32 if arrays else F64
 
 
-def as_float_array(value: Any, name: str, dtype: np.dtype | None = None) -> np.ndarray:
+def as_float_array(value: Any, name: str, dtype: DTypeLike | None = None) -> np.ndarray:
     """``value`` as a float32/float64 ndarray (no copy if it already is one).
 
     Raises ``TypeError`` for complex, object or string data.
@@ -101,7 +102,7 @@ def _to_float32(arr: np.ndarray, name: str) -> np.ndarray:
     return out
 
 
-def _plain_numbers(values: list) -> bool:
+def _plain_numbers(values: list[Any]) -> bool:
     """Whether a short list holds only Python floats and ints (not bool or str)."""
     if len(values) > 16:
         return False

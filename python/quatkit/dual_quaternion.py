@@ -12,13 +12,16 @@ inverses, exp, log and powers are ``_core.dq_*`` kernels.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from . import _core
 from ._arrays import F32, F64, as_float_array, batch_index, contiguous
 from ._messages import kernel_error
+
+if TYPE_CHECKING:
+    from .rigid_transform import RigidTransform
 
 __all__ = ["DualQuaternion"]
 
@@ -106,7 +109,7 @@ class DualQuaternion:
             raise TypeError(f"Expected a RigidTransform, got {type(tf)}.")
         return DualQuaternion._raw(tf.as_dual_quat())
 
-    def to_rigid_transform(self):
+    def to_rigid_transform(self) -> RigidTransform:
         """The rigid transforms of these dual quaternions, normalized first (unit real
         part, dual part orthogonal to it); a zero real part is an error.
 
@@ -149,7 +152,6 @@ class DualQuaternion:
         >>> d = DualQuaternion.from_rigid_transform(tf)
         >>> DualQuaternion([0, 0, 0, 1, 0, 0, 0, 0]).as_array(scalar_first=True)
         array([1., 0., 0., 0., 0., 0., 0., 0.])
-
         """
         return self._d[..., _SWAP_OUT] if scalar_first else self._d.copy()
 
@@ -198,7 +200,7 @@ class DualQuaternion:
             b = np.ascontiguousarray(np.broadcast_to(b, shape + (8,)))
         return a, b
 
-    def __mul__(self, other: Any):
+    def __mul__(self, other: Any) -> DualQuaternion:
         """Product ``a·b`` (``b`` applied first, for unit ones), or a scalar multiple."""
         if isinstance(other, DualQuaternion):
             a, b = self._pair(other)
@@ -212,25 +214,25 @@ class DualQuaternion:
         dtype = self._d.dtype if s.dtype != F64 or self._d.dtype == F64 else F64
         return np.ascontiguousarray(self._d * s.astype(dtype)[..., None])
 
-    def __rmul__(self, other: Any):
+    def __rmul__(self, other: Any) -> DualQuaternion:
         s = np.asarray(other)
         if s.dtype.kind not in "fiub":
             return NotImplemented
         return DualQuaternion._raw(self._scaled(s))
 
-    def __truediv__(self, other: Any):
+    def __truediv__(self, other: Any) -> DualQuaternion:
         s = np.asarray(other)
         if s.dtype.kind not in "fiub":
             return NotImplemented
         return DualQuaternion._raw(np.ascontiguousarray(self._d / s[..., None]))
 
-    def __add__(self, other: Any):
+    def __add__(self, other: Any) -> DualQuaternion:
         if not isinstance(other, DualQuaternion):
             return NotImplemented
         a, b = self._pair(other)
         return DualQuaternion._raw(a + b)
 
-    def __sub__(self, other: Any):
+    def __sub__(self, other: Any) -> DualQuaternion:
         if not isinstance(other, DualQuaternion):
             return NotImplemented
         a, b = self._pair(other)
@@ -268,7 +270,6 @@ class DualQuaternion:
         >>> d = DualQuaternion.from_rigid_transform(tf)
         >>> (d * d.conj()).normalized().as_array().round(12)
         array([0., 0., 0., 1., 0., 0., 0., 0.])
-
         """
         d = self._d.copy()
         d[..., [0, 1, 2, 4, 5, 6]] *= -1
@@ -288,7 +289,6 @@ class DualQuaternion:
         >>> d = DualQuaternion.from_rigid_transform(tf)
         >>> DualQuaternion([0, 0, 0, 1, 1, 0, 0, 0]).dual_conj().as_array()
         array([ 0.,  0.,  0.,  1., -1., -0., -0., -0.])
-
         """
         d = self._d.copy()
         d[..., 4:] *= -1
@@ -309,7 +309,6 @@ class DualQuaternion:
         >>> d = DualQuaternion.from_rigid_transform(tf)
         >>> d.norm().round(12)
         array([1., 0.])
-
         """
         return _core.dq_norm(self._d)
 
@@ -327,7 +326,6 @@ class DualQuaternion:
         >>> d = DualQuaternion.from_rigid_transform(tf)
         >>> DualQuaternion(2 * d.as_array()).normalized().norm().round(12)
         array([1., 0.])
-
         """
         return DualQuaternion._raw(_run(_core.dq_normalize, self.shape, self._d))
 
@@ -345,7 +343,6 @@ class DualQuaternion:
         >>> d = DualQuaternion.from_rigid_transform(tf)
         >>> (d * d.inverse()).as_array().round(12) + 0.0
         array([0., 0., 0., 1., 0., 0., 0., 0.])
-
         """
         return DualQuaternion._raw(_run(_core.dq_inverse, self.shape, self._d))
 
@@ -364,7 +361,6 @@ class DualQuaternion:
         >>> d = DualQuaternion.from_rigid_transform(tf)
         >>> bool(np.allclose(d.log().exp().as_array(), d.as_array()))
         True
-
         """
         try:
             return DualQuaternion._raw(_core.dq_exp(self._d))
@@ -385,7 +381,6 @@ class DualQuaternion:
         >>> d = DualQuaternion.from_rigid_transform(tf)
         >>> d.log().as_array()[:4].round(12)       # half the rotation vector, real part 0
         array([0. , 0. , 0.5, 0. ])
-
         """
         return DualQuaternion._raw(_run(_core.dq_ln, self.shape, self._d))
 

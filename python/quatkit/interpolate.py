@@ -41,13 +41,16 @@ method                        continuity   through keys  use it for
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._arrays import as_float_array, contiguous, kernel
 from ._messages import TEXTS, check_option, kernel_error, position
+from ._typing import FloatArray
 from .rigid_spline import RigidSpline  # noqa: F401  (poses: quatkit.interpolate.RigidSpline)
 from .rotation import Rotation
 
@@ -110,7 +113,9 @@ def method_table() -> str:
     return "\n".join(rows)
 
 
-def _keyframes(times: Any, rotations: Any, minimum: int, name: str):
+def _keyframes(
+    times: Any, rotations: Any, minimum: int, name: str
+) -> tuple[np.ndarray, np.ndarray, Any]:
     """Validated ``(times, quats)`` arrays of one dtype, with messages naming the index."""
     if isinstance(rotations, Rotation):
         if rotations.single:
@@ -202,7 +207,7 @@ def _velocities(value: Any, times: np.ndarray, free_rows: bool) -> np.ndarray:
     return contiguous(w)
 
 
-def _rebuild(cls: type, args: tuple, kwargs: dict) -> Any:
+def _rebuild(cls: type, args: tuple[Any, ...], kwargs: dict[str, Any]) -> Any:
     """Unpickling: build the curve again from its validated constructor inputs."""
     return cls(*args, **kwargs)
 
@@ -261,7 +266,7 @@ class Spline:
     def _times(self, t: Any) -> np.ndarray:
         return as_float_array(t, "t", dtype=self.times.dtype)
 
-    def _run(self, fn, t: np.ndarray, width: int, *args):
+    def _run(self, fn: Callable[..., Any], t: np.ndarray, width: int, *args: Any) -> FloatArray:
         flat = contiguous(t).reshape(-1)
         out = np.empty((flat.size, width), self.times.dtype)
         try:
@@ -298,7 +303,6 @@ class Spline:
         >>> s([0.0, 1.0]).as_rotvec().round(12)
         array([[0. , 0. , 0. ],
                [0. , 0. , 0.5]])
-
         """
         tt = self._times(t)
         return Rotation._from_raw(self._run(self._core.eval, tt, 4, self._extrapolate))
@@ -325,7 +329,6 @@ class Spline:
         >>> s = PiecewiseSlerp([0, 2], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1]]))
         >>> s.angular_velocity(1.0).round(12)
         array([0. , 0. , 0.5])
-
         """
         return self._angular(t, 1, frame)
 
@@ -351,7 +354,6 @@ class Spline:
         >>> s = PiecewiseSlerp([0, 2], Rotation.from_rotvec([[0, 0, 0], [0, 0, 1]]))
         >>> s.angular_acceleration(1.0).round(12)     # slerp turns at constant speed
         array([0., 0., 0.])
-
         """
         return self._angular(t, 2, frame)
 
@@ -369,7 +371,7 @@ class Spline:
         caller's own arrays, so changing those after the build changes the pickle too."""
         self._recipe = (args, kwargs)
 
-    def __reduce__(self):
+    def __reduce__(self) -> tuple[Any, ...]:
         recipe = getattr(self, "_recipe", None)
         if recipe is None:
             raise TypeError(
@@ -410,7 +412,14 @@ class PiecewiseSlerp(Spline):
     array([135.,   0.,   0.])
     """
 
-    def __init__(self, times, rotations, *, extrapolate: str = "clamp", align: bool = True):
+    def __init__(
+        self,
+        times: ArrayLike,
+        rotations: Rotation | ArrayLike,
+        *,
+        extrapolate: str = "clamp",
+        align: bool = True,
+    ) -> None:
         t, q, narrow = _keyframes(times, rotations, 2, "PiecewiseSlerp")
         super().__init__(_build(_core.Spline.slerp, t, q, align), t, q, extrapolate, narrow)
         self._keep(t, _as_given(q, narrow), extrapolate=extrapolate, align=align)
@@ -448,8 +457,8 @@ class CatmullRom(Spline):
 
     def __init__(
         self,
-        times,
-        rotations,
+        times: ArrayLike,
+        rotations: Rotation | ArrayLike,
         *,
         parameterization: str = "time",
         extrapolate: str = "clamp",
@@ -498,7 +507,14 @@ class Squad(Spline):
     True
     """
 
-    def __init__(self, times, rotations, *, extrapolate: str = "clamp", align: bool = True):
+    def __init__(
+        self,
+        times: ArrayLike,
+        rotations: Rotation | ArrayLike,
+        *,
+        extrapolate: str = "clamp",
+        align: bool = True,
+    ) -> None:
         t, q, narrow = _keyframes(times, rotations, 2, "Squad")
         super().__init__(_build(_core.Spline.squad, t, q, align), t, q, extrapolate, narrow)
         self._keep(t, _as_given(q, narrow), extrapolate=extrapolate, align=align)
@@ -540,8 +556,8 @@ class KochanekBartels(Spline):
 
     def __init__(
         self,
-        times,
-        rotations,
+        times: ArrayLike,
+        rotations: Rotation | ArrayLike,
         *,
         tension: Any = 0.0,
         continuity: Any = 0.0,
@@ -599,9 +615,9 @@ class Hermite(Spline):
 
     def __init__(
         self,
-        times,
-        rotations,
-        angular_velocities,
+        times: ArrayLike,
+        rotations: Rotation | ArrayLike,
+        angular_velocities: ArrayLike,
         *,
         frame: str = "body",
         extrapolate: str = "clamp",
@@ -651,8 +667,8 @@ class CumulativeBSpline(Spline):
 
     def __init__(
         self,
-        times,
-        rotations,
+        times: ArrayLike,
+        rotations: Rotation | ArrayLike,
         *,
         interpolating: bool = False,
         extrapolate: str = "clamp",
@@ -708,8 +724,8 @@ class MinimumAccelerationSpline(Spline):
 
     def __init__(
         self,
-        times,
-        rotations,
+        times: ArrayLike,
+        rotations: Rotation | ArrayLike,
         *,
         angular_velocities: Any = None,
         extrapolate: str = "clamp",
@@ -755,7 +771,14 @@ class GltfSampler(Spline):
     array([0., 0., 0., 1.])
     """
 
-    def __init__(self, times, values, interpolation: str = "LINEAR", *, extrapolate: str = "clamp"):
+    def __init__(
+        self,
+        times: ArrayLike,
+        values: ArrayLike,
+        interpolation: str = "LINEAR",
+        *,
+        extrapolate: str = "clamp",
+    ) -> None:
         if interpolation not in ("STEP", "LINEAR", "CUBICSPLINE"):
             raise ValueError(
                 f"`interpolation` must be 'STEP', 'LINEAR' or 'CUBICSPLINE', got {interpolation!r}"
@@ -903,14 +926,18 @@ class ArcLengthSpline(Spline):
     array([0. , 0. , 1.5])
     """
 
+    _GAUSS_X: np.ndarray
+    _GAUSS_W: np.ndarray
     _GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(8)
+    _edges: np.ndarray
+    _cumulative: np.ndarray
 
     def __init__(self, spline: Spline, subdivisions: int = 16):
         if not isinstance(spline, Spline):
             raise TypeError("`spline` must be one of the quatkit.interpolate curves")
         if isinstance(spline, ArcLengthSpline):
             spline = spline.base
-        self.base = spline
+        self.base: Spline = spline
         self._core = spline._core
         self._extrapolate = spline._extrapolate
         self.times = spline.times

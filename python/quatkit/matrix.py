@@ -20,7 +20,8 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, contiguous, kernel, position
+from ._arrays import as_float_array, contiguous, kernel
+from ._messages import position
 from .rotation import Rotation
 
 __all__ = [
@@ -64,7 +65,6 @@ class PolarResult:
     >>> Q, S = polar(np.diag([1.0, 2.0, 3.0]))
     >>> np.diag(S)
     array([1., 2., 3.])
-
     """
 
     Q: np.ndarray
@@ -206,7 +206,6 @@ class AffineParts:
     >>> parts = decompose_affine(np.diag([2.0, 3.0, 4.0, 1.0]))
     >>> parts.k, parts.f
     (array([2., 3., 4.]), array(1.))
-
     """
 
     t: np.ndarray

@@ -206,7 +206,7 @@ def _samples(key_times, samples: int) -> int:
     return int(min(max(samples, 4 * (len(key_times) - 1) + 1), 20_000))
 
 
-def _speed_panel(ax, curves, key_times, t):
+def _speed_panel(ax, curves, key_times, t) -> None:
     top = 0.0
     for label, curve in curves.items():
         speed = np.linalg.norm(curve.angular_velocity(t), axis=-1)
@@ -220,7 +220,7 @@ def _speed_panel(ax, curves, key_times, t):
     ax.set_title(f"Angular speed ({keys})", fontsize=10, loc="left")
 
 
-def _sphere_panel(ax, curves, keys, t, axis):
+def _sphere_panel(ax, curves, keys, t, axis) -> None:
     u, v = np.mgrid[0 : 2 * np.pi : 37j, 0 : np.pi : 19j]
     ax.plot_wireframe(
         np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v), color="0.88", linewidth=0.5
@@ -245,7 +245,7 @@ def _sphere_panel(ax, curves, keys, t, axis):
     ax.set_title(f"Path of the body {name} axis", fontsize=10, loc="left")
 
 
-def _euler_panel(ax, curves, t, sequence):
+def _euler_panel(ax, curves, t, sequence) -> None:
     from .io import unwrap_degrees
 
     styles = ["-", "--", ":"]

@@ -7,12 +7,15 @@ inverse, norm, exp, log and powers are Rust kernels.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from . import _core
 from ._arrays import as_float_array, batch_index, contiguous, kernel, result_dtype
+
+if TYPE_CHECKING:
+    from .rotation import Rotation
 
 __all__ = ["Quaternion"]
 
@@ -34,7 +37,7 @@ _F32_MAX = float(np.finfo(np.float32).max)
 def _finite(q: np.ndarray, what: str) -> Quaternion:
     """``q`` wrapped, after checking that element-wise arithmetic did not overflow."""
     if not np.all(np.isfinite(q)):
-        where = np.argwhere(~np.all(np.isfinite(q), axis=-1))[0] if q.ndim > 1 else ()
+        where: Any = np.argwhere(~np.all(np.isfinite(q), axis=-1))[0] if q.ndim > 1 else ()
         at = (
             f" First at index {tuple(int(i) for i in where)}."
             if len(where) > 1
@@ -71,6 +74,7 @@ class Quaternion:
     """
 
     __slots__ = ("_q",)
+    _q: np.ndarray
     __array_priority__ = 20
 
     def __init__(self, components: Any, *, scalar_first: bool = False):
@@ -152,7 +156,6 @@ class Quaternion:
         >>> from quatkit import Quaternion
         >>> Quaternion([1.0, 2.0, 3.0, 4.0]).to_array(scalar_first=True)
         array([4., 1., 2., 3.])
-
         """
         return np.roll(self._q, 1, axis=-1) if scalar_first else self._q.copy()
 
@@ -183,7 +186,7 @@ class Quaternion:
     def __repr__(self) -> str:
         return "Quaternion(" + np.array2string(self._q, separator=", ", prefix="Quaternion(") + ")"
 
-    def __eq__(self, other: Any):  # type: ignore[override]
+    def __eq__(self, other: Any) -> Any:  # element-wise, as numpy
         if not isinstance(other, Quaternion):
             return NotImplemented
         return np.all(self._q == other._q, axis=-1)
@@ -427,7 +430,7 @@ class Quaternion:
             )
         )
 
-    def to_rotation(self):
+    def to_rotation(self) -> Rotation:
         """The rotations of these quaternions (normalized first).
 
         Returns

@@ -625,7 +625,7 @@ class RigidTransform:
                 f"{v.shape[:-1]}"
             ) from None
 
-    def __mul__(self, other: Any):
+    def __mul__(self, other: Any) -> RigidTransform:
         """Composition: ``(p * q).apply(v) == p.apply(q.apply(v))``."""
         if not isinstance(other, RigidTransform):
             return NotImplemented

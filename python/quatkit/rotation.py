@@ -30,6 +30,7 @@ from collections.abc import Callable, Iterable, Iterator
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._arrays import (
@@ -197,7 +198,7 @@ class Rotation:
 
     def __init__(
         self,
-        quat: Any,
+        quat: ArrayLike,
         normalize: bool = True,
         copy: bool = True,
         scalar_first: bool = False,
@@ -245,7 +246,7 @@ class Rotation:
     # -- construction ----------------------------------------------------------------
 
     @staticmethod
-    def from_quat(quat: Any, *, scalar_first: bool = False) -> Rotation:
+    def from_quat(quat: ArrayLike, *, scalar_first: bool = False) -> Rotation:
         """Initialize from quaternions.
 
         Parameters
@@ -281,7 +282,7 @@ class Rotation:
         return Rotation(quat, normalize=True, scalar_first=scalar_first)
 
     @staticmethod
-    def from_matrix(matrix: Any, *, assume_valid: bool = False) -> Rotation:
+    def from_matrix(matrix: ArrayLike, *, assume_valid: bool = False) -> Rotation:
         """Initialize from rotation matrices.
 
         Matrices that are not orthogonal (to a few eps) are mapped to the nearest rotation
@@ -319,7 +320,7 @@ class Rotation:
         return Rotation._from_raw(out)
 
     @staticmethod
-    def from_rotvec(rotvec: Any, degrees: bool = False) -> Rotation:
+    def from_rotvec(rotvec: ArrayLike, degrees: bool = False) -> Rotation:
         """Initialize from rotation vectors (axis times angle).
 
         Parameters
@@ -349,7 +350,7 @@ class Rotation:
         return _from_vectors3(_core.from_rotvec, np.deg2rad(r) if degrees else r, "rotvec")
 
     @staticmethod
-    def from_mrp(mrp: Any) -> Rotation:
+    def from_mrp(mrp: ArrayLike) -> Rotation:
         """Initialize from Modified Rodrigues Parameters ``axis * tan(angle / 4)``.
 
         Parameters
@@ -371,7 +372,7 @@ class Rotation:
         return _from_vectors3(_core.from_mrp, vectors3(mrp, "mrp", "mrp"), "mrp")
 
     @staticmethod
-    def from_euler(seq: str, angles: Any, degrees: bool = False) -> Rotation:
+    def from_euler(seq: str, angles: ArrayLike, degrees: bool = False) -> Rotation:
         """Initialize from Euler angles.
 
         Parameters
@@ -427,7 +428,9 @@ class Rotation:
         return Rotation._from_raw(out)
 
     @staticmethod
-    def from_davenport(axes: Any, order: str, angles: Any, degrees: bool = False) -> Rotation:
+    def from_davenport(
+        axes: ArrayLike, order: str, angles: ArrayLike, degrees: bool = False
+    ) -> Rotation:
         """Initialize from Davenport angles: rotations about up to 3 arbitrary axes.
 
         Parameters
@@ -643,7 +646,10 @@ class Rotation:
 
     @staticmethod
     def align_vectors(
-        a: Any, b: Any, weights: Any = None, return_sensitivity: bool = False
+        a: ArrayLike,
+        b: ArrayLike,
+        weights: ArrayLike | None = None,
+        return_sensitivity: bool = False,
     ) -> tuple[Rotation, float] | tuple[Rotation, float, FloatArray]:
         """The rotation that best maps vectors ``b`` onto ``a`` (Wahba's problem).
 
@@ -768,7 +774,7 @@ class Rotation:
 
     # -- representations out -----------------------------------------------------------
 
-    def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> np.ndarray:
+    def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> FloatArray:
         """Quaternions, shape (..., 4), scalar last unless ``scalar_first``.
 
         ``canonical`` picks ``w >= 0`` (ties broken on the first non-zero component).
@@ -799,7 +805,7 @@ class Rotation:
             q = np.roll(q, 1, axis=-1)
         return q
 
-    def as_matrix(self) -> np.ndarray:
+    def as_matrix(self) -> FloatArray:
         """Rotation matrices, shape (..., 3, 3).
 
         Returns
@@ -818,7 +824,7 @@ class Rotation:
         # the kernel allocates the (..., 3, 3) result; rotations are never invalid here
         return _core.to_matrix(self._quat)
 
-    def as_matrix4(self, *, opengl: bool = False) -> np.ndarray:
+    def as_matrix4(self, *, opengl: bool = False) -> FloatArray:
         """Homogeneous 4x4 matrices ``[[R, 0], [0, 1]]``, shape (..., 4, 4).
 
         With ``opengl=True`` returns shape (..., 16): each matrix in column-major order,
@@ -842,7 +848,7 @@ class Rotation:
         out = self._map(_core.to_matrix4, 16, bool(opengl))
         return out if opengl else out.reshape(self._quat.shape[:-1] + (4, 4))
 
-    def as_rotvec(self, degrees: bool = False) -> np.ndarray:
+    def as_rotvec(self, degrees: bool = False) -> FloatArray:
         """Rotation vectors (axis times angle, ``|r| <= pi``), shape (..., 3).
 
         Parameters
@@ -863,7 +869,7 @@ class Rotation:
         r = _core.to_rotvec(self._quat)
         return np.rad2deg(r) if degrees else r
 
-    def as_mrp(self) -> np.ndarray:
+    def as_mrp(self) -> FloatArray:
         """Modified Rodrigues Parameters of the shortest rotation, shape (..., 3).
 
         Returns
@@ -926,7 +932,7 @@ class Rotation:
         return np.rad2deg(out) if degrees else out
 
     def as_davenport(
-        self, axes: Any, order: str, degrees: bool = False, *, suppress_warnings: bool = False
+        self, axes: ArrayLike, order: str, degrees: bool = False, *, suppress_warnings: bool = False
     ) -> FloatArray:
         """Davenport angles about three axes (consecutive ones orthogonal), shape (..., 3).
 
@@ -1018,7 +1024,7 @@ class Rotation:
 
     # -- operations ------------------------------------------------------------------------
 
-    def apply(self, vectors: Any, inverse: bool = False) -> np.ndarray:
+    def apply(self, vectors: ArrayLike, inverse: bool = False) -> FloatArray:
         """Rotate vectors, shape (..., 3), broadcasting against the rotations.
 
         Parameters
@@ -1272,7 +1278,7 @@ class Rotation:
         # compared in float64: a tolerance beyond float32's range (1e300) must not overflow
         return np.asarray(angles, dtype=np.float64)[()] < atol
 
-    def slerp(self, other: Rotation, t: Any) -> Rotation:
+    def slerp(self, other: Rotation, t: ArrayLike) -> Rotation:
         """Spherical linear interpolation from ``self`` (t=0) to ``other`` (t=1).
 
         Shortest arc, uniform angular velocity; ``t`` broadcasts against the rotations and
@@ -1304,9 +1310,10 @@ class Rotation:
         """
         if not isinstance(other, Rotation):
             raise TypeError("`other` must be a Rotation")
-        return run(_core.slerp, self, other, t, 4, None, Rotation)  # as quatkit.slerp does
+        rot: Rotation = run(_core.slerp, self, other, t, 4, None, Rotation)  # as quatkit.slerp
+        return rot
 
-    def mean(self, weights: Any = None, axis: Any = None) -> Rotation:
+    def mean(self, weights: ArrayLike | None = None, axis: Any = None) -> Rotation:
         """Weighted chordal mean (Markley et al. 2007), over ``axis`` (default all).
 
         Parameters

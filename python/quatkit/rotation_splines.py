@@ -12,6 +12,7 @@ keys stay float32, and ``RotationSpline`` evaluates its angular rate and acceler
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -25,7 +26,7 @@ from .rotation import Rotation
 __all__ = ["Slerp", "RotationSpline"]
 
 
-def _scipy_keys(times: Any, rotations: Any, cls: str):
+def _scipy_keys(times: Any, rotations: Any, cls: str) -> tuple[np.ndarray, np.ndarray]:
     if not isinstance(rotations, Rotation):
         raise TypeError("`rotations` must be a `Rotation` instance.")
     q = rotations._quat  # unit and C-contiguous already; the core does not write to it
@@ -85,7 +86,7 @@ def _narrow(out: Any, wide: bool) -> Any:
     return out.astype(np.float32)
 
 
-def _build(builder, t: np.ndarray, q: np.ndarray, cls: str, *args: Any):
+def _build(builder: Callable[..., Any], t: np.ndarray, q: np.ndarray, cls: str, *args: Any) -> Any:
     """``builder(t, q, *args)``, with its complaints about ``times`` in scipy's words (the
     Rust builders check the times in one pass, which is cheaper than checking them here)."""
     try:
@@ -96,7 +97,7 @@ def _build(builder, t: np.ndarray, q: np.ndarray, cls: str, *args: Any):
         raise kernel_error(exc, None, t.shape) from None
 
 
-def _scipy_times(t: Any, dtype) -> tuple[np.ndarray, bool]:
+def _scipy_times(t: Any, dtype: np.dtype) -> tuple[np.ndarray, bool]:
     tt = as_float_array(t, "times", dtype=dtype)
     if tt.ndim > 1:
         raise ValueError("`times` must be at most 1-dimensional.")
@@ -227,7 +228,9 @@ class RotationSpline(Spline):
         self.rotations = rotations
         self._keep(t, rotations, extrapolate=extrapolate)  # for pickling (Spline.__reduce__)
 
-    def __call__(self, times: Any, order: int = 0):
+    def __call__(  # type: ignore[override]  # scipy's signature: times and a derivative order
+        self, times: Any, order: int = 0
+    ) -> Rotation | np.ndarray:
         """Rotations (order 0), angular rates (1) or accelerations (2) at ``times``.
 
         Parameters
@@ -259,6 +262,7 @@ class RotationSpline(Spline):
             raise ValueError("`order` must be 0, 1 or 2.")
         tt, single = _scipy_times(times, self.dtype)
         t1 = np.atleast_1d(tt)
+        out: Rotation | np.ndarray
         if order == 0:
             out = super().__call__(t1)
         else:

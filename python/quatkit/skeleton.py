@@ -249,7 +249,7 @@ class Skeleton:
             depth[j] = 0 if p < 0 else depth[p] + 1
         #: Joint indices per hierarchy level (roots first); one batched product per level.
         self.levels = [np.flatnonzero(depth == d) for d in range(int(depth.max()) + 1)]
-        self._curves: dict[str, Any] = {}
+        self._curves: dict[tuple[Any, ...], Any] = {}
         if bones is None:
             bones = [(int(p), j) for j, p in enumerate(self.parents) if p >= 0]
         self.bones = [(int(p), int(c)) for p, c in bones]
@@ -280,7 +280,9 @@ class Skeleton:
         (['a', 'b'], [0.0, 1.0, 0.0])
         """
         times = clip.times
-        rotations, translations, rests = [], [], []
+        rotations: list[Optional[Keys]] = []
+        translations: list[Optional[Keys]] = []
+        rests = []
         for joint, cols in zip(clip.joints, clip.channel_slices()):
             values = clip.frames[:, cols]
             rests.append(joint.offset)
@@ -391,7 +393,11 @@ class Skeleton:
             rest_t[k] = nd.get("translation", [0, 0, 0])
             rest_r[k] = nd.get("rotation", [0, 0, 0, 1])
             rest_s[k] = nd.get("scale", [1, 1, 1])
-        props = {"rotation": [None] * n, "translation": [None] * n, "scale": [None] * n}
+        props: dict[str, list[Optional[Keys]]] = {
+            "rotation": [None] * n,
+            "translation": [None] * n,
+            "scale": [None] * n,
+        }
         for ch in anim.channels:
             if ch.path in props and ch.node in index:
                 props[ch.path][index[ch.node]] = Keys(ch.times, ch.key_values, ch)
@@ -522,6 +528,33 @@ class Skeleton:
         rule = "slerp" if method == "native" else method
         return _tracks().vector_curve(k.times, k.values, rule, np.clip(t, k.times[0], k.times[-1]))
 
+    def _pose(self, j: int, t: np.ndarray, method: str):
+        """Joint ``j``'s local rotation and translation at ``t`` by the pose curve of
+        ``method`` (``tracks.pose_curve``) through its keys: rotation and translation keys
+        on the union of their times, each property evaluated there by its own keys (its
+        sampler for glTF, else slerp or linear, so exact at its own keys), the rest value
+        where a property is not animated. BVH: the root's position channels move by screw
+        motion; a joint with a fixed offset keeps it (the relative poses are rotations)."""
+        kr, kt = self.rotations[j], self.translations[j]
+        animated = [k for k in (kr, kt) if k is not None and len(k.times) > 1]
+        if not animated:
+            rest = self._vector(self.translations, self.rest_translations, j, t, "slerp")
+            return self._rotation(j, t, "slerp"), rest
+        key = ("pose", method, j)
+        if key not in self._curves:
+            union = np.unique(np.concatenate([k.times for k in animated]))
+
+            def rule(k):
+                return "native" if k is not None and k.native is not None else "slerp"
+
+            q = self._rotation(j, union, rule(kr))
+            tr = self._vector(self.translations, self.rest_translations, j, union, rule(kt))
+            curve = _tracks().pose_curve(union, Rotation.from_quat(q), tr, method)
+            self._curves[key] = (union, curve)
+        union, curve = self._curves[key]
+        poses = curve(np.clip(t, union[0], union[-1]))
+        return poses.rotation.as_quat(), poses.translation
+
     def _local(self, t, method: str):
         """Flat times -> (linear (N, J, 3, 3), translation (N, J, 3), quats (N, J, 4))."""
         self._check_method(method)
@@ -637,8 +670,8 @@ class Skeleton:
                 f"{'local' if what == 'local' else 'world'}_matrices"
             )
         n = lin.shape[:2]
-        rot = Rotation.from_matrix(lin.reshape(-1, 3, 3)).as_quat().reshape(n + (4,))
-        rot = Rotation.from_quat(rot.reshape(shape + rot.shape[1:]))
+        quat = Rotation.from_matrix(lin.reshape(-1, 3, 3)).as_quat().reshape(n + (4,))
+        rot = Rotation.from_quat(quat.reshape(shape + quat.shape[1:]))
         return RigidTransform.from_components(p.reshape(shape + p.shape[1:]), rot)
 
     def local_poses(self, t, method: str = "slerp"):

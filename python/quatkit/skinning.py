@@ -103,7 +103,9 @@ def blend(transforms: RigidTransform, weights: Any, method: str = "dlb"):
     return RigidTransform._from_pose(out)
 
 
-def skin(vertices: Any, transforms: RigidTransform, weights: Any, method: str = "dlb"):
+def skin(
+    vertices: Any, transforms: RigidTransform, weights: Any, method: str = "dlb"
+) -> np.ndarray:
     """Skinned vertex positions: each vertex moved by its blend of the bones.
 
     Parameters
@@ -148,7 +150,9 @@ def skin(vertices: Any, transforms: RigidTransform, weights: Any, method: str = 
     return _skin_checked(vertices, transforms, weights, method)
 
 
-def _skin_checked(vertices: Any, transforms: RigidTransform, weights: Any, method: str):
+def _skin_checked(
+    vertices: Any, transforms: RigidTransform, weights: Any, method: str
+) -> np.ndarray:
     v = as_float_array(vertices, "vertices").astype(F64, copy=False)
     if v.ndim != 2 or v.shape[1] != 3:
         raise ValueError(f"Expected `vertices` to have shape (m, 3), got {v.shape}.")
@@ -163,7 +167,9 @@ def _skin_checked(vertices: Any, transforms: RigidTransform, weights: Any, metho
     return _core.pose_apply(b._pose, np.ascontiguousarray(v), False)
 
 
-def candy_wrapper(n_rings: int = 24, n_around: int = 32, twist: float = np.pi):
+def candy_wrapper(
+    n_rings: int = 24, n_around: int = 32, twist: float = np.pi
+) -> tuple[np.ndarray, RigidTransform, np.ndarray]:
     """The classic test of skinning: a unit-radius tube along x from 0 to 2, bone 0 at rest
     and bone 1 twisted by ``twist`` about x, weights ramping from bone 0 to bone 1 between
     x = 0.5 and 1.5. Returns ``(vertices, bones, weights)``.
@@ -183,7 +189,7 @@ def candy_wrapper(n_rings: int = 24, n_around: int = 32, twist: float = np.pi):
     vertices = np.stack([xx, np.cos(aa), np.sin(aa)], axis=-1).reshape(-1, 3)
     s = np.clip(vertices[:, 0] - 0.5, 0.0, 1.0)
     weights = np.stack([1 - s, s], axis=1)
-    bones = RigidTransform.from_rotation(Rotation.from_rotvec([[0, 0, 0], [twist, 0, 0]]))
+    bones = RigidTransform.from_rotation(Rotation.from_rotvec([[0.0, 0.0, 0.0], [twist, 0.0, 0.0]]))
     return vertices, bones, weights
 
 

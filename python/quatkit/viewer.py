@@ -38,14 +38,14 @@ import html
 import json
 import os
 from pathlib import Path
-from typing import Optional, Sequence
+from typing import Any, Optional, Sequence
 
 import numpy as np
 
 from .io import atomic_output
 from .rotation import Rotation
+from .skeleton import Skeleton
 from .tracks import (
-    Skeleton,
     Track,
     curve,
     evaluate,
@@ -110,7 +110,8 @@ def page_data(track: Track, methods: Sequence[str], fps: float = 60.0, duration:
             # the pose curve: rotation and position together; |ω| of the body twist
             c = pose_curve(track.times, track.rotations, track.translations, name)
             tf = c(t)
-            q, pos = tf.rotation.as_quat(), np.array(tf.translation)
+            q = tf.rotation.as_quat()
+            pos: np.ndarray | None = np.array(tf.translation)
             speed = np.linalg.norm(c.velocity(t)[:, :3], axis=-1)
         else:
             c = curve(track.times, track.rotations, name)
@@ -125,12 +126,14 @@ def page_data(track: Track, methods: Sequence[str], fps: float = 60.0, duration:
             "speed": np.round(speed, 5).tolist(),
         }
         if moving:
+            assert pos is not None
             data[name]["positions"] = np.round(pos, 6).tolist()
     playback = (t1 - t0) / duration if duration > 0 else 1.0
     keys = {"times": track.times.tolist(), "quats": track.rotations.as_quat().tolist()}
     if moving:
         # a rigid track: the page moves the box along its path, drawn round the centre of
         # the keys and scaled by their extent (``radius``, at least 1e-9)
+        assert track.translations is not None  # moving: the track has translations
         keys["positions"] = track.translations.tolist()
         every = np.concatenate([track.translations] + [d["positions"] for d in data.values()])
         centre = (every.min(axis=0) + every.max(axis=0)) / 2
@@ -162,7 +165,7 @@ def skeleton_page_data(
     joint: Optional[str] = None,
     duration: float = 0.0,
     **_ignored,
-) -> dict:
+) -> dict[str, Any]:
     """The JSON a skeleton page embeds (see the module docstring for the layout): the
     hierarchy, rest poses, the slerp local poses at the key times, each other method's
     quantized difference from slerp, the box the motion spans and the selected joint.
@@ -240,7 +243,7 @@ def skeleton_page_data(
     positions = np.concatenate([p[:, drawn], skeleton.end_site_positions(grid), tip_pos], axis=1)
     low, high = positions.min(axis=(0, 1)), positions.max(axis=(0, 1))
     size = float(np.linalg.norm(high - low)) or 1.0
-    per_method = {}
+    per_method: dict[str, Any] = {}
     for name in methods:
         if name == "slerp":
             per_method[name] = {}
@@ -441,7 +444,12 @@ def page(
     return template.replace("__TITLE__", name).replace("__DATA__", data)
 
 
-def write_page(path: str | os.PathLike, track: Track, methods=None, **kw) -> Path:
+def write_page(
+    path: str | os.PathLike[str],
+    track: Track | Skeleton,
+    methods: Optional[Sequence[str]] = None,
+    **kw: Any,
+) -> Path:
     """Write the viewer page to ``path`` (atomically) and return the path.
 
     Parameters

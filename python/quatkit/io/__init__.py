@@ -33,9 +33,12 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Optional
+from typing import TYPE_CHECKING, Optional
 
 from ..tracks import Track
+
+if TYPE_CHECKING:
+    from ..skeleton import Skeleton
 from ._common import (
     REPRESENTATIONS,
     WIDTH,
@@ -63,7 +66,7 @@ __all__ = [
 KINDS = {".json": "json", ".csv": "csv", ".gltf": "gltf", ".glb": "gltf", ".bvh": "bvh"}
 
 
-def kind_of(path: str | os.PathLike) -> str:
+def kind_of(path: str | os.PathLike[str]) -> str:
     """``json``, ``csv``, ``gltf`` or ``bvh`` from the suffix; ``ValueError`` otherwise.
 
     Parameters
@@ -96,7 +99,7 @@ def kind_of(path: str | os.PathLike) -> str:
 
 
 def read_tracks(
-    path: str | os.PathLike, animation: Optional[int | str] = None, strict: bool = True
+    path: str | os.PathLike[str], animation: Optional[int | str] = None, strict: bool = True
 ) -> list[Track]:
     """Every track in the file at ``path`` (see the module docstring for what a track is in
     each format).
@@ -154,8 +157,8 @@ def read_tracks(
 
 
 def read_skeleton(
-    path: str | os.PathLike, animation: Optional[int | str] = None, strict: bool = True
-):
+    path: str | os.PathLike[str], animation: Optional[int | str] = None, strict: bool = True
+) -> Skeleton:
     """The joint tree of a BVH or glTF file as a :class:`quatkit.tracks.Skeleton`, for
     forward kinematics (``joint_positions(t)``, ``world_poses(t)``, ...).
 
@@ -228,7 +231,7 @@ def pick_track(tracks: list[Track], name: Optional[str], source: str = "") -> Tr
 
 
 def write_tracks(
-    path: str | os.PathLike,
+    path: str | os.PathLike[str],
     tracks: list[Track],
     rotation: str = "quat",
     sequence: str = "",

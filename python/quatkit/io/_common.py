@@ -188,7 +188,7 @@ def _install_signal_cleanup(tmp: str):
 
 
 @contextmanager
-def atomic_output(path: str | os.PathLike, mode: str = "w") -> Iterator:
+def atomic_output(path: str | os.PathLike[str], mode: str = "w") -> Iterator:
     """Open a temporary file beside ``path`` and rename it over ``path`` only when the block
     ends without an exception, so a failed write never leaves a partial file.
 
@@ -254,7 +254,7 @@ def atomic_output(path: str | os.PathLike, mode: str = "w") -> Iterator:
         restore()
 
 
-def read_text(path: str | os.PathLike) -> str:
+def read_text(path: str | os.PathLike[str]) -> str:
     """A text file's contents; unreadable paths and bad encodings become one-line errors."""
     try:
         return Path(path).read_text(encoding="utf-8")

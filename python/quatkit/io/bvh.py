@@ -235,7 +235,11 @@ class Clip:
         return out
 
     def resample(
-        self, fps: float, method: str = "slerp", progress_bar=None, max_frames: int = MAX_FRAMES
+        self,
+        fps: float,
+        method: str = "slerp",
+        progress_bar: Optional[bool] = None,
+        max_frames: int = MAX_FRAMES,
     ) -> Clip:
         """The clip at ``fps`` frames per second over its whole duration, every joint's
         rotations interpolated with ``method`` and written back in the joint's own Euler
@@ -303,7 +307,9 @@ class Clip:
             frames[:, cols] = out
         return Clip(self.joints, 1.0 / fps, frames, self.source)
 
-    def _resample_poses(self, fps, method, progress_bar, max_frames) -> Clip:
+    def _resample_poses(
+        self, fps: float, method: str, progress_bar: Optional[bool], max_frames: int
+    ) -> Clip:
         """:meth:`resample` with a pose method: each joint's (rotation, translation) keys,
         as :meth:`tracks` reads them (root motion from the position channels, the offset
         elsewhere), interpolated together as poses. A constant translation leaves the
@@ -321,6 +327,7 @@ class Clip:
             if rc:
                 angles = euler_channels(dense.rotations, joint.sequence)
                 out[:, rc] = unwrap_degrees(angles, True, start=values[0, rc])
+            assert dense.translations is not None  # pose methods keep translations
             for i in pc:
                 out[:, i] = dense.translations[:, "XYZ".index(joint.channels[i][0])]
             frames[:, cols] = out
@@ -367,7 +374,7 @@ def _short(token: str) -> str:
 class _Tokens:
     """The file as (line, token) pairs with a cursor, for error messages with positions."""
 
-    def __init__(self, text: str, source: str):
+    def __init__(self, text: str, source: str) -> None:
         self.source = source
         self.items = [
             (n, tok) for n, line in enumerate(text.splitlines(), 1) for tok in line.split()
@@ -614,7 +621,7 @@ def loads(text: str, source: str = "<string>", strict: bool = True) -> Clip:
     return clip
 
 
-def read(path: str | os.PathLike, strict: bool = True) -> Clip:
+def read(path: str | os.PathLike[str], strict: bool = True) -> Clip:
     """A :class:`Clip` from a BVH file (``strict=False``: see :func:`loads`).
 
     Parameters
@@ -707,7 +714,7 @@ def dumps(clip: Clip) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write(path: str | os.PathLike, clip: Clip) -> None:
+def write(path: str | os.PathLike[str], clip: Clip) -> None:
     """Write ``clip`` as BVH (atomically).
 
     Parameters

@@ -62,7 +62,7 @@ import struct
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Optional, Union
+from typing import Any, NoReturn, Optional, Union
 from urllib.parse import quote, unquote
 
 import numpy as np
@@ -72,6 +72,7 @@ from ..continuity import sign_continuous
 from ..interpolate import GltfSampler
 from ..rotation import Rotation
 from ..tracks import (
+    MAX_FRAMES,
     Track,
     check_method,
     curve,
@@ -145,7 +146,7 @@ _SCHEME = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*:")
 _STRING = re.compile(rb'"[^"\\]*(?:\\.[^"\\]*)*"', re.DOTALL)
 
 
-def _pygltflib():
+def _pygltflib() -> Any:
     try:
         import pygltflib
     except ImportError as exc:  # pragma: no cover - exercised without the extra
@@ -329,7 +330,7 @@ class Animation:
 class _Source:
     """What a document was read from: its JSON, its folder and its buffers."""
 
-    json: dict
+    json: dict[str, Any]
     folder: Optional[Path]
     buffers: Buffers
     #: where the file animates with KHR_animation_pointer (read past, cannot be written)
@@ -372,7 +373,7 @@ class Document:
     (1, 'lid')
     """
 
-    gltf: object
+    gltf: Any  # pygltflib.GLTF2 (pygltflib has no type information)
     path: str
     animations: list[Animation]
     source: Optional[_Source] = field(default=None, repr=False)
@@ -405,7 +406,9 @@ class Document:
         name = self.gltf.nodes[index].name
         return name if name else f"node{index}"
 
-    def animation_index(self, animation: AnimationKey = None, need: str = "rotation") -> int:
+    def animation_index(
+        self, animation: AnimationKey = None, need: Optional[str] = "rotation"
+    ) -> int:
         """The index of ``animation``: an index, a name, or None for the first animation
         with a ``need`` channel (None: the first animation).
 
@@ -537,11 +540,11 @@ def _json_depth_ok(text: bytes) -> bool:
     return bool(np.cumsum(step).max() <= MAX_JSON_DEPTH)
 
 
-def _reject_constant(name: str):
+def _reject_constant(name: str) -> NoReturn:
     raise ValueError(f"{name} is not a JSON number")
 
 
-def _parse_json(text: bytes, source: str) -> dict:
+def _parse_json(text: bytes, source: str) -> dict[str, Any]:
     if text.startswith(b"\xef\xbb\xbf"):
         text = text[3:]  # a byte order mark is tolerated (the validator only warns)
     try:
@@ -578,7 +581,8 @@ def _parse_glb(data: bytes, source: str) -> tuple[bytes, Optional[bytes]]:
         raise FormatError(f"{source}: GLB version {version}, only 2 is supported")
     if length != len(data):
         raise FormatError(f"{source}: GLB header says {length} bytes, the file has {len(data)}")
-    chunks, offset = [], 12
+    chunks: list[tuple[int, bytes]] = []
+    offset = 12
     while offset < length:
         if offset + 8 > length:
             raise FormatError(f"{source}: GLB chunk header at byte {offset} is cut off")
@@ -604,34 +608,34 @@ def _parse_glb(data: bytes, source: str) -> tuple[bytes, Optional[bytes]]:
 # Structure: types and bounds of every buffer, view and accessor, checked before decoding
 
 
-def _show(value) -> str:
+def _show(value: Any) -> str:
     """A JSON value for a message: strings as Python reprs, everything short."""
     text = repr(value) if isinstance(value, str) else json.dumps(value)
     return text if len(text) <= 40 else text[:37] + "..."
 
 
-def _is_int(value) -> bool:
+def _is_int(value: Any) -> bool:
     return isinstance(value, int) and not isinstance(value, bool)
 
 
 class _Checker:
     """Collects problems in the JSON, each naming its object (``accessors[3]: ...``)."""
 
-    def __init__(self, doc: dict):
+    def __init__(self, doc: dict[str, Any]) -> None:
         self.doc = doc
         self.problems: list[str] = []
 
     def fail(self, message: str) -> None:
         self.problems.append(message)
 
-    def array(self, key: str) -> list:
+    def array(self, key: str) -> list[Any]:
         value = self.doc.get(key, [])
         if not isinstance(value, list):
             self.fail(f"{key} must be an array, not {type(value).__name__}")
             return []
         return value
 
-    def objects(self, key: str) -> list[dict]:
+    def objects(self, key: str) -> list[dict[str, Any]]:
         items = self.array(key)
         for i, item in enumerate(items):
             if not isinstance(item, dict):
@@ -640,8 +644,15 @@ class _Checker:
         return items
 
     def integer(
-        self, obj: dict, key: str, where: str, lo: int = 0, hi=None, default=None, label=None
-    ):
+        self,
+        obj: dict[str, Any],
+        key: str,
+        where: str,
+        lo: int = 0,
+        hi: Optional[int] = None,
+        default: Optional[int] = None,
+        label: Optional[str] = None,
+    ) -> Any:  # an int, or None with the problem recorded
         """``obj[key]`` as an integer in ``[lo, hi)`` (``default`` when absent); None and a
         recorded problem otherwise. ``label`` names an index reference (``target node``),
         whose out-of-range values "do not exist"."""
@@ -662,7 +673,9 @@ class _Checker:
             return None
         return value
 
-    def string(self, obj: dict, key: str, where: str, required: bool = False):
+    def string(
+        self, obj: dict[str, Any], key: str, where: str, required: bool = False
+    ) -> Optional[str]:
         if key not in obj:
             if required:
                 self.fail(f"{where}: {key} is missing")
@@ -674,13 +687,13 @@ class _Checker:
         return value
 
 
-def _element_size(acc: dict) -> tuple[int, int]:
+def _element_size(acc: dict[str, Any]) -> tuple[int, int]:
     """(component size, element size in bytes) of a checked accessor."""
     item = np.dtype(COMPONENTS[acc["componentType"]][0]).itemsize
     return item, item * WIDTHS[acc["type"]]
 
 
-def check_structure(doc: dict, glb_bin: Optional[int] = None) -> list[str]:
+def check_structure(doc: dict[str, Any], glb_bin: Optional[int] = None) -> list[str]:
     """Problems with the types, indices and byte ranges of ``doc``'s buffers, buffer views,
     accessors, nodes, scenes and animations (an empty list: every byte range an accessor
     names lies inside its buffer view and buffer). ``glb_bin`` is the length of a GLB
@@ -770,7 +783,7 @@ def check_structure(doc: dict, glb_bin: Optional[int] = None) -> list[str]:
     return c.problems
 
 
-def _check_hierarchy(c: _Checker, nodes: list[dict]) -> None:
+def _check_hierarchy(c: _Checker, nodes: list[dict[str, Any]]) -> None:
     """Nodes form a forest: one parent each and no cycles (walked in O(nodes), since each
     node has at most one parent), so nothing that walks the hierarchy can loop."""
     parent: dict[int, int] = {}
@@ -798,7 +811,9 @@ def _check_hierarchy(c: _Checker, nodes: list[dict]) -> None:
             state[k] = 2
 
 
-def _check_accessor(c: _Checker, acc: dict, where: str, views: list[dict]) -> None:
+def _check_accessor(
+    c: _Checker, acc: dict[str, Any], where: str, views: list[dict[str, Any]]
+) -> None:
     kind = acc.get("componentType")
     if not _is_int(kind) or kind not in COMPONENTS:
         c.fail(f"{where}: componentType {_show(kind)} is not a glTF component type")
@@ -868,7 +883,9 @@ def _check_accessor(c: _Checker, acc: dict, where: str, views: list[dict]) -> No
                 c.fail(f"{pw}: {n} entries do not fit bufferViews[{v}]")
 
 
-def _check_animation_structure(c: _Checker, anim, where: str, n_acc: int, n_nodes: int):
+def _check_animation_structure(
+    c: _Checker, anim: Any, where: str, n_acc: int, n_nodes: int
+) -> None:
     c.string(anim, "name", where)
     samplers = anim.get("samplers", [])
     channels = anim.get("channels", [])
@@ -993,7 +1010,9 @@ class Buffers:
     b'\\x00\\x01\\x02\\x03'
     """
 
-    def __init__(self, doc: dict, folder: Optional[Path], source: str, blob: Optional[bytes]):
+    def __init__(
+        self, doc: dict[str, Any], folder: Optional[Path], source: str, blob: Optional[bytes]
+    ) -> None:
         self.specs = doc.get("buffers", [])
         self.folder, self.source, self.blob = folder, source, blob
         self.cache: dict[int, bytes] = {}
@@ -1026,7 +1045,7 @@ class Buffers:
 # Decoding accessors
 
 
-def decode_accessor(doc: dict, buffers: Buffers, index: int, source: str) -> np.ndarray:
+def decode_accessor(doc: dict[str, Any], buffers: Buffers, index: int, source: str) -> np.ndarray:
     """Accessor ``index`` of a structurally checked ``doc`` as a float64 array
     ``(count, width)``; normalized integers are mapped to [-1, 1] / [0, 1] as the
     specification says. Bounds are checked once more against the bytes really loaded.
@@ -1103,7 +1122,7 @@ def decode_accessor(doc: dict, buffers: Buffers, index: int, source: str) -> np.
     return out
 
 
-def _channels(doc: dict, buffers: Buffers, a: int, source: str) -> list[Channel]:
+def _channels(doc: dict[str, Any], buffers: Buffers, a: int, source: str) -> list[Channel]:
     anim = doc["animations"][a]
     accessors = doc.get("accessors", [])
     pointer_ok = "KHR_animation_pointer" in (doc.get("extensionsUsed") or [])
@@ -1172,7 +1191,7 @@ def _channels(doc: dict, buffers: Buffers, a: int, source: str) -> list[Channel]
     return out
 
 
-def load_document(path: Union[str, os.PathLike]) -> tuple[dict, Optional[bytes]]:
+def load_document(path: Union[str, os.PathLike[str]]) -> tuple[dict[str, Any], Optional[bytes]]:
     """The JSON object and GLB binary chunk of a file, container and nesting checked.
 
     Parameters
@@ -1220,7 +1239,7 @@ def load_document(path: Union[str, os.PathLike]) -> tuple[dict, Optional[bytes]]
     return _parse_json(text, str(path)), blob
 
 
-def _pygltf_object(doc: dict, blob: Optional[bytes], source: str):
+def _pygltf_object(doc: dict[str, Any], blob: Optional[bytes], source: str) -> Any:
     pygltflib = _pygltflib()
     try:
         with warnings.catch_warnings():
@@ -1236,7 +1255,7 @@ def _pygltf_object(doc: dict, blob: Optional[bytes], source: str):
     return gltf
 
 
-def read(path: Union[str, os.PathLike]) -> Document:
+def read(path: Union[str, os.PathLike[str]]) -> Document:
     """A :class:`Document` from a ``.gltf`` or ``.glb`` file.
 
     Parameters
@@ -1340,7 +1359,7 @@ def storable_times(times: np.ndarray) -> np.ndarray:
 class _Packer:
     """Appends float32 arrays to one binary blob as buffer views and accessors."""
 
-    def __init__(self, doc: dict, blob: bytearray):
+    def __init__(self, doc: dict[str, Any], blob: bytearray) -> None:
         self.doc, self.blob = doc, blob
         self.inputs: dict[bytes, int] = {}
 
@@ -1406,10 +1425,10 @@ def _output_values(ch: Channel, where: str) -> np.ndarray:
     return values
 
 
-def _pack_animations(doc: dict, packer: _Packer, animations: list[Animation]) -> None:
+def _pack_animations(doc: dict[str, Any], packer: _Packer, animations: list[Animation]) -> None:
     doc["animations"] = []
     for a, anim in enumerate(animations):
-        out: dict = {"name": anim.name, "samplers": [], "channels": []}
+        out: dict[str, Any] = {"name": anim.name, "samplers": [], "channels": []}
         for c, ch in enumerate(anim.channels):
             where = f"animation {a} ({anim.name!r}) channel {c} ({ch.path})"
             t32 = _stored_times(ch.times, where)
@@ -1430,7 +1449,7 @@ def _pack_animations(doc: dict, packer: _Packer, animations: list[Animation]) ->
         del doc["animations"]
 
 
-def _extension_refs(obj, word: str, found: list, inside: bool = False) -> None:
+def _extension_refs(obj: Any, word: str, found: list[Any], inside: bool = False) -> None:
     """Append (container, key) for every integer inside an ``extensions`` object whose key
     names ``word`` (``accessor`` or ``bufferView``): indices extensions hold, which
     compaction must renumber too."""
@@ -1445,15 +1464,15 @@ def _extension_refs(obj, word: str, found: list, inside: bool = False) -> None:
             _extension_refs(value, word, found, inside)
 
 
-def _objects(obj, key: str) -> list[dict]:
+def _objects(obj: Any, key: str) -> list[dict[str, Any]]:
     """``obj[key]`` when it is a list of objects (glTF arrays outside the checked core)."""
     items = obj.get(key, []) if isinstance(obj, dict) else []
     return [x for x in items if isinstance(x, dict)] if isinstance(items, list) else []
 
 
-def _accessor_refs(doc: dict) -> list[tuple[Any, Any]]:
+def _accessor_refs(doc: dict[str, Any]) -> list[tuple[Any, Any]]:
     """(container, key) of every accessor index outside the animations."""
-    refs = []
+    refs: list[Any] = []
     for mesh in _objects(doc, "meshes"):
         for prim in _objects(mesh, "primitives"):
             attributes = prim.get("attributes", {})
@@ -1476,7 +1495,7 @@ def _accessor_refs(doc: dict) -> list[tuple[Any, Any]]:
     return refs
 
 
-def _renumber(refs: list, count: int, kind: str, source: str) -> dict[int, int]:
+def _renumber(refs: list[Any], count: int, kind: str, source: str) -> dict[int, int]:
     """Map the indices ``refs`` hold (which must exist) onto 0.. in their old order."""
     for container, key in refs:
         value = container[key]
@@ -1489,7 +1508,7 @@ def _renumber(refs: list, count: int, kind: str, source: str) -> dict[int, int]:
     return mapping
 
 
-def _compact(doc: dict, buffers: Buffers, source: str) -> bytearray:
+def _compact(doc: dict[str, Any], buffers: Buffers, source: str) -> bytearray:
     """Drop the animations and every accessor and buffer view only they used; copy the bytes
     of the views still referenced into one blob (buffer 0) and renumber all references.
     Unreferenced buffers are never read, and none of their bytes reach the output."""
@@ -1536,7 +1555,9 @@ def _compact(doc: dict, buffers: Buffers, source: str) -> bytearray:
     return blob
 
 
-def _image_uris(doc: dict, folder: Optional[Path], out_dir: Path, embed: bool, source: str):
+def _image_uris(
+    doc: dict[str, Any], folder: Optional[Path], out_dir: Path, embed: bool, source: str
+) -> None:
     """Image URIs that still open from the output's folder: relative paths rewritten relative
     to it (or the image embedded as a data URI); data URIs and http(s) URLs kept."""
     for i, image in enumerate(doc.get("images", [])):
@@ -1558,9 +1579,9 @@ def _image_uris(doc: dict, folder: Optional[Path], out_dir: Path, embed: bool, s
             image["uri"] = quote(Path(rel).as_posix())
 
 
-def _serialize(doc: dict, blob: bytearray, path: Path) -> bytes:
+def _serialize(doc: dict[str, Any], blob: bytearray, path: Path) -> bytes:
     blob.extend(b"\0" * (-len(blob) % 4))
-    asset = doc.get("asset") if isinstance(doc.get("asset"), dict) else {}
+    asset: dict[str, Any] = doc["asset"] if isinstance(doc.get("asset"), dict) else {}
     doc["asset"] = {**asset, "version": "2.0", "generator": "quatkit"}
     doc.pop("buffers", None)
     for key in ("accessors", "bufferViews"):
@@ -1568,7 +1589,7 @@ def _serialize(doc: dict, blob: bytearray, path: Path) -> bytes:
             del doc[key]
     is_glb = path.suffix.lower() == ".glb"
     if blob:
-        buffer = {"byteLength": len(blob)}
+        buffer: dict[str, Any] = {"byteLength": len(blob)}
         if not is_glb:
             buffer["uri"] = "data:application/octet-stream;base64," + base64.b64encode(
                 bytes(blob)
@@ -1587,7 +1608,7 @@ def _serialize(doc: dict, blob: bytearray, path: Path) -> bytes:
     return struct.pack("<III", _GLB_MAGIC, 2, 12 + len(chunks)) + chunks
 
 
-def _document_json(doc: Document) -> tuple[dict, Buffers, Optional[Path]]:
+def _document_json(doc: Document) -> tuple[dict[str, Any], Buffers, Optional[Path]]:
     if doc.source is not None:
         return copy.deepcopy(doc.source.json), doc.source.buffers, doc.source.folder
     data = json.loads(doc.gltf.gltf_to_json())
@@ -1597,7 +1618,7 @@ def _document_json(doc: Document) -> tuple[dict, Buffers, Optional[Path]]:
 
 
 def write(
-    path: Union[str, os.PathLike],
+    path: Union[str, os.PathLike[str]],
     doc: Document,
     animations: Optional[list[Animation]] = None,
     embed_images: bool = False,
@@ -1665,7 +1686,7 @@ def resample(
     doc: Document,
     fps: float,
     method: str = "native",
-    progress_bar=None,
+    progress_bar: Optional[bool] = None,
     animation: AnimationKey = None,
     max_frames: Optional[int] = None,
 ) -> list[Animation]:
@@ -1723,8 +1744,8 @@ def resample(
         if (chosen is not None and a != chosen) or not anim.channels:
             out.append(anim)
             continue
-        bound = {} if max_frames is None else {"max_frames": max_frames}
-        t = storable_times(sample_times(*anim.span, fps, **bound))
+        limit = MAX_FRAMES if max_frames is None else max_frames
+        t = storable_times(sample_times(*anim.span, fps, max_frames=limit))
         if is_pose_method(method):
             out.append(Animation(anim.name, _resample_poses(anim.channels, t, method)))
             continue
@@ -1778,7 +1799,7 @@ def _resample_poses(channels: list[Channel], t: np.ndarray, method: str) -> list
 # New documents from tracks
 
 
-def _quat_tangents(times: np.ndarray, quats: np.ndarray, method: str) -> tuple:
+def _quat_tangents(times: np.ndarray, quats: np.ndarray, method: str) -> tuple[Any, ...]:
     """In- and out-tangents dq/dt at the keys of the ``method`` curve through ``quats``:
     dq/dt = ½ (ω, 0) ⊗ q with ω the world-frame angular velocity. ``slerp`` is C0, so its
     one-sided rates (the rotation vector of each segment over its duration) are used."""
@@ -1794,14 +1815,14 @@ def _quat_tangents(times: np.ndarray, quats: np.ndarray, method: str) -> tuple:
     else:
         w_in = w_out = curve(times, rot, method).angular_velocity(times, frame="world")
 
-    def dq(w):
+    def dq(w: np.ndarray) -> np.ndarray:
         v, s = quats[:, :3], quats[:, 3:]
         return 0.5 * np.concatenate([s * w + np.cross(w, v), -np.sum(w * v, axis=1)[:, None]], 1)
 
     return dq(w_in), dq(w_out)
 
 
-def _vector_tangents(times: np.ndarray, values: np.ndarray, method: str) -> tuple:
+def _vector_tangents(times: np.ndarray, values: np.ndarray, method: str) -> tuple[Any, ...]:
     """In- and out-tangents of the vector curve :func:`quatkit.tracks.vector_curve` uses:
     the segment slopes for ``slerp`` (linear), the non-uniform Catmull-Rom tangents
     otherwise."""
@@ -1918,7 +1939,7 @@ def from_tracks(
 
 
 def write_tracks(
-    path: Union[str, os.PathLike],
+    path: Union[str, os.PathLike[str]],
     tracks: list[Track],
     interpolation: str = "LINEAR",
     parents: Optional[list[int]] = None,
