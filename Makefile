@@ -96,6 +96,7 @@ lint: $(STAMP)
 	cargo clippy --workspace --all-targets -- -D warnings
 	$(VENV)/bin/ruff check python tests benchmarks
 	$(VENV)/bin/ruff format --check python tests benchmarks
+	$(PY) -m mypy  # strict, configured in pyproject.toml ([tool.mypy]); stubtest: tests/test_types.py
 
 bench: $(BUILT)
 	$(REQS) bench > $(VENV)/requirements-bench.txt && $(PIP) -r $(VENV)/requirements-bench.txt
