@@ -413,7 +413,18 @@ impl<T: Real> DualQuat<T> {
 
     /// Screw linear interpolation between unit dual quaternions: `a·(a⁻¹·b)^τ` along the
     /// shorter screw (the relative motion's rotation taken with `w ≥ 0`): constant angular and
-    /// linear velocity, exact for pure translations, identical poses and half turns.
+    /// linear velocity, exact for pure translations, identical poses and half turns. Computed
+    /// from the nearer end (`b·(b⁻¹·a)^(1−τ)` for `τ > ½`), so `τ = 1` gives `b`.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// let a = DualQuat::from_rotation_translation(Quat::IDENTITY, Vec3::new(0.0f64, 0.0, 0.0));
+    /// let quarter = Quat::from_axis_angle(Vec3::Z, core::f64::consts::FRAC_PI_2);
+    /// let b = DualQuat::from_rotation_translation(quarter, Vec3::new(0.0, 0.0, 2.0));
+    /// let mid = a.sclerp(b, 0.5); // an eighth turn about z, halfway up the axis
+    /// assert!((mid.translation() - Vec3::new(0.0, 0.0, 1.0)).length() < 1e-15);
+    /// assert!((mid.real.angle_between(Quat::from_axis_angle(Vec3::Z, 0.25 * core::f64::consts::PI))) < 1e-15);
+    /// ```
     #[must_use]
     pub fn sclerp(self, b: Self, tau: T) -> Self {
         // from the nearer end, `b·(b⁻¹·a)^(1−τ)` above ½: half the step to round

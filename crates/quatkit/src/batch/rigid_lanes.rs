@@ -13,9 +13,7 @@
 //! This file provides: `to_exp_coords_rows`, `from_exp_coords_rows`, `sclerp_rows` (and the
 //! lane `log_lanes` / `exp_lanes` they share).
 
-use multiversion::multiversion;
-
-use super::lanes::{atan_unit, load_rows, load_rows_padded, sinc_cos, Lane, LANES, T_LIMIT};
+use super::lanes::{atan_unit, load_rows, load_rows_padded, mul_lanes, sinc_cos, Lane, LANES, T_LIMIT};
 use super::matrix_entries;
 use crate::dual_quat::{exp_coords_pose, INV_JAC_B_SERIES, JAC_C2_SERIES};
 use crate::quat::Quat;
@@ -132,6 +130,20 @@ fn exp_lanes(w: &V3, v: &V3, scalar: &mut [bool; LANES]) -> (Q4, V3) {
     (q, t)
 }
 
+/// Poses from lanes into rows of 7 scalars (`block.len() / 7` of them, at most `LANES`).
+#[inline(always)]
+fn store_poses<T: Real>(q: &Q4, t: &V3, block: &mut [T]) {
+    for (l, o) in block.chunks_exact_mut(7).enumerate() {
+        o[0] = T::from_f64(q[0][l]);
+        o[1] = T::from_f64(q[1][l]);
+        o[2] = T::from_f64(q[2][l]);
+        o[3] = T::from_f64(q[3][l]);
+        o[4] = T::from_f64(t[0][l]);
+        o[5] = T::from_f64(t[1][l]);
+        o[6] = T::from_f64(t[2][l]);
+    }
+}
+
 /// Widened lanes of a block of `W`-scalar rows `base..base + m` (padded with `pad`).
 #[inline(always)]
 fn widen<T: Real, const W: usize>(x: &[T], base: usize, m: usize, pad: [f64; W]) -> [Lane; W] {
@@ -146,66 +158,60 @@ fn widen<T: Real, const W: usize>(x: &[T], base: usize, m: usize, pad: [f64; W])
     out
 }
 
-/// Exponential coordinates of the poses `start..start + out.len()/6` (rows of 7 scalars);
-/// returns the rows written: all of them.
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
-pub(crate) fn to_exp_coords_rows<T: Real>(p: &[T], start: usize, out: &mut [T]) -> usize {
-    let rows = out.len() / 6;
-    let mut done = 0;
-    while done < rows {
-        let m = (rows - done).min(LANES);
-        let x = widen::<T, 7>(p, start + done, m, IDENTITY_POSE);
-        let mut q = [[0.0; LANES]; 4];
-        for l in 0..LANES {
-            let sign = if x[3][l] < 0.0 { -1.0 } else { 1.0 };
-            for c in 0..4 {
-                q[c][l] = x[c][l] * sign;
+crate::simd::simd_kernel! {
+    /// Exponential coordinates of the poses `start..start + out.len()/6` (rows of 7 scalars);
+    /// returns the rows written: all of them.
+    pub(crate) fn to_exp_coords_rows<T: Real>(p: &[T], start: usize, out: &mut [T]) -> usize {
+        let rows = out.len() / 6;
+        let mut done = 0;
+        while done < rows {
+            let m = (rows - done).min(LANES);
+            let x = widen::<T, 7>(p, start + done, m, IDENTITY_POSE);
+            let mut q = [[0.0; LANES]; 4];
+            for l in 0..LANES {
+                let sign = if x[3][l] < 0.0 { -1.0 } else { 1.0 };
+                for c in 0..4 {
+                    q[c][l] = x[c][l] * sign;
+                }
             }
-        }
-        let (w, v) = log_lanes(&q, &[x[4], x[5], x[6]]);
-        let block = &mut out[6 * done..6 * (done + m)];
-        for l in 0..m {
-            for c in 0..3 {
-                block[6 * l + c] = T::from_f64(w[c][l]);
-                block[6 * l + 3 + c] = T::from_f64(v[c][l]);
+            let (w, v) = log_lanes(&q, &[x[4], x[5], x[6]]);
+            let block = &mut out[6 * done..6 * (done + m)];
+            for l in 0..m {
+                for c in 0..3 {
+                    block[6 * l + c] = T::from_f64(w[c][l]);
+                    block[6 * l + 3 + c] = T::from_f64(v[c][l]);
+                }
             }
+            done += m;
         }
-        done += m;
+        done
     }
-    done
 }
 
-/// Poses of the exponential coordinates `start..start + out.len()/7` (rows of 6 scalars);
-/// returns the rows written: all of them (rows beyond the lanes' range by the scalar formula).
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
-pub(crate) fn from_exp_coords_rows<T: Real>(e: &[T], start: usize, out: &mut [T]) -> usize {
-    let rows = out.len() / 7;
-    let mut done = 0;
-    while done < rows {
-        let m = (rows - done).min(LANES);
-        let x = widen::<T, 6>(e, start + done, m, [0.0; 6]);
-        let mut scalar = [false; LANES];
-        let (q, t) = exp_lanes(&[x[0], x[1], x[2]], &[x[3], x[4], x[5]], &mut scalar);
-        let block = &mut out[7 * done..7 * (done + m)];
-        for l in 0..m {
-            let o = &mut block[7 * l..7 * l + 7];
-            if scalar[l] {
+crate::simd::simd_kernel! {
+    /// Poses of the exponential coordinates `start..start + out.len()/7` (rows of 6 scalars);
+    /// returns the rows written: all of them (rows beyond the lanes' range by the scalar formula).
+    pub(crate) fn from_exp_coords_rows<T: Real>(e: &[T], start: usize, out: &mut [T]) -> usize {
+        let rows = out.len() / 7;
+        let mut done = 0;
+        while done < rows {
+            let m = (rows - done).min(LANES);
+            let x = widen::<T, 6>(e, start + done, m, [0.0; 6]);
+            let mut scalar = [false; LANES];
+            let (q, t) = exp_lanes(&[x[0], x[1], x[2]], &[x[3], x[4], x[5]], &mut scalar);
+            let block = &mut out[7 * done..7 * (done + m)];
+            store_poses(&q, &t, block);
+            // then the rows beyond the lanes' range, by the scalar formula
+            for l in (0..m).filter(|&l| scalar[l]) {
                 let row = &e[6 * (start + done + l)..];
                 let (q, t) = exp_coords_pose(Vec3::load(row), Vec3::load(&row[3..]));
-                q.store(o);
-                t.store(&mut o[4..]);
-                continue;
+                q.store(&mut block[7 * l..]);
+                t.store(&mut block[7 * l + 4..]);
             }
-            for c in 0..4 {
-                o[c] = T::from_f64(q[c][l]);
-            }
-            for c in 0..3 {
-                o[4 + c] = T::from_f64(t[c][l]);
-            }
+            done += m;
         }
-        done += m;
+        done
     }
-    done
 }
 
 /// The scalar sclerp of one pair of poses at `s` (the lane formula, row by row): from the
@@ -226,114 +232,112 @@ pub(crate) fn sclerp_row<T: Real>(x: &[T], y: &[T], s: T, o: &mut [T]) {
     (ta + qa.mul_vec3(ts)).store(&mut o[4..]);
 }
 
-/// Sclerps the broadcast batch's elements `start..start + out.len()/7` (`sa`, `sb`, `st`:
-/// 0 for an operand given once, 1 otherwise) on lane blocks (see [`sclerp_row`], whose
-/// formula it follows); rows with `|t|` beyond `T_LIMIT` by [`sclerp_row`] itself.
-#[multiversion(targets("x86_64+avx512f+avx512vl+avx512dq+fma", "x86_64+avx2+fma"))]
-pub(crate) fn sclerp_rows<T: Real>(
-    a: &[T],
-    b: &[T],
-    t: &[T],
-    (sa, sb, st): (usize, usize, usize),
-    start: usize,
-    out: &mut [T],
-) {
-    let rows = out.len() / 7;
-    let mut done = 0;
-    while done < rows {
-        let base = start + done;
-        let m = (rows - done).min(LANES);
-        let (mut pa, mut pb) = ([[0.0; LANES]; 7], [[0.0; LANES]; 7]);
-        let mut s = [0.0; LANES];
-        for c in 0..7 {
-            pa[c] = [IDENTITY_POSE[c]; LANES];
-            pb[c] = [IDENTITY_POSE[c]; LANES];
-        }
-        for l in 0..m {
-            let i = base + l;
-            let (x, y) = (&a[7 * sa * i..7 * sa * i + 7], &b[7 * sb * i..7 * sb * i + 7]);
+crate::simd::simd_kernel! {
+    /// Sclerps the broadcast batch's elements `start..start + out.len()/7` (`sa`, `sb`, `st`:
+    /// 0 for an operand given once, 1 otherwise) on lane blocks (see [`sclerp_row`], whose
+    /// formula it follows); rows with `|t|` beyond `T_LIMIT` by [`sclerp_row`] itself.
+    pub(crate) fn sclerp_rows<T: Real>(
+        a: &[T],
+        b: &[T],
+        t: &[T],
+        (sa, sb, st): (usize, usize, usize),
+        start: usize,
+        out: &mut [T],
+    ) {
+        let rows = out.len() / 7;
+        let mut done = 0;
+        while done < rows {
+            let base = start + done;
+            let m = (rows - done).min(LANES);
+            let (mut pa, mut pb) = ([[0.0; LANES]; 7], [[0.0; LANES]; 7]);
+            let mut s = [0.0; LANES];
             for c in 0..7 {
-                pa[c][l] = x[c].to_f64();
-                pb[c][l] = y[c].to_f64();
+                pa[c] = [IDENTITY_POSE[c]; LANES];
+                pb[c] = [IDENTITY_POSE[c]; LANES];
             }
-            s[l] = t[st * i].to_f64();
-        }
-        let mut scalar = [false; LANES];
-        // from the nearer end (see `sclerp_row`)
-        for l in 0..LANES {
-            let swap = s[l] > 0.5;
-            if swap {
-                for c in 0..7 {
-                    core::mem::swap(&mut pa[c][l], &mut pb[c][l]);
-                }
-                s[l] = 1.0 - s[l];
-            }
-            let far = !(s[l].abs() <= T_LIMIT);
-            scalar[l] |= far;
-            if far {
-                s[l] = 0.0;
-            }
-        }
-        let (mut qd, mut td) = ([[0.0; LANES]; 4], [[0.0; LANES]; 3]);
-        let mut rot = [[0.0; LANES]; 9];
-        for l in 0..LANES {
-            let (ax, ay, az, aw) = (pa[0][l], pa[1][l], pa[2][l], pa[3][l]);
-            let (bx, by, bz, bw) = (pb[0][l], pb[1][l], pb[2][l], pb[3][l]);
-            // conj(a)·b, the order of operations of `Quat`'s product
-            let d = [
-                aw * bx + -ax * bw + (-ay * bz - -az * by),
-                aw * by + -ay * bw + (-az * bx - -ax * bz),
-                aw * bz + -az * bw + (-ax * by - -ay * bx),
-                aw * bw - (-ax * bx + -ay * by + -az * bz),
-            ];
-            let sign = if d[3] < 0.0 { -1.0 } else { 1.0 };
-            for c in 0..4 {
-                qd[c][l] = d[c] * sign;
-            }
-            let r = matrix_entries(ax, ay, az, aw);
-            for k in 0..9 {
-                rot[k][l] = r[k];
-            }
-            let dt = [pb[4][l] - pa[4][l], pb[5][l] - pa[5][l], pb[6][l] - pa[6][l]];
-            for c in 0..3 {
-                td[c][l] = r[c] * dt[0] + r[3 + c] * dt[1] + r[6 + c] * dt[2];
-            }
-        }
-        let (mut w, mut v) = log_lanes(&qd, &td);
-        for c in 0..3 {
-            for l in 0..LANES {
-                w[c][l] *= s[l];
-                v[c][l] *= s[l];
-            }
-        }
-        let (qs, ts) = exp_lanes(&w, &v, &mut scalar);
-        let block = &mut out[7 * done..7 * (done + m)];
-        for l in 0..m {
-            let o = &mut block[7 * l..7 * l + 7];
-            if scalar[l] {
+            for l in 0..m {
                 let i = base + l;
-                sclerp_row(&a[7 * sa * i..], &b[7 * sb * i..], t[st * i], o);
-                continue;
+                let (x, y) = (&a[7 * sa * i..7 * sa * i + 7], &b[7 * sb * i..7 * sb * i + 7]);
+                for c in 0..7 {
+                    pa[c][l] = x[c].to_f64();
+                    pb[c][l] = y[c].to_f64();
+                }
+                s[l] = t[st * i].to_f64();
             }
-            let (px, py, pz, pw) = (pa[0][l], pa[1][l], pa[2][l], pa[3][l]);
-            let (rx, ry, rz, rw) = (qs[0][l], qs[1][l], qs[2][l], qs[3][l]);
-            let q = [
-                pw * rx + px * rw + (py * rz - pz * ry),
-                pw * ry + py * rw + (pz * rx - px * rz),
-                pw * rz + pz * rw + (px * ry - py * rx),
-                pw * rw - (px * rx + py * ry + pz * rz),
-            ];
-            let q = Quat::from_array(q).renormalize();
-            for c in 0..4 {
-                o[c] = T::from_f64(q.to_array()[c]);
+            let mut scalar = [false; LANES];
+            // from the nearer end (see `sclerp_row`)
+            for l in 0..LANES {
+                let swap = s[l] > 0.5;
+                if swap {
+                    for c in 0..7 {
+                        core::mem::swap(&mut pa[c][l], &mut pb[c][l]);
+                    }
+                    s[l] = 1.0 - s[l];
+                }
+                let far = !(s[l].abs() <= T_LIMIT);
+                scalar[l] |= far;
+                if far {
+                    s[l] = 0.0;
+                }
             }
-            let r = |k: usize| rot[k][l];
-            let (sx, sy, sz) = (ts[0][l], ts[1][l], ts[2][l]);
-            o[4] = T::from_f64(pa[4][l] + (r(0) * sx + r(1) * sy + r(2) * sz));
-            o[5] = T::from_f64(pa[5][l] + (r(3) * sx + r(4) * sy + r(5) * sz));
-            o[6] = T::from_f64(pa[6][l] + (r(6) * sx + r(7) * sy + r(8) * sz));
+            let (mut qd, mut td) = ([[0.0; LANES]; 4], [[0.0; LANES]; 3]);
+            let mut rot = [[0.0; LANES]; 9];
+            for l in 0..LANES {
+                let (ax, ay, az, aw) = (pa[0][l], pa[1][l], pa[2][l], pa[3][l]);
+                let (bx, by, bz, bw) = (pb[0][l], pb[1][l], pb[2][l], pb[3][l]);
+                // conj(a)·b, the order of operations of `Quat`'s product
+                let d = [
+                    aw * bx + -ax * bw + (-ay * bz - -az * by),
+                    aw * by + -ay * bw + (-az * bx - -ax * bz),
+                    aw * bz + -az * bw + (-ax * by - -ay * bx),
+                    aw * bw - (-ax * bx + -ay * by + -az * bz),
+                ];
+                let sign = if d[3] < 0.0 { -1.0 } else { 1.0 };
+                for c in 0..4 {
+                    qd[c][l] = d[c] * sign;
+                }
+                let r = matrix_entries(ax, ay, az, aw);
+                for k in 0..9 {
+                    rot[k][l] = r[k];
+                }
+                let dt = [pb[4][l] - pa[4][l], pb[5][l] - pa[5][l], pb[6][l] - pa[6][l]];
+                for c in 0..3 {
+                    td[c][l] = r[c] * dt[0] + r[3 + c] * dt[1] + r[6 + c] * dt[2];
+                }
+            }
+            let (mut w, mut v) = log_lanes(&qd, &td);
+            for c in 0..3 {
+                for l in 0..LANES {
+                    w[c][l] *= s[l];
+                    v[c][l] *= s[l];
+                }
+            }
+            let (qs, ts) = exp_lanes(&w, &v, &mut scalar);
+            // a·step: the product renormalized (`Quat::renormalize`'s two factors, one
+            // selected), the translation t_a + R_a·t_step
+            let mut q = mul_lanes(&[pa[0], pa[1], pa[2], pa[3]], &qs);
+            let mut tr = [[0.0; LANES]; 3];
+            for l in 0..LANES {
+                let n2 = q[0][l] * q[0][l] + q[1][l] * q[1][l] + q[2][l] * q[2][l] + q[3][l] * q[3][l];
+                let delta = n2 - 1.0;
+                let k = if delta.abs() < 1e-6 { 1.0 - 0.5 * delta } else { 1.0 / n2.sqrt() };
+                for qc in q.iter_mut() {
+                    qc[l] *= k;
+                }
+                for c in 0..3 {
+                    let r = 3 * c;
+                    tr[c][l] = pa[4 + c][l]
+                        + (rot[r][l] * ts[0][l] + rot[r + 1][l] * ts[1][l] + rot[r + 2][l] * ts[2][l]);
+                }
+            }
+            let block = &mut out[7 * done..7 * (done + m)];
+            store_poses(&q, &tr, block);
+            for l in (0..m).filter(|&l| scalar[l]) {
+                let i = base + l;
+                sclerp_row(&a[7 * sa * i..], &b[7 * sb * i..], t[st * i], &mut block[7 * l..7 * l + 7]);
+            }
+            done += m;
         }
-        done += m;
     }
 }
 
