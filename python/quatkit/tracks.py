@@ -68,7 +68,9 @@ def _rotation_method(entry: dict[str, Any]) -> Callable[[np.ndarray, Rotation], 
 
 
 #: Interpolation methods by their command-line name: ``(times, Rotation) -> curve`` with the
-#: ``quatkit.interpolate`` interface (call, ``angular_velocity``).
+#: ``quatkit.interpolate`` interface (call, ``angular_velocity``). The rotation methods are
+#: those of the registry (:data:`quatkit.interpolate.METHODS`, in its order) that need
+#: nothing but keys.
 METHODS: dict[str, Callable[[np.ndarray, Rotation], Any]] = {
     **{
         m["name"]: _rotation_method(m)

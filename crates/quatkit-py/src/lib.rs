@@ -497,16 +497,6 @@ fn align_vectors(
     })
 }
 
-/// Checks key times for every Python caller with the crate's own rule (finite, strictly
-/// increasing, a span inside the float range): the one implementation of that check.
-#[pyfunction]
-fn check_times(times: &Bound<'_, PyAny>) -> PyResult<()> {
-    dispatch!(times, |T| {
-        let t = views::input::<T>(times, "times")?;
-        quatkit::spline::validate_times(t, 0).map_err(kernel_error)
-    })
-}
-
 /// The SIMD level the lane kernels run at (`"avx512"`, `"avx2"` or `"baseline"`): the
 /// CPU's best, lowered by the `QUATKIT_SIMD` environment variable (read once).
 #[pyfunction]
@@ -518,6 +508,16 @@ fn simd_level() -> &'static str {
 #[pyfunction]
 fn simd_detected() -> &'static str {
     quatkit::simd::SimdLevel::detected().name()
+}
+
+/// Checks key times for every Python caller with the crate's own rule (finite, strictly
+/// increasing, a span inside the float range): the one implementation of that check.
+#[pyfunction]
+fn check_times(times: &Bound<'_, PyAny>) -> PyResult<()> {
+    dispatch!(times, |T| {
+        let t = views::input::<T>(times, "times")?;
+        quatkit::spline::validate_times(t, 0).map_err(kernel_error)
+    })
 }
 
 // after the macros: rigid.rs uses `dispatch!` and `kernel!`, spline.rs `dispatch!`

@@ -617,7 +617,8 @@ mod tests {
         }
         let mut s = 5u64;
         let r: Vec<f64> = (0..3 * 200).map(|i| (2.0 * lcg(&mut s) - 1.0) * [1e-9, 0.5, 3.0, 2e3][i % 4]).collect();
-        let rotvec_builds: [fn(&[f64], usize, &mut [f64]) -> usize; 3] = [
+        type RotvecBuild = fn(&[f64], usize, &mut [f64]) -> usize;
+        let rotvec_builds: [RotvecBuild; 3] = [
             from_rotvec_rows::avx512::from_rotvec_rows,
             from_rotvec_rows::avx2::from_rotvec_rows,
             from_rotvec_rows::baseline::from_rotvec_rows,

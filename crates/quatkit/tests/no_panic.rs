@@ -551,9 +551,9 @@ fn splines<T: Real>(log: &mut Log) {
             for &t in &sp {
                 log.call("Piecewise eval", || {
                     let _ =
-                        (quatkit::internal::eval_one(&c, t, mode, 0), c.knots(), c.kind(), c.controls(), c.validate());
+                        (quatkit::internal::eval_one(c, t, mode, 0), c.knots(), c.kind(), c.controls(), c.validate());
                     for order in [0, 1, 2, 3] {
-                        let _ = quatkit::internal::eval_angular_one(&c, t, order, Frame::Body, mode, 0);
+                        let _ = quatkit::internal::eval_angular_one(c, t, order, Frame::Body, mode, 0);
                     }
                     let _ = c.eval(&[t, t], mode, &mut [T::ZERO; 8]);
                     let _ = c.eval(&[t, t], mode, &mut [T::ZERO; 3]);

@@ -62,7 +62,7 @@ use crate::error::{Error, Result};
 /// Number of elements of `width` scalars in `s`, or a length error.
 #[inline]
 pub(crate) fn count(what: &'static str, s: usize, width: usize) -> Result<usize> {
-    if s % width == 0 {
+    if s.is_multiple_of(width) {
         Ok(s / width)
     } else {
         Err(Error::Length { what, expected: (s / width + 1) * width, got: s })
