@@ -7,7 +7,8 @@
 //!    Euler angles, dual quaternions, jets, eigen, polar, affine, the lane primitives, the
 //!    thread setting, the row helpers, interop) and `src/quat/`;
 //! 1. curves: `src/spline/`;
-//! 2. batch kernels: `src/batch/` (may use curves: `interp.rs` evaluates Bézier curves).
+//! 2. batch kernels: `src/batch/` (may use curves: `interp.rs` evaluates Bézier curves);
+//! 3. the bindings' entry points: `src/internal.rs` (may use every layer, nothing uses it).
 
 use std::path::{Path, PathBuf};
 
@@ -28,6 +29,7 @@ fn layer(src: &Path, file: &Path) -> usize {
     match rel.components().next().and_then(|c| c.as_os_str().to_str()) {
         Some("spline") => 1,
         Some("batch") => 2,
+        Some("internal.rs") => 3,
         _ => 0,
     }
 }
@@ -44,9 +46,10 @@ fn no_module_calls_up_into_a_higher_layer() {
     rust_files(&src, &mut files);
     assert!(files.len() > 30, "found only {} source files under {}", files.len(), src.display());
     // the module paths of each layer, as other files would write them
-    let higher: [(usize, &[&str]); 2] = [
+    let higher: [(usize, &[&str]); 3] = [
         (1, &["crate::spline", "super::spline", "quatkit::spline"]),
         (2, &["crate::batch", "super::batch", "quatkit::batch"]),
+        (3, &["crate::internal", "super::internal", "quatkit::internal"]),
     ];
     let mut found = vec![];
     for file in &files {
@@ -78,6 +81,7 @@ fn the_check_sees_a_back_arrow() {
     assert_eq!(layer(src, Path::new("/x/src/quat/conversion.rs")), 0);
     assert_eq!(layer(src, Path::new("/x/src/spline/piecewise.rs")), 1);
     assert_eq!(layer(src, Path::new("/x/src/batch/mod.rs")), 2);
+    assert_eq!(layer(src, Path::new("/x/src/internal.rs")), 3);
     assert!(code("    let e = crate::batch::matrix_entries(x, y, z, w);").contains("crate::batch"));
     assert!(!code("    let e = f(); // see crate::batch::streaming").contains("crate::batch"));
 }
