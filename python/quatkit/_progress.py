@@ -3,15 +3,17 @@
 from __future__ import annotations
 
 import sys
-from typing import Any, Iterable, Optional
+from typing import Iterable, Optional, TypeVar
+
+T = TypeVar("T")
 
 #: Work (values processed) above which a bar is shown.
 THRESHOLD = 2_000_000
 
 
 def progress(
-    items: Iterable[Any], *, total: int, work: int, desc: str, enabled: Optional[bool] = None
-) -> Iterable[Any]:
+    items: Iterable[T], *, total: int, work: int, desc: str, enabled: Optional[bool] = None
+) -> Iterable[T]:
     """``items`` wrapped in a tqdm bar on stderr when ``enabled`` (default: when ``work`` is
     above :data:`THRESHOLD` and stderr is a terminal), tqdm is importable; else ``items``."""
     if enabled is None:
@@ -22,4 +24,8 @@ def progress(
         from tqdm import tqdm
     except ImportError:
         return items
-    return tqdm(items, total=total, desc=desc, unit="joint", leave=False, file=sys.stderr)
+    # tqdm ships no type information: its bar yields the items it wraps.
+    bar: Iterable[T] = tqdm(
+        items, total=total, desc=desc, unit="joint", leave=False, file=sys.stderr
+    )
+    return bar
