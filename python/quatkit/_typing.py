@@ -14,9 +14,11 @@ import numpy.typing as npt
 
 #: float32 or float64, that of the inputs.
 FloatArray = npt.NDArray[np.floating[Any]]
+#: complex64 or complex128 (``Rotation2D``; float32 input gives complex64).
+ComplexArray = npt.NDArray[np.complexfloating[Any, Any]]
 #: Element-wise comparisons (``approx_equal``).
 BoolArray = npt.NDArray[np.bool_]
 #: Indices (``reduce(return_indices=True)``).
 IndexArray = npt.NDArray[np.intp]
 
-__all__ = ["BoolArray", "FloatArray", "IndexArray"]
+__all__ = ["BoolArray", "ComplexArray", "FloatArray", "IndexArray"]

@@ -8,11 +8,11 @@ layer over a complex array (no kernel is needed for one complex multiply).
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
+import numpy.typing as npt
 
 from ._arrays import as_float_array
+from ._typing import ComplexArray, FloatArray
 
 __all__ = ["Rotation2D"]
 
@@ -45,8 +45,9 @@ class Rotation2D:
     """
 
     __slots__ = ("_z",)
+    _z: ComplexArray
 
-    def __init__(self, z: Any) -> None:
+    def __init__(self, z: npt.ArrayLike) -> None:
         arr = np.asarray(z)
         if arr.dtype.kind not in "fiuc":
             raise TypeError(f"Expected complex numbers, got dtype {arr.dtype}")
@@ -59,7 +60,7 @@ class Rotation2D:
         self._z = arr / mag
 
     @classmethod
-    def from_angle(cls, angle: Any, degrees: bool = False) -> Rotation2D:
+    def from_angle(cls, angle: npt.ArrayLike, degrees: bool = False) -> Rotation2D:
         """Counter-clockwise rotation by ``angle`` (radians unless ``degrees``).
 
         Parameters
@@ -92,7 +93,7 @@ class Rotation2D:
         return cls(np.cos(a) + 1j * np.sin(a))
 
     @classmethod
-    def identity(cls, shape: Any = ()) -> Rotation2D:
+    def identity(cls, shape: int | tuple[int, ...] = ()) -> Rotation2D:
         """Identity rotations of the given batch shape.
 
         Parameters
@@ -118,7 +119,7 @@ class Rotation2D:
         """Batch shape."""
         return self._z.shape
 
-    def angle(self, degrees: bool = False) -> np.ndarray:
+    def angle(self, degrees: bool = False) -> FloatArray:
         """Angles in ``(-pi, pi]``.
 
         Parameters
@@ -141,7 +142,7 @@ class Rotation2D:
         a = np.angle(self._z)
         return np.rad2deg(a) if degrees else a
 
-    def as_complex(self) -> np.ndarray:
+    def as_complex(self) -> ComplexArray:
         """The unit complex numbers.
 
         Returns
@@ -158,7 +159,7 @@ class Rotation2D:
         """
         return self._z.copy()
 
-    def as_matrix(self) -> np.ndarray:
+    def as_matrix(self) -> FloatArray:
         """2x2 rotation matrices, shape (..., 2, 2).
 
         Returns
@@ -198,7 +199,7 @@ class Rotation2D:
             return NotImplemented
         return Rotation2D(self._z * other._z)
 
-    def apply(self, vectors: Any) -> np.ndarray:
+    def apply(self, vectors: npt.ArrayLike) -> FloatArray:
         """Rotate 2D vectors, shape (..., 2).
 
         Parameters
@@ -232,7 +233,7 @@ class Rotation2D:
         w = self._z * (v[..., 0] + 1j * v[..., 1])
         return np.stack([w.real, w.imag], -1).astype(v.dtype, copy=False)
 
-    def slerp(self, other: Rotation2D, t: Any) -> Rotation2D:
+    def slerp(self, other: Rotation2D, t: npt.ArrayLike) -> Rotation2D:
         """Constant-speed interpolation along the shorter arc of the circle.
 
         ``z0 * (z1 / z0)^t``, with the angle difference from ``np.angle`` in ``(-pi, pi]``.
