@@ -13,13 +13,14 @@ keys stay float32, and ``RotationSpline`` evaluates its angular rate and acceler
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
+from typing import Any, overload
 
 import numpy as np
 
 from . import _core
 from ._arrays import as_float_array, contiguous
 from ._messages import kernel_error
+from ._typing import FloatArray
 from .interpolate import Spline
 from .rotation import Rotation
 
@@ -76,7 +77,15 @@ def key_times(times: Any, key_dtype: np.dtype) -> tuple[np.ndarray, bool]:
     return t, True
 
 
-def _narrow(out: Any, wide: bool) -> Any:
+@overload
+def _narrow(out: Rotation, wide: bool) -> Rotation: ...
+@overload
+def _narrow(out: FloatArray, wide: bool) -> FloatArray: ...
+@overload
+def _narrow(out: Rotation | FloatArray, wide: bool) -> Rotation | FloatArray: ...
+
+
+def _narrow(out: Rotation | FloatArray, wide: bool) -> Rotation | FloatArray:
     """``out`` (a Rotation or an array) as float32 when the curve of float32 keys was built
     in float64 (see `key_times`)."""
     if not wide:
