@@ -14,6 +14,7 @@ possible reflection) and a symmetric stretch, and interpolate them separately.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -71,7 +72,7 @@ class PolarResult:
     S: np.ndarray
     iterations: np.ndarray
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[np.ndarray]:
         return iter((self.Q, self.S))
 
 
@@ -223,7 +224,9 @@ class AffineParts:
     def stretch(self) -> np.ndarray:
         """``S = U diag(K) U^T``, shape (..., 3, 3)."""
         u = Rotation.from_quat(self.u).as_matrix()
-        return np.einsum("...ij,...j,...kj->...ik", u, self.k, u)
+        # numpy's stubs type einsum's result as Any; here it is the float array of ``u``.
+        s: np.ndarray = np.einsum("...ij,...j,...kj->...ik", u, self.k, u)
+        return s
 
 
 def _affine_input(A: Any) -> tuple[np.ndarray, np.ndarray, tuple[int, ...]]:
@@ -368,7 +371,8 @@ def _lerp_keys(times: np.ndarray, values: np.ndarray, t: np.ndarray) -> np.ndarr
     flat = values.reshape(len(times), -1)
     i = np.clip(np.searchsorted(times, t, side="right") - 1, 0, len(times) - 2)
     u = np.clip((t - times[i]) / (times[i + 1] - times[i]), 0, 1)[..., None]
-    out = flat[i] * (1 - u) + flat[i + 1] * u
+    # Indexing with the integer array ``i`` is typed Any by numpy's stubs: a float array here.
+    out: np.ndarray = flat[i] * (1 - u) + flat[i + 1] * u
     return out.reshape(t.shape + values.shape[1:])
 
 
