@@ -9,9 +9,11 @@ import tempfile
 import threading
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Iterator, Optional
+from types import FrameType
+from typing import IO, Any, Callable, Iterator, NoReturn, Optional
 
 import numpy as np
+import numpy.typing as npt
 
 from ..rotation import Rotation
 
@@ -113,7 +115,9 @@ def from_rotation(
         return rotations.as_quat(scalar_first=True)
     if kind == "matrix":
         m = rotations.as_matrix()
-        return m.reshape(m.shape[:-2] + (9,))
+        # numpy's stubs type this reshape as Any; it is ``m``'s float array, (..., 9).
+        rows: np.ndarray = m.reshape(m.shape[:-2] + (9,))
+        return rows
     if kind == "euler":
         if not sequence:
             raise ValueError("Euler angles need a sequence such as 'ZYX' or 'xyz'")
@@ -123,7 +127,9 @@ def from_rotation(
     raise ValueError(f"unknown rotation representation {kind!r}; use one of {REPRESENTATIONS}")
 
 
-def unwrap_degrees(angles: np.ndarray, degrees: bool, start: Optional[np.ndarray] = None):
+def unwrap_degrees(
+    angles: npt.ArrayLike, degrees: bool, start: Optional[npt.ArrayLike] = None
+) -> npt.NDArray[np.float64]:
     """Euler angle curves without 360° jumps: each frame moved by whole turns to lie within
     half a turn of the frame before (and the first one near ``start`` when given), so the
     channels of an animation stay continuous.
@@ -168,7 +174,7 @@ def _umask() -> int:
     return mask
 
 
-def _install_signal_cleanup(tmp: str):
+def _install_signal_cleanup(tmp: str) -> Callable[[], object]:
     """Make SIGTERM raise in the main thread (SIGINT already raises KeyboardInterrupt), so the
     ``except`` below removes ``tmp``; returns a function restoring the previous handler."""
     if threading.current_thread() is not threading.main_thread():
@@ -178,7 +184,7 @@ def _install_signal_cleanup(tmp: str):
     except (ValueError, AttributeError):  # pragma: no cover - platforms without SIGTERM
         return lambda: None
 
-    def on_term(signum, frame):
+    def on_term(signum: int, frame: Optional[FrameType]) -> NoReturn:
         raise SystemExit(128 + signum)
 
     if previous in (signal.SIG_DFL, None):
@@ -188,7 +194,7 @@ def _install_signal_cleanup(tmp: str):
 
 
 @contextmanager
-def atomic_output(path: str | os.PathLike[str], mode: str = "w") -> Iterator:
+def atomic_output(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO[Any]]:
     """Open a temporary file beside ``path`` and rename it over ``path`` only when the block
     ends without an exception, so a failed write never leaves a partial file.
 
