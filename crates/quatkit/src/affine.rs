@@ -70,6 +70,10 @@ pub fn snuggle<T: Real>(u: &Mat3<T>, k: Vec3<T>, reference: Quat<T>) -> (Quat<T>
 
 /// Decomposes the affine map `x ↦ M·x + t`; `reference` is the stretch rotation to snuggle
 /// towards (the previous key's `U`; the identity for a single matrix).
+///
+/// # Errors
+/// [`Error::NonFinite`] for a NaN or infinity in `m` or `t`; [`Error::Domain`] for the zero matrix;
+/// [`Error::Overflow`] as [`polar`].
 pub fn decompose_affine<T: Real>(m: &Mat3<T>, t: Vec3<T>, reference: Quat<T>) -> Result<AffineParts<T>> {
     if !m.is_finite() || !t.is_finite() {
         return Err(Error::NonFinite { what: "matrix", index: None });

@@ -242,6 +242,9 @@ impl<T: Real> DualQuat<T> {
     /// The unit dual quaternion of the same motion: `r/|r|`, and `d/|r|` with its component
     /// along `r` removed (so the real part is unit and orthogonal to the dual part). Errors on
     /// non-finite input and a zero real part.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a NaN or infinity; [`Error::ZeroNorm`] for a zero real part.
     pub fn try_normalize(self) -> Result<Self> {
         if !(self.real.is_finite() && self.dual.is_finite()) {
             return Err(Error::NonFinite { what: "dual_quat", index: None });
@@ -351,6 +354,10 @@ impl<T: Real> DualQuat<T> {
     /// The unit dual quaternion of a row-major 4×4 matrix: finite, bottom row `[0, 0, 0, 1]`,
     /// `det > 0` of the rotation block (a non-orthogonal block goes to its nearest rotation,
     /// as [`Quat::try_from_mat3`]).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a NaN or infinity; [`Error::Domain`] when the last row is not `[0, 0, 0, 1]`;
+    /// [`Error::NonPositiveDeterminant`] for a rotation block with `det <= 0` (see [`Quat::try_from_mat3`]).
     pub fn try_from_mat4(m: &[T; 16]) -> Result<Self> {
         let r = Self::try_rotation_of_mat4(m)?;
         Ok(Self::from_rotation_translation(r, Vec3::new(m[3], m[7], m[11])))

@@ -335,6 +335,9 @@ impl<T: Real> Quat<T> {
     /// angles); extrinsic applies the first axis first about the fixed frame, intrinsic
     /// about the moving frame. `axes` and `angles` must have the same length (an error
     /// otherwise, instead of silently dropping the unpaired ones).
+    ///
+    /// # Errors
+    /// [`Error::Length`] when `angles` and `axes` differ in length.
     pub fn from_davenport(axes: &[Vec3<T>], angles: &[T], extrinsic: bool) -> Result<Self> {
         if axes.len() != angles.len() {
             return Err(Error::Length { what: "angles", expected: axes.len(), got: angles.len() });

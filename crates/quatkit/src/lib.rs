@@ -52,6 +52,9 @@
 //! assert!((v - Vec3::Z).length() < 1e-15);
 //! ```
 
+// Every fallible or panicking public function says when (`# Errors` / `# Panics`).
+#![warn(clippy::missing_errors_doc, clippy::missing_panics_doc)]
+
 pub mod affine;
 pub mod batch;
 mod dual_quat;

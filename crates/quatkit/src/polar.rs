@@ -217,6 +217,10 @@ pub enum Method {
 
 /// Polar decomposition `M = Q·S` (see the module docs). Errors on non-finite input; the zero
 /// matrix is valid (`Q = I`, `S = 0`).
+///
+/// # Errors
+/// [`Error::NonFinite`] for a NaN or infinity in `m`; [`Error::Overflow`] when the stretch factor does not
+/// fit the floating-point range.
 pub fn polar<T: Real>(m: &Mat3<T>, rotation_only: bool, method: Method) -> Result<Polar<T>> {
     if !m.is_finite() {
         return Err(Error::NonFinite { what: "matrix", index: None });

@@ -76,6 +76,10 @@ impl SimdLevel {
     /// assert_eq!(SimdLevel::parse("auto"), Ok(None));
     /// assert!(SimdLevel::parse("sse9").unwrap_err().contains("sse9"));
     /// ```
+    ///
+    /// # Errors
+    /// A message naming `value` when it is not one of `avx512`, `avx2`, `baseline`, `auto` or empty (case and
+    /// surrounding spaces ignored).
     pub fn parse(value: &str) -> Result<Option<SimdLevel>, String> {
         match value.trim().to_ascii_lowercase().as_str() {
             "" | "auto" => Ok(None),

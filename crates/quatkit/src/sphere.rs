@@ -20,6 +20,10 @@ use crate::real::Real;
 /// assert!((m[0] - h).abs() < 2e-16 && (m[1] - h).abs() < 2e-16);
 /// assert!(quatkit::slerp_nd(&a, &[-1.0, 0.0, 0.0], 0.5, &mut m).is_err());
 /// ```
+///
+/// # Errors
+/// [`Error::Length`] when `b` or `out` is not as long as `a`; [`Error::Antiparallel`] for antiparallel `a`
+/// and `b`.
 pub fn slerp_nd<T: Real>(a: &[T], b: &[T], t: T, out: &mut [T]) -> Result<()> {
     let n = a.len();
     if b.len() != n {

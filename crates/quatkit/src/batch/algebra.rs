@@ -18,6 +18,10 @@ use crate::real::Real;
 /// quatkit::batch::compose(&a, &b, &mut out).unwrap();
 /// assert_eq!(out, b);
 /// ```
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
+/// or [`Error::Overflow`].
 pub fn compose<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
     super::zip2_blocks(
         a,
@@ -48,6 +52,10 @@ pub fn compose<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
 /// accumulate over long chains of compositions (the policy of `Rotation.__mul__`).
 ///
 /// See [`Quat::renormalize`]: one Newton step, no square root or division.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
+/// or [`Error::Overflow`].
 pub fn compose_normalized<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
     super::zip2_blocks(
         a,
@@ -65,6 +73,10 @@ pub fn compose_normalized<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()
 }
 
 /// Conjugates `(-v, w)`.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn conjugate<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     super::map_blocks(
         q,
@@ -86,6 +98,11 @@ pub fn conjugate<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Inverses `q*/|q|²` of general quaternions; errors on zero or non-finite input.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). A zero quaternion gives [`Error::ZeroNorm`] at its index (see
+/// [`Quat::try_inverse`]).
 pub fn inverse<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     map(q, 4, out, 4, |i, x, o| {
         Quat::load(x).try_inverse().map_err(|e| e.at(i))?.store(o);
@@ -101,6 +118,10 @@ pub fn inverse<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 /// let err = quatkit::batch::normalize(&q, &mut out).unwrap_err();
 /// assert_eq!(err.index(), Some(1));
 /// ```
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). A zero quaternion gives [`Error::ZeroNorm`] at its index.
 pub fn normalize<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     check_finite("quaternion", q, 4)?;
     map(q, 4, out, 4, |i, x, o| {
@@ -110,6 +131,10 @@ pub fn normalize<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// The `w > 0` representatives (see [`Quat::canonical`]).
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn canonical<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     map(q, 4, out, 4, |_, x, o| {
         Quat::load(x).canonical().store(o);
@@ -118,6 +143,10 @@ pub fn canonical<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Rotation angles in `[0, π]`, `2·atan2(|v|, |w|)`.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn magnitude<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     map(q, 4, out, 1, |_, x, o| {
         o[0] = Quat::load(x).angle();
@@ -126,6 +155,10 @@ pub fn magnitude<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Angles in `[0, π]` of the rotations between paired unit quaternions.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
+/// or [`Error::Overflow`].
 pub fn angle_between<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
     zip2(a, 4, b, 4, out, 1, |_, x, y, o| {
         o[0] = Quat::load(x).angle_between(Quat::load(y));
@@ -134,6 +167,10 @@ pub fn angle_between<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Norms `|q|` (overflow-safe).
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn norm<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     map(q, 4, out, 1, |_, x, o| {
         o[0] = Quat::load(x).length();
@@ -142,6 +179,10 @@ pub fn norm<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Exponentials of general quaternions; errors on non-finite input.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn exp<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     check_finite("quaternion", q, 4)?;
     map(q, 4, out, 4, |_, x, o| {
@@ -151,6 +192,10 @@ pub fn exp<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Principal logarithms of general quaternions; errors on zero or non-finite input.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). A zero quaternion gives [`Error::ZeroNorm`] at its index.
 pub fn ln<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     check_finite("quaternion", q, 4)?;
     map(q, 4, out, 4, |i, x, o| {
@@ -165,6 +210,10 @@ pub fn ln<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 
 /// General powers `q[i]^t[i]` (either side may be a single element); errors on a zero
 /// quaternion with a non-positive exponent and on non-finite input.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
+/// or [`Error::Overflow`]. A zero quaternion gives [`Error::ZeroNorm`] at its index.
 pub fn powf<T: Real>(q: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_finite("quaternion", q, 4)?;
     check_finite("exponent", t, 1)?;
@@ -181,6 +230,10 @@ pub fn powf<T: Real>(q: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 /// Rotation powers: the rotation about the same axis by `n` times the (shortest) angle,
 /// i.e. `from_rotvec(n·as_rotvec(q))` for unit quaternions, with scipy's exact special
 /// cases (`n = 0` identity, `n = 1` unchanged, `n = −1` conjugate).
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). A non-finite `n` gives [`Error::NonFinite`] (`exponent`, no index).
 pub fn rotation_pow<T: Real>(q: &[T], n: T, out: &mut [T]) -> Result<()> {
     if !n.is_finite() {
         return Err(Error::NonFinite { what: "exponent", index: None });

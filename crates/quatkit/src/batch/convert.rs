@@ -14,6 +14,10 @@ use crate::vec3::Vec3;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// 3×3 rotation matrices (9 scalars each, row-major) of unit quaternions.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn to_matrix<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     super::map_blocks(
         q,
@@ -30,6 +34,10 @@ pub fn to_matrix<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 
 /// 4×4 homogeneous matrices (16 scalars each): row-major, or column-major as OpenGL takes
 /// them when `column_major`.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn to_matrix4<T: Real>(q: &[T], column_major: bool, out: &mut [T]) -> Result<()> {
     map(q, 4, out, 16, |_, x, o| {
         let m = Quat::load(x).to_mat4();
@@ -44,6 +52,11 @@ pub fn to_matrix4<T: Real>(q: &[T], column_major: bool, out: &mut [T]) -> Result
 /// With `assume_valid` the matrices are trusted to be rotations (Shepperd's method only).
 /// Otherwise each must be finite with `det > 0`; matrices that are not orthogonal to within
 /// a few eps are replaced by their nearest rotation (see [`Quat::from_mat3_nearest`]).
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). Unless `assume_valid`, a matrix with `det <= 0` gives
+/// [`Error::NonPositiveDeterminant`] at its index (see [`Quat::try_from_mat3`]).
 pub fn from_matrix<T: Real>(m: &[T], assume_valid: bool, out: &mut [T]) -> Result<()> {
     if !assume_valid {
         check_finite("matrix", m, 9)?;
@@ -57,6 +70,10 @@ pub fn from_matrix<T: Real>(m: &[T], assume_valid: bool, out: &mut [T]) -> Resul
 }
 
 /// Rotation vectors (axis × angle, `|r| ≤ π`) of unit quaternions.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn to_rotvec<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     map(q, 4, out, 3, |_, x, o| {
         Quat::load(x).to_scaled_axis().store(o);
@@ -65,6 +82,10 @@ pub fn to_rotvec<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Unit quaternions of rotation vectors; errors on non-finite input.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn from_rotvec<T: Real>(r: &[T], out: &mut [T]) -> Result<()> {
     check_finite("rotvec", r, 3)?;
     map_blocks(
@@ -81,6 +102,10 @@ pub fn from_rotvec<T: Real>(r: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Modified Rodrigues parameters (shortest, `|p| ≤ 1`) of unit quaternions.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn to_mrp<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     map(q, 4, out, 3, |_, x, o| {
         Quat::load(x).to_mrp().store(o);
@@ -89,6 +114,10 @@ pub fn to_mrp<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Unit quaternions of modified Rodrigues parameters; errors on non-finite input.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn from_mrp<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
     check_finite("mrp", p, 3)?;
     map(p, 3, out, 4, |_, x, o| {
@@ -98,6 +127,10 @@ pub fn from_mrp<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Unit quaternions of Euler angles (3 per element) for `seq`; errors on non-finite input.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn from_euler<T: Real>(angles: &[T], seq: EulerSeq, out: &mut [T]) -> Result<()> {
     check_finite("angles", angles, 3)?;
     let scalar = |_: usize, x: &[T], o: &mut [T]| {
@@ -118,6 +151,10 @@ pub fn from_euler<T: Real>(angles: &[T], seq: EulerSeq, out: &mut [T]) -> Result
 
 /// Euler angles (3 per element) of unit quaternions for `seq`. Returns the index of the
 /// first rotation at gimbal lock, if any (its third angle is then set to zero).
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). A gimbal lock is not an error: it is reported in the returned index.
 pub fn to_euler<T: Real>(q: &[T], seq: EulerSeq, out: &mut [T]) -> Result<Option<usize>> {
     let first_lock = AtomicUsize::new(usize::MAX);
     let note_lock = |i: usize| {
@@ -149,6 +186,11 @@ pub fn to_euler<T: Real>(q: &[T], seq: EulerSeq, out: &mut [T]) -> Result<Option
 /// Unit quaternions of Davenport angles about `k` unit axes (`1 ≤ k ≤ 3`). `axes` holds
 /// `k` axes (3·k scalars) shared by all elements or one set per element; `angles` holds `k`
 /// angles per element.
+///
+/// # Errors
+/// [`Error::Domain`] unless `1 <= k <= 3`; [`Error::NonFinite`] for a NaN or infinity in `axes` or `angles`;
+/// [`Error::Length`] / [`Error::Broadcast`] for lengths that are not whole elements, counts that cannot be
+/// paired or a wrong `out` length; [`Error::ZeroNorm`] for a zero axis.
 pub fn from_davenport<T: Real>(axes: &[T], angles: &[T], k: usize, extrinsic: bool, out: &mut [T]) -> Result<()> {
     if !(1..=3).contains(&k) {
         return Err(Error::Domain { message: "between 1 and 3 axes are needed", index: None });
@@ -172,6 +214,11 @@ pub fn from_davenport<T: Real>(axes: &[T], angles: &[T], k: usize, extrinsic: bo
 
 /// Davenport angles of unit quaternions about three unit axes per element (9 scalars,
 /// shared or one set per element). Returns the first gimbal-lock index, if any.
+///
+/// # Errors
+/// [`Error::NonFinite`] for a NaN or infinity in `axes`; [`Error::Length`] / [`Error::Broadcast`] for lengths
+/// that are not whole elements, counts that cannot be paired or a wrong `out` length; [`Error::ZeroNorm`] for
+/// a zero axis. A gimbal lock is not an error: its first index is returned.
 pub fn to_davenport<T: Real>(q: &[T], axes: &[T], extrinsic: bool, out: &mut [T]) -> Result<Option<usize>> {
     check_finite("axes", axes, 9)?;
     let (n, [sq, sa]) = broadcast([count("quaternions", q.len(), 4)?, count("axes", axes.len(), 9)?])?;

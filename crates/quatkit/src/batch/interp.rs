@@ -73,6 +73,12 @@ fn interp3<T: Real>(
 /// quatkit::batch::slerp(&q0, &q1, &[0.0, 1.0], &mut out).unwrap();
 /// assert_eq!(out, [0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0]);
 /// ```
+///
+/// # Errors
+/// [`Error::NonFinite`] for a NaN or infinity in `t`, `q0` or `q1`; [`Error::Domain`] ("not of unit norm")
+/// for the first `q0` or `q1` element whose norm is not 1 within the tolerance; [`Error::Length`] /
+/// [`Error::Broadcast`] for lengths that are not whole quaternions, counts of `q0`, `q1` and `t` that cannot
+/// be paired (see the [batch contract](crate::batch#errors)) or a wrong `out` length.
 pub fn slerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_finite("t", t, 1)?;
     check_unit("q0", q0, 4)?;
@@ -102,27 +108,46 @@ pub fn slerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> 
 }
 
 /// Slerp along the arc as given, without the hemisphere flip (see [`Quat::slerp_long`]).
+///
+/// # Errors
+/// Those of [`slerp`], and [`Error::Overflow`] for a result that leaves the floating-point range.
 pub fn slerp_long<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     interp3(q0, q1, t, out, true, |a, b, t| a.slerp_long(b, t))
 }
 
 /// Approximate slerp by Eberly's series, no trigonometry (see [`Quat::slerp_approx`]).
+///
+/// # Errors
+/// Those of [`slerp`], and [`Error::Overflow`] for a result that leaves the floating-point range.
 pub fn slerp_approx<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     interp3(q0, q1, t, out, true, |a, b, t| a.slerp_approx(b, t))
 }
 
 /// Normalized lerp along the shorter arc (see [`Quat::nlerp`]).
+///
+/// # Errors
+/// Those of [`slerp`], and [`Error::Overflow`] for a result that leaves the floating-point range.
 pub fn nlerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     interp3(q0, q1, t, out, true, |a, b, t| a.nlerp(b, t))
 }
 
 /// Component-wise lerp, not normalized (see [`Quat::lerp`]).
+///
+/// # Errors
+/// Those of [`slerp`] except that `q0` and `q1` need not be of unit norm, and [`Error::Overflow`] for a
+/// result that leaves the floating-point range (`|t|` near the largest float).
 pub fn lerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     interp3(q0, q1, t, out, false, |a, b, t| a.lerp(b, t))
 }
 
 /// Slerp of unit vectors of dimension `dim` (see [`crate::slerp_nd`]), with `a`, `b`, `t`
 /// each one element (broadcast) or `n`. Errors on antiparallel pairs and non-finite input.
+///
+/// # Errors
+/// [`Error::Domain`] for `dim == 0` or an element of `a` or `b` not of unit norm; [`Error::NonFinite`] for a
+/// NaN or infinity in `a`, `b` or `t`; [`Error::Length`] / [`Error::Broadcast`] for lengths that are not
+/// whole vectors, counts that cannot be paired or a wrong `out` length; [`Error::Antiparallel`] for an
+/// antiparallel pair (see [`crate::slerp_nd`]).
 pub fn slerp_nd<T: Real>(a: &[T], b: &[T], t: &[T], dim: usize, out: &mut [T]) -> Result<()> {
     if dim == 0 {
         return Err(crate::Error::Domain { message: "vectors must have at least one component", index: None });
@@ -140,6 +165,11 @@ pub fn slerp_nd<T: Real>(a: &[T], b: &[T], t: &[T], dim: usize, out: &mut [T]) -
 
 /// Bézier curve by De Casteljau with slerp (see [`crate::spline::bezier::bezier`]) on the
 /// unit-quaternion control points `controls` (4 scalars each), at every parameter in `t`.
+///
+/// # Errors
+/// [`Error::Domain`] for a control quaternion not of unit norm, or no control point; [`Error::NonFinite`] for
+/// a NaN or infinity in `controls` or `t`; [`Error::Length`] when `out` does not hold 4 scalars per
+/// parameter.
 pub fn bezier<T: Real>(controls: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_unit("controls", controls, 4)?;
     check_finite("t", t, 1)?;
@@ -153,6 +183,11 @@ pub fn bezier<T: Real>(controls: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 
 /// Bézier curve on the unit sphere of dimension `dim` (see
 /// [`crate::spline::bezier::bezier_nd`]) at every parameter in `t`.
+///
+/// # Errors
+/// [`Error::Domain`] for `dim == 0` or a control vector not of unit norm; [`Error::NonFinite`] for a NaN or
+/// infinity in `controls` or `t`; [`Error::Length`] when `out` does not hold `dim` scalars per parameter;
+/// those of [`crate::spline::bezier::bezier_nd`].
 pub fn bezier_nd<T: Real>(controls: &[T], t: &[T], dim: usize, out: &mut [T]) -> Result<()> {
     if dim == 0 {
         return Err(Error::Domain { message: "vectors must have at least one component", index: None });

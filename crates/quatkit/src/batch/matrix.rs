@@ -14,6 +14,11 @@ use crate::vec3::Vec3;
 /// Polar decompositions of 3×3 matrices (9 scalars each): `q_out`, `s_out` (9 each) and the
 /// Newton iteration count per matrix (0 where the SVD was used); `newton` selects the
 /// lecture's scaled iteration instead of the (default, backward stable) SVD.
+///
+/// # Errors
+/// [`Error::Length`] for `m` not a whole number of matrices or an output not one result per matrix;
+/// [`Error::NonFinite`] for a NaN or infinity in `m`; [`Error::Overflow`] as [`polar`](crate::polar::polar),
+/// at the matrix's index.
 pub fn polar<T: Real>(
     m: &[T],
     rotation_only: bool,
@@ -40,6 +45,10 @@ pub fn polar<T: Real>(
 /// The rotation matrices nearest (Frobenius norm) to each matrix: the orthogonal Procrustes
 /// solution `U·diag(1, 1, det(U·Vᵀ))·Vᵀ`, via Bar-Itzhack's eigenvector (valid for any
 /// determinant). Errors on non-finite and zero matrices.
+///
+/// # Errors
+/// [`Error::Length`] for `m` not a whole number of matrices or `out` not one per matrix; [`Error::NonFinite`]
+/// for a NaN or infinity in `m`; [`Error::Domain`] for a zero matrix (it has no nearest rotation).
 pub fn nearest_rotation<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
     let n = count("matrices", m.len(), 9)?;
     check_finite("matrix", m, 9)?;
@@ -57,6 +66,11 @@ pub fn nearest_rotation<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
 /// Decomposes affine maps `(M, t)` (9 + 3 scalars each) into `A = T·F·R·U·K·Uᵀ`, snuggling
 /// each `U` towards the previous one (the first towards the identity), so that a key
 /// sequence's stretch rotations stay continuous.
+///
+/// # Errors
+/// [`Error::Length`] for `m` not a whole number of matrices, `t` not one translation per matrix or an output
+/// not one result per matrix; the errors of [`decompose_affine`](crate::affine::decompose_affine) for each
+/// element, at its index.
 pub fn decompose_affine<T: Real>(
     m: &[T],
     t: &[T],
@@ -88,6 +102,11 @@ pub fn decompose_affine<T: Real>(
 
 /// Composes 4×4 affine matrices (16 scalars, row-major) from their parts; `r` and `u` are
 /// normalized first.
+///
+/// # Errors
+/// [`Error::Length`] when the five inputs differ in element count or `out` does not hold 16 scalars per
+/// element; [`Error::NonFinite`] for a NaN or infinity in an input; [`Error::ZeroNorm`] for a zero quaternion
+/// in `r` or `u`.
 pub fn compose_affine<T: Real>(t: &[T], f: &[T], r: &[T], u: &[T], k: &[T], out: &mut [T]) -> Result<()> {
     let n = count("f", f.len(), 1)?;
     for (what, len, w) in [("t", t.len(), 3), ("r", r.len(), 4), ("u", u.len(), 4), ("k", k.len(), 3)] {

@@ -9,6 +9,16 @@
 //! `from_euler`, `from_mrp`, `rotate`, ...) validate it and report the first bad element's
 //! index; kernels on rotations the library made itself trust them.
 //!
+//! ## Errors
+//!
+//! The kernels share these errors: [`Error::Length`] when an input is not a whole number
+//! of elements or an output does not hold one result per (broadcast) element,
+//! [`Error::Broadcast`] when two operands' element counts are neither equal nor 1,
+//! [`Error::NonFinite`] when an input holds a NaN or infinity, each with the index of the first
+//! bad element, and, for the kernels that check each row's results, [`Error::Overflow`] when
+//! finite inputs give a non-finite result. Each kernel's `# Errors` section says which apply
+//! and what it adds.
+//!
 //! The loop bodies are the scalar `Quat` methods (or the same arithmetic written out for
 //! the compiler to vectorize), so batch and scalar results are identical; where a kernel's
 //! transcendental functions are replaced by lane polynomials (slerp, Euler angles) they agree

@@ -48,6 +48,10 @@ fn store_dq_pose<T: Real>(d: DualQuat<T>, s: &mut [T]) {
 /// quatkit::batch::pose_compose(&a, &a, &mut out).unwrap();
 /// assert_eq!(out, [0.0, 0.0, 0.0, 1.0, 2.0, 0.0, 0.0]);
 /// ```
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
+/// or [`Error::Overflow`].
 pub fn pose_compose<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
     super::zip2_blocks(
         a,
@@ -118,6 +122,10 @@ fn apply_row<T: Real>(m: &[T; 9], x: &[T], y: &[T], inverse: bool, o: &mut [T]) 
 
 /// `R·v + t` (or, with `inverse`, `Rᵀ·(v − t)`) for poses and vectors (3 scalars), either
 /// broadcast. Errors on non-finite vectors.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
+/// or [`Error::Overflow`].
 pub fn pose_apply<T: Real>(p: &[T], v: &[T], inverse: bool, out: &mut [T]) -> Result<()> {
     check_finite("vectors", v, 3)?;
     super::zip2_blocks(
@@ -153,6 +161,10 @@ pub fn pose_apply<T: Real>(p: &[T], v: &[T], inverse: bool, out: &mut [T]) -> Re
 }
 
 /// Inverse poses `(q*, −R ᵀ·t)`.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn pose_inverse<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
     super::map_blocks(
         p,
@@ -188,6 +200,12 @@ fn inverse_row<T: Real>(x: &[T], o: &mut [T]) {
 /// Poses of row-major 4×4 matrices, validated: finite, last row `[0, 0, 0, 1]`, rotation
 /// block with `det > 0` (a non-orthogonal block becomes its nearest rotation, as
 /// `Rotation.from_matrix`).
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). For the first bad matrix: [`Error::NonFinite`], [`Error::Domain`] (last row not
+/// `[0, 0, 0, 1]`) or [`Error::NonPositiveDeterminant`] (see
+/// [`DualQuat::try_from_mat4`](crate::DualQuat::try_from_mat4)).
 pub fn pose_from_matrix<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
     // no whole-array finiteness pass first: each matrix is checked in index order with the
     // others (non-finite, last row, determinant), so the error reported is the lowest one
@@ -201,6 +219,10 @@ pub fn pose_from_matrix<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Row-major 4×4 matrices of poses.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn pose_to_matrix<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
     super::map_blocks(
         p,
@@ -231,6 +253,10 @@ fn matrix4_row<T: Real>(x: &[T], o: &mut [T]) {
 }
 
 /// Unit dual quaternions (8 scalars, scipy's layout) of poses.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn pose_to_dual_quat<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
     map(p, 7, out, 8, |_, x, o| {
         pose_dq(x).store(o);
@@ -240,6 +266,10 @@ pub fn pose_to_dual_quat<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
 
 /// Poses of dual quaternions, normalized first (real part unit, dual part made orthogonal
 /// to it); errors on non-finite values and zero real parts.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). A zero real part gives [`Error::ZeroNorm`] at its index.
 pub fn pose_from_dual_quat<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     // finiteness is checked per element by `try_normalize` (lowest index of either kind)
     map(d, 8, out, 7, |i, x, o| {
@@ -270,6 +300,10 @@ pub fn pose_from_dual_quat<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Exponential coordinates `(ω, v)` of poses, `|ω| ≤ π`.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn pose_to_exp_coords<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
     super::map_blocks(
         p,
@@ -290,6 +324,10 @@ pub fn pose_to_exp_coords<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Poses of exponential coordinates; errors on non-finite input.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn pose_from_exp_coords<T: Real>(e: &[T], out: &mut [T]) -> Result<()> {
     check_finite("exp_coords", e, 6)?;
     super::map_blocks(
@@ -335,6 +373,10 @@ fn zip3<T: Real>(
 
 /// Powers `p^t` of poses (`t` per element or one): the screw motion scaled by `t`, the
 /// shorter one for non-integer `t`.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`] (`p` against `t`),
+/// [`Error::NonFinite`] or [`Error::Overflow`].
 pub fn pose_pow<T: Real>(p: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_finite("n", t, 1)?;
     zip3((p, 7), (&[], 0), t, out, 7, |x, _, s, o| {
@@ -350,6 +392,10 @@ pub fn pose_pow<T: Real>(p: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 /// `a`, `b`, `t` broadcast when of one element. Computed from the nearer end (`b·(b⁻¹·a)^(1−t)`
 /// for `t > ½`), on lane blocks (polynomial atan, sinc and cos). Errors on non-finite `t`
 /// (the poses are the library's own, trusted unit rotations).
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`] (the two operands and
+/// `t`), [`Error::NonFinite`] or [`Error::Overflow`].
 pub fn pose_sclerp<T: Real>(a: &[T], b: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_finite("t", t, 1)?;
     let (n, [sa, sb, st]) = broadcast([count("a", a.len(), 7)?, count("b", b.len(), 7)?, t.len()])?;
@@ -365,6 +411,10 @@ pub fn pose_sclerp<T: Real>(a: &[T], b: &[T], t: &[T], out: &mut [T]) -> Result<
 }
 
 /// Dual-quaternion products `a·b` (8 scalars each, either broadcast).
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
+/// or [`Error::Overflow`].
 pub fn dq_mul<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
     zip2(a, 8, b, 8, out, 8, |_, x, y, o| {
         (DualQuat::load(x) * DualQuat::load(y)).store(o);
@@ -373,6 +423,10 @@ pub fn dq_mul<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Inverses of dual quaternions; errors on zero real parts.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). A zero real part gives [`Error::ZeroNorm`] at its index.
 pub fn dq_inverse<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     map(d, 8, out, 8, |i, x, o| {
         let d = DualQuat::load(x);
@@ -385,6 +439,10 @@ pub fn dq_inverse<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Unit dual quaternions of the same motions (see [`DualQuat::try_normalize`]).
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). A zero real part gives [`Error::ZeroNorm`] at its index.
 pub fn dq_normalize<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     map(d, 8, out, 8, |i, x, o| {
         DualQuat::load(x).try_normalize().map_err(|e| e.at(i))?.store(o);
@@ -393,6 +451,10 @@ pub fn dq_normalize<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Norms as dual numbers `(|r|, r·d/|r|)` (2 scalars each); a zero real part gives `(0, 0)`.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn dq_norm<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     map(d, 8, out, 2, |_, x, o| {
         let d = DualQuat::load(x);
@@ -404,6 +466,10 @@ pub fn dq_norm<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Dual-quaternion exponentials.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index).
 pub fn dq_exp<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     map(d, 8, out, 8, |_, x, o| {
         DualQuat::load(x).exp().store(o);
@@ -412,6 +478,10 @@ pub fn dq_exp<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Principal dual-quaternion logarithms; errors on zero real parts.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). A zero real part gives [`Error::ZeroNorm`] at its index.
 pub fn dq_ln<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     map(d, 8, out, 8, |i, x, o| {
         let d = DualQuat::load(x);
@@ -424,6 +494,10 @@ pub fn dq_ln<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
 }
 
 /// Powers `d^t = exp(t·ln d)` (`t` per element or one); errors on zero real parts.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
+/// or [`Error::Overflow`]. A zero real part gives [`Error::ZeroNorm`] at its index.
 pub fn dq_pow<T: Real>(d: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_finite("t", t, 1)?;
     for (i, x) in d.chunks_exact(8).enumerate() {
@@ -440,6 +514,11 @@ pub fn dq_pow<T: Real>(d: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 /// bone. With `iterations > 0`, dual-quaternion iterative blending refines it: the weighted
 /// mean of the bones' screw coordinates relative to the current estimate is applied as a
 /// step, until the step is below 8 eps or after `iterations` steps.
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). [`Error::Length`] when `weights` is not a whole number of rows of one weight per
+/// bone; [`Error::Domain`] for a row whose weighted sum of dual quaternions has a zero real part.
 pub fn pose_blend<T: Real>(bones: &[T], weights: &[T], iterations: usize, out: &mut [T]) -> Result<()> {
     let n = count("bones", bones.len(), 7)?;
     check_finite("weights", weights, n.max(1))?;
@@ -505,6 +584,12 @@ pub fn pose_blend<T: Real>(bones: &[T], weights: &[T], iterations: usize, out: &
 /// quatkit::batch::pose_skin(&bones, &[0.5, 0.5], &[0.0, 1.0, 0.0], &mut out).unwrap();
 /// assert_eq!(out, [1.0, 1.0, 0.0]);
 /// ```
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). [`Error::Length`] when `weights` does not hold one weight per bone and vertex;
+/// [`Error::Domain`] for a negative weight, a row of weights without a positive sum, or a weighted sum of
+/// dual quaternions with a zero real part.
 pub fn pose_skin<T: Real>(bones: &[T], weights: &[T], vertices: &[T], out: &mut [T]) -> Result<()> {
     let n = count("bones", bones.len(), 7)?;
     check_finite("bones", bones, 7)?;

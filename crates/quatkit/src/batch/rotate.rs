@@ -18,6 +18,11 @@ use crate::vec3::Vec3;
 /// quatkit::batch::rotate(&q, &[1.0, 0.0, 0.0], false, &mut out).unwrap();
 /// assert!((out[1] - 1.0).abs() < 1e-15);
 /// ```
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`](crate::Error::Length),
+/// [`Error::Broadcast`](crate::Error::Broadcast), [`Error::NonFinite`](crate::Error::NonFinite) or
+/// [`Error::Overflow`](crate::Error::Overflow).
 pub fn rotate<T: Real>(q: &[T], v: &[T], inverse: bool, out: &mut [T]) -> Result<()> {
     check_finite("vectors", v, 3)?;
     super::zip2_blocks(

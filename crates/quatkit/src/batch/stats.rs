@@ -22,6 +22,12 @@ use crate::vec3::Vec3;
 /// long), weighted by `weights` (`n·groups` values, non-negative) or equally.
 ///
 /// Errors when a group's weights sum to zero (the mean is then undefined).
+///
+/// # Errors
+/// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
+/// (with the element index). [`Error::Domain`] for empty or ragged groups or weights summing to zero in a
+/// group; [`Error::Length`] for `weights` not one per quaternion; [`Error::Overflow`] for a group whose mean
+/// overflows.
 pub fn mean<T: Real>(q: &[T], weights: Option<&[T]>, groups: usize, out: &mut [T]) -> Result<()> {
     let total = count("quaternions", q.len(), 4)?;
     check_out(out.len(), groups, 4)?;
@@ -130,6 +136,10 @@ fn add_upper<T: Real>(a: [[T; 4]; 4], b: [[T; 4]; 4]) -> [[T; 4]; 4] {
 
 /// For each `p[i]`, the `l ∈ left`, `r ∈ right` that make `l·p[i]·r` the smallest rotation
 /// (largest `|w|`); writes that product and the chosen indices. Ties keep the first pair.
+///
+/// # Errors
+/// [`Error::Length`] for an input not a whole number of quaternions or an output not one per element of `p`;
+/// [`Error::Domain`] for an empty `left` or `right` group.
 pub fn reduce<T: Real>(
     p: &[T],
     left: &[T],
@@ -182,6 +192,11 @@ pub struct Alignment<T> {
 /// `a`, `b` (3 scalars each, same count) and non-negative weights (all ones if `None`). At
 /// most one weight may be infinite; with one (or a single vector pair) that pair is aligned
 /// exactly and the others fix the rotation about it.
+///
+/// # Errors
+/// [`Error::Length`] for `a` not a whole number of vectors, `b` not as long as `a` or `weights` not one per
+/// vector; [`Error::NonFinite`] for a NaN or infinity in the inputs; [`Error::Domain`] for a negative weight
+/// or more than one infinite weight; [`Error::ZeroNorm`] for zero primary vectors.
 pub fn align_vectors<T: Real>(a: &[T], b: &[T], weights: Option<&[T]>) -> Result<Alignment<T>> {
     let n = count("a", a.len(), 3)?;
     if count("b", b.len(), 3)? != n {

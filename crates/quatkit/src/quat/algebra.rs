@@ -35,6 +35,10 @@ impl<T: Real> Quat<T> {
     }
 
     /// [`Quat::inverse`], or an error for a zero or non-finite quaternion.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a NaN or infinity; [`Error::ZeroNorm`] for a zero (or underflowing)
+    /// quaternion.
     pub fn try_inverse(self) -> Result<Self> {
         if !self.is_finite() {
             return Err(Error::NonFinite { what: "quaternion", index: None });
@@ -96,6 +100,9 @@ impl<T: Real> Quat<T> {
 
     /// `q/|q|`, unit to rounding for any finite non-zero input (subnormal or near the
     /// overflow limit included), or an error for zero or non-finite input.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a NaN or infinity; [`Error::ZeroNorm`] for a zero quaternion.
     pub fn try_normalize(self) -> Result<Self> {
         if !self.is_finite() {
             return Err(Error::NonFinite { what: "quaternion", index: None });

@@ -65,6 +65,9 @@ impl<T: Real> Quat<T> {
 
     /// Like [`Quat::from_axis_angle`] but normalizes `axis`; errors on a zero or non-finite
     /// axis or a non-finite angle.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a NaN or infinity in `axis` or `angle`; [`Error::ZeroNorm`] for a zero axis.
     pub fn try_from_axis_angle(axis: Vec3<T>, angle: T) -> Result<Self> {
         if !axis.is_finite() || !angle.is_finite() {
             return Err(Error::NonFinite { what: "axis-angle", index: None });
@@ -125,6 +128,9 @@ impl<T: Real> Quat<T> {
     }
 
     /// Like [`Quat::from_rotation_arc`] for vectors of any non-zero length.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a NaN or infinity; [`Error::ZeroNorm`] for a zero `from` or `to`.
     pub fn try_from_rotation_arc(from: Vec3<T>, to: Vec3<T>) -> Result<Self> {
         if !from.is_finite() || !to.is_finite() {
             return Err(Error::NonFinite { what: "vector", index: None });
@@ -190,6 +196,9 @@ impl<T: Real> Quat<T> {
     /// Validated matrix → quaternion, as `Rotation.from_matrix` does it: errors on
     /// non-finite entries and `det <= 0`; a matrix within a few eps of orthogonal goes through
     /// Shepperd's method, anything else through [`Quat::from_mat3_nearest`].
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a NaN or infinity; [`Error::NonPositiveDeterminant`] for `det <= 0`.
     pub fn try_from_mat3(m: &Mat3<T>) -> Result<Self> {
         if !m.is_finite() {
             return Err(Error::NonFinite { what: "matrix", index: None });

@@ -175,6 +175,9 @@ impl<T: Real> Piecewise<T> {
     /// assert!((mid[2] - 0.5f64.sqrt()).abs() < 1e-15);
     /// assert!(Piecewise::new(vec![1.0, 0.0], SegmentKind::Slerp, vec![[a, b, a, b]], vec![]).is_err());
     /// ```
+    ///
+    /// # Errors
+    /// Those of [`Piecewise::validate`].
     pub fn new(
         knots: Vec<T>,
         kind: SegmentKind,
@@ -227,6 +230,11 @@ impl<T: Real> Piecewise<T> {
 
     /// Checks the structure: knots valid, one control set (and local knots for B-splines)
     /// per segment, controls finite.
+    ///
+    /// # Errors
+    /// Those of [`validate_times`] for the knots; [`Error::Length`] for a
+    /// control set (or, for B-splines, local knots) count other than one per segment; [`Error::NonFinite`]
+    /// for non-finite controls.
     pub fn validate(&self) -> Result<()> {
         validate_times(&self.knots, 2)?;
         let n = self.knots.len() - 1;
@@ -303,6 +311,10 @@ impl<T: Real> Piecewise<T> {
 
     /// Rotations at every time in `t`, written as `[x, y, z, w]` to `out` (4 per time);
     /// on both cores for long `t` (each time is evaluated by the same code either way).
+    ///
+    /// # Errors
+    /// [`Error::Length`] when `out` does not hold 4 scalars per time; [`Error::NonFinite`] for a non-finite
+    /// time; [`Error::Domain`] for a time outside the knots with [`Extrapolate::Error`].
     pub fn eval(&self, t: &[T], mode: Extrapolate, out: &mut [T]) -> Result<()> {
         crate::rows::check_out(out.len(), t.len(), 4)?;
         let lanes = !matches!(self.kind, SegmentKind::Step | SegmentKind::GltfCubic);
@@ -403,6 +415,11 @@ impl<T: Real> Piecewise<T> {
     }
 
     /// Angular velocities or accelerations at every time in `t` (3 per time).
+    ///
+    /// # Errors
+    /// [`Error::Domain`] for an `order` other than 1 or 2, or a time outside the knots with
+    /// [`Extrapolate::Error`]; [`Error::Length`] when `out` does not hold 3 scalars per time;
+    /// [`Error::NonFinite`] for a non-finite time.
     pub fn eval_angular(&self, t: &[T], order: u8, frame: Frame, mode: Extrapolate, out: &mut [T]) -> Result<()> {
         if !(order == 1 || order == 2) {
             return Err(Error::Domain { message: "derivative order must be 1 or 2", index: None });
