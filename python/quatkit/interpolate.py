@@ -45,6 +45,7 @@ from collections.abc import Callable
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 from numpy.typing import ArrayLike
 
 from . import _core
@@ -958,22 +959,36 @@ class ArcLengthSpline(Spline):
 
     def _speed_of(self, tau: np.ndarray) -> np.ndarray:
         w = self.base._angular(tau.astype(self.times.dtype), 1, "body")
-        return np.linalg.norm(w.astype(np.float64), axis=-1)
+        # numpy's stubs type norm with ``axis`` as Any: the float64 speeds, shape of ``tau``.
+        speed: npt.NDArray[np.float64] = np.linalg.norm(w.astype(np.float64), axis=-1)
+        return speed
 
     def _piece_lengths(self, edges: np.ndarray) -> np.ndarray:
         a, b = edges[:-1], edges[1:]
         half = (b - a)[:, None] / 2
         nodes = (a + b)[:, None] / 2 + half * self._GAUSS_X
-        return np.sum(self._speed_of(nodes) * self._GAUSS_W, axis=1) * half[:, 0]
+        # np.sum with ``axis`` is typed Any by numpy's stubs: one float64 length per piece.
+        lengths: npt.NDArray[np.float64] = (
+            np.sum(self._speed_of(nodes) * self._GAUSS_W, axis=1) * half[:, 0]
+        )
+        return lengths
 
     def _arc_length(self, tau: np.ndarray) -> np.ndarray:
         i = np.clip(np.searchsorted(self._edges, tau, side="right") - 1, 0, len(self._edges) - 2)
-        return self._cumulative[i] + self._piece_lengths_between(self._edges[i], tau)
+        # Indexing with the integer array ``i`` is typed Any by numpy's stubs: float64 here.
+        length: npt.NDArray[np.float64] = self._cumulative[i] + self._piece_lengths_between(
+            self._edges[i], tau
+        )
+        return length
 
     def _piece_lengths_between(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         half = (b - a)[..., None] / 2
         nodes = (a + b)[..., None] / 2 + half * self._GAUSS_X
-        return np.sum(self._speed_of(nodes) * self._GAUSS_W, axis=-1) * half[..., 0]
+        # np.sum with ``axis`` is typed Any by numpy's stubs: float64 lengths, shape of ``a``.
+        lengths: npt.NDArray[np.float64] = (
+            np.sum(self._speed_of(nodes) * self._GAUSS_W, axis=-1) * half[..., 0]
+        )
+        return lengths
 
     def warp(self, t: Any) -> np.ndarray:
         """The original curve's time ``tau(t)`` at which arc length ``speed * (t - t0)`` is
@@ -1001,8 +1016,9 @@ class ArcLengthSpline(Spline):
         t = np.asarray(t, dtype=np.float64)
         t0, t1 = self._edges[0], self._edges[-1]
         target = np.clip(t - t0, 0, t1 - t0) * self._speed
-        # start from the tabulated inverse, then Newton on L(tau) = target
-        tau = np.interp(target, self._cumulative, self._edges)
+        # start from the tabulated inverse, then Newton on L(tau) = target (float64 times;
+        # numpy's stubs type np.interp of these arrays as Any)
+        tau: npt.NDArray[np.float64] = np.interp(target, self._cumulative, self._edges)
         for _ in range(8):
             speed = np.maximum(self._speed_of(tau), 1e-300)
             step = (self._arc_length(tau) - target) / speed
