@@ -245,6 +245,15 @@ impl<T: Real> DualQuat<T> {
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a NaN or infinity; [`Error::ZeroNorm`] for a zero real part.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// let d = DualQuat::from_rotation_translation(Quat::IDENTITY, Vec3::new(1.0, 2.0, 3.0f64));
+    /// // scaling both parts by 2 leaves the motion; normalizing undoes the scale
+    /// let n = DualQuat::new(d.real * 2.0, d.dual * 2.0).try_normalize().unwrap();
+    /// assert!((n.translation() - Vec3::new(1.0, 2.0, 3.0)).length() < 1e-15);
+    /// assert!(DualQuat::new(Quat::from_xyzw(0.0, 0.0, 0.0, 0.0f64), d.dual).try_normalize().is_err());
+    /// ```
     pub fn try_normalize(self) -> Result<Self> {
         if !(self.real.is_finite() && self.dual.is_finite()) {
             return Err(Error::NonFinite { what: "dual_quat", index: None });
@@ -358,6 +367,17 @@ impl<T: Real> DualQuat<T> {
     /// # Errors
     /// [`Error::NonFinite`] for a NaN or infinity; [`Error::Domain`] when the last row is not `[0, 0, 0, 1]`;
     /// [`Error::NonPositiveDeterminant`] for a rotation block with `det <= 0` (see [`Quat::try_from_mat3`]).
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Vec3};
+    /// // a translation by (1, 2, 3), row-major
+    /// let m = [1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 2.0, 0.0, 0.0, 1.0, 3.0, 0.0, 0.0, 0.0, 1.0f64];
+    /// let d = DualQuat::try_from_mat4(&m).unwrap();
+    /// assert!((d.translation() - Vec3::new(1.0, 2.0, 3.0)).length() < 1e-15);
+    /// let mut projective = m;
+    /// projective[14] = 0.5;
+    /// assert!(DualQuat::try_from_mat4(&projective).is_err());
+    /// ```
     pub fn try_from_mat4(m: &[T; 16]) -> Result<Self> {
         let r = Self::try_rotation_of_mat4(m)?;
         Ok(Self::from_rotation_translation(r, Vec3::new(m[3], m[7], m[11])))

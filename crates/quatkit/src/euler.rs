@@ -338,6 +338,15 @@ impl<T: Real> Quat<T> {
     ///
     /// # Errors
     /// [`Error::Length`] when `angles` and `axes` differ in length.
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// let q = Quat::from_davenport(&[Vec3::Z, Vec3::X], &[0.3, 0.4f64], true).unwrap();
+    /// // extrinsic: about z first, then about the fixed x
+    /// let expected = Quat::from_axis_angle(Vec3::X, 0.4) * Quat::from_axis_angle(Vec3::Z, 0.3);
+    /// assert!(q.angle_between(expected) < 1e-15);
+    /// assert!(Quat::from_davenport(&[Vec3::Z, Vec3::X], &[0.3f64], true).is_err());
+    /// ```
     pub fn from_davenport(axes: &[Vec3<T>], angles: &[T], extrinsic: bool) -> Result<Self> {
         if axes.len() != angles.len() {
             return Err(Error::Length { what: "angles", expected: axes.len(), got: angles.len() });

@@ -221,6 +221,22 @@ pub enum Method {
 /// # Errors
 /// [`Error::NonFinite`] for a NaN or infinity in `m`; [`Error::Overflow`] when the stretch factor does not
 /// fit the floating-point range.
+///
+/// ```
+/// use quatkit::polar::{polar, Method};
+/// use quatkit::Mat3;
+/// // a quarter turn about z times the stretch diag(2, 3, 4): M = Q·S
+/// let m = Mat3::from_rows([[0.0, -3.0, 0.0], [2.0, 0.0, 0.0], [0.0, 0.0, 4.0f64]]);
+/// let p = polar(&m, false, Method::Svd).unwrap();
+/// let q = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+/// let s = [[2.0, 0.0, 0.0], [0.0, 3.0, 0.0], [0.0, 0.0, 4.0]];
+/// for i in 0..3 {
+///     for j in 0..3 {
+///         assert!((p.q.m[i][j] - q[i][j]).abs() < 1e-14 && (p.s.m[i][j] - s[i][j]).abs() < 1e-14);
+///     }
+/// }
+/// assert!(polar(&Mat3::from_rows([[f64::NAN; 3]; 3]), false, Method::Svd).is_err());
+/// ```
 pub fn polar<T: Real>(m: &Mat3<T>, rotation_only: bool, method: Method) -> Result<Polar<T>> {
     if !m.is_finite() {
         return Err(Error::NonFinite { what: "matrix", index: None });

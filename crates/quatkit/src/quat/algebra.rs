@@ -39,6 +39,13 @@ impl<T: Real> Quat<T> {
     /// # Errors
     /// [`Error::NonFinite`] for a NaN or infinity; [`Error::ZeroNorm`] for a zero (or underflowing)
     /// quaternion.
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// let q = Quat::from_xyzw(0.0, 0.0, 0.0, 2.0f64);
+    /// assert_eq!(q.try_inverse().unwrap(), Quat::from_xyzw(0.0, 0.0, 0.0, 0.5));
+    /// assert!(Quat::<f64>::from_xyzw(0.0, 0.0, 0.0, 0.0).try_inverse().is_err());
+    /// ```
     pub fn try_inverse(self) -> Result<Self> {
         if !self.is_finite() {
             return Err(Error::NonFinite { what: "quaternion", index: None });
@@ -103,6 +110,13 @@ impl<T: Real> Quat<T> {
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a NaN or infinity; [`Error::ZeroNorm`] for a zero quaternion.
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// let q = Quat::from_xyzw(0.0, 0.0, 3.0, 4.0f64).try_normalize().unwrap();
+    /// assert!((q.z - 0.6).abs() < 1e-15 && (q.w - 0.8).abs() < 1e-15);
+    /// assert!(Quat::from_xyzw(f64::NAN, 0.0, 0.0, 1.0).try_normalize().is_err());
+    /// ```
     pub fn try_normalize(self) -> Result<Self> {
         if !self.is_finite() {
             return Err(Error::NonFinite { what: "quaternion", index: None });

@@ -68,6 +68,14 @@ impl<T: Real> Quat<T> {
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a NaN or infinity in `axis` or `angle`; [`Error::ZeroNorm`] for a zero axis.
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// // the axis need not be unit: half a turn about z
+    /// let q = Quat::try_from_axis_angle(Vec3::new(0.0, 0.0, 2.0), std::f64::consts::PI).unwrap();
+    /// assert!((q.mul_vec3(Vec3::X) + Vec3::X).length() < 1e-15);
+    /// assert!(Quat::try_from_axis_angle(Vec3::<f64>::ZERO, 1.0).is_err());
+    /// ```
     pub fn try_from_axis_angle(axis: Vec3<T>, angle: T) -> Result<Self> {
         if !axis.is_finite() || !angle.is_finite() {
             return Err(Error::NonFinite { what: "axis-angle", index: None });
@@ -131,6 +139,13 @@ impl<T: Real> Quat<T> {
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a NaN or infinity; [`Error::ZeroNorm`] for a zero `from` or `to`.
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// let q = Quat::try_from_rotation_arc(Vec3::X, Vec3::new(0.0, 2.0, 0.0f64)).unwrap();
+    /// assert!((q.mul_vec3(Vec3::X) - Vec3::Y).length() < 1e-15);
+    /// assert!(Quat::try_from_rotation_arc(Vec3::<f64>::ZERO, Vec3::Y).is_err());
+    /// ```
     pub fn try_from_rotation_arc(from: Vec3<T>, to: Vec3<T>) -> Result<Self> {
         if !from.is_finite() || !to.is_finite() {
             return Err(Error::NonFinite { what: "vector", index: None });
@@ -199,6 +214,17 @@ impl<T: Real> Quat<T> {
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a NaN or infinity; [`Error::NonPositiveDeterminant`] for `det <= 0`.
+    ///
+    /// ```
+    /// use quatkit::{Mat3, Quat, Vec3};
+    /// // a quarter turn about z (columns are the images of x, y, z)
+    /// let m = Mat3::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0f64]]);
+    /// let q = Quat::try_from_mat3(&m).unwrap();
+    /// assert!((q.mul_vec3(Vec3::X) - Vec3::Y).length() < 1e-15);
+    /// // a mirror (det = -1) is no rotation
+    /// let mirror = Mat3::from_rows([[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0f64]]);
+    /// assert!(Quat::try_from_mat3(&mirror).is_err());
+    /// ```
     pub fn try_from_mat3(m: &Mat3<T>) -> Result<Self> {
         if !m.is_finite() {
             return Err(Error::NonFinite { what: "matrix", index: None });
