@@ -524,7 +524,7 @@ def sample_times(
     return t if uniform else np.append(t, t1)
 
 
-def vector_curve(times: np.ndarray, values: np.ndarray, method: str, t: np.ndarray):
+def vector_curve(times: np.ndarray, values: np.ndarray, method: str, t: np.ndarray) -> np.ndarray:
     """Translations or scales at ``t``: held for ``step``, linear for ``slerp``, otherwise a
     C1 cubic Hermite with finite-difference (Catmull-Rom, non-uniform) tangents, which passes
     through the keys like the rotation methods do.

@@ -66,6 +66,7 @@ from typing import Any, NoReturn, Optional, Union
 from urllib.parse import quote, unquote
 
 import numpy as np
+import numpy.typing as npt
 
 from .._progress import progress
 from ..continuity import sign_continuous
@@ -235,12 +236,14 @@ class Channel:
         u = (t - self.times[k])[:, None] / h
         u2, u3 = u * u, u * u * u
         v = self.values
-        return (
+        # Indexing with the integer array ``k`` is typed Any by numpy's stubs: float64 here.
+        out: np.ndarray = (
             (2 * u3 - 3 * u2 + 1) * v[k, 1]
             + (u3 - 2 * u2 + u) * h * v[k, 2]
             + (-2 * u3 + 3 * u2) * v[k + 1, 1]
             + (u3 - u2) * h * v[k + 1, 0]
         )
+        return out
 
     def resample(self, t: Any, method: str = "native") -> Channel:
         """This channel sampled at times ``t``: by its own sampler (``"native"``) or by
@@ -1353,7 +1356,9 @@ def storable_times(times: np.ndarray) -> np.ndarray:
     """
     t32 = np.asarray(times, dtype=np.float64).astype(np.float32)
     keep = np.append(t32[1:] != t32[:-1], True)
-    return t32[keep].astype(np.float64)
+    # A boolean mask index is typed Any by numpy's stubs: the kept float32 times here.
+    kept: npt.NDArray[np.float32] = t32[keep]
+    return kept.astype(np.float64)
 
 
 class _Packer:
