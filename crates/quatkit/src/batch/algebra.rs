@@ -77,6 +77,12 @@ pub fn compose_normalized<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// let mut out = [0.0; 4];
+/// quatkit::batch::conjugate(&[1.0f64, 2.0, 3.0, 4.0], &mut out).unwrap();
+/// assert_eq!(out, [-1.0, -2.0, -3.0, 4.0]);
+/// ```
 pub fn conjugate<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     super::map_blocks(
         q,
@@ -103,6 +109,13 @@ pub fn conjugate<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index). A zero quaternion gives [`Error::ZeroNorm`] at its index (see
 /// [`Quat::try_inverse`]).
+///
+/// ```
+/// let mut out = [0.0; 4];
+/// quatkit::batch::inverse(&[0.0f64, 0.0, 0.0, 2.0], &mut out).unwrap();
+/// assert_eq!(out, [0.0, 0.0, 0.0, 0.5]);
+/// assert!(quatkit::batch::inverse(&[0.0f64; 4], &mut out).is_err());
+/// ```
 pub fn inverse<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     map(q, 4, out, 4, |i, x, o| {
         Quat::load(x).try_inverse().map_err(|e| e.at(i))?.store(o);
@@ -147,6 +160,14 @@ pub fn canonical<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// // a quarter turn about z
+/// let h = 0.5f64.sqrt();
+/// let mut out = [0.0];
+/// quatkit::batch::magnitude(&[0.0, 0.0, h, h], &mut out).unwrap();
+/// assert!((out[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+/// ```
 pub fn magnitude<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     map(q, 4, out, 1, |_, x, o| {
         o[0] = Quat::load(x).angle();
@@ -171,6 +192,12 @@ pub fn angle_between<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// let mut out = [0.0];
+/// quatkit::batch::norm(&[0.0f64, 0.0, 3.0, 4.0], &mut out).unwrap();
+/// assert!((out[0] - 5.0).abs() < 1e-15);
+/// ```
 pub fn norm<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     map(q, 4, out, 1, |_, x, o| {
         o[0] = Quat::load(x).length();

@@ -18,6 +18,12 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// let mut out = [0.0; 9];
+/// quatkit::batch::to_matrix(&[0.0f64, 0.0, 0.0, 1.0], &mut out).unwrap();
+/// assert_eq!(out, [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]);
+/// ```
 pub fn to_matrix<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     super::map_blocks(
         q,
@@ -74,6 +80,13 @@ pub fn from_matrix<T: Real>(m: &[T], assume_valid: bool, out: &mut [T]) -> Resul
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// let h = 0.5f64.sqrt();
+/// let mut out = [0.0; 3];
+/// quatkit::batch::to_rotvec(&[0.0, 0.0, h, h], &mut out).unwrap();
+/// assert!((out[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && out[0] == 0.0 && out[1] == 0.0);
+/// ```
 pub fn to_rotvec<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     map(q, 4, out, 3, |_, x, o| {
         Quat::load(x).to_scaled_axis().store(o);
@@ -86,6 +99,14 @@ pub fn to_rotvec<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// // a quarter turn about z: (0, 0, sin 45°, cos 45°)
+/// let mut out = [0.0; 4];
+/// quatkit::batch::from_rotvec(&[0.0, 0.0, std::f64::consts::FRAC_PI_2], &mut out).unwrap();
+/// let h = 0.5f64.sqrt();
+/// assert!(out.iter().zip([0.0, 0.0, h, h]).all(|(a, b)| (a - b).abs() < 1e-15));
+/// ```
 pub fn from_rotvec<T: Real>(r: &[T], out: &mut [T]) -> Result<()> {
     check_finite("rotvec", r, 3)?;
     map_blocks(
@@ -131,6 +152,15 @@ pub fn from_mrp<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// use quatkit::EulerSeq;
+/// let mut out = [0.0; 4];
+/// quatkit::batch::from_euler(&[std::f64::consts::FRAC_PI_2, 0.0, 0.0], EulerSeq::parse("ZYX").unwrap(), &mut out)
+///     .unwrap();
+/// let h = 0.5f64.sqrt();
+/// assert!(out.iter().zip([0.0, 0.0, h, h]).all(|(a, b)| (a - b).abs() < 1e-15));
+/// ```
 pub fn from_euler<T: Real>(angles: &[T], seq: EulerSeq, out: &mut [T]) -> Result<()> {
     check_finite("angles", angles, 3)?;
     let scalar = |_: usize, x: &[T], o: &mut [T]| {
@@ -155,6 +185,16 @@ pub fn from_euler<T: Real>(angles: &[T], seq: EulerSeq, out: &mut [T]) -> Result
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index). A gimbal lock is not an error: it is reported in the returned index.
+///
+/// ```
+/// use quatkit::EulerSeq;
+/// // a quarter turn about z is (π/2, 0, 0) in the intrinsic z-y-x sequence, no gimbal lock
+/// let h = 0.5f64.sqrt();
+/// let mut out = [0.0; 3];
+/// let lock = quatkit::batch::to_euler(&[0.0, 0.0, h, h], EulerSeq::parse("ZYX").unwrap(), &mut out).unwrap();
+/// assert_eq!(lock, None);
+/// assert!((out[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && out[1].abs() < 1e-15 && out[2].abs() < 1e-15);
+/// ```
 pub fn to_euler<T: Real>(q: &[T], seq: EulerSeq, out: &mut [T]) -> Result<Option<usize>> {
     let first_lock = AtomicUsize::new(usize::MAX);
     let note_lock = |i: usize| {

@@ -136,6 +136,12 @@ pub fn nlerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> 
 /// # Errors
 /// Those of [`slerp`] except that `q0` and `q1` need not be of unit norm, and [`Error::Overflow`] for a
 /// result that leaves the floating-point range (`|t|` near the largest float).
+///
+/// ```
+/// let mut out = [0.0; 4];
+/// quatkit::batch::lerp(&[0.0f64, 0.0, 0.0, 1.0], &[1.0, 0.0, 0.0, 0.0], &[0.5], &mut out).unwrap();
+/// assert_eq!(out, [0.5, 0.0, 0.0, 0.5]);
+/// ```
 pub fn lerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     interp3(q0, q1, t, out, false, |a, b, t| a.lerp(b, t))
 }

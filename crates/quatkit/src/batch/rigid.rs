@@ -126,6 +126,16 @@ fn apply_row<T: Real>(m: &[T; 9], x: &[T], y: &[T], inverse: bool, o: &mut [T]) 
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
 /// or [`Error::Overflow`].
+///
+/// ```
+/// // no rotation, translation (1, 2, 3)
+/// let p = [0.0f64, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0];
+/// let mut out = [0.0; 3];
+/// quatkit::batch::pose_apply(&p, &[1.0, 0.0, 0.0], false, &mut out).unwrap();
+/// assert_eq!(out, [2.0, 2.0, 3.0]);
+/// quatkit::batch::pose_apply(&p, &[1.0, 0.0, 0.0], true, &mut out).unwrap();
+/// assert_eq!(out, [0.0, -2.0, -3.0]);
+/// ```
 pub fn pose_apply<T: Real>(p: &[T], v: &[T], inverse: bool, out: &mut [T]) -> Result<()> {
     check_finite("vectors", v, 3)?;
     super::zip2_blocks(
@@ -223,6 +233,12 @@ pub fn pose_from_matrix<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// let mut out = [0.0; 16];
+/// quatkit::batch::pose_to_matrix(&[0.0f64, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0], &mut out).unwrap();
+/// assert_eq!(out, [1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 2.0, 0.0, 0.0, 1.0, 3.0, 0.0, 0.0, 0.0, 1.0]);
+/// ```
 pub fn pose_to_matrix<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
     super::map_blocks(
         p,

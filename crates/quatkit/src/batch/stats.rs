@@ -197,6 +197,16 @@ pub struct Alignment<T> {
 /// [`Error::Length`] for `a` not a whole number of vectors, `b` not as long as `a` or `weights` not one per
 /// vector; [`Error::NonFinite`] for a NaN or infinity in the inputs; [`Error::Domain`] for a negative weight
 /// or more than one infinite weight; [`Error::ZeroNorm`] for zero primary vectors.
+///
+/// ```
+/// use quatkit::Vec3;
+/// // b = (x, z) onto a = (y, z): a quarter turn about z
+/// let a = [0.0f64, 1.0, 0.0, 0.0, 0.0, 1.0];
+/// let b = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+/// let fit = quatkit::batch::align_vectors(&a, &b, None).unwrap();
+/// assert!((fit.rotation.mul_vec3(Vec3::X) - Vec3::Y).length() < 1e-15);
+/// assert!(fit.rssd < 1e-15);
+/// ```
 pub fn align_vectors<T: Real>(a: &[T], b: &[T], weights: Option<&[T]>) -> Result<Alignment<T>> {
     let n = count("a", a.len(), 3)?;
     if count("b", b.len(), 3)? != n {
