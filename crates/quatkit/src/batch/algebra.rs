@@ -56,6 +56,12 @@ pub fn compose<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
 /// or [`Error::Overflow`].
+///
+/// ```
+/// let mut out = [0.0; 4];
+/// quatkit::batch::compose_normalized(&[0.0f64, 0.0, 0.0, 1.0], &[1.0, 0.0, 0.0, 0.0], &mut out).unwrap();
+/// assert_eq!(out, [1.0, 0.0, 0.0, 0.0]);
+/// ```
 pub fn compose_normalized<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
     super::zip2_blocks(
         a,
@@ -180,6 +186,14 @@ pub fn magnitude<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
 /// or [`Error::Overflow`].
+///
+/// ```
+/// // the identity against a quarter turn about z
+/// let h = 0.5f64.sqrt();
+/// let mut out = [0.0];
+/// quatkit::batch::angle_between(&[0.0, 0.0, 0.0, 1.0], &[0.0, 0.0, h, h], &mut out).unwrap();
+/// assert!((out[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+/// ```
 pub fn angle_between<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
     zip2(a, 4, b, 4, out, 1, |_, x, y, o| {
         o[0] = Quat::load(x).angle_between(Quat::load(y));
@@ -210,6 +224,14 @@ pub fn norm<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// // exp of the pure quaternion (0, 0, π/4, 0) is a quarter turn about z
+/// let mut out = [0.0; 4];
+/// quatkit::batch::exp(&[0.0, 0.0, std::f64::consts::FRAC_PI_4, 0.0], &mut out).unwrap();
+/// let h = 0.5f64.sqrt();
+/// assert!(out.iter().zip([0.0, 0.0, h, h]).all(|(a, b)| (a - b).abs() < 1e-15));
+/// ```
 pub fn exp<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     check_finite("quaternion", q, 4)?;
     map(q, 4, out, 4, |_, x, o| {
@@ -223,6 +245,15 @@ pub fn exp<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index). A zero quaternion gives [`Error::ZeroNorm`] at its index.
+///
+/// ```
+/// // ln of a quarter turn about z is the pure quaternion (0, 0, π/4, 0)
+/// let h = 0.5f64.sqrt();
+/// let mut out = [0.0; 4];
+/// quatkit::batch::ln(&[0.0, 0.0, h, h], &mut out).unwrap();
+/// let expected = [0.0, 0.0, std::f64::consts::FRAC_PI_4, 0.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-15));
+/// ```
 pub fn ln<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     check_finite("quaternion", q, 4)?;
     map(q, 4, out, 4, |i, x, o| {

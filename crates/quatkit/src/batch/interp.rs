@@ -127,6 +127,15 @@ pub fn slerp_approx<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Resu
 ///
 /// # Errors
 /// Those of [`slerp`], and [`Error::Overflow`] for a result that leaves the floating-point range.
+///
+/// ```
+/// // halfway from the identity to a quarter turn about z: an eighth turn (as slerp)
+/// let h = 0.5f64.sqrt();
+/// let mut out = [0.0; 4];
+/// quatkit::batch::nlerp(&[0.0, 0.0, 0.0, 1.0], &[0.0, 0.0, h, h], &[0.5], &mut out).unwrap();
+/// let (s, c) = std::f64::consts::FRAC_PI_8.sin_cos();
+/// assert!(out.iter().zip([0.0, 0.0, s, c]).all(|(a, b)| (a - b).abs() < 1e-15));
+/// ```
 pub fn nlerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     interp3(q0, q1, t, out, true, |a, b, t| a.nlerp(b, t))
 }

@@ -175,6 +175,13 @@ pub fn pose_apply<T: Real>(p: &[T], v: &[T], inverse: bool, out: &mut [T]) -> Re
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// let mut out = [0.0; 7];
+/// quatkit::batch::pose_inverse(&[0.0f64, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0], &mut out).unwrap();
+/// assert_eq!(out[3].abs(), 1.0);
+/// assert_eq!(out[4..], [-1.0, -2.0, -3.0]);
+/// ```
 pub fn pose_inverse<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
     super::map_blocks(
         p,
