@@ -14,9 +14,10 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Literal, Union, overload
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _core
 from ._arrays import F64, as_float_array
@@ -58,7 +59,23 @@ def _bones(transforms: Any) -> np.ndarray:
     return np.ascontiguousarray(p.astype(F64, copy=False))
 
 
-def blend(transforms: RigidTransform, weights: Any, method: str = "dlb"):
+@overload
+def blend(
+    transforms: RigidTransform, weights: npt.ArrayLike, method: Literal["linear"]
+) -> npt.NDArray[np.float64]: ...
+@overload
+def blend(
+    transforms: RigidTransform, weights: npt.ArrayLike, method: Literal["dlb", "dib"] = "dlb"
+) -> RigidTransform: ...
+@overload
+def blend(
+    transforms: RigidTransform, weights: npt.ArrayLike, method: str = "dlb"
+) -> Union[npt.NDArray[np.float64], RigidTransform]: ...
+
+
+def blend(
+    transforms: RigidTransform, weights: npt.ArrayLike, method: str = "dlb"
+) -> Union[npt.NDArray[np.float64], RigidTransform]:
     """Blend bones ``transforms`` (n,) by ``weights`` (m, n), one result per row.
 
     Parameters
@@ -94,7 +111,9 @@ def blend(transforms: RigidTransform, weights: Any, method: str = "dlb"):
     w = _weights(weights, p.shape[0])
     if method == "linear":
         w = w / w.sum(axis=1, keepdims=True)
-        return np.einsum("mn,nij->mij", w, _core.pose_to_matrix(p))
+        # numpy's stubs type einsum's result as Any: float64 matrices (m, 4, 4) here.
+        matrices: npt.NDArray[np.float64] = np.einsum("mn,nij->mij", w, _core.pose_to_matrix(p))
+        return matrices
     out = np.empty((w.shape[0], 7))
     try:
         _core.pose_blend(p, w, _DIB_ITERATIONS if method == "dib" else 0, out)
@@ -162,8 +181,10 @@ def _skin_checked(
     b = blend(transforms, weights, method)
     if len(v) != (b.shape[0] if method == "linear" else len(b)):
         raise ValueError(f"`vertices` has {len(v)} rows but `weights` has {b.shape[0]}.")
-    if method == "linear":
-        return np.einsum("mij,mj->mi", b[:, :3, :3], v) + b[:, :3, 3]
+    if isinstance(b, np.ndarray):  # method "linear": the blended 4x4 matrices
+        # numpy's stubs type einsum's result as Any: float64 positions (m, 3) here.
+        moved: np.ndarray = np.einsum("mij,mj->mi", b[:, :3, :3], v) + b[:, :3, 3]
+        return moved
     return _core.pose_apply(b._pose, np.ascontiguousarray(v), False)
 
 
