@@ -12,13 +12,15 @@ inverses, exp, log and powers are ``_core.dq_*`` kernels.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Callable, Optional, TypeVar
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _core
 from ._arrays import F32, F64, as_float_array, batch_index, contiguous
 from ._messages import kernel_error
+from ._typing import FloatArray
 
 if TYPE_CHECKING:
     from .rigid_transform import RigidTransform
@@ -29,7 +31,10 @@ _SWAP_IN = [1, 2, 3, 0, 5, 6, 7, 4]
 _SWAP_OUT = [3, 0, 1, 2, 7, 4, 5, 6]
 
 
-def _run(fn, shape, *args):
+_T = TypeVar("_T")
+
+
+def _run(fn: Callable[..., _T], shape: tuple[int, ...], *args: np.ndarray) -> _T:
     try:
         return fn(*args)
     except _core.KernelError as exc:
@@ -61,6 +66,7 @@ class DualQuaternion:
     """
 
     __slots__ = ("_d",)
+    _d: FloatArray
     __array_priority__ = 20  # `2.0 * dq` and `array * dq` come to us, not to numpy
 
     def __init__(self, dual_quat: Any, *, scalar_first: bool = False):
@@ -84,7 +90,7 @@ class DualQuaternion:
         return out
 
     @staticmethod
-    def from_rigid_transform(tf) -> DualQuaternion:
+    def from_rigid_transform(tf: RigidTransform) -> DualQuaternion:
         """The unit dual quaternions of rigid transforms.
 
         Parameters
@@ -155,7 +161,9 @@ class DualQuaternion:
         """
         return self._d[..., _SWAP_OUT] if scalar_first else self._d.copy()
 
-    def __array__(self, dtype=None, copy=None):
+    def __array__(
+        self, dtype: Optional[npt.DTypeLike] = None, copy: Optional[bool] = None
+    ) -> np.ndarray:
         if copy is False:
             raise ValueError("DualQuaternion cannot be viewed as an array without a copy")
         return self._d.astype(dtype) if dtype is not None else self._d.copy()
@@ -178,7 +186,7 @@ class DualQuaternion:
     def __len__(self) -> int:
         if self._d.ndim == 1:
             raise TypeError("Single dual quaternion has no len")
-        return self._d.shape[0]
+        return int(self._d.shape[0])
 
     def __getitem__(self, indexer: Any) -> DualQuaternion:
         if self._d.ndim == 1:
