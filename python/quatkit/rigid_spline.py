@@ -25,13 +25,22 @@ the same frame. Times outside the keys are clamped.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any, Callable, Optional
 
 import numpy as np
 
 from ._arrays import F64, as_float_array
 from ._messages import check_option
+from ._typing import IndexArray
 from .rigid_transform import RigidTransform
+
+if TYPE_CHECKING:
+    from .interpolate import Spline
+    from .rotation import Rotation
+
+#: Three arrays on one time grid: pose (..., 7), body twist and its derivative (..., 6),
+#: or position, velocity and acceleration (..., 3).
+_State = tuple[np.ndarray, np.ndarray, np.ndarray]
 
 __all__ = ["RigidSpline"]
 
@@ -127,7 +136,7 @@ def _knot_vector(times: np.ndarray, p: int) -> np.ndarray:
     return np.concatenate([[times[0]] * (p + 1), inner, [times[-1]] * (p + 1)])
 
 
-def _basis_derivatives(knots: np.ndarray, p: int, span: np.ndarray, t: np.ndarray):
+def _basis_derivatives(knots: np.ndarray, p: int, span: np.ndarray, t: np.ndarray) -> np.ndarray:
     """``N_{j−p..j}(t)`` and their first and second derivatives, shape ``(m, 3, p + 1)``,
     for times ``t`` on spans ``j`` (Piegl & Tiller, The NURBS Book, algorithm A2.3, over
     arrays of times)."""
@@ -213,9 +222,9 @@ class RigidSpline:
         times: Any,
         transforms: RigidTransform,
         method: str = "sclerp",
-        rotation=None,
+        rotation: Optional[Callable[[np.ndarray, Rotation], Spline]] = None,
         interpolating: bool = False,
-    ):
+    ) -> None:
         if method not in _METHODS:
             raise ValueError(f"`method` must be one of {_METHODS}, got {method!r}.")
         if not isinstance(transforms, RigidTransform):
@@ -344,12 +353,12 @@ class RigidSpline:
             raise ValueError("Found non-finite (NaN or inf) values in `t`.")
         return np.clip(tt, self.times[0], self.times[-1])
 
-    def _segment(self, tt: np.ndarray):
+    def _segment(self, tt: np.ndarray) -> tuple[IndexArray, np.ndarray, np.ndarray]:
         k = np.clip(np.searchsorted(self.times, tt, side="right") - 1, 0, len(self.times) - 2)
         h = self.times[k + 1] - self.times[k]
         return k, (tt - self.times[k]) / h, h
 
-    def _bspline_state(self, tt: np.ndarray, order: int):
+    def _bspline_state(self, tt: np.ndarray, order: int) -> _State:
         """Pose, body twist and its derivative (per unit time) of the SE(3) B-spline:
         ``T = C_{j−p}·Π_l exp(B̃_l·Ω_{j−p+l})`` with the cumulative basis ``B̃_l = Σ_{m≥l} N_m``
         on span ``j``, and the twist recursion of Sommer et al. (2020) with ``B̃'``, ``B̃''``."""
@@ -407,7 +416,7 @@ class RigidSpline:
         p, _, _ = self._translation(tt)
         return RigidTransform.from_components(p, r)
 
-    def _translation(self, tt: np.ndarray):
+    def _translation(self, tt: np.ndarray) -> _State:
         k, s, h = self._segment(tt)
         y, m = self._p[:, 4:], self._m
         y0, y1, m0, m1 = y[k], y[k + 1], m[k], m[k + 1]
@@ -417,7 +426,7 @@ class RigidSpline:
         acc = a * m0 + b * m1
         return pos, vel, acc
 
-    def _body(self, tt: np.ndarray):
+    def _body(self, tt: np.ndarray) -> _State:
         """pose, body twist, body twist derivative."""
         if self.method == "bspline":
             return self._bspline_state(tt, 1)
