@@ -256,11 +256,13 @@ pub fn from_davenport<T: Real>(axes: &[T], angles: &[T], k: usize, extrinsic: bo
 /// shared or one set per element). Returns the first gimbal-lock index, if any.
 ///
 /// # Errors
-/// [`Error::NonFinite`] for a NaN or infinity in `axes`; [`Error::Length`] / [`Error::Broadcast`] for lengths
+/// [`Error::NonFinite`] for a NaN or infinity in `q` or `axes`; [`Error::Length`] / [`Error::Broadcast`] for lengths
 /// that are not whole elements, counts that cannot be paired or a wrong `out` length; [`Error::ZeroNorm`] for
 /// a zero axis. A gimbal lock is not an error: its first index is returned.
 pub fn to_davenport<T: Real>(q: &[T], axes: &[T], extrinsic: bool, out: &mut [T]) -> Result<Option<usize>> {
     check_finite("axes", axes, 9)?;
+    // a NaN quaternion would come out as NaN angles: an error instead, as in every kernel
+    check_finite("quaternions", q, 4)?;
     let (n, [sq, sa]) = broadcast([count("quaternions", q.len(), 4)?, count("axes", axes.len(), 9)?])?;
     check_out(out.len(), n, 3)?;
     let mut first_lock = None;

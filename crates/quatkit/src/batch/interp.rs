@@ -15,6 +15,10 @@ pub const UNIT_TOLERANCE: f64 = 2e-6;
 
 /// Errors on the first element of `s` (width `w`) that is non-finite or not of unit norm.
 pub(crate) fn check_unit<T: Real>(what: &'static str, s: &[T], w: usize) -> Result<()> {
+    if w > 0 {
+        // a partial last vector would be skipped by the chunked passes below
+        count(what, s.len(), w)?;
+    }
     let tol = T::from_f64(UNIT_TOLERANCE).max(T::from_f64(2000.0) * T::EPSILON);
     // One branch-free pass first (NaN or inf anywhere fails it too); only a failing input
     // is searched for the first bad element and its kind. The early-exit loops alone cost
@@ -183,8 +187,8 @@ pub fn slerp_nd<T: Real>(a: &[T], b: &[T], t: &[T], dim: usize, out: &mut [T]) -
 ///
 /// # Errors
 /// [`Error::Domain`] for a control quaternion not of unit norm, or no control point; [`Error::NonFinite`] for
-/// a NaN or infinity in `controls` or `t`; [`Error::Length`] when `out` does not hold 4 scalars per
-/// parameter.
+/// a NaN or infinity in `controls` or `t`; [`Error::Length`] when `controls` is not whole quaternions or
+/// `out` does not hold 4 scalars per parameter.
 pub fn bezier<T: Real>(controls: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_unit("controls", controls, 4)?;
     check_finite("t", t, 1)?;
@@ -201,7 +205,8 @@ pub fn bezier<T: Real>(controls: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 ///
 /// # Errors
 /// [`Error::Domain`] for `dim == 0` or a control vector not of unit norm; [`Error::NonFinite`] for a NaN or
-/// infinity in `controls` or `t`; [`Error::Length`] when `out` does not hold `dim` scalars per parameter;
+/// infinity in `controls` or `t`; [`Error::Length`] when `controls` is not whole vectors or `out` does not
+/// hold `dim` scalars per parameter;
 /// those of [`crate::spline::bezier::bezier_nd`].
 pub fn bezier_nd<T: Real>(controls: &[T], t: &[T], dim: usize, out: &mut [T]) -> Result<()> {
     if dim == 0 {
