@@ -7,9 +7,11 @@ inverse, norm, exp, log and powers are Rust kernels.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from collections.abc import Iterator
+from typing import TYPE_CHECKING, Any, Callable, Optional
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _core
 from ._arrays import as_float_array, batch_index, contiguous, kernel, result_dtype
@@ -20,7 +22,9 @@ if TYPE_CHECKING:
 __all__ = ["Quaternion"]
 
 
-def _pair(a: np.ndarray, b: np.ndarray, wb: int = 4):
+def _pair(
+    a: np.ndarray, b: np.ndarray, wb: int = 4
+) -> tuple[np.ndarray, np.ndarray, tuple[int, ...]]:
     shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1] if wb else b.shape)
     trailing_b = (wb,) if wb else ()
     na, nb = int(np.prod(a.shape[:-1])), int(np.prod(b.shape[: b.ndim - len(trailing_b)]))
@@ -159,7 +163,9 @@ class Quaternion:
         """
         return np.roll(self._q, 1, axis=-1) if scalar_first else self._q.copy()
 
-    def __array__(self, dtype=None, copy=None):
+    def __array__(
+        self, dtype: Optional[npt.DTypeLike] = None, copy: Optional[bool] = None
+    ) -> np.ndarray:
         same = dtype is None or np.dtype(dtype) == self._q.dtype
         if copy is False and not same:
             raise ValueError("a copy is needed to change the dtype")
@@ -170,7 +176,7 @@ class Quaternion:
     def __len__(self) -> int:
         if self._q.ndim == 1:
             raise TypeError("A single quaternion has no len().")
-        return self._q.shape[0]
+        return int(self._q.shape[0])
 
     def __getitem__(self, index: Any) -> Quaternion:
         if self._q.ndim == 1:
@@ -179,7 +185,7 @@ class Quaternion:
         q = self._q[batch_index(index, self._q.shape[:-1])]
         return Quaternion._wrap(np.array(q, order="C", copy=True))
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[Quaternion]:
         for i in range(len(self)):
             yield self[i]
 
@@ -225,10 +231,13 @@ class Quaternion:
         return Quaternion._wrap(-self._q)
 
     def __sub__(self, other: Any) -> Quaternion:
-        return self + (-other)
+        # mypy types ``x + <Any>`` as Any (the right operand's __radd__ might answer).
+        out: Quaternion = self + (-other)
+        return out
 
     def __rsub__(self, other: Any) -> Quaternion:
-        return (-self) + other
+        out: Quaternion = (-self) + other
+        return out
 
     def __mul__(self, other: Any) -> Quaternion:
         if isinstance(other, Quaternion):
@@ -265,7 +274,8 @@ class Quaternion:
             return _finite(self._q / s, "quotient")
 
     def __rtruediv__(self, other: Any) -> Quaternion:
-        return self.inverse() * other
+        out: Quaternion = self.inverse() * other  # see __sub__ for the annotation
+        return out
 
     def __pow__(self, t: Any) -> Quaternion:
         tt = self._scalar_operand(t, "exponent")[..., 0]
@@ -283,7 +293,9 @@ class Quaternion:
 
     # -- algebra ---------------------------------------------------------------------------
 
-    def _unary(self, fn, width: int = 4, subject: str | None = None) -> np.ndarray:
+    def _unary(
+        self, fn: Callable[..., object], width: int = 4, subject: str | None = None
+    ) -> np.ndarray:
         out = np.empty(self.shape + ((width,) if width else ()), self._q.dtype)
         kernel(
             fn,
@@ -390,7 +402,9 @@ class Quaternion:
         10.0
         """
         other_q = other._q if isinstance(other, Quaternion) else Quaternion(other)._q
-        return np.sum(self._q * other_q, axis=-1)
+        # np.sum with ``axis`` is typed Any by numpy's stubs: the float array of the dots.
+        dots: np.ndarray = np.sum(self._q * other_q, axis=-1)
+        return dots
 
     def exp(self) -> Quaternion:
         """Exponentials ``e^w (sinc|v| v, cos|v|)``.
