@@ -15,7 +15,7 @@ minimizes), and, with matplotlib installed, a PNG of angular speed over time.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
 
@@ -23,6 +23,12 @@ from . import interpolate as qi
 from .rotation import Rotation
 from .rotation_splines import RotationSpline
 from .slerp import lerp, nlerp, slerp
+
+if TYPE_CHECKING:
+    from .tracks import Track
+
+#: Where the tables go (``print`` by default): one line per call.
+Echo = Callable[[str], object]
 
 #: The two keyframes: the identity, and 160 degrees about the axis (1, 2, 2)/3.
 KEY_AXIS = np.array([1.0, 2.0, 2.0]) / 3.0
@@ -74,10 +80,12 @@ def angular_speeds(samples: np.ndarray, t: np.ndarray) -> np.ndarray:
     array([3.14159265, 3.14159265, 3.14159265, 3.14159265])
     """
     rot = Rotation.from_quat(samples)
-    return rot[1:].angle_to(rot[:-1]) / np.diff(t)
+    # Rotation.angle_to is typed Any (a float for single rotations, else an array).
+    speeds: np.ndarray = rot[1:].angle_to(rot[:-1]) / np.diff(t)
+    return speeds
 
 
-def run(samples: int = 101, echo=print) -> dict[str, dict[str, float]]:
+def run(samples: int = 101, echo: Echo = print) -> dict[str, dict[str, float]]:
     """Interpolate the keyframes with each method, print the table, return the figures.
 
     Parameters
@@ -223,7 +231,7 @@ def knot_jump(curve: qi.Spline, times: np.ndarray) -> float:
     return float(np.max(np.linalg.norm(left - right, axis=1)))
 
 
-def run_splines(echo=print, png: str | None = None) -> dict[str, dict[str, float]]:
+def run_splines(echo: Echo = print, png: str | None = None) -> dict[str, dict[str, float]]:
     """The spline comparison table (and PNG when ``png`` is given and matplotlib exists).
 
     Parameters
@@ -328,7 +336,7 @@ def distortion(m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.linalg.det(block), sv[..., 0] / np.maximum(sv[..., 1], 1e-300)
 
 
-def run_shear(echo=print, png: str | None = None) -> dict[str, dict[str, float]]:
+def run_shear(echo: Echo = print, png: str | None = None) -> dict[str, dict[str, float]]:
     """Direct versus decomposed interpolation of the shear example (table and figure).
 
     Parameters
@@ -389,7 +397,7 @@ def run_shear(echo=print, png: str | None = None) -> dict[str, dict[str, float]]
     return figures
 
 
-def demo_track():
+def demo_track() -> Track:
     """The spline demo's keys as a :class:`~quatkit.tracks.Track` (for the viewer and plots).
 
     Returns
@@ -407,7 +415,9 @@ def demo_track():
     return Track("demo keys", SPLINE_KEY_TIMES, Rotation.from_rotvec(SPLINE_KEY_ROTVECS))
 
 
-def run_all(samples: int = 101, out_dir: str | None = "demo-report", echo=print) -> dict[str, Any]:
+def run_all(
+    samples: int = 101, out_dir: str | None = "demo-report", echo: Echo = print
+) -> dict[str, Any]:
     """The whole demo: the three tables, and with ``out_dir`` the report files — angular speed
     per method, the shear squares, the per-method panels of ``quatkit plot`` and the viewer
     page — whose paths are printed at the end. Returns the tables' figures and the paths.
