@@ -38,7 +38,7 @@ import html
 import json
 import os
 from pathlib import Path
-from typing import Any, Optional, Sequence
+from typing import TYPE_CHECKING, Any, Optional, Sequence
 
 import numpy as np
 
@@ -55,15 +55,22 @@ from .tracks import (
     sample_times,
 )
 
+if TYPE_CHECKING:
+    from .interpolate import Spline
+
 #: Methods shown when none are named.
 DEFAULT_METHODS = ("slerp", "catmull-rom", "squad", "min-accel")
 
 
-def _speed(c, t: np.ndarray) -> np.ndarray:
-    return np.linalg.norm(c.angular_velocity(t), axis=-1)
+def _speed(c: Spline, t: np.ndarray) -> np.ndarray:
+    # numpy's stubs type norm with ``axis`` as Any: one float speed per time here.
+    speed: np.ndarray = np.linalg.norm(c.angular_velocity(t), axis=-1)
+    return speed
 
 
-def page_data(track: Track, methods: Sequence[str], fps: float = 60.0, duration: float = 0.0):
+def page_data(
+    track: Track, methods: Sequence[str], fps: float = 60.0, duration: float = 0.0
+) -> dict[str, Any]:
     """The JSON the page embeds: keys, and per method dense samples and angular speed.
 
     Parameters
@@ -164,7 +171,7 @@ def skeleton_page_data(
     methods: Sequence[str],
     joint: Optional[str] = None,
     duration: float = 0.0,
-    **_ignored,
+    **_ignored: object,
 ) -> dict[str, Any]:
     """The JSON a skeleton page embeds (see the module docstring for the layout): the
     hierarchy, rest poses, the slerp local poses at the key times, each other method's
@@ -216,7 +223,7 @@ def skeleton_page_data(
     tr_j = [j for j, k in enumerate(skeleton.translations) if k is not None]
     sc_j = [j for j, k in enumerate(skeleton.scales) if k is not None]
 
-    def local(t, method):
+    def local(t: np.ndarray, method: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         lin, trans, q = skeleton._local(t, method)
         scale = (
             np.stack(
@@ -387,7 +394,7 @@ def page(
     track: Track | Skeleton,
     methods: Optional[Sequence[str]] = None,
     title: Optional[str] = None,
-    **kw,
+    **kw: Any,
 ) -> str:
     """The HTML text of the viewer for ``track`` — a :class:`~quatkit.tracks.Track`, or a
     :class:`~quatkit.tracks.Skeleton` drawn as a figure (``joint=`` picks the joint whose
