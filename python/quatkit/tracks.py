@@ -22,7 +22,7 @@ True
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Callable, Optional
+from typing import TYPE_CHECKING, Any, Callable, NoReturn, Optional
 
 import numpy as np
 
@@ -31,13 +31,17 @@ from ._arrays import as_float_array
 from .rotation import Rotation
 from .rotation_splines import RotationSpline
 
+if TYPE_CHECKING:
+    from .rigid_spline import RigidSpline
+    from .rigid_transform import RigidTransform
 
-def _step(times, rotations):
+
+def _step(times: np.ndarray, rotations: Rotation) -> qi.GltfSampler:
     return qi.GltfSampler(times, rotations.as_quat(), "STEP")
 
 
-def _needs_poses(name: str) -> Callable[[np.ndarray, Rotation], Any]:
-    def build(times, rotations):
+def _needs_poses(name: str) -> Callable[[np.ndarray, Rotation], qi.Spline]:
+    def build(times: np.ndarray, rotations: Rotation) -> NoReturn:
         raise ValueError(
             f"method {name!r} interpolates poses (rotation + translation) and needs the keys' "
             "translations, not rotations alone"
@@ -56,7 +60,7 @@ _TRACK_ARGUMENTS: dict[str, dict[str, Any]] = {"bspline": {"interpolating": True
 _NOT_FOR_TRACKS = {"gltf"}
 
 
-def _rotation_method(entry: dict[str, Any]) -> Callable[[np.ndarray, Rotation], Any]:
+def _rotation_method(entry: dict[str, Any]) -> Callable[[np.ndarray, Rotation], qi.Spline]:
     """The ``(times, Rotation) -> curve`` builder of a registry entry."""
     if entry["name"] == "step":
         return _step
@@ -71,7 +75,7 @@ def _rotation_method(entry: dict[str, Any]) -> Callable[[np.ndarray, Rotation], 
 #: ``quatkit.interpolate`` interface (call, ``angular_velocity``). The rotation methods are
 #: those of the registry (:data:`quatkit.interpolate.METHODS`, in its order) that need
 #: nothing but keys.
-METHODS: dict[str, Callable[[np.ndarray, Rotation], Any]] = {
+METHODS: dict[str, Callable[[np.ndarray, Rotation], qi.Spline]] = {
     **{
         m["name"]: _rotation_method(m)
         for m in qi.METHODS
@@ -89,7 +93,7 @@ METHODS: dict[str, Callable[[np.ndarray, Rotation], Any]] = {
 #: B-spline on SE(3) with the keys as control poses: approximating (it starts and ends at the
 #: first and last key but passes *near* the others) and C2, on clamped knots over the key
 #: times (de Boor's averaging, as ``bspline`` for rotations), so uneven key spacing is kept.
-POSE_METHODS: dict[str, dict] = {
+POSE_METHODS: dict[str, dict[str, Any]] = {
     "sclerp": {"method": "sclerp"},
     "bspline-se3": {"method": "bspline"},
 }
@@ -116,7 +120,7 @@ def is_pose_method(method: str) -> bool:
     return method in POSE_METHODS
 
 
-def pose_curve(times: Any, rotations: Rotation, translations: Any, method: str):
+def pose_curve(times: Any, rotations: Rotation, translations: Any, method: str) -> RigidSpline:
     """The :class:`~quatkit.interpolate.RigidSpline` of pose method ``method`` (a key of
     :data:`POSE_METHODS`) through the poses ``(rotations[k], translations[k])``.
 
@@ -206,7 +210,7 @@ def check_method(method: str) -> None:
         raise ValueError(f"unknown method {method!r}; choose one of: {known}")
 
 
-def curve(times: Any, rotations: Rotation, method: str):
+def curve(times: Any, rotations: Rotation, method: str) -> qi.Spline:
     """The interpolating curve of ``method`` through the keys (see :func:`check_method`).
 
     Parameters
@@ -286,9 +290,9 @@ class Track:
     rotations: Rotation
     translations: Optional[np.ndarray] = None
     scales: Optional[np.ndarray] = None
-    meta: dict = field(default_factory=dict)
+    meta: dict[str, Any] = field(default_factory=dict)
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         where = f"track {self.name!r}"
         t = np.array(as_float_array(self.times, f"{where}: times"), dtype=np.float64)
         if t.ndim != 1 or t.size == 0:
@@ -321,7 +325,7 @@ class Track:
         return float(self.times[-1] - self.times[0])
 
     @property
-    def poses(self):
+    def poses(self) -> RigidTransform:
         """The keys as a :class:`~quatkit.RigidTransform` (rotation then translation per key);
         a ``ValueError`` for a track without translations.
 
@@ -340,7 +344,7 @@ class Track:
         return RigidTransform.from_components(self.translations, self.rotations)
 
     @classmethod
-    def from_poses(cls, name: str, times: Any, poses, **kw) -> Track:
+    def from_poses(cls, name: str, times: Any, poses: RigidTransform, **kw: Any) -> Track:
         """A track from a :class:`~quatkit.RigidTransform` of shape ``(n,)`` at ``times``
         (``kw``: ``scales``, ``meta``).
 
@@ -554,26 +558,30 @@ def vector_curve(times: np.ndarray, values: np.ndarray, method: str, t: np.ndarr
     if len(times) == 1:
         return np.repeat(values, len(t), axis=0)
     key = np.searchsorted(times, t, side="right") - 1
+    # Indexing with integer arrays is typed Any by numpy's stubs: float arrays here.
     if method == "step":
-        return values[np.clip(key, 0, len(times) - 1)]
+        held: np.ndarray = values[np.clip(key, 0, len(times) - 1)]
+        return held
     i = np.clip(key, 0, len(times) - 2)
     h = np.diff(times)
     u = ((t - times[i]) / h[i])[:, None]
     p0, p1 = values[i], values[i + 1]
     if method in ("slerp", "sclerp"):  # scales beside screw motion: linear, like its speed
-        return p0 + u * (p1 - p0)
+        lerped: np.ndarray = p0 + u * (p1 - p0)
+        return lerped
     slope = np.diff(values, axis=0) / h[:, None]
     m = np.empty_like(values)
     m[0], m[-1] = slope[0], slope[-1]
     m[1:-1] = (slope[:-1] * h[1:, None] + slope[1:] * h[:-1, None]) / (h[:-1] + h[1:])[:, None]
     hh = h[i][:, None]
     u2, u3 = u * u, u * u * u
-    return (
+    hermite: np.ndarray = (
         (2 * u3 - 3 * u2 + 1) * p0
         + (u3 - 2 * u2 + u) * hh * m[i]
         + (-2 * u3 + 3 * u2) * p1
         + (u3 - u2) * hh * m[i + 1]
     )
+    return hermite
 
 
 def evaluate(track: Track, t: Any, method: str = "slerp") -> Track:

@@ -121,8 +121,8 @@ def page_data(
             pos: np.ndarray | None = np.array(tf.translation)
             speed = np.linalg.norm(c.velocity(t)[:, :3], axis=-1)
         else:
-            c = curve(track.times, track.rotations, name)
-            q, speed = c(t).as_quat(), _speed(c, t)
+            spline = curve(track.times, track.rotations, name)
+            q, speed = spline(t).as_quat(), _speed(spline, t)
             pos = evaluate(track, t, name).translations if moving else None
         # Neighbouring samples in one hemisphere so the page's nlerp takes the short way.
         flip = np.cumsum(np.einsum("ij,ij->i", q[1:], q[:-1]) < 0) % 2
