@@ -19,9 +19,10 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Iterator
-from typing import Any
+from typing import Any, Callable, Optional, TypeVar
 
 import numpy as np
+import numpy.typing as npt
 
 from . import _core
 from ._arrays import F32, F64, as_float_array, batch_index, contiguous
@@ -32,7 +33,7 @@ from .rotation import Rotation
 __all__ = ["RigidTransform"]
 
 
-def _three_finite(value: Any):
+def _three_finite(value: Any) -> Optional[list[float]]:
     """``value`` as three finite Python floats when it is a list or tuple of three floats or
     ints or a float64 array of shape (3,); ``None`` otherwise (the caller's checks decide)."""
     if type(value) is np.ndarray:
@@ -51,7 +52,12 @@ def _three_finite(value: Any):
     return xyz if all(map(math.isfinite, xyz)) else None
 
 
-def _call(fn, subject, shape, *args):
+_T = TypeVar("_T")
+
+
+def _call(
+    fn: Callable[..., _T], subject: Optional[str], shape: tuple[int, ...], *args: object
+) -> _T:
     try:
         return fn(*args)
     except _core.KernelError as exc:
@@ -82,7 +88,9 @@ def _poses_from_matrix(m: np.ndarray) -> np.ndarray:
     return p.reshape(shape + (7,))
 
 
-def _broadcast(a: np.ndarray, b: np.ndarray, message) -> tuple[np.ndarray, np.ndarray]:
+def _broadcast(
+    a: np.ndarray, b: np.ndarray, message: Callable[[], str]
+) -> tuple[np.ndarray, np.ndarray]:
     sa, sb = a.shape[:-1], b.shape[:-1]
     try:
         shape = np.broadcast_shapes(sa, sb)
@@ -596,7 +604,7 @@ class RigidTransform:
         if p.ndim == 1 or p.shape[:-1] == v.shape[:-1]:
             return _call(_core.pose_apply, "vector", v.shape[:-1], p, contiguous(v), bool(inverse))
 
-        def message():
+        def message() -> str:
             return (
                 f"operands could not be broadcast together with shapes {p.shape[:-1]} and "
                 f"{v.shape[:-1]}"
@@ -616,9 +624,13 @@ class RigidTransform:
             raise ValueError("Found non-finite (NaN or inf) values in `vector`.")
         block, t = m[..., :3, :3], m[..., :3, 3]
         try:
+            # numpy's stubs type einsum's result as Any: float arrays (..., 3) here.
+            moved: np.ndarray
             if inverse:
-                return np.einsum("...ji,...j->...i", block, v - t)
-            return np.einsum("...ij,...j->...i", block, v) + t
+                moved = np.einsum("...ji,...j->...i", block, v - t)
+            else:
+                moved = np.einsum("...ij,...j->...i", block, v) + t
+            return moved
         except ValueError:
             raise ValueError(
                 f"operands could not be broadcast together with shapes {m.shape[:-2]} and "
@@ -646,7 +658,7 @@ class RigidTransform:
         if a.shape == b.shape:
             return RigidTransform._from_pose(_core.pose_compose(a, b))
 
-        def message():
+        def message() -> str:
             sa = a.shape[:-1] if a.ndim > 1 else (1,)
             sb = b.shape[:-1] if b.ndim > 1 else (1,)
             return f"Cannot broadcast {sa} transforms in first to {sb} transforms in second object."
@@ -686,7 +698,7 @@ class RigidTransform:
         t = np.array([value], p.dtype)
         return RigidTransform._from_pose(_core.pose_pow(p, t))
 
-    def _astype(self, dtype) -> RigidTransform:
+    def _astype(self, dtype: npt.DTypeLike) -> RigidTransform:
         return RigidTransform._from_pose(self._pose.astype(dtype, copy=False))
 
     def inv(self) -> RigidTransform:
@@ -802,7 +814,7 @@ class RigidTransform:
         p = self._pose
         if p.ndim == 1:
             raise TypeError("Single transform has no len")
-        return p.shape[0]
+        return int(p.shape[0])
 
     def __bool__(self) -> bool:
         return True
@@ -844,7 +856,7 @@ class RigidTransform:
             else:
                 yield RigidTransform._from_pose(np.ascontiguousarray(p[i]))
 
-    def __reduce__(self):
+    def __reduce__(self) -> tuple[Any, ...]:
         if self._raw is not None:
             return (RigidTransform, (np.array(self._raw, copy=True), False))
         # pickles the pose (7 numbers each), not the 16 of the matrix
