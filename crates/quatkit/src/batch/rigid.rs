@@ -223,6 +223,16 @@ fn inverse_row<T: Real>(x: &[T], o: &mut [T]) {
 /// (with the element index). For the first bad matrix: [`Error::NonFinite`], [`Error::Domain`] (last row not
 /// `[0, 0, 0, 1]`) or [`Error::NonPositiveDeterminant`] (see
 /// [`DualQuat::try_from_mat4`](crate::DualQuat::try_from_mat4)).
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // a quarter turn about z, then a translation by (1, 2, 3)
+/// let m = [0.0, -1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 2.0, 0.0, 0.0, 1.0, 3.0, 0.0, 0.0, 0.0, 1.0];
+/// let mut out = [0.0; 7];
+/// quatkit::batch::pose_from_matrix(&m, &mut out).unwrap();
+/// let expected = [0.0, 0.0, h, h, 1.0, 2.0, 3.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn pose_from_matrix<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
     // no whole-array finiteness pass first: each matrix is checked in index order with the
     // others (non-finite, last row, determinant), so the error reported is the lowest one
@@ -280,6 +290,14 @@ fn matrix4_row<T: Real>(x: &[T], o: &mut [T]) {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// // a pure translation by (2, 4, 6): dual part t/2 with a zero scalar
+/// let mut out = [0.0; 8];
+/// quatkit::batch::pose_to_dual_quat(&[0.0f64, 0.0, 0.0, 1.0, 2.0, 4.0, 6.0], &mut out).unwrap();
+/// let expected = [0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0, 0.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn pose_to_dual_quat<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
     map(p, 7, out, 8, |_, x, o| {
         pose_dq(x).store(o);
@@ -293,6 +311,14 @@ pub fn pose_to_dual_quat<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index). A zero real part gives [`Error::ZeroNorm`] at its index.
+///
+/// ```
+/// // a real part of length 2 is normalized first: a translation by (1, 0, 0)
+/// let mut out = [0.0; 7];
+/// quatkit::batch::pose_from_dual_quat(&[0.0f64, 0.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.0], &mut out).unwrap();
+/// let expected = [0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn pose_from_dual_quat<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     // finiteness is checked per element by `try_normalize` (lowest index of either kind)
     map(d, 8, out, 7, |i, x, o| {
@@ -327,6 +353,17 @@ pub fn pose_from_dual_quat<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // a quarter turn about z has ω = (0, 0, π/2); a pure translation has v = t
+/// let poses = [0.0, 0.0, h, h, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0];
+/// let mut out = [0.0; 12];
+/// quatkit::batch::pose_to_exp_coords(&poses, &mut out).unwrap();
+/// let q = std::f64::consts::FRAC_PI_2;
+/// let expected = [0.0, 0.0, q, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn pose_to_exp_coords<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
     super::map_blocks(
         p,
@@ -351,6 +388,15 @@ pub fn pose_to_exp_coords<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// let q = std::f64::consts::FRAC_PI_2;
+/// let mut out = [0.0; 7];
+/// quatkit::batch::pose_from_exp_coords(&[0.0, 0.0, q, 0.0, 0.0, 0.0], &mut out).unwrap();
+/// let expected = [0.0, 0.0, h, h, 0.0, 0.0, 0.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn pose_from_exp_coords<T: Real>(e: &[T], out: &mut [T]) -> Result<()> {
     check_finite("exp_coords", e, 6)?;
     super::map_blocks(
@@ -400,6 +446,14 @@ fn zip3<T: Real>(
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`] (`p` against `t`),
 /// [`Error::NonFinite`] or [`Error::Overflow`].
+///
+/// ```
+/// // half of a pure translation by (2, 4, 6)
+/// let mut out = [0.0; 7];
+/// quatkit::batch::pose_pow(&[0.0f64, 0.0, 0.0, 1.0, 2.0, 4.0, 6.0], &[0.5], &mut out).unwrap();
+/// let expected = [0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn pose_pow<T: Real>(p: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_finite("n", t, 1)?;
     zip3((p, 7), (&[], 0), t, out, 7, |x, _, s, o| {
@@ -419,6 +473,16 @@ pub fn pose_pow<T: Real>(p: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`] (the two operands and
 /// `t`), [`Error::NonFinite`] or [`Error::Overflow`].
+///
+/// ```
+/// // halfway from the identity to a translation by (2, 0, 0)
+/// let a = [0.0f64, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
+/// let b = [0.0, 0.0, 0.0, 1.0, 2.0, 0.0, 0.0];
+/// let mut out = [0.0; 7];
+/// quatkit::batch::pose_sclerp(&a, &b, &[0.5], &mut out).unwrap();
+/// let expected = [0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn pose_sclerp<T: Real>(a: &[T], b: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_finite("t", t, 1)?;
     let (n, [sa, sb, st]) = broadcast([count("a", a.len(), 7)?, count("b", b.len(), 7)?, t.len()])?;
@@ -438,6 +502,16 @@ pub fn pose_sclerp<T: Real>(a: &[T], b: &[T], t: &[T], out: &mut [T]) -> Result<
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
 /// or [`Error::Overflow`].
+///
+/// ```
+/// // translations by (1, 0, 0) and (0, 1, 0) compose to one by (1, 1, 0)
+/// let a = [0.0f64, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0];
+/// let b = [0.0, 0.0, 0.0, 1.0, 0.0, 0.5, 0.0, 0.0];
+/// let mut out = [0.0; 8];
+/// quatkit::batch::dq_mul(&a, &b, &mut out).unwrap();
+/// let expected = [0.0, 0.0, 0.0, 1.0, 0.5, 0.5, 0.0, 0.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn dq_mul<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
     zip2(a, 8, b, 8, out, 8, |_, x, y, o| {
         (DualQuat::load(x) * DualQuat::load(y)).store(o);
@@ -450,6 +524,14 @@ pub fn dq_mul<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index). A zero real part gives [`Error::ZeroNorm`] at its index.
+///
+/// ```
+/// // the inverse of a translation by (1, 0, 0) translates by (−1, 0, 0)
+/// let mut out = [0.0; 8];
+/// quatkit::batch::dq_inverse(&[0.0f64, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0], &mut out).unwrap();
+/// let expected = [0.0, 0.0, 0.0, 1.0, -0.5, 0.0, 0.0, 0.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn dq_inverse<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     map(d, 8, out, 8, |i, x, o| {
         let d = DualQuat::load(x);
@@ -466,6 +548,13 @@ pub fn dq_inverse<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index). A zero real part gives [`Error::ZeroNorm`] at its index.
+///
+/// ```
+/// let mut out = [0.0; 8];
+/// quatkit::batch::dq_normalize(&[0.0f64, 0.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.0], &mut out).unwrap();
+/// let expected = [0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn dq_normalize<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     map(d, 8, out, 8, |i, x, o| {
         DualQuat::load(x).try_normalize().map_err(|e| e.at(i))?.store(o);
@@ -478,6 +567,13 @@ pub fn dq_normalize<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// // real part of length 2 with a dual part orthogonal to it
+/// let mut out = [0.0; 2];
+/// quatkit::batch::dq_norm(&[0.0f64, 0.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.0], &mut out).unwrap();
+/// assert_eq!(out, [2.0, 0.0]);
+/// ```
 pub fn dq_norm<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     map(d, 8, out, 2, |_, x, o| {
         let d = DualQuat::load(x);
@@ -493,6 +589,14 @@ pub fn dq_norm<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// // exp(ε·d) = 1 + ε·d for a pure dual part: a translation by (1, 0, 0)
+/// let mut out = [0.0; 8];
+/// quatkit::batch::dq_exp(&[0.0f64, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0], &mut out).unwrap();
+/// let expected = [0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn dq_exp<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     map(d, 8, out, 8, |_, x, o| {
         DualQuat::load(x).exp().store(o);
@@ -505,6 +609,14 @@ pub fn dq_exp<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index). A zero real part gives [`Error::ZeroNorm`] at its index.
+///
+/// ```
+/// // the logarithm of a translation by (1, 0, 0) is the pure dual part ε·(t/2)
+/// let mut out = [0.0; 8];
+/// quatkit::batch::dq_ln(&[0.0f64, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0], &mut out).unwrap();
+/// let expected = [0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn dq_ln<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
     map(d, 8, out, 8, |i, x, o| {
         let d = DualQuat::load(x);
@@ -521,6 +633,14 @@ pub fn dq_ln<T: Real>(d: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
 /// or [`Error::Overflow`]. A zero real part gives [`Error::ZeroNorm`] at its index.
+///
+/// ```
+/// // the square of a translation by (1, 0, 0) translates by (2, 0, 0)
+/// let mut out = [0.0; 8];
+/// quatkit::batch::dq_pow(&[0.0f64, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0], &[2.0], &mut out).unwrap();
+/// let expected = [0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn dq_pow<T: Real>(d: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_finite("t", t, 1)?;
     for (i, x) in d.chunks_exact(8).enumerate() {
@@ -542,6 +662,15 @@ pub fn dq_pow<T: Real>(d: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index). [`Error::Length`] when `weights` is not a whole number of rows of one weight per
 /// bone; [`Error::Domain`] for a row whose weighted sum of dual quaternions has a zero real part.
+///
+/// ```
+/// // equal weights on the identity and a translation by (2, 0, 0): a translation by (1, 0, 0)
+/// let bones = [0.0f64, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 0.0, 0.0];
+/// let mut out = [0.0; 7];
+/// quatkit::batch::pose_blend(&bones, &[0.5, 0.5], 0, &mut out).unwrap();
+/// let expected = [0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn pose_blend<T: Real>(bones: &[T], weights: &[T], iterations: usize, out: &mut [T]) -> Result<()> {
     let n = count("bones", bones.len(), 7)?;
     check_finite("weights", weights, n.max(1))?;
