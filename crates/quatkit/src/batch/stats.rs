@@ -28,6 +28,17 @@ use crate::vec3::Vec3;
 /// (with the element index). [`Error::Domain`] for empty or ragged groups or weights summing to zero in a
 /// group; [`Error::Length`] for `weights` not one per quaternion; [`Error::Overflow`] for a group whose mean
 /// overflows.
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // q and −q are the same rotation: their chordal mean is that rotation (up to sign)
+/// let q = [0.0, 0.0, h, h, 0.0, 0.0, -h, -h];
+/// let mut out = [0.0; 4];
+/// quatkit::batch::mean(&q, None, 1, &mut out).unwrap();
+/// let s = out[3].signum();
+/// let expected = [0.0, 0.0, h, h];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (s * a - b).abs() < 1e-12));
+/// ```
 pub fn mean<T: Real>(q: &[T], weights: Option<&[T]>, groups: usize, out: &mut [T]) -> Result<()> {
     let total = count("quaternions", q.len(), 4)?;
     check_out(out.len(), groups, 4)?;
@@ -140,6 +151,19 @@ fn add_upper<T: Real>(a: [[T; 4]; 4], b: [[T; 4]; 4]) -> [[T; 4]; 4] {
 /// # Errors
 /// [`Error::Length`] for an input not a whole number of quaternions or an output not one per element of `p`;
 /// [`Error::Domain`] for an empty `left` or `right` group.
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // undoing a quarter turn about z with the left group's inverse leaves the identity
+/// let p = [0.0, 0.0, h, h];
+/// let left = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, -h, h];
+/// let right = [0.0, 0.0, 0.0, 1.0];
+/// let (mut out, mut li, mut ri) = ([0.0; 4], [9], [9]);
+/// quatkit::batch::reduce(&p, &left, &right, &mut out, &mut li, &mut ri).unwrap();
+/// assert_eq!((li, ri), ([1], [0]));
+/// let expected = [0.0, 0.0, 0.0, 1.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn reduce<T: Real>(
     p: &[T],
     left: &[T],
