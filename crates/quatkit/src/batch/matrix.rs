@@ -19,6 +19,16 @@ use crate::vec3::Vec3;
 /// [`Error::Length`] for `m` not a whole number of matrices or an output not one result per matrix;
 /// [`Error::NonFinite`] for a NaN or infinity in `m`; [`Error::Overflow`] as [`polar`](crate::polar::polar),
 /// at the matrix's index.
+///
+/// ```
+/// // a diagonal stretch with positive entries is its own symmetric factor, Q = I
+/// let m = [2.0f64, 0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0, 4.0];
+/// let (mut q, mut s, mut it) = ([0.0; 9], [0.0; 9], [0]);
+/// quatkit::batch::polar(&m, true, false, &mut q, &mut s, &mut it).unwrap();
+/// let eye = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+/// assert!(q.iter().zip(eye).all(|(a, b)| (a - b).abs() < 1e-12));
+/// assert!(s.iter().zip(m).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn polar<T: Real>(
     m: &[T],
     rotation_only: bool,
@@ -49,6 +59,15 @@ pub fn polar<T: Real>(
 /// # Errors
 /// [`Error::Length`] for `m` not a whole number of matrices or `out` not one per matrix; [`Error::NonFinite`]
 /// for a NaN or infinity in `m`; [`Error::Domain`] for a zero matrix (it has no nearest rotation).
+///
+/// ```
+/// // twice a quarter turn about z: the nearest rotation drops the scale
+/// let m = [0.0f64, -2.0, 0.0, 2.0, 0.0, 0.0, 0.0, 0.0, 2.0];
+/// let mut out = [0.0; 9];
+/// quatkit::batch::nearest_rotation(&m, &mut out).unwrap();
+/// let expected = [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn nearest_rotation<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
     let n = count("matrices", m.len(), 9)?;
     check_finite("matrix", m, 9)?;
@@ -71,6 +90,17 @@ pub fn nearest_rotation<T: Real>(m: &[T], out: &mut [T]) -> Result<()> {
 /// [`Error::Length`] for `m` not a whole number of matrices, `t` not one translation per matrix or an output
 /// not one result per matrix; the errors of [`decompose_affine`](crate::affine::decompose_affine) for each
 /// element, at its index.
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // a quarter turn about z with a translation: no flip, no stretch
+/// let m = [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+/// let (mut t, mut f, mut r, mut u, mut k) = ([0.0; 3], [0.0], [0.0; 4], [0.0; 4], [0.0; 3]);
+/// quatkit::batch::decompose_affine(&m, &[1.0, 2.0, 3.0], &mut t, &mut f, &mut r, &mut u, &mut k).unwrap();
+/// assert_eq!((t, f), ([1.0, 2.0, 3.0], [1.0]));
+/// assert!(r.iter().zip([0.0, 0.0, h, h]).all(|(a, b)| (a - b).abs() < 1e-12));
+/// assert!(k.iter().all(|s| (s - 1.0).abs() < 1e-12));
+/// ```
 pub fn decompose_affine<T: Real>(
     m: &[T],
     t: &[T],
@@ -107,6 +137,16 @@ pub fn decompose_affine<T: Real>(
 /// [`Error::Length`] when the five inputs differ in element count or `out` does not hold 16 scalars per
 /// element; [`Error::NonFinite`] for a NaN or infinity in an input; [`Error::ZeroNorm`] for a zero quaternion
 /// in `r` or `u`.
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // a quarter turn about z, no stretch, then a translation by (1, 2, 3)
+/// let (t, f, r, u, k) = ([1.0, 2.0, 3.0], [1.0], [0.0, 0.0, h, h], [0.0, 0.0, 0.0, 1.0], [1.0; 3]);
+/// let mut out = [0.0; 16];
+/// quatkit::batch::compose_affine(&t, &f, &r, &u, &k, &mut out).unwrap();
+/// let expected = [0.0, -1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 2.0, 0.0, 0.0, 1.0, 3.0, 0.0, 0.0, 0.0, 1.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn compose_affine<T: Real>(t: &[T], f: &[T], r: &[T], u: &[T], k: &[T], out: &mut [T]) -> Result<()> {
     let n = count("f", f.len(), 1)?;
     for (what, len, w) in [("t", t.len(), 3), ("r", r.len(), 4), ("u", u.len(), 4), ("k", k.len(), 3)] {
