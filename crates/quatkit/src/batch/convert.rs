@@ -44,6 +44,17 @@ pub fn to_matrix<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // a quarter turn about z; column-major is the transpose
+/// let (mut rows, mut cols) = ([0.0; 16], [0.0; 16]);
+/// quatkit::batch::to_matrix4(&[0.0, 0.0, h, h], false, &mut rows).unwrap();
+/// quatkit::batch::to_matrix4(&[0.0, 0.0, h, h], true, &mut cols).unwrap();
+/// let expected = [0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+/// assert!(rows.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-15));
+/// assert!((0..16).all(|i| cols[i] == rows[4 * (i % 4) + i / 4]));
+/// ```
 pub fn to_matrix4<T: Real>(q: &[T], column_major: bool, out: &mut [T]) -> Result<()> {
     map(q, 4, out, 16, |_, x, o| {
         let m = Quat::load(x).to_mat4();
@@ -63,6 +74,16 @@ pub fn to_matrix4<T: Real>(q: &[T], column_major: bool, out: &mut [T]) -> Result
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index). Unless `assume_valid`, a matrix with `det <= 0` gives
 /// [`Error::NonPositiveDeterminant`] at its index (see [`Quat::try_from_mat3`]).
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // a quarter turn about z
+/// let m = [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+/// let mut out = [0.0; 4];
+/// quatkit::batch::from_matrix(&m, false, &mut out).unwrap();
+/// let expected = [0.0, 0.0, h, h];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn from_matrix<T: Real>(m: &[T], assume_valid: bool, out: &mut [T]) -> Result<()> {
     if !assume_valid {
         check_finite("matrix", m, 9)?;
@@ -127,6 +148,15 @@ pub fn from_rotvec<T: Real>(r: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // a quarter turn about z: axis · tan(θ/4) = (0, 0, √2 − 1)
+/// let mut out = [0.0; 3];
+/// quatkit::batch::to_mrp(&[0.0, 0.0, h, h], &mut out).unwrap();
+/// let expected = [0.0, 0.0, 2.0f64.sqrt() - 1.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn to_mrp<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     map(q, 4, out, 3, |_, x, o| {
         Quat::load(x).to_mrp().store(o);
@@ -139,6 +169,14 @@ pub fn to_mrp<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// let mut out = [0.0; 4];
+/// quatkit::batch::from_mrp(&[0.0, 0.0, 2.0f64.sqrt() - 1.0], &mut out).unwrap();
+/// let expected = [0.0, 0.0, h, h];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn from_mrp<T: Real>(p: &[T], out: &mut [T]) -> Result<()> {
     check_finite("mrp", p, 3)?;
     map(p, 3, out, 4, |_, x, o| {
@@ -231,6 +269,15 @@ pub fn to_euler<T: Real>(q: &[T], seq: EulerSeq, out: &mut [T]) -> Result<Option
 /// [`Error::Domain`] unless `1 <= k <= 3`; [`Error::NonFinite`] for a NaN or infinity in `axes` or `angles`;
 /// [`Error::Length`] / [`Error::Broadcast`] for lengths that are not whole elements, counts that cannot be
 /// paired or a wrong `out` length; [`Error::ZeroNorm`] for a zero axis.
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // one axis (z), a quarter turn
+/// let mut out = [0.0; 4];
+/// quatkit::batch::from_davenport(&[0.0, 0.0, 1.0], &[std::f64::consts::FRAC_PI_2], 1, false, &mut out).unwrap();
+/// let expected = [0.0, 0.0, h, h];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn from_davenport<T: Real>(axes: &[T], angles: &[T], k: usize, extrinsic: bool, out: &mut [T]) -> Result<()> {
     if !(1..=3).contains(&k) {
         return Err(Error::Domain { message: "between 1 and 3 axes are needed", index: None });
@@ -259,6 +306,17 @@ pub fn from_davenport<T: Real>(axes: &[T], angles: &[T], k: usize, extrinsic: bo
 /// [`Error::NonFinite`] for a NaN or infinity in `q` or `axes`; [`Error::Length`] / [`Error::Broadcast`] for lengths
 /// that are not whole elements, counts that cannot be paired or a wrong `out` length; [`Error::ZeroNorm`] for
 /// a zero axis. A gimbal lock is not an error: its first index is returned.
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // a quarter turn about z in extrinsic x, y, z angles: (0, 0, π/2), no gimbal lock
+/// let axes = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+/// let mut out = [0.0; 3];
+/// let lock = quatkit::batch::to_davenport(&[0.0, 0.0, h, h], &axes, true, &mut out).unwrap();
+/// assert_eq!(lock, None);
+/// let expected = [0.0, 0.0, std::f64::consts::FRAC_PI_2];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn to_davenport<T: Real>(q: &[T], axes: &[T], extrinsic: bool, out: &mut [T]) -> Result<Option<usize>> {
     check_finite("axes", axes, 9)?;
     // a NaN quaternion would come out as NaN angles: an error instead, as in every kernel
