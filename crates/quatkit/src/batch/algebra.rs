@@ -154,6 +154,13 @@ pub fn normalize<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index).
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// let mut out = [0.0; 4];
+/// quatkit::batch::canonical(&[0.0, 0.0, -h, -h], &mut out).unwrap();
+/// assert_eq!(out, [0.0, 0.0, h, h]);
+/// ```
 pub fn canonical<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
     map(q, 4, out, 4, |_, x, o| {
         Quat::load(x).canonical().store(o);
@@ -272,6 +279,16 @@ pub fn ln<T: Real>(q: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::Broadcast`], [`Error::NonFinite`]
 /// or [`Error::Overflow`]. A zero quaternion gives [`Error::ZeroNorm`] at its index.
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // the square root of a quarter turn about z is an eighth turn
+/// let mut out = [0.0; 4];
+/// quatkit::batch::powf(&[0.0, 0.0, h, h], &[0.5], &mut out).unwrap();
+/// let (s, c) = std::f64::consts::FRAC_PI_8.sin_cos();
+/// let expected = [0.0, 0.0, s, c];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn powf<T: Real>(q: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_finite("quaternion", q, 4)?;
     check_finite("exponent", t, 1)?;
@@ -292,6 +309,15 @@ pub fn powf<T: Real>(q: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 /// # Errors
 /// The [batch contract](crate::batch#errors): [`Error::Length`], [`Error::NonFinite`] or [`Error::Overflow`]
 /// (with the element index). A non-finite `n` gives [`Error::NonFinite`] (`exponent`, no index).
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // two quarter turns about z make a half turn
+/// let mut out = [0.0; 4];
+/// quatkit::batch::rotation_pow(&[0.0, 0.0, h, h], 2.0, &mut out).unwrap();
+/// let expected = [0.0, 0.0, 1.0, 0.0];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn rotation_pow<T: Real>(q: &[T], n: T, out: &mut [T]) -> Result<()> {
     if !n.is_finite() {
         return Err(Error::NonFinite { what: "exponent", index: None });
