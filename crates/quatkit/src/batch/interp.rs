@@ -115,6 +115,16 @@ pub fn slerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> 
 ///
 /// # Errors
 /// Those of [`slerp`], and [`Error::Overflow`] for a result that leaves the floating-point range.
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // towards −(quarter turn about z) the long way: 135° on the sphere, halfway is 67.5°
+/// let mut out = [0.0; 4];
+/// quatkit::batch::slerp_long(&[0.0, 0.0, 0.0, 1.0], &[0.0, 0.0, -h, -h], &[0.5], &mut out).unwrap();
+/// let (s, c) = (3.0 * std::f64::consts::FRAC_PI_8).sin_cos();
+/// let expected = [0.0, 0.0, -s, c];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn slerp_long<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     interp3(q0, q1, t, out, true, |a, b, t| a.slerp_long(b, t))
 }
@@ -123,6 +133,15 @@ pub fn slerp_long<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result
 ///
 /// # Errors
 /// Those of [`slerp`], and [`Error::Overflow`] for a result that leaves the floating-point range.
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // halfway from the identity to a quarter turn about z: close to an eighth turn
+/// let mut out = [0.0; 4];
+/// quatkit::batch::slerp_approx(&[0.0, 0.0, 0.0, 1.0], &[0.0, 0.0, h, h], &[0.5], &mut out).unwrap();
+/// let (s, c) = std::f64::consts::FRAC_PI_8.sin_cos();
+/// assert!(out.iter().zip([0.0, 0.0, s, c]).all(|(a, b)| (a - b).abs() < 1e-6));
+/// ```
 pub fn slerp_approx<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     interp3(q0, q1, t, out, true, |a, b, t| a.slerp_approx(b, t))
 }
@@ -167,6 +186,15 @@ pub fn lerp<T: Real>(q0: &[T], q1: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 /// NaN or infinity in `a`, `b` or `t`; [`Error::Length`] / [`Error::Broadcast`] for lengths that are not
 /// whole vectors, counts that cannot be paired or a wrong `out` length; [`Error::Antiparallel`] for an
 /// antiparallel pair (see [`crate::slerp_nd`]).
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // halfway along the unit circle from (1, 0) to (0, 1)
+/// let mut out = [0.0; 2];
+/// quatkit::batch::slerp_nd(&[1.0, 0.0], &[0.0, 1.0], &[0.5], 2, &mut out).unwrap();
+/// let expected = [h, h];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn slerp_nd<T: Real>(a: &[T], b: &[T], t: &[T], dim: usize, out: &mut [T]) -> Result<()> {
     if dim == 0 {
         return Err(crate::Error::Domain { message: "vectors must have at least one component", index: None });
@@ -189,6 +217,17 @@ pub fn slerp_nd<T: Real>(a: &[T], b: &[T], t: &[T], dim: usize, out: &mut [T]) -
 /// [`Error::Domain`] for a control quaternion not of unit norm, or no control point; [`Error::NonFinite`] for
 /// a NaN or infinity in `controls` or `t`; [`Error::Length`] when `controls` is not whole quaternions or
 /// `out` does not hold 4 scalars per parameter.
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // two control points: the curve is the slerp, an eighth turn about z at t = ½
+/// let controls = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, h, h];
+/// let mut out = [0.0; 12];
+/// quatkit::batch::bezier(&controls, &[0.0, 0.5, 1.0], &mut out).unwrap();
+/// let (s, c) = std::f64::consts::FRAC_PI_8.sin_cos();
+/// let expected = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, s, c, 0.0, 0.0, h, h];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn bezier<T: Real>(controls: &[T], t: &[T], out: &mut [T]) -> Result<()> {
     check_unit("controls", controls, 4)?;
     check_finite("t", t, 1)?;
@@ -208,6 +247,15 @@ pub fn bezier<T: Real>(controls: &[T], t: &[T], out: &mut [T]) -> Result<()> {
 /// infinity in `controls` or `t`; [`Error::Length`] when `controls` is not whole vectors or `out` does not
 /// hold `dim` scalars per parameter;
 /// those of [`crate::spline::bezier::bezier_nd`].
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// // two control points on the unit circle: the curve is their slerp
+/// let mut out = [0.0; 2];
+/// quatkit::batch::bezier_nd(&[1.0, 0.0, 0.0, 1.0], &[0.5], 2, &mut out).unwrap();
+/// let expected = [h, h];
+/// assert!(out.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// ```
 pub fn bezier_nd<T: Real>(controls: &[T], t: &[T], dim: usize, out: &mut [T]) -> Result<()> {
     if dim == 0 {
         return Err(Error::Domain { message: "vectors must have at least one component", index: None });
