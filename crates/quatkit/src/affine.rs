@@ -54,6 +54,16 @@ fn cube_rotations<T: Real>() -> Vec<(Mat3<T>, [usize; 3])> {
 /// Re-expresses the stretch `U·diag(K)·Uᵀ` with the cube rotation `P` that brings `U·P`
 /// closest to `reference`, and returns `(U·P, K permuted)`, `U·P` on `reference`'s
 /// hemisphere.
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// use quatkit::{Mat3, Quat, Vec3};
+/// // S = diag(1, 2, 3) seen from a reference a quarter turn about z: x and y scales swap
+/// let reference = Quat::from_xyzw(0.0, 0.0, h, h);
+/// let (u, k) = quatkit::affine::snuggle(&Mat3::IDENTITY, Vec3::new(1.0, 2.0, 3.0), reference);
+/// assert!((u.dot(reference) - 1.0).abs() < 1e-12);
+/// assert!((k - Vec3::new(2.0, 1.0, 3.0)).length() < 1e-12);
+/// ```
 pub fn snuggle<T: Real>(u: &Mat3<T>, k: Vec3<T>, reference: Quat<T>) -> (Quat<T>, Vec3<T>) {
     let ka = k.to_array();
     let mut best = (T::from_f64(-1.0), Quat::IDENTITY, k);
@@ -74,6 +84,18 @@ pub fn snuggle<T: Real>(u: &Mat3<T>, k: Vec3<T>, reference: Quat<T>) -> (Quat<T>
 /// # Errors
 /// [`Error::NonFinite`] for a NaN or infinity in `m` or `t`; [`Error::Domain`] for the zero matrix;
 /// [`Error::Overflow`] as [`polar`].
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// use quatkit::{Mat3, Quat, Vec3};
+/// // scales (1, 2, 3), then a quarter turn about z, then a translation
+/// let m = Mat3::from_rows([[0.0, -2.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 3.0]]);
+/// let p = quatkit::affine::decompose_affine(&m, Vec3::new(1.0, 2.0, 3.0), Quat::IDENTITY).unwrap();
+/// assert_eq!((p.t, p.f), (Vec3::new(1.0, 2.0, 3.0), 1.0));
+/// assert!((p.r.dot(Quat::from_xyzw(0.0, 0.0, h, h)) - 1.0).abs() < 1e-12);
+/// assert!((p.u.dot(Quat::IDENTITY) - 1.0).abs() < 1e-12);
+/// assert!((p.k - Vec3::new(1.0, 2.0, 3.0)).length() < 1e-12);
+/// ```
 pub fn decompose_affine<T: Real>(m: &Mat3<T>, t: Vec3<T>, reference: Quat<T>) -> Result<AffineParts<T>> {
     if !m.is_finite() || !t.is_finite() {
         return Err(Error::NonFinite { what: "matrix", index: None });
@@ -96,6 +118,18 @@ pub fn decompose_affine<T: Real>(m: &Mat3<T>, t: Vec3<T>, reference: Quat<T>) ->
 
 /// `(M, t)` with `M = F·R·U·diag(K)·Uᵀ`: the inverse of [`decompose_affine`].
 #[must_use]
+///
+/// ```
+/// let h = std::f64::consts::FRAC_1_SQRT_2;
+/// use quatkit::affine::AffineParts;
+/// use quatkit::{Quat, Vec3};
+/// let r = Quat::from_xyzw(0.0, 0.0, h, h);
+/// let p = AffineParts { t: Vec3::new(1.0, 2.0, 3.0), f: 1.0, r, u: Quat::IDENTITY, k: Vec3::new(1.0, 2.0, 3.0) };
+/// let (m, t) = quatkit::affine::compose_affine(&p);
+/// let expected = [0.0, -2.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 3.0];
+/// assert!(m.to_row_major().iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+/// assert_eq!(t, Vec3::new(1.0, 2.0, 3.0));
+/// ```
 pub fn compose_affine<T: Real>(p: &AffineParts<T>) -> (Mat3<T>, Vec3<T>) {
     let u = p.u.to_mat3();
     let mut uk = u;
