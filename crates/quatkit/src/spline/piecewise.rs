@@ -214,16 +214,47 @@ impl<T: Real> Piecewise<T> {
     }
 
     /// Knot times (segment boundaries).
+    ///
+    /// ```
+    /// use quatkit::spline::{Extrapolate, Piecewise, SegmentKind};
+    /// use quatkit::Quat;
+    /// // one slerp segment over [0, 1] from the identity to a quarter turn about z
+    /// let h = std::f64::consts::FRAC_1_SQRT_2;
+    /// let (a, b) = (Quat::IDENTITY, Quat::from_xyzw(0.0, 0.0, h, h));
+    /// let curve = Piecewise::new(vec![0.0, 1.0], SegmentKind::Slerp, vec![[a, b, a, b]], vec![]).unwrap();
+    /// assert_eq!(curve.knots(), &[0.0, 1.0]);
+    /// ```
     pub fn knots(&self) -> &[T] {
         &self.knots
     }
 
     /// The kind shared by all segments.
+    ///
+    /// ```
+    /// use quatkit::spline::{Extrapolate, Piecewise, SegmentKind};
+    /// use quatkit::Quat;
+    /// // one slerp segment over [0, 1] from the identity to a quarter turn about z
+    /// let h = std::f64::consts::FRAC_1_SQRT_2;
+    /// let (a, b) = (Quat::IDENTITY, Quat::from_xyzw(0.0, 0.0, h, h));
+    /// let curve = Piecewise::new(vec![0.0, 1.0], SegmentKind::Slerp, vec![[a, b, a, b]], vec![]).unwrap();
+    /// assert!(matches!(curve.kind(), SegmentKind::Slerp));
+    /// ```
     pub fn kind(&self) -> SegmentKind {
         self.kind
     }
 
     /// Four controls per segment.
+    ///
+    /// ```
+    /// use quatkit::spline::{Extrapolate, Piecewise, SegmentKind};
+    /// use quatkit::Quat;
+    /// // one slerp segment over [0, 1] from the identity to a quarter turn about z
+    /// let h = std::f64::consts::FRAC_1_SQRT_2;
+    /// let (a, b) = (Quat::IDENTITY, Quat::from_xyzw(0.0, 0.0, h, h));
+    /// let curve = Piecewise::new(vec![0.0, 1.0], SegmentKind::Slerp, vec![[a, b, a, b]], vec![]).unwrap();
+    /// assert_eq!(curve.controls().len(), 1);
+    /// assert_eq!(curve.controls()[0][1], b);
+    /// ```
     pub fn controls(&self) -> &[[Quat<T>; 4]] {
         &self.controls
     }
@@ -235,6 +266,16 @@ impl<T: Real> Piecewise<T> {
     /// Those of [`validate_times`] for the knots; [`Error::Length`] for a
     /// control set (or, for B-splines, local knots) count other than one per segment; [`Error::NonFinite`]
     /// for non-finite controls.
+    ///
+    /// ```
+    /// use quatkit::spline::{Extrapolate, Piecewise, SegmentKind};
+    /// use quatkit::Quat;
+    /// // one slerp segment over [0, 1] from the identity to a quarter turn about z
+    /// let h = std::f64::consts::FRAC_1_SQRT_2;
+    /// let (a, b) = (Quat::IDENTITY, Quat::from_xyzw(0.0, 0.0, h, h));
+    /// let curve = Piecewise::new(vec![0.0, 1.0], SegmentKind::Slerp, vec![[a, b, a, b]], vec![]).unwrap();
+    /// assert!(curve.validate().is_ok());
+    /// ```
     pub fn validate(&self) -> Result<()> {
         validate_times(&self.knots, 2)?;
         let n = self.knots.len() - 1;
@@ -315,6 +356,22 @@ impl<T: Real> Piecewise<T> {
     /// # Errors
     /// [`Error::Length`] when `out` does not hold 4 scalars per time; [`Error::NonFinite`] for a non-finite
     /// time; [`Error::Domain`] for a time outside the knots with [`Extrapolate::Error`].
+    ///
+    /// ```
+    /// use quatkit::spline::{Extrapolate, Piecewise, SegmentKind};
+    /// use quatkit::Quat;
+    /// // one slerp segment over [0, 1] from the identity to a quarter turn about z
+    /// let h = std::f64::consts::FRAC_1_SQRT_2;
+    /// let (a, b) = (Quat::IDENTITY, Quat::from_xyzw(0.0, 0.0, h, h));
+    /// let curve = Piecewise::new(vec![0.0, 1.0], SegmentKind::Slerp, vec![[a, b, a, b]], vec![]).unwrap();
+    /// // clamped outside the knots: identity before, the quarter turn after
+    /// let mut out = [0.0; 12];
+    /// curve.eval(&[-1.0, 0.5, 2.0], Extrapolate::Clamp, &mut out).unwrap();
+    /// let (s, c) = std::f64::consts::FRAC_PI_8.sin_cos();
+    /// let expected = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, s, c, 0.0, 0.0, h, h];
+    /// assert!(out.iter().zip(expected).all(|(x, y)| (x - y).abs() < 1e-12));
+    /// assert!(curve.eval(&[2.0], Extrapolate::Error, &mut [0.0; 4]).is_err());
+    /// ```
     pub fn eval(&self, t: &[T], mode: Extrapolate, out: &mut [T]) -> Result<()> {
         crate::rows::check_out(out.len(), t.len(), 4)?;
         let lanes = !matches!(self.kind, SegmentKind::Step | SegmentKind::GltfCubic);
@@ -420,6 +477,20 @@ impl<T: Real> Piecewise<T> {
     /// [`Error::Domain`] for an `order` other than 1 or 2, or a time outside the knots with
     /// [`Extrapolate::Error`]; [`Error::Length`] when `out` does not hold 3 scalars per time;
     /// [`Error::NonFinite`] for a non-finite time.
+    ///
+    /// ```
+    /// use quatkit::spline::{Frame, Extrapolate, Piecewise, SegmentKind};
+    /// use quatkit::Quat;
+    /// // one slerp segment over [0, 1] from the identity to a quarter turn about z
+    /// let h = std::f64::consts::FRAC_1_SQRT_2;
+    /// let (a, b) = (Quat::IDENTITY, Quat::from_xyzw(0.0, 0.0, h, h));
+    /// let curve = Piecewise::new(vec![0.0, 1.0], SegmentKind::Slerp, vec![[a, b, a, b]], vec![]).unwrap();
+    /// // a constant turn rate of π/2 per unit time about z
+    /// let mut w = [0.0; 3];
+    /// curve.eval_angular(&[0.25], 1, Frame::World, Extrapolate::Error, &mut w).unwrap();
+    /// let expected = [0.0, 0.0, std::f64::consts::FRAC_PI_2];
+    /// assert!(w.iter().zip(expected).all(|(x, y)| (x - y).abs() < 1e-12));
+    /// ```
     pub fn eval_angular(&self, t: &[T], order: u8, frame: Frame, mode: Extrapolate, out: &mut [T]) -> Result<()> {
         if !(order == 1 || order == 2) {
             return Err(Error::Domain { message: "derivative order must be 1 or 2", index: None });
