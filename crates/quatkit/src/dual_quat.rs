@@ -160,18 +160,36 @@ impl<T: Real> DualQuat<T> {
     };
 
     /// From its two parts.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// // the translation by (1, 0, 0): dual part ½·(1, 0, 0, 0)
+    /// let d = DualQuat::new(Quat::IDENTITY, Quat::from_xyzw(0.5, 0.0, 0.0, 0.0));
+    /// assert_eq!(d.translation(), Vec3::new(1.0, 0.0, 0.0));
+    /// ```
     #[must_use]
     pub fn new(real: Quat<T>, dual: Quat<T>) -> Self {
         Self { real, dual }
     }
 
     /// From 8 scalars in scipy's layout (real `[x, y, z, w]`, then dual `[x, y, z, w]`).
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// let d = DualQuat::from_array([0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0]);
+    /// assert_eq!((d.real, d.translation()), (Quat::IDENTITY, Vec3::new(1.0, 0.0, 0.0)));
+    /// ```
     #[must_use]
     pub fn from_array(a: [T; 8]) -> Self {
         Self { real: q(a[0], a[1], a[2], a[3]), dual: q(a[4], a[5], a[6], a[7]) }
     }
 
     /// The 8 scalars in scipy's layout.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// assert_eq!(DualQuat::<f64>::IDENTITY.to_array(), [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+    /// ```
     #[must_use]
     pub fn to_array(self) -> [T; 8] {
         let (r, d) = (self.real, self.dual);
@@ -202,12 +220,27 @@ impl<T: Real> DualQuat<T> {
     }
 
     /// The rotation part (the real part; unit for a unit dual quaternion).
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// // a quarter turn about z, then a translation by (1, 2, 3)
+    /// let r = Quat::from_axis_angle(Vec3::Z, std::f64::consts::FRAC_PI_2);
+    /// let d = DualQuat::from_rotation_translation(r, Vec3::new(1.0, 2.0, 3.0));
+    /// assert_eq!(d.rotation(), r);
+    /// ```
     #[must_use]
     pub fn rotation(self) -> Quat<T> {
         self.real
     }
 
     /// The translation `2·d·r*/|r|²` (the vector part).
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// // a real part of length 2 is divided out
+    /// let d = DualQuat::from_array([0.0, 0.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.0]);
+    /// assert_eq!(d.translation(), Vec3::new(1.0, 0.0, 0.0));
+    /// ```
     #[must_use]
     pub fn translation(self) -> Vec3<T> {
         let n2 = self.real.length_squared();
@@ -215,24 +248,52 @@ impl<T: Real> DualQuat<T> {
     }
 
     /// Quaternion conjugate of both parts, `r* + ε·d*`: the inverse of a unit dual quaternion.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// // a quarter turn about z, then a translation by (1, 2, 3)
+    /// let r = Quat::from_axis_angle(Vec3::Z, std::f64::consts::FRAC_PI_2);
+    /// let d = DualQuat::from_rotation_translation(r, Vec3::new(1.0, 2.0, 3.0));
+    /// let p = d * d.conjugate();
+    /// let e = DualQuat::<f64>::IDENTITY.to_array();
+    /// assert!(p.to_array().iter().zip(e).all(|(a, b)| (a - b).abs() < 1e-12));
+    /// ```
     #[must_use]
     pub fn conjugate(self) -> Self {
         Self { real: self.real.conjugate(), dual: self.dual.conjugate() }
     }
 
     /// Dual conjugate `r − ε·d`.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// let d = DualQuat::from_array([0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0]);
+    /// assert_eq!(d.dual_conjugate().to_array(), [0.0, 0.0, 0.0, 1.0, -0.5, 0.0, 0.0, 0.0]);
+    /// ```
     #[must_use]
     pub fn dual_conjugate(self) -> Self {
         Self { real: self.real, dual: -self.dual }
     }
 
     /// Both conjugates `r* − ε·d*`.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// let d = DualQuat::from_array([0.0, 0.0, 0.5, 1.0, 0.5, 0.0, 0.0, 0.25]);
+    /// assert_eq!(d.full_conjugate().to_array(), [0.0, 0.0, -0.5, 1.0, 0.5, 0.0, 0.0, -0.25]);
+    /// ```
     #[must_use]
     pub fn full_conjugate(self) -> Self {
         Self { real: self.real.conjugate(), dual: -self.dual.conjugate() }
     }
 
     /// The norm as a dual number `(|r|, r·d/|r|)`.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// let d = DualQuat::from_array([0.0, 0.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.0]);
+    /// assert_eq!(d.norm(), (2.0, 0.0));
+    /// ```
     #[must_use]
     pub fn norm(self) -> (T, T) {
         let n = self.real.length();
@@ -271,6 +332,16 @@ impl<T: Real> DualQuat<T> {
 
     /// The inverse `r⁻¹ − ε·r⁻¹·d·r⁻¹` of any dual quaternion with a non-zero real part
     /// (for a unit one, [`DualQuat::conjugate`]).
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// // a quarter turn about z, then a translation by (1, 2, 3)
+    /// let r = Quat::from_axis_angle(Vec3::Z, std::f64::consts::FRAC_PI_2);
+    /// let d = DualQuat::from_rotation_translation(r, Vec3::new(1.0, 2.0, 3.0));
+    /// let p = d * d.inverse();
+    /// let e = DualQuat::<f64>::IDENTITY.to_array();
+    /// assert!(p.to_array().iter().zip(e).all(|(a, b)| (a - b).abs() < 1e-12));
+    /// ```
     #[must_use]
     pub fn inverse(self) -> Self {
         let ri = self.real.inverse();
@@ -302,6 +373,14 @@ impl<T: Real> DualQuat<T> {
     /// The principal logarithm (inverse of [`DualQuat::exp`]); the rotation angle of the
     /// unit part lies in `[0, 2π)`, so `q` and `−q` have different logarithms. Not finite for
     /// a zero real part.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// // the logarithm of a translation by (1, 0, 0) is the pure dual part ε·(t/2)
+    /// let d = DualQuat::from_array([0.0f64, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.0]);
+    /// let e = [0.0, 0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 0.0];
+    /// assert!(d.ln().to_array().iter().zip(e).all(|(a, b)| (a - b).abs() < 1e-12));
+    /// ```
     #[must_use]
     pub fn ln(self) -> Self {
         let (n, nd) = self.norm();
@@ -315,6 +394,13 @@ impl<T: Real> DualQuat<T> {
     }
 
     /// `self^t = exp(t·ln self)`.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// // the square of a translation by (1, 0, 0) translates by (2, 0, 0)
+    /// let d = DualQuat::from_rotation_translation(Quat::IDENTITY, Vec3::new(1.0, 0.0, 0.0));
+    /// assert!((d.powf(2.0).translation() - Vec3::new(2.0, 0.0, 0.0)).length() < 1e-12);
+    /// ```
     #[must_use]
     pub fn powf(self, t: T) -> Self {
         let l = self.ln();
@@ -323,12 +409,29 @@ impl<T: Real> DualQuat<T> {
 
     /// The exponential coordinates `(ω, v)` of a unit dual quaternion (angle of `ω` in
     /// `[0, 2π)`; in `[0, π]` when the real part has `w ≥ 0`).
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// // a quarter turn about z through the origin: ω = (0, 0, π/2), v = 0
+    /// let r = Quat::from_axis_angle(Vec3::Z, std::f64::consts::FRAC_PI_2);
+    /// let (w, v) = DualQuat::from_rotation_translation(r, Vec3::ZERO).to_exp_coords();
+    /// assert!((w - Vec3::new(0.0, 0.0, std::f64::consts::FRAC_PI_2)).length() < 1e-12);
+    /// assert!(v.length() < 1e-12);
+    /// ```
     #[must_use]
     pub fn to_exp_coords(self) -> (Vec3<T>, Vec3<T>) {
         inv_left_jacobian_mul(self.real, self.translation())
     }
 
     /// The unit dual quaternion of the exponential coordinates `(ω, v)`.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// // ω = 0: a pure translation by v
+    /// let d = DualQuat::from_exp_coords(Vec3::ZERO, Vec3::new(1.0f64, 2.0, 3.0));
+    /// assert!((d.real.dot(Quat::IDENTITY) - 1.0).abs() < 1e-12);
+    /// assert!((d.translation() - Vec3::new(1.0, 2.0, 3.0)).length() < 1e-12);
+    /// ```
     #[must_use]
     pub fn from_exp_coords(w: Vec3<T>, v: Vec3<T>) -> Self {
         let (q, t) = exp_coords_pose(w, v);
@@ -336,6 +439,15 @@ impl<T: Real> DualQuat<T> {
     }
 
     /// The row-major 4×4 homogeneous matrix of a unit dual quaternion.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// // a quarter turn about z, then a translation by (1, 2, 3)
+    /// let r = Quat::from_axis_angle(Vec3::Z, std::f64::consts::FRAC_PI_2);
+    /// let d = DualQuat::from_rotation_translation(r, Vec3::new(1.0, 2.0, 3.0));
+    /// let expected = [0.0, -1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 2.0, 0.0, 0.0, 1.0, 3.0, 0.0, 0.0, 0.0, 1.0];
+    /// assert!(d.to_mat4().iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-12));
+    /// ```
     #[must_use]
     pub fn to_mat4(self) -> [T; 16] {
         let m = self.real.to_mat3().m;
@@ -399,6 +511,15 @@ impl<T: Real> DualQuat<T> {
     }
 
     /// Applies the motion of a unit dual quaternion to a point: `R·p + t`.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// // a quarter turn about z, then a translation by (1, 2, 3)
+    /// let r = Quat::from_axis_angle(Vec3::Z, std::f64::consts::FRAC_PI_2);
+    /// let d = DualQuat::from_rotation_translation(r, Vec3::new(1.0, 2.0, 3.0));
+    /// // R·(1, 0, 0) + t = (0, 1, 0) + (1, 2, 3)
+    /// assert!((d.transform_point(Vec3::new(1.0, 0.0, 0.0)) - Vec3::new(1.0, 3.0, 3.0)).length() < 1e-12);
+    /// ```
     #[must_use]
     pub fn transform_point(self, p: Vec3<T>) -> Vec3<T> {
         self.real.mul_vec3(p) + self.translation()
@@ -407,6 +528,15 @@ impl<T: Real> DualQuat<T> {
     /// Screw parameters of a unit dual quaternion, the shorter motion (`−q` is taken when the
     /// real part has `w < 0`). A pure translation has angle 0 and the translation's direction
     /// as axis (the x axis for the identity), moment 0.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// // a quarter turn about z through the origin: axis z, no moment, no displacement
+    /// let r = Quat::from_axis_angle(Vec3::Z, std::f64::consts::FRAC_PI_2);
+    /// let s = DualQuat::from_rotation_translation(r, Vec3::ZERO).screw();
+    /// assert!((s.axis - Vec3::Z).length() < 1e-12 && s.moment.length() < 1e-12);
+    /// assert!((s.angle - std::f64::consts::FRAC_PI_2).abs() < 1e-12 && s.displacement.abs() < 1e-12);
+    /// ```
     #[must_use]
     pub fn screw(self) -> Screw<T> {
         let dq = if self.real.w < T::ZERO { Self { real: -self.real, dual: -self.dual } } else { self };
@@ -429,6 +559,16 @@ impl<T: Real> DualQuat<T> {
     }
 
     /// The unit dual quaternion of screw parameters (`axis` unit).
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// use quatkit::Screw;
+    /// // no turn, a displacement of 2 along z: the translation by (0, 0, 2)
+    /// let s = Screw { axis: Vec3::Z, moment: Vec3::ZERO, angle: 0.0f64, displacement: 2.0 };
+    /// let d = DualQuat::from_screw(s);
+    /// assert!((d.translation() - Vec3::new(0.0, 0.0, 2.0)).length() < 1e-12);
+    /// assert!((d.real.dot(Quat::IDENTITY) - 1.0).abs() < 1e-12);
+    /// ```
     #[must_use]
     pub fn from_screw(s: Screw<T>) -> Self {
         let r = Quat::from_scaled_axis(s.axis * s.angle);
@@ -466,6 +606,12 @@ impl<T: Real> DualQuat<T> {
     }
 
     /// Whether all eight scalars are finite.
+    ///
+    /// ```
+    /// use quatkit::{DualQuat, Quat, Vec3};
+    /// assert!(DualQuat::<f64>::IDENTITY.is_finite());
+    /// assert!(!DualQuat::from_array([0.0, 0.0, 0.0, 1.0, f64::NAN, 0.0, 0.0, 0.0]).is_finite());
+    /// ```
     #[must_use]
     pub fn is_finite(self) -> bool {
         self.real.is_finite() && self.dual.is_finite()
