@@ -30,18 +30,33 @@ impl<T: Real> Vec3<T> {
     pub const Z: Self = Self { x: T::ZERO, y: T::ZERO, z: T::ONE };
 
     /// Builds a vector from components.
+    ///
+    /// ```
+    /// use quatkit::Vec3;
+    /// assert_eq!(Vec3::new(1.0, 2.0, 3.0).to_array(), [1.0, 2.0, 3.0]);
+    /// ```
     #[inline]
     #[must_use]
     pub const fn new(x: T, y: T, z: T) -> Self {
         Self { x, y, z }
     }
     /// From `[x, y, z]`.
+    ///
+    /// ```
+    /// use quatkit::Vec3;
+    /// assert_eq!(Vec3::from_array([1.0, 2.0, 3.0]), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
     #[inline]
     #[must_use]
     pub fn from_array(a: [T; 3]) -> Self {
         Self::new(a[0], a[1], a[2])
     }
     /// To `[x, y, z]`.
+    ///
+    /// ```
+    /// use quatkit::Vec3;
+    /// assert_eq!(Vec3::<f64>::Z.to_array(), [0.0, 0.0, 1.0]);
+    /// ```
     #[inline]
     #[must_use]
     pub fn to_array(self) -> [T; 3] {
@@ -61,12 +76,23 @@ impl<T: Real> Vec3<T> {
         s[2] = self.z;
     }
     /// Dot product.
+    ///
+    /// ```
+    /// use quatkit::Vec3;
+    /// assert_eq!(Vec3::new(1.0, 2.0, 3.0).dot(Vec3::new(4.0, 5.0, 6.0)), 32.0);
+    /// ```
     #[inline]
     #[must_use]
     pub fn dot(self, o: Self) -> T {
         self.x * o.x + self.y * o.y + self.z * o.z
     }
     /// Cross product `self × o`.
+    ///
+    /// ```
+    /// use quatkit::Vec3;
+    /// // x × y = z
+    /// assert_eq!(Vec3::<f64>::X.cross(Vec3::Y), Vec3::Z);
+    /// ```
     #[inline]
     #[must_use]
     pub fn cross(self, o: Self) -> Self {
@@ -74,18 +100,34 @@ impl<T: Real> Vec3<T> {
     }
     /// Euclidean length; exact to rounding even for components whose squares would
     /// overflow or underflow (those take a hypot-based path).
+    ///
+    /// ```
+    /// use quatkit::Vec3;
+    /// assert_eq!(Vec3::new(2.0, 3.0, 6.0).length(), 7.0);
+    /// ```
     #[inline]
     #[must_use]
     pub fn length(self) -> T {
         crate::real::norm_from_squares(self.length_squared(), || self.x.hypot(self.y).hypot(self.z))
     }
     /// Squared length.
+    ///
+    /// ```
+    /// use quatkit::Vec3;
+    /// assert_eq!(Vec3::new(2.0, 3.0, 6.0).length_squared(), 49.0);
+    /// ```
     #[inline]
     #[must_use]
     pub fn length_squared(self) -> T {
         self.dot(self)
     }
     /// Unit vector in the same direction; `None` for zero or non-finite length.
+    ///
+    /// ```
+    /// use quatkit::Vec3;
+    /// assert_eq!(Vec3::new(0.0, 3.0, 4.0).try_normalize(), Some(Vec3::new(0.0, 0.6, 0.8)));
+    /// assert_eq!(Vec3::<f64>::ZERO.try_normalize(), None);
+    /// ```
     #[inline]
     #[must_use]
     pub fn try_normalize(self) -> Option<Self> {
@@ -99,6 +141,12 @@ impl<T: Real> Vec3<T> {
         }
     }
     /// `true` if all components are finite.
+    ///
+    /// ```
+    /// use quatkit::Vec3;
+    /// assert!(Vec3::new(1.0, 2.0, 3.0).is_finite());
+    /// assert!(!Vec3::new(1.0, f64::INFINITY, 3.0).is_finite());
+    /// ```
     #[inline]
     #[must_use]
     pub fn is_finite(self) -> bool {
@@ -106,6 +154,13 @@ impl<T: Real> Vec3<T> {
     }
     /// A unit vector orthogonal to `self` (which must be non-zero): cross with the basis
     /// axis of the smallest component, the best conditioned choice.
+    ///
+    /// ```
+    /// use quatkit::Vec3;
+    /// let v = Vec3::new(1.0f64, 2.0, 3.0);
+    /// let u = v.any_orthonormal();
+    /// assert!(u.dot(v).abs() < 1e-12 && (u.length() - 1.0).abs() < 1e-12);
+    /// ```
     #[inline]
     #[must_use]
     pub fn any_orthonormal(self) -> Self {
