@@ -13,6 +13,11 @@ use crate::vec3::Vec3;
 /// # Algebra
 impl<T: Real> Quat<T> {
     /// The conjugate `(-v, w)`; for unit quaternions, the inverse rotation.
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// assert_eq!(Quat::from_xyzw(1.0f64, 2.0, 3.0, 4.0).conjugate(), Quat::from_xyzw(-1.0, -2.0, -3.0, 4.0));
+    /// ```
     #[inline]
     #[must_use]
     pub fn conjugate(self) -> Self {
@@ -67,6 +72,11 @@ impl<T: Real> Quat<T> {
 
     /// The pure quaternion `(v, 0)` with this vector part (drops the scalar part, e.g. the
     /// rounding-level `ln|q|` of the log of a unit quaternion).
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// assert_eq!(Quat::from_xyzw(1.0f64, 2.0, 3.0, 4.0).pure(), Quat::from_xyzw(1.0, 2.0, 3.0, 0.0));
+    /// ```
     #[inline]
     #[must_use]
     pub fn pure(self) -> Self {
@@ -74,6 +84,11 @@ impl<T: Real> Quat<T> {
     }
 
     /// Four-dimensional dot product.
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// assert_eq!(Quat::from_xyzw(1.0f64, 2.0, 3.0, 4.0).dot(Quat::IDENTITY), 4.0);
+    /// ```
     #[inline]
     #[must_use]
     pub fn dot(self, o: Self) -> T {
@@ -81,6 +96,11 @@ impl<T: Real> Quat<T> {
     }
 
     /// Squared norm `x² + y² + z² + w²`.
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// assert_eq!(Quat::from_xyzw(1.0f64, 2.0, 3.0, 4.0).length_squared(), 30.0);
+    /// ```
     #[inline]
     #[must_use]
     pub fn length_squared(self) -> T {
@@ -89,6 +109,11 @@ impl<T: Real> Quat<T> {
 
     /// Norm `|q|`, without overflow or underflow (a hypot-based path takes components whose
     /// squares would leave the normal range).
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// assert_eq!(Quat::from_xyzw(0.0f64, 0.0, 3.0, 4.0).length(), 5.0);
+    /// ```
     #[inline]
     #[must_use]
     pub fn length(self) -> T {
@@ -97,6 +122,12 @@ impl<T: Real> Quat<T> {
 
     /// `q/|q|`. The zero quaternion gives non-finite components; see
     /// [`Quat::try_normalize`].
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// let q = Quat::from_xyzw(0.0f64, 0.0, 3.0, 4.0).normalize();
+    /// assert!((q.z - 0.6).abs() < 1e-15 && (q.w - 0.8).abs() < 1e-15);
+    /// ```
     #[inline]
     #[must_use]
     pub fn normalize(self) -> Self {
@@ -162,6 +193,12 @@ impl<T: Real> Quat<T> {
     }
 
     /// `true` if `| |q| − 1 |` is within a few eps.
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// assert!(Quat::<f64>::IDENTITY.is_normalized());
+    /// assert!(!Quat::from_xyzw(0.0f64, 0.0, 0.0, 2.0).is_normalized());
+    /// ```
     #[inline]
     #[must_use]
     pub fn is_normalized(self) -> bool {

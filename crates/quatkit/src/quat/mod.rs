@@ -48,30 +48,56 @@ pub struct Quat<T> {
 
 impl<T: Real> Quat<T> {
     /// The vector (imaginary) part `(x, y, z)`.
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// assert_eq!(Quat::from_xyzw(1.0f64, 2.0, 3.0, 4.0).vector(), Vec3::new(1.0, 2.0, 3.0));
+    /// ```
     #[inline]
     #[must_use]
     pub fn vector(self) -> Vec3<T> {
         Vec3::new(self.x, self.y, self.z)
     }
     /// The scalar (real) part `w`.
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// assert_eq!(Quat::from_xyzw(1.0f64, 2.0, 3.0, 4.0).scalar(), 4.0);
+    /// ```
     #[inline]
     #[must_use]
     pub fn scalar(self) -> T {
         self.w
     }
     /// Builds from a vector part and a scalar part.
+    ///
+    /// ```
+    /// use quatkit::{Quat, Vec3};
+    /// assert_eq!(Quat::from_vector_scalar(Vec3::new(1.0f64, 2.0, 3.0), 4.0), Quat::from_xyzw(1.0, 2.0, 3.0, 4.0));
+    /// ```
     #[inline]
     #[must_use]
     pub fn from_vector_scalar(v: Vec3<T>, w: T) -> Self {
         Self { x: v.x, y: v.y, z: v.z, w }
     }
     /// `[x, y, z, w]`.
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// assert_eq!(Quat::from_xyzw(1.0f64, 2.0, 3.0, 4.0).to_array(), [1.0, 2.0, 3.0, 4.0]);
+    /// ```
     #[inline]
     #[must_use]
     pub fn to_array(self) -> [T; 4] {
         [self.x, self.y, self.z, self.w]
     }
     /// `true` if all four components are finite.
+    ///
+    /// ```
+    /// use quatkit::Quat;
+    /// assert!(Quat::<f64>::IDENTITY.is_finite());
+    /// assert!(!Quat::from_xyzw(f64::NAN, 0.0, 0.0, 1.0).is_finite());
+    /// ```
     #[inline]
     #[must_use]
     pub fn is_finite(self) -> bool {
